@@ -1,0 +1,11 @@
+# trestle-cli: every headless job, one file per subcommand (registered in CliCommand.h).
+add_executable(trestle-cli
+  main.cpp
+  CliCommand.cpp
+  TerminalProgress.cpp
+  InfoCommand.cpp
+  ConvertCommand.cpp)
+target_link_libraries(trestle-cli PRIVATE trestle::core trestle::compile_options CLI11::CLI11)
+target_compile_definitions(trestle-cli PRIVATE TRESTLE_VERSION="${PROJECT_VERSION}")
+set_target_properties(trestle-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+install(TARGETS trestle-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

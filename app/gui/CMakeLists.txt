@@ -1,0 +1,6 @@
+set(CMAKE_AUTOMOC ON)
+add_executable(trestle main.cpp)
+target_link_libraries(trestle PRIVATE trestle::widgets trestle::compile_options)
+target_compile_definitions(trestle PRIVATE TRESTLE_VERSION="${PROJECT_VERSION}")
+set_target_properties(trestle PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+install(TARGETS trestle RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

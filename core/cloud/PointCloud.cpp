@@ -1,0 +1,191 @@
+#include "core/cloud/PointCloud.h"
+
+#include "core/util/Parallel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+
+namespace trestle
+{
+
+void PointCloud::resize(std::size_t n)
+{
+  xyz_.resize(3 * n);
+  if (!labels_.empty())
+    labels_.resize(n);
+  if (!prediction_.empty())
+    prediction_.resize(n);
+  for (auto& c : columns_)
+    c.resize(n);
+  size_ = n;
+}
+
+std::array<double, 3> PointCloud::worldPosition(std::size_t i) const noexcept
+{
+  const float* p = xyz_.data() + 3 * i;
+  return { origin_[0] + p[0], origin_[1] + p[1], origin_[2] + p[2] };
+}
+
+void PointCloud::ensureLabels()
+{
+  if (labels_.empty() && size_ > 0)
+    labels_ = Array<std::uint8_t>(size_, kUnlabelled);
+}
+
+void PointCloud::ensurePrediction()
+{
+  if (prediction_.empty() && size_ > 0)
+    prediction_ = Array<std::uint8_t>(size_, kUnlabelled);
+}
+
+Column* PointCloud::findColumn(const std::string& name) noexcept
+{
+  for (auto& c : columns_)
+    if (c.name() == name)
+      return &c;
+  return nullptr;
+}
+
+const Column* PointCloud::findColumn(const std::string& name) const noexcept
+{
+  for (const auto& c : columns_)
+    if (c.name() == name)
+      return &c;
+  return nullptr;
+}
+
+Column& PointCloud::addColumn(const std::string& name, ScalarType type)
+{
+  if (findColumn(name))
+    throw std::invalid_argument("column '" + name + "' already exists");
+  columns_.emplace_back(name, type, size_);
+  return columns_.back();
+}
+
+Column PointCloud::takeColumn(const std::string& name)
+{
+  auto it = std::find_if(
+    columns_.begin(), columns_.end(), [&](const Column& c) { return c.name() == name; });
+  if (it == columns_.end())
+    throw std::invalid_argument("no column '" + name + "'");
+  Column c = std::move(*it);
+  columns_.erase(it);
+  return c;
+}
+
+Bounds PointCloud::bounds() const
+{
+  Bounds b;
+  if (size_ == 0)
+    return b;
+  float lo[3] = { std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(),
+    std::numeric_limits<float>::infinity() };
+  float hi[3] = { -lo[0], -lo[1], -lo[2] };
+  std::mutex m;
+  const float* p = xyz_.data();
+  parallelForBlocks(size_, [&](std::size_t s, std::size_t e) {
+    float l[3] = { lo[0], lo[1], lo[2] }, h[3] = { hi[0], hi[1], hi[2] };
+    for (std::size_t i = s; i < e; ++i)
+      for (int k = 0; k < 3; ++k)
+      {
+        float v = p[3 * i + k];
+        l[k] = std::min(l[k], v); // NaN compares false and is skipped
+        h[k] = std::max(h[k], v);
+      }
+    std::lock_guard<std::mutex> lock(m);
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], l[k]);
+      hi[k] = std::max(hi[k], h[k]);
+    }
+  });
+  if (!(lo[0] <= hi[0]))
+    return b;
+  for (int k = 0; k < 3; ++k)
+  {
+    b.min[k] = origin_[k] + lo[k];
+    b.max[k] = origin_[k] + hi[k];
+  }
+  b.empty = false;
+  return b;
+}
+
+std::size_t PointCloud::columnBytes() const noexcept
+{
+  std::size_t n = xyz_.bytes() + labels_.bytes() + prediction_.bytes();
+  for (const auto& c : columns_)
+    n += c.bytes();
+  return n;
+}
+
+namespace
+{
+std::string lower(std::string s)
+{
+  for (auto& ch : s)
+    ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return s;
+}
+
+void copyAsClasses(const Column& column, std::uint8_t* out)
+{
+  column.visit([&](const auto* p) {
+    parallelForBlocks(column.size(), [&](std::size_t b, std::size_t e) {
+      for (std::size_t i = b; i < e; ++i)
+      {
+        double v = static_cast<double>(p[i]);
+        bool ok = v >= 0 && v < 255 && v == std::floor(v);
+        out[i] = ok ? static_cast<std::uint8_t>(v) : kUnlabelled;
+      }
+    });
+  });
+}
+} // namespace
+
+bool isLabelFieldName(const std::string& name) noexcept
+{
+  const std::string n = lower(name);
+  return n == "class" || n == "label" || n == "classification" || n == "scalar_classification" ||
+    n == "sem_class" || n == "scalar_class" || n == "scalar_label";
+}
+
+bool isPredictionFieldName(const std::string& name) noexcept
+{
+  const std::string n = lower(name);
+  return n == "pred" || n == "prediction" || n == "scalar_pred" || n == "scalar_prediction";
+}
+
+void adoptLabelColumns(PointCloud& cloud)
+{
+  std::string labelName, predName;
+  for (const auto& c : cloud.columns())
+  {
+    if (labelName.empty() && isLabelFieldName(c.name()))
+      labelName = c.name();
+    else if (predName.empty() && isPredictionFieldName(c.name()))
+      predName = c.name();
+  }
+  if (!labelName.empty())
+  {
+    Column c = cloud.takeColumn(labelName);
+    cloud.dropLabels();
+    cloud.ensureLabels();
+    if (cloud.size())
+      copyAsClasses(c, cloud.labels());
+    cloud.setLabelOrigin({ c.name(), c.type() });
+  }
+  if (!predName.empty())
+  {
+    Column c = cloud.takeColumn(predName);
+    cloud.dropPrediction();
+    cloud.ensurePrediction();
+    if (cloud.size())
+      copyAsClasses(c, cloud.prediction());
+    cloud.setPredictionOrigin({ c.name(), c.type() });
+  }
+}
+
+} // namespace trestle

@@ -1,0 +1,3 @@
+trestle_core_module(io
+  SOURCES CloudFormat.cpp CloudIO.cpp FormatStubs.cpp
+  DEPENDS cloud util)

@@ -1,0 +1,59 @@
+#pragma once
+// Reading and writing point clouds in any supported format: the one entry point the CLI, the GUI
+// and the tests use. Per-format functions live in PlyIO.h, LasIO.h, PcdIO.h and AsciiIO.h.
+
+#include "core/cloud/PointCloud.h"
+#include "core/io/CloudFormat.h"
+
+#include <filesystem>
+#include <optional>
+
+namespace trestle
+{
+
+class Progress;
+
+struct ReadOptions
+{
+  /// Forces a format instead of detecting it.
+  std::optional<CloudFormat> format;
+};
+
+enum class PlyEncoding
+{
+  BinaryLittleEndian,
+  BinaryBigEndian,
+  Ascii
+};
+
+enum class PcdEncoding
+{
+  Binary,
+  BinaryCompressed,
+  Ascii
+};
+
+struct WriteOptions
+{
+  /// Forces a format instead of taking it from the file name.
+  std::optional<CloudFormat> format;
+  PlyEncoding ply = PlyEncoding::BinaryLittleEndian;
+  PcdEncoding pcd = PcdEncoding::Binary;
+  /// ASCII only: the delimiter between values and whether to write a header line.
+  char asciiDelimiter = ' ';
+  bool asciiHeader = true;
+  /// Digits after the decimal point for ASCII coordinates.
+  int asciiPrecision = 4;
+};
+
+/// Reads a whole cloud. Throws FileError naming the file and the problem; a cloud is returned only
+/// when it was read completely. Label fields are adopted (see adoptLabelColumns).
+PointCloud readCloud(const std::filesystem::path& file, const ReadOptions& options = {},
+  Progress* progress = nullptr);
+
+/// Writes a cloud, keeping every column. The write goes to a temporary file in the same folder
+/// that is renamed over `file` at the end, so a failed write never leaves half a file behind.
+void writeCloud(const PointCloud& cloud, const std::filesystem::path& file,
+  const WriteOptions& options = {}, Progress* progress = nullptr);
+
+} // namespace trestle

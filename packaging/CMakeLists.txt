@@ -1,0 +1,1 @@
+# CPack DEB, desktop entry, AppStream metainfo, man pages.

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package Trestle needs to build, test and run.
+# Idempotent: a machine that already has them only pays for `dpkg -s`.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config git ca-certificates ccache
+  # required stack
+  qtbase5-dev qttools5-dev qttools5-dev-tools libqt5opengl5-dev libqt5svg5-dev
+  libvtk9-dev libvtk9-qt-dev libopenmpi-dev
+  libpcl-dev libeigen3-dev libopenmesh-dev
+  libtorch-dev libopenblas0-pthread
+  libembree-dev libtbb-dev libnanoflann-dev libsqlite3-dev libboost-graph-dev
+  libgtest-dev libgmock-dev
+  # small, well-kept libraries we use instead of hand-written code
+  nlohmann-json3-dev libcli11-dev
+  # fuzzing (libFuzzer ships with clang)
+  clang-14 libclang-rt-14-dev
+  # headless GUI tests and screenshots
+  xvfb xauth mesa-utils libgl1-mesa-dri fonts-dejavu-core
+)
+
+# `--bench` adds the reference tools the benchmarks compare against.
+if [ "${1:-}" = "--bench" ]; then packages+=(cloudcompare hyperfine time); fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "install-deps: installing ${#missing[@]} packages: ${missing[*]}"
+if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install-deps: done"

@@ -1,0 +1,1 @@
+# Qt translations (trestle_<lang>.ts), built with lrelease.
