@@ -1,0 +1,13 @@
+# trestle-bench: one subcommand per area (load, save, render, partition, infer, brush, sim).
+# Each subcommand is a file that registers itself (BenchCommand.h); output is one
+# "name: value unit" line per figure so runs can be compared across commits.
+add_executable(trestle-bench
+  main.cpp
+  BenchCommand.cpp
+  BenchUtil.cpp)
+target_link_libraries(trestle-bench PRIVATE trestle::core trestle::compile_options CLI11::CLI11)
+set_target_properties(trestle-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# CI runs every subcommand in --quick mode; each prints its figures and fails on broken output.
+add_test(NAME bench.quick COMMAND trestle-bench all --quick --workdir ${CMAKE_CURRENT_BINARY_DIR}/quick)
+set_tests_properties(bench.quick PROPERTIES LABELS bench TIMEOUT 900)

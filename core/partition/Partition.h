@@ -1,0 +1,120 @@
+#pragma once
+// The hierarchical superpoint partition of one cloud: the data contract between the partition
+// (core/partition), the model (core/model), the brush (widgets) and the project file.
+//
+// Level 0 is the voxel grid: every raw point maps to one voxel. Levels 1..L are superpoints; each
+// level's `parent` maps every element of the level below (voxels for level 1) to one of its
+// superpoints. Labels stay on raw points; the hierarchy is a way to select and to pool them.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace trestle
+{
+
+/// Per-voxel geometric features (Fig. 4 of the paper), in this order in VoxelSet::features.
+enum class VoxelFeature : int
+{
+  Linearity = 0,
+  Planarity,
+  Scattering,
+  Verticality,
+  Elevation, ///< height above the ground model, metres
+  NormalX,
+  NormalY,
+  NormalZ,
+  Count
+};
+inline constexpr int kVoxelFeatureCount = static_cast<int>(VoxelFeature::Count);
+
+/// Per-edge features of a superpoint graph, in this order in SuperpointGraph::edgeFeatures.
+enum class EdgeFeature : int
+{
+  OffsetX = 0, ///< centroid(target) - centroid(source), metres
+  OffsetY,
+  OffsetZ,
+  Distance, ///< centroid distance, metres
+  LogSizeRatio, ///< log(size(target) / size(source)), sizes in raw points
+  NormalAngle, ///< |cos| of the angle between the two superpoints' mean normals
+  Count
+};
+inline constexpr int kEdgeFeatureCount = static_cast<int>(EdgeFeature::Count);
+
+/// The voxel grid (level 0).
+struct VoxelSet
+{
+  double voxelSize = 0.05;
+  std::uint32_t count = 0;
+  /// For each raw point, its voxel (size = number of raw points).
+  std::vector<std::uint32_t> pointToVoxel;
+  /// Raw points per voxel.
+  std::vector<std::uint32_t> pointCount;
+  /// Mean position of the voxel's raw points, local cloud coordinates, xyz interleaved (3 * count).
+  std::vector<float> xyz;
+  /// Mean intensity normalised to [0, 1] (0 when the cloud has none).
+  std::vector<float> intensity;
+  /// kVoxelFeatureCount floats per voxel, VoxelFeature order.
+  std::vector<float> features;
+  /// Raw-point label histogram per voxel: (classCount + 1) counts per voxel, the last one for
+  /// unlabelled / out-of-schema points. Empty when the cloud has no labels.
+  std::vector<std::uint32_t> labelHistogram;
+  int classCount = 0;
+};
+
+/// Adjacent superpoints of one level, each undirected edge stored once with source < target.
+struct SuperpointGraph
+{
+  std::vector<std::uint32_t> source;
+  std::vector<std::uint32_t> target;
+  /// kEdgeFeatureCount floats per edge, EdgeFeature order.
+  std::vector<float> edgeFeatures;
+  std::size_t edgeCount() const noexcept { return source.size(); }
+};
+
+/// One level of superpoints (level >= 1).
+struct PartitionLevel
+{
+  double lambda = 0; ///< regularisation strength used for this level
+  std::uint32_t count = 0; ///< superpoints at this level
+  /// For each element of the level below (voxel for level 1), its superpoint at this level.
+  std::vector<std::uint32_t> parent;
+  /// Raw points per superpoint.
+  std::vector<std::uint32_t> pointCount;
+  /// Point-weighted centroid, local cloud coordinates, xyz interleaved (3 * count).
+  std::vector<float> centroid;
+  /// Point-weighted mean of the voxel features, kVoxelFeatureCount per superpoint.
+  std::vector<float> features;
+  SuperpointGraph graph;
+  /// Eq. 1 energy reached by cut pursuit at this level, and the iterations it took.
+  double energy = 0;
+  int iterations = 0;
+};
+
+struct PartitionParameters
+{
+  double voxelSize = 0.05;
+  int knn = 25; ///< neighbours for the PCA features
+  int adjacencyK = 10; ///< neighbours for the adjacency graph
+  std::vector<double> lambdas{ 0.1, 0.2, 0.4 };
+  std::vector<double> spatialWeights{ 0.1, 0.01, 0.001 };
+  std::vector<int> minSizes{ 10, 30, 100 }; ///< minimum superpoint size per level, in voxels
+  int maxIterations = 15;
+  int threads = 0; ///< 0 = all cores
+};
+
+/// The whole hierarchy of one cloud.
+struct Partition
+{
+  PartitionParameters parameters;
+  std::uint64_t cloudPointCount = 0;
+  /// A digest of the cloud it was computed on (positions), to refuse a mismatched pairing.
+  std::string cloudChecksum;
+  VoxelSet voxels;
+  std::vector<PartitionLevel> levels; ///< levels[0] is level 1
+
+  std::size_t levelCount() const noexcept { return levels.size(); }
+};
+
+} // namespace trestle
