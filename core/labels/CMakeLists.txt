@@ -1,0 +1,3 @@
+trestle_core_module(labels
+  SOURCES LabelHistory.cpp
+  DEPENDS cloud util)

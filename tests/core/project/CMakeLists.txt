@@ -1,0 +1,4 @@
+trestle_add_gtest(project_tests
+  SOURCES ProjectFileTest.cpp EditEncodingTest.cpp
+  LIBS trestle::core_project
+  LABELS core)

@@ -1,0 +1,4 @@
+trestle_add_gtest(util_tests
+  SOURCES HashTest.cpp ProgressTest.cpp
+  LIBS trestle::core_util
+  LABELS core)
