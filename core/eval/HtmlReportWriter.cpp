@@ -194,10 +194,9 @@ std::string ignoredNote(const ConfusionMatrix& matrix, const SegmentationMetrics
   return note + ".</p>";
 }
 
-std::string section(const std::string& title, const ConfusionMatrix& matrix,
-  const SegmentationMetrics& m)
+std::string section(const ConfusionMatrix& matrix, const SegmentationMetrics& m)
 {
-  return "<h3>" + escape(title) + "</h3>" + ignoredNote(matrix, m) +
+  return ignoredNote(matrix, m) +
     "<div class='charts'><figure>" + iouBars(m, matrix.schema()) +
     "<figcaption>IoU per class (Eq. 5)</figcaption></figure><figure>" + heatMap(matrix) +
     "<figcaption>confusion matrix, colour = share of the truth row</figcaption></figure></div>" +
@@ -245,13 +244,12 @@ color:#666;text-align:center}details{margin:12px 0}summary{cursor:pointer;font-w
     html += summaryRow(c.name, c.metrics, false);
   html += summaryRow("All clouds", report.totalMetrics(), true) + "</table>";
 
-  html += "<h2>All clouds</h2>" +
-    section("All clouds", report.totalMatrix(), report.totalMetrics());
+  html += "<h2>All clouds</h2>" + section(report.totalMatrix(), report.totalMetrics());
   html += "<h2>Per cloud</h2>";
   for (const CloudEvaluation& c : report.clouds())
     html += "<details><summary>" + escape(c.name) + " — mIoU " + percent(c.metrics.meanIou) +
       " %</summary><p class='note'>truth: " + escape(c.truthSource) + "<br>prediction: " +
-      escape(c.predictionSource) + "</p>" + section(c.name, c.matrix, c.metrics) + "</details>";
+      escape(c.predictionSource) + "</p>" + section(c.matrix, c.metrics) + "</details>";
   return html + "</body></html>\n";
 }
 
