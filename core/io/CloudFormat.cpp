@@ -70,7 +70,8 @@ CloudFormat detectFormat(const std::filesystem::path& file)
   std::ifstream in(file, std::ios::binary);
   if (!in)
     throw FileError(file, "cannot be opened for reading (permission denied?)");
-  char head[16] = {};
+  // 128 bytes reach the LAS point-format byte (offset 104).
+  char head[128] = {};
   in.read(head, sizeof head);
   const auto got = static_cast<std::size_t>(in.gcount());
   if (got >= 4 && std::memcmp(head, "ply", 3) == 0 && (head[3] == '\n' || head[3] == '\r'))
@@ -81,6 +82,8 @@ CloudFormat detectFormat(const std::filesystem::path& file)
     // files are named .laz.
     auto ext = formatFromExtension(file);
     if (ext == CloudFormat::Laz)
+      return CloudFormat::Laz;
+    if (got > 104 && (static_cast<unsigned char>(head[104]) & 0xc0) != 0)
       return CloudFormat::Laz;
     return CloudFormat::Las;
   }

@@ -1,7 +1,6 @@
 // Temporary: formats whose reader/writer has not landed yet say so instead of failing to link.
 // Each function moves to its format's own file when it is written.
 #include "core/io/AsciiIO.h"
-#include "core/io/LasIO.h"
 #include "core/io/PcdIO.h"
 #include "core/io/PlyIO.h"
 #include "core/util/Error.h"
@@ -18,10 +17,6 @@ namespace
 PointCloud readPly(const std::filesystem::path& f, Progress*) { notYet(f, "PLY reading"); }
 PointCloud readPlyBuffer(const void*, std::size_t, const std::string& n) { notYet(n, "PLY reading"); }
 void writePly(const PointCloud&, const std::filesystem::path& f, PlyEncoding, Progress*) { notYet(f, "PLY writing"); }
-PointCloud readLas(const std::filesystem::path& f, Progress*) { notYet(f, "LAS reading"); }
-PointCloud readLasBuffer(const void*, std::size_t, const std::string& n) { notYet(n, "LAS reading"); }
-void writeLas(const PointCloud&, const std::filesystem::path& f, Progress*) { notYet(f, "LAS writing"); }
-std::string lazNotSupportedMessage() { return "LAZ (compressed LAS) is not supported"; }
 PointCloud readAscii(const std::filesystem::path& f, Progress*) { notYet(f, "ASCII reading"); }
 PointCloud readAsciiBuffer(const void*, std::size_t, const std::string& n) { notYet(n, "ASCII reading"); }
 void writeAscii(const PointCloud&, const std::filesystem::path& f, const WriteOptions&, Progress*) { notYet(f, "ASCII writing"); }

@@ -1,0 +1,432 @@
+// LAS reading: header and VLRs are checked first, then the point records are streamed in chunks of
+// a few MB (pread into a per-thread buffer, never the whole file) and decoded in parallel straight
+// into the cloud's columns. The writer is in LasWriter.cpp.
+#include "core/io/LasIO.h"
+
+#include "core/io/LasHeader.h"
+#include "core/io/LasRecordLayout.h"
+#include "core/util/Error.h"
+#include "core/util/Progress.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+namespace trestle
+{
+namespace
+{
+constexpr std::size_t kChunkBytes = 2u << 20;
+
+/// Where the bytes come from: a file read with pread, or a buffer in memory (the fuzz target).
+class ByteSource
+{
+public:
+  virtual ~ByteSource() = default;
+  virtual std::uint64_t size() const = 0;
+  /// `n` bytes at `offset`, either in place or copied into `scratch`. Throws las::Invalid when the
+  /// bytes are not all there.
+  virtual const std::uint8_t* view(std::uint64_t offset, std::size_t n,
+    std::vector<std::uint8_t>& scratch) const = 0;
+};
+
+class MemorySource final : public ByteSource
+{
+public:
+  MemorySource(const void* data, std::size_t size)
+    : data_(static_cast<const std::uint8_t*>(data))
+    , size_(size)
+  {
+  }
+  std::uint64_t size() const override { return size_; }
+  const std::uint8_t* view(std::uint64_t offset, std::size_t n,
+    std::vector<std::uint8_t>&) const override
+  {
+    if (offset > size_ || n > size_ - offset)
+      throw las::Invalid("ends before the data its header describes");
+    return data_ + offset;
+  }
+
+private:
+  const std::uint8_t* data_;
+  std::size_t size_;
+};
+
+class FileSource final : public ByteSource
+{
+public:
+  explicit FileSource(const std::filesystem::path& file)
+  {
+    fd_ = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd_ < 0)
+      throw FileError(file, std::string("cannot be opened: ") + std::strerror(errno));
+    struct stat st;
+    if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode))
+    {
+      ::close(fd_);
+      throw FileError(file, "is not a regular file");
+    }
+    size_ = static_cast<std::uint64_t>(st.st_size);
+    ::posix_fadvise(fd_, 0, 0, POSIX_FADV_SEQUENTIAL);
+  }
+  ~FileSource() override { ::close(fd_); }
+  FileSource(const FileSource&) = delete;
+  FileSource& operator=(const FileSource&) = delete;
+
+  std::uint64_t size() const override { return size_; }
+  const std::uint8_t* view(std::uint64_t offset, std::size_t n,
+    std::vector<std::uint8_t>& scratch) const override
+  {
+    if (offset > size_ || n > size_ - offset)
+      throw las::Invalid("ends before the data its header describes");
+    if (scratch.size() < n)
+      scratch.resize(n);
+    std::size_t done = 0;
+    while (done < n)
+    {
+      const ssize_t got = ::pread(fd_, scratch.data() + done, n - done,
+        static_cast<off_t>(offset + done));
+      if (got < 0 && errno == EINTR)
+        continue;
+      if (got < 0)
+        throw las::Invalid(std::string("could not be read: ") + std::strerror(errno));
+      if (got == 0)
+        throw las::Invalid("ended while it was being read (truncated while open?)");
+      done += static_cast<std::size_t>(got);
+    }
+    return scratch.data();
+  }
+
+private:
+  int fd_ = -1;
+  std::uint64_t size_ = 0;
+};
+
+std::string number(double v)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+bool isLaszipVlr(const std::string& userId, std::uint16_t recordId)
+{
+  return userId == "laszip encoded" || recordId == 22204;
+}
+
+struct VlrScan
+{
+  std::vector<las::ExtraBytesDescriptor> extraBytes;
+  bool foundExtraBytes = false;
+  std::string wkt;
+};
+
+void takeRecord(VlrScan& scan, const std::string& userId, std::uint16_t recordId,
+  const std::uint8_t* payload, std::size_t length)
+{
+  if (userId == las::kSpecUserId && recordId == las::kExtraBytesRecordId && !scan.foundExtraBytes)
+  {
+    scan.extraBytes = las::parseExtraBytes(std::vector<std::uint8_t>(payload, payload + length));
+    scan.foundExtraBytes = true;
+  }
+  else if (userId == "LASF_Projection" && recordId == 2112)
+  {
+    std::size_t n = 0;
+    while (n < length && payload[n] != 0)
+      ++n;
+    scan.wkt.assign(reinterpret_cast<const char*>(payload), n);
+  }
+}
+
+std::string fixedString(const std::uint8_t* p, std::size_t width)
+{
+  std::size_t n = 0;
+  while (n < width && p[n] != 0)
+    ++n;
+  return std::string(reinterpret_cast<const char*>(p), n);
+}
+
+VlrScan scanVlrs(const ByteSource& src, const las::Header& h)
+{
+  VlrScan scan;
+  std::vector<std::uint8_t> scratch;
+  std::uint64_t at = h.headerSize;
+  for (std::uint32_t i = 0; i < h.vlrCount; ++i)
+  {
+    if (at + las::kVlrHeaderSize > h.pointDataOffset)
+      throw las::Invalid("declares " + std::to_string(h.vlrCount) +
+        " variable-length records, but record " + std::to_string(i + 1) +
+        " would run into the point data");
+    const std::uint8_t* v = src.view(at, las::kVlrHeaderSize, scratch);
+    const std::string userId = fixedString(v + 2, 16);
+    std::uint16_t recordId, length;
+    std::memcpy(&recordId, v + 18, 2);
+    std::memcpy(&length, v + 20, 2);
+    if (isLaszipVlr(userId, recordId))
+      throw las::Invalid(lazNotSupportedMessage());
+    at += las::kVlrHeaderSize;
+    if (at + length > h.pointDataOffset)
+      throw las::Invalid("has a variable-length record (" + userId + " " +
+        std::to_string(recordId) + ") of " + std::to_string(length) +
+        " bytes that runs into the point data");
+    if (length > 0)
+      takeRecord(scan, userId, recordId, src.view(at, length, scratch), length);
+    at += length;
+  }
+  // LAS 1.4 may put the extra-bytes record (or the WKT) in an extended VLR after the points.
+  if (h.versionMinor >= 4 && h.evlrCount > 0)
+  {
+    const std::uint64_t pointsEnd =
+      static_cast<std::uint64_t>(h.pointDataOffset) + h.pointCount * h.recordLength;
+    at = h.evlrStart;
+    if (at < pointsEnd || at > src.size())
+      throw las::Invalid("has its extended variable-length records at byte " +
+        std::to_string(at) + ", outside the space after the point data");
+    for (std::uint32_t i = 0; i < h.evlrCount; ++i)
+    {
+      if (at + las::kEvlrHeaderSize > src.size())
+        throw las::Invalid("ends inside its extended variable-length records");
+      const std::uint8_t* v = src.view(at, las::kEvlrHeaderSize, scratch);
+      const std::string userId = fixedString(v + 2, 16);
+      std::uint16_t recordId;
+      std::uint64_t length;
+      std::memcpy(&recordId, v + 18, 2);
+      std::memcpy(&length, v + 20, 8);
+      at += las::kEvlrHeaderSize;
+      if (length > src.size() - at)
+        throw las::Invalid("has an extended variable-length record longer than the file");
+      const bool wanted = (userId == las::kSpecUserId && recordId == las::kExtraBytesRecordId) ||
+        (userId == "LASF_Projection" && recordId == 2112);
+      if (wanted && length > 0)
+        takeRecord(scan, userId, recordId, src.view(at, static_cast<std::size_t>(length), scratch),
+          static_cast<std::size_t>(length));
+      at += length;
+    }
+  }
+  return scan;
+}
+
+std::string uniqueColumnName(const PointCloud& cloud, std::string base)
+{
+  if (base.empty())
+    base = "extra";
+  if (!cloud.findColumn(base))
+    return base;
+  for (int i = 1;; ++i)
+  {
+    std::string candidate = base + "_" + std::to_string(i);
+    if (!cloud.findColumn(candidate))
+      return candidate;
+  }
+}
+
+/// Standard fields, declared extra bytes and any undeclared trailing bytes, as record fields.
+std::vector<las::RecordField> recordFields(const las::Header& h, const VlrScan& scan,
+  PointCloud& cloud)
+{
+  std::vector<las::RecordField> fields = las::standardFields(h.pointFormat());
+  const std::size_t standard = las::standardRecordLength(h.pointFormat());
+  std::size_t at = standard;
+  std::size_t declared = 0;
+  for (const auto& e : scan.extraBytes)
+    declared += e.bytes();
+  if (standard + declared > h.recordLength)
+    throw las::Invalid("declares " + std::to_string(declared) +
+      " extra bytes per point, more than the " + std::to_string(h.recordLength - standard) +
+      " its point records have beyond the standard fields");
+  for (const auto& e : scan.extraBytes)
+  {
+    const auto type = e.elementType();
+    const int n = e.elementCount();
+    for (int k = 0; k < n; ++k)
+    {
+      las::RecordField f;
+      f.name = n == 1 ? e.name : e.name + "_" + std::to_string(k);
+      if (f.name.empty())
+        f.name = "extra_" + std::to_string(at - standard);
+      f.type = type ? *type : ScalarType::UInt8;
+      f.offset = static_cast<std::uint16_t>(at);
+      at += scalarSize(f.type);
+      if (type && (e.options & 0x08))
+        cloud.metadata()["las.extra_bytes." + f.name + ".scale"] = number(e.scale[k]);
+      if (type && (e.options & 0x10))
+        cloud.metadata()["las.extra_bytes." + f.name + ".offset"] = number(e.offset[k]);
+      fields.push_back(std::move(f));
+    }
+  }
+  for (; at < h.recordLength; ++at)
+    fields.push_back(las::RecordField{ "extra_" + std::to_string(at - standard), ScalarType::UInt8,
+      static_cast<std::uint16_t>(at), false, 0, 0xff });
+  return fields;
+}
+
+bool boundsUsable(const las::Header& h, const std::array<double, 3>& firstPoint)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    if (!std::isfinite(h.min[k]) || !std::isfinite(h.max[k]) || h.min[k] > h.max[k])
+      return false;
+    const double slack = 1e-6 * std::max(1.0, h.max[k] - h.min[k]) + std::abs(h.scale[k]);
+    if (firstPoint[k] < h.min[k] - slack || firstPoint[k] > h.max[k] + slack)
+      return false;
+  }
+  return true;
+}
+
+/// The double origin: the centre of the header's bounding box (or, when the header's box is
+/// wrong, the first point), rounded to whole units so that origins read nicely.
+std::array<double, 3> chooseOrigin(const ByteSource& src, const las::Header& h)
+{
+  std::vector<std::uint8_t> scratch;
+  const std::uint8_t* r = src.view(h.pointDataOffset, 12, scratch);
+  std::array<double, 3> first;
+  for (int k = 0; k < 3; ++k)
+  {
+    std::int32_t q;
+    std::memcpy(&q, r + 4 * k, 4);
+    first[k] = q * h.scale[k] + h.offset[k];
+  }
+  std::array<double, 3> origin;
+  const bool useHeader = boundsUsable(h, first);
+  for (int k = 0; k < 3; ++k)
+    origin[k] = std::round(useHeader ? 0.5 * (h.min[k] + h.max[k]) : first[k]);
+  return origin;
+}
+
+void fillMetadata(PointCloud& cloud, const las::Header& h, const VlrScan& scan)
+{
+  auto& m = cloud.metadata();
+  m["las.version"] = std::to_string(int(h.versionMajor)) + "." + std::to_string(int(h.versionMinor));
+  m["las.point_format"] = std::to_string(h.pointFormat());
+  const char* axes = "xyz";
+  for (int k = 0; k < 3; ++k)
+  {
+    m[std::string("las.scale_") + axes[k]] = number(h.scale[k]);
+    m[std::string("las.offset_") + axes[k]] = number(h.offset[k]);
+  }
+  m["las.system_identifier"] = h.systemIdentifier;
+  m["las.generating_software"] = h.generatingSoftware;
+  m["las.file_source_id"] = std::to_string(h.fileSourceId);
+  m["las.global_encoding"] = std::to_string(h.globalEncoding);
+  m["las.creation_day"] = std::to_string(h.creationDay);
+  m["las.creation_year"] = std::to_string(h.creationYear);
+  if (!scan.wkt.empty())
+    m["las.wkt"] = scan.wkt;
+}
+
+PointCloud readFromSource(const ByteSource& src, Progress* progress)
+{
+  std::vector<std::uint8_t> scratch;
+  const std::size_t headBytes =
+    static_cast<std::size_t>(std::min<std::uint64_t>(src.size(), las::kHeaderSize14));
+  const std::uint8_t* head = src.view(0, headBytes, scratch);
+  const las::Header h = las::parseHeader(head, headBytes, src.size());
+  if (h.compressed())
+    throw las::Invalid(lazNotSupportedMessage());
+  const VlrScan scan = scanVlrs(src, h);
+  if (h.pointCount == 0)
+    throw las::Invalid("holds no points (its header gives a point count of 0)");
+
+  PointCloud cloud;
+  const std::size_t n = static_cast<std::size_t>(h.pointCount);
+  const std::vector<las::RecordField> fields = recordFields(h, scan, cloud);
+  const std::array<double, 3> origin = chooseOrigin(src, h);
+  cloud.setOrigin(origin);
+  cloud.resize(n);
+  std::vector<las::DecodeTarget> targets;
+  targets.reserve(fields.size());
+  for (const auto& f : fields)
+  {
+    las::RecordField named = f;
+    named.name = uniqueColumnName(cloud, f.name);
+    Column& column = cloud.addColumn(named.name, f.type);
+    targets.push_back({ named, column.data() });
+  }
+  las::CoordinateMapping mapping;
+  for (int k = 0; k < 3; ++k)
+  {
+    mapping.scale[k] = h.scale[k];
+    mapping.shift[k] = h.offset[k] - origin[k];
+  }
+
+  const std::size_t stride = h.recordLength;
+  const std::size_t chunkPoints = std::max<std::size_t>(1, kChunkBytes / stride);
+  const std::size_t chunks = (n + chunkPoints - 1) / chunkPoints;
+  tbb::enumerable_thread_specific<std::vector<std::uint8_t>> buffers;
+  std::atomic<std::size_t> chunksDone{ 0 };
+  float* xyz = cloud.xyz();
+  if (progress)
+    progress->setStage("Reading LAS");
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1),
+    [&](const tbb::blocked_range<std::size_t>& range) {
+      auto& buffer = buffers.local();
+      for (std::size_t c = range.begin(); c != range.end(); ++c)
+      {
+        const std::size_t first = c * chunkPoints;
+        const std::size_t count = std::min(chunkPoints, n - first);
+        const std::uint8_t* records =
+          src.view(h.pointDataOffset + static_cast<std::uint64_t>(first) * stride, count * stride,
+            buffer);
+        las::decodeRecords(records, count, stride, first, mapping, xyz, targets);
+        const std::size_t done = ++chunksDone;
+        if (progress && (done % 16 == 0 || done == chunks))
+          reportProgress(progress, static_cast<double>(done) / static_cast<double>(chunks));
+      }
+    });
+  fillMetadata(cloud, h, scan);
+  return cloud;
+}
+} // namespace
+
+std::string lazNotSupportedMessage()
+{
+  return "is compressed LAS (LAZ), which Trestle cannot read: Debian 12 ships no LAZ library. "
+         "Decompress it to plain LAS first, e.g. with LAStools: `laszip -i in.laz -o out.las`, "
+         "or with PDAL: `pdal translate in.laz out.las`, and open the .las file";
+}
+
+PointCloud readLas(const std::filesystem::path& file, Progress* progress)
+{
+  try
+  {
+    FileSource source(file);
+    return readFromSource(source, progress);
+  }
+  catch (const las::Invalid& e)
+  {
+    throw FileError(file, e.what());
+  }
+  catch (const std::bad_alloc&)
+  {
+    throw FileError(file, "needs more memory than is available to load");
+  }
+}
+
+PointCloud readLasBuffer(const void* data, std::size_t size, const std::string& name)
+{
+  try
+  {
+    MemorySource source(data, size);
+    return readFromSource(source, nullptr);
+  }
+  catch (const las::Invalid& e)
+  {
+    throw FileError(name, e.what());
+  }
+  catch (const std::bad_alloc&)
+  {
+    throw FileError(name, "needs more memory than is available to load");
+  }
+}
+
+} // namespace trestle

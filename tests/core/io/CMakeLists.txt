@@ -1,0 +1,11 @@
+# io_tests: readers and writers of every format. Each format's tests are their own files; add
+# new ones to this list.
+set(IO_TEST_SOURCES
+  IoTestFiles.h
+  PlyRoundTripTest.cpp
+  PlyBadInputTest.cpp
+)
+trestle_add_gtest(io_tests
+  SOURCES ${IO_TEST_SOURCES}
+  LIBS trestle::core_io
+  LABELS core)
