@@ -1,0 +1,41 @@
+#pragma once
+// A terrain model for the elevation feature: a height field that follows rolling ground instead
+// of a single plane. Each XY cell keeps the lowest voxel above it; a grey-scale morphological
+// opening (minimum then maximum filter over a square window of `openingRadius`) removes
+// everything narrower than the window (decks, girders, parapets, vehicles) while reproducing
+// sloped planes exactly; cells without data take the values of their nearest filled cells.
+// Heights between cell centres are interpolated bilinearly.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace trestle
+{
+
+struct GroundParameters
+{
+  double cellSize = 1.0; ///< metres; raised automatically so that the grid has <= 2048^2 cells
+  double openingRadius = 12.0; ///< metres; objects narrower than twice this are not ground
+};
+
+class GroundModel
+{
+public:
+  /// Fits the model to `count` positions (xyz interleaved, local coordinates).
+  GroundModel(const float* xyz, std::size_t count, const GroundParameters& parameters);
+  /// Ground height under (x, y), local coordinates.
+  float heightAt(float x, float y) const noexcept;
+  int columns() const noexcept { return nx_; }
+  int rows() const noexcept { return ny_; }
+  double cellSize() const noexcept { return cell_; }
+
+private:
+  float cellValue(int ix, int iy) const noexcept;
+
+  double x0_ = 0, y0_ = 0, cell_ = 1;
+  int nx_ = 1, ny_ = 1;
+  std::vector<float> height_;
+};
+
+} // namespace trestle

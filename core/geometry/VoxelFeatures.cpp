@@ -1,0 +1,258 @@
+#include "core/geometry/VoxelFeatures.h"
+
+#include "core/util/Error.h"
+#include "core/util/Parallel.h"
+#include "core/util/Progress.h"
+
+#include <Eigen/Eigenvalues>
+#include <nanoflann.hpp>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_reduce.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+namespace trestle
+{
+namespace
+{
+
+struct VoxelCloudAdaptor
+{
+  const float* xyz;
+  std::size_t count;
+  std::size_t kdtree_get_point_count() const { return count; }
+  float kdtree_get_pt(std::uint32_t i, std::size_t dim) const { return xyz[3 * std::size_t(i) + dim]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const
+  {
+    return false;
+  }
+};
+
+using VoxelTree = nanoflann::KDTreeSingleIndexAdaptor<
+  nanoflann::L2_Simple_Adaptor<float, VoxelCloudAdaptor, float, std::uint32_t>, VoxelCloudAdaptor, 3,
+  std::uint32_t>;
+
+void shapeFeatures(const float* xyz, const std::uint32_t* nbr, std::size_t found, float* out)
+{
+  double mean[3] = { 0, 0, 0 };
+  for (std::size_t j = 0; j < found; ++j)
+    for (int a = 0; a < 3; ++a)
+      mean[a] += xyz[3 * std::size_t(nbr[j]) + a];
+  for (double& m : mean)
+    m /= double(found);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::size_t j = 0; j < found; ++j)
+  {
+    const float* p = xyz + 3 * std::size_t(nbr[j]);
+    const Eigen::Vector3d d(p[0] - mean[0], p[1] - mean[1], p[2] - mean[2]);
+    cov.noalias() += d * d.transpose();
+  }
+  cov /= double(found);
+  float* f = out;
+  f[int(VoxelFeature::NormalX)] = 0;
+  f[int(VoxelFeature::NormalY)] = 0;
+  f[int(VoxelFeature::NormalZ)] = 1;
+  f[int(VoxelFeature::Linearity)] = f[int(VoxelFeature::Planarity)] = 0;
+  f[int(VoxelFeature::Scattering)] = f[int(VoxelFeature::Verticality)] = 0;
+  const double scale = cov.trace();
+  if (!(scale > 1e-14))
+    return;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+  solver.computeDirect(cov / scale);
+  const Eigen::Vector3d ev = solver.eigenvalues().cwiseMax(0.0); // ascending
+  const double s1 = std::sqrt(ev[2]), s2 = std::sqrt(ev[1]), s3 = std::sqrt(ev[0]);
+  if (!(s1 > 1e-9))
+    return;
+  Eigen::Vector3d normal = solver.eigenvectors().col(0);
+  const Eigen::Vector3d principal = solver.eigenvectors().col(2);
+  if (normal.z() < 0 || (normal.z() == 0 && normal.x() < 0))
+    normal = -normal;
+  const double linearity = (s1 - s2) / s1;
+  f[int(VoxelFeature::Linearity)] = float(linearity);
+  f[int(VoxelFeature::Planarity)] = float((s2 - s3) / s1);
+  f[int(VoxelFeature::Scattering)] = float(s3 / s1);
+  f[int(VoxelFeature::Verticality)] =
+    float(linearity * std::abs(principal.z()) + (1 - linearity) * (1 - std::abs(normal.z())));
+  f[int(VoxelFeature::NormalX)] = float(normal.x());
+  f[int(VoxelFeature::NormalY)] = float(normal.y());
+  f[int(VoxelFeature::NormalZ)] = float(normal.z());
+}
+
+} // namespace
+
+void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parameters,
+  AdjacencyGraph* graph, Progress* progress)
+{
+  const std::size_t n = voxels.count;
+  if (n == 0)
+    throw Error("no voxels to compute features on");
+  if (parameters.knn < 1 || parameters.adjacencyK < 1)
+    throw Error("the neighbour counts (knn, adjacency k) must be at least 1");
+  voxels.features.assign(n * kVoxelFeatureCount, 0.f);
+  const float* xyz = voxels.xyz.data();
+
+  const std::size_t knn = std::min<std::size_t>(parameters.knn, n - 1);
+  const std::size_t adjK = std::min<std::size_t>(parameters.adjacencyK, n - 1);
+  const std::size_t query = std::max(knn, adjK) + 1; // the voxel itself comes back first
+
+  VoxelCloudAdaptor adaptor{ xyz, n };
+  VoxelTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  reportProgress(progress, 0.15);
+
+  // The first adjK neighbours of each voxel (itself excluded), for the adjacency graph.
+  std::vector<std::uint32_t> nearest(graph ? n * adjK : 0);
+  struct Scratch
+  {
+    std::vector<std::uint32_t> index;
+    std::vector<float> dist;
+  };
+  tbb::enumerable_thread_specific<Scratch> scratch;
+  std::atomic<std::size_t> done{ 0 };
+  parallelForBlocks(n,
+    [&](std::size_t b, std::size_t e)
+    {
+      Scratch& s = scratch.local();
+      s.index.resize(query);
+      s.dist.resize(query);
+      for (std::size_t v = b; v < e; ++v)
+      {
+        std::size_t found = tree.knnSearch(xyz + 3 * v, query, s.index.data(), s.dist.data());
+        // With many identical positions the voxel itself may be missing or not first.
+        auto self = std::find(s.index.begin(), s.index.begin() + found, v);
+        if (self == s.index.begin() + found)
+        {
+          if (found == query)
+            --found;
+          s.index[found++] = static_cast<std::uint32_t>(v);
+          self = s.index.begin() + found - 1;
+        }
+        std::iter_swap(self, s.index.begin());
+        const std::size_t used = std::max<std::size_t>(found, 1);
+        shapeFeatures(xyz, s.index.data(), std::min(used, knn + 1), &voxels.features[v * kVoxelFeatureCount]);
+        if (graph)
+          for (std::size_t j = 0; j < adjK; ++j)
+            nearest[v * adjK + j] = j + 1 < used ? s.index[j + 1] : s.index[used > 1 ? 1 : 0];
+      }
+      const std::size_t total = done.fetch_add(e - b) + (e - b);
+      if (progress)
+        reportProgress(progress, 0.15 + 0.6 * double(total) / double(n));
+    },
+    1 << 12);
+
+  // Elevation above the terrain model.
+  {
+    GroundModel ground(xyz, n, parameters.ground);
+    parallelForBlocks(n,
+      [&](std::size_t b, std::size_t e)
+      {
+        for (std::size_t v = b; v < e; ++v)
+          voxels.features[v * kVoxelFeatureCount + int(VoxelFeature::Elevation)] =
+            xyz[3 * v + 2] - ground.heightAt(xyz[3 * v], xyz[3 * v + 1]);
+      });
+  }
+  reportProgress(progress, 0.8);
+  if (!graph)
+    return;
+
+  // Symmetrise: edge {u, v} is stored under min(u, v). u keeps its own neighbours v > u; a
+  // neighbour w < u is added to w's list unless u is already among w's own neighbours.
+  graph->vertexCount = static_cast<std::uint32_t>(n);
+  graph->offsets.assign(n + 1, 0);
+  auto ownsEdge = [&](std::size_t w, std::uint32_t u)
+  {
+    const std::uint32_t* list = &nearest[w * adjK];
+    return std::find(list, list + adjK, u) != list + adjK;
+  };
+  std::vector<std::atomic<std::uint32_t>> extra(n);
+  parallelForBlocks(n,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t u = b; u < e; ++u)
+      {
+        std::uint32_t own = 0;
+        for (std::size_t j = 0; j < adjK; ++j)
+        {
+          const std::uint32_t v = nearest[u * adjK + j];
+          // Duplicate neighbours (from identical positions) count once.
+          if (std::find(&nearest[u * adjK], &nearest[u * adjK + j], v) != &nearest[u * adjK + j])
+            continue;
+          if (v > u)
+            ++own;
+          else if (v < u && !ownsEdge(v, static_cast<std::uint32_t>(u)))
+            extra[v].fetch_add(1, std::memory_order_relaxed);
+        }
+        graph->offsets[u + 1] = own;
+      }
+    });
+  for (std::size_t u = 0; u < n; ++u)
+    graph->offsets[u + 1] += graph->offsets[u] + extra[u].load(std::memory_order_relaxed);
+  const std::size_t edges = graph->offsets[n];
+  graph->targets.resize(edges);
+  graph->weights.resize(edges);
+  std::vector<std::atomic<std::uint64_t>> cursor(n);
+  parallelForBlocks(n,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t u = b; u < e; ++u)
+        cursor[u].store(graph->offsets[u], std::memory_order_relaxed);
+    });
+  parallelForBlocks(n,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t u = b; u < e; ++u)
+        for (std::size_t j = 0; j < adjK; ++j)
+        {
+          const std::uint32_t v = nearest[u * adjK + j];
+          if (std::find(&nearest[u * adjK], &nearest[u * adjK + j], v) != &nearest[u * adjK + j])
+            continue;
+          if (v > u)
+            graph->targets[cursor[u].fetch_add(1, std::memory_order_relaxed)] = v;
+          else if (v < u && !ownsEdge(v, static_cast<std::uint32_t>(u)))
+            graph->targets[cursor[v].fetch_add(1, std::memory_order_relaxed)] =
+              static_cast<std::uint32_t>(u);
+        }
+    });
+  decltype(extra)().swap(extra);
+  decltype(cursor)().swap(cursor);
+  std::vector<std::uint32_t>().swap(nearest);
+  throwIfCancelled(progress);
+
+  // Sorted lists make the graph independent of thread timing; then the weights.
+  const double totalLength = tbb::parallel_reduce(
+    tbb::blocked_range<std::size_t>(0, n, 1 << 14), 0.0,
+    [&](const tbb::blocked_range<std::size_t>& r, double sum)
+    {
+      for (std::size_t u = r.begin(); u < r.end(); ++u)
+      {
+        std::sort(graph->targets.begin() + graph->offsets[u], graph->targets.begin() + graph->offsets[u + 1]);
+        for (std::uint64_t k = graph->offsets[u]; k < graph->offsets[u + 1]; ++k)
+        {
+          const std::size_t v = graph->targets[k];
+          double d2 = 0;
+          for (int a = 0; a < 3; ++a)
+          {
+            const double d = double(xyz[3 * u + a]) - xyz[3 * v + a];
+            d2 += d * d;
+          }
+          graph->weights[k] = float(std::sqrt(d2));
+          sum += graph->weights[k];
+        }
+      }
+      return sum;
+    },
+    std::plus<double>());
+  graph->meanDistance = edges ? totalLength / double(edges) : 0.0;
+  const double inv = graph->meanDistance > 0 ? 1.0 / graph->meanDistance : 0.0;
+  parallelForBlocks(edges,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t k = b; k < e; ++k)
+        graph->weights[k] = float(1.0 / (1.0 + graph->weights[k] * inv));
+    });
+  reportProgress(progress, 1.0);
+}
+
+} // namespace trestle

@@ -1,0 +1,39 @@
+#pragma once
+// Per-voxel geometric features (linearity, planarity, scattering, verticality, normal from the
+// PCA of the k nearest voxels; elevation above a GroundModel) and the voxel adjacency graph on
+// the nearest `adjacencyK` voxels, computed in one parallel k-NN pass (nanoflann k-d tree).
+//
+// Definitions, with s1 >= s2 >= s3 the square roots of the covariance eigenvalues of the
+// neighbourhood (the voxel and its k nearest voxels), u1 the principal direction and n the
+// normal (smallest direction, oriented to n_z >= 0):
+//   linearity   = (s1 - s2) / s1
+//   planarity   = (s2 - s3) / s1
+//   scattering  = s3 / s1
+//   verticality = linearity * |u1_z| + (1 - linearity) * (1 - |n_z|)
+//                 (1 for walls and vertical poles, 0 for floors and horizontal beams)
+//   elevation   = z - ground(x, y), metres
+// A neighbourhood of identical positions (s1 = 0) gets 0 for the four shape features and the
+// normal (0, 0, 1).
+
+#include "core/geometry/AdjacencyGraph.h"
+#include "core/geometry/GroundModel.h"
+#include "core/partition/Partition.h"
+
+namespace trestle
+{
+
+class Progress;
+
+struct VoxelFeatureParameters
+{
+  int knn = 25; ///< neighbours for the PCA (clamped to the voxels available)
+  int adjacencyK = 10; ///< neighbours joined in the adjacency graph
+  GroundParameters ground;
+};
+
+/// Fills voxels.features and, when `graph` is not null, the symmetric adjacency graph with edge
+/// weights 1 / (1 + d / mean d). Every vertex has at least one edge when there are >= 2 voxels.
+void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parameters,
+  AdjacencyGraph* graph, Progress* progress = nullptr);
+
+} // namespace trestle

@@ -1,0 +1,237 @@
+#include "core/geometry/VoxelGrid.h"
+
+#include "core/cloud/PointCloud.h"
+#include "core/util/Error.h"
+#include "core/util/Parallel.h"
+#include "core/util/Progress.h"
+
+#include <tbb/parallel_reduce.h>
+#include <tbb/parallel_sort.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace trestle
+{
+namespace
+{
+
+/// Spreads the low 21 bits of v so that two zero bits follow each bit (Morton interleaving).
+std::uint64_t spreadBits(std::uint64_t v)
+{
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+
+struct KeyedPoint
+{
+  std::uint64_t key;
+  std::uint32_t point;
+  bool operator<(const KeyedPoint& o) const noexcept
+  {
+    return key < o.key || (key == o.key && point < o.point);
+  }
+};
+
+struct Box
+{
+  float min[3] = { std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
+    std::numeric_limits<float>::max() };
+  float max[3] = { std::numeric_limits<float>::lowest(), std::numeric_limits<float>::lowest(),
+    std::numeric_limits<float>::lowest() };
+  bool finite = true;
+  void join(const Box& o)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      min[a] = std::min(min[a], o.min[a]);
+      max[a] = std::max(max[a], o.max[a]);
+    }
+    finite = finite && o.finite;
+  }
+};
+
+const Column* findIntensity(const PointCloud& cloud)
+{
+  for (const Column& c : cloud.columns())
+  {
+    std::string lower = c.name();
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+      [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+    if (lower == "intensity" || lower == "scalar_intensity")
+      return &c;
+  }
+  return nullptr;
+}
+
+} // namespace
+
+VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress)
+{
+  if (!(voxelSize > 0) || !std::isfinite(voxelSize))
+    throw Error("voxel size must be a positive number of metres");
+  const std::size_t n = cloud.size();
+  if (n == 0)
+    throw Error("cannot partition an empty cloud");
+  if (n >= std::numeric_limits<std::uint32_t>::max())
+    throw Error("cannot partition more than 4294967294 points in one cloud");
+
+  const float* xyz = cloud.xyz();
+  const Box box = tbb::parallel_reduce(
+    tbb::blocked_range<std::size_t>(0, n, 1 << 16), Box{},
+    [&](const tbb::blocked_range<std::size_t>& r, Box b)
+    {
+      for (std::size_t i = r.begin(); i < r.end(); ++i)
+        for (int a = 0; a < 3; ++a)
+        {
+          const float v = xyz[3 * i + a];
+          if (!std::isfinite(v))
+            b.finite = false;
+          b.min[a] = std::min(b.min[a], v);
+          b.max[a] = std::max(b.max[a], v);
+        }
+      return b;
+    },
+    [](Box a, const Box& b)
+    {
+      a.join(b);
+      return a;
+    });
+  if (!box.finite)
+    throw Error("the cloud has points with non-finite (NaN or infinite) coordinates");
+
+  double widest = 0;
+  for (int a = 0; a < 3; ++a)
+    widest = std::max(widest, static_cast<double>(box.max[a]) - box.min[a]);
+  if (widest / voxelSize >= kMaxVoxelCellsPerAxis - 1)
+  {
+    std::ostringstream msg;
+    msg << "the cloud spans " << widest << " m, too wide for " << voxelSize
+        << " m voxels (at most " << (kMaxVoxelCellsPerAxis - 2)
+        << " voxels per axis); use a voxel size of at least "
+        << widest / (kMaxVoxelCellsPerAxis - 2) << " m";
+    throw Error(msg.str());
+  }
+  throwIfCancelled(progress);
+
+  // Sort points by the Morton key of their cell: a voxel is then a run of equal keys, and the
+  // voxels come out in Z-order without any hash map.
+  std::vector<KeyedPoint> keyed(n);
+  const double inv = 1.0 / voxelSize;
+  parallelForBlocks(n,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t i = b; i < e; ++i)
+      {
+        std::uint64_t cell[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          const double c = std::floor((static_cast<double>(xyz[3 * i + a]) - box.min[a]) * inv);
+          cell[a] = static_cast<std::uint64_t>(std::clamp(c, 0.0, double(kMaxVoxelCellsPerAxis - 1)));
+        }
+        keyed[i] = { spreadBits(cell[0]) | spreadBits(cell[1]) << 1 | spreadBits(cell[2]) << 2,
+          static_cast<std::uint32_t>(i) };
+      }
+    });
+  reportProgress(progress, 0.2);
+  tbb::parallel_sort(keyed.begin(), keyed.end());
+  reportProgress(progress, 0.6);
+
+  std::vector<std::uint32_t> runStart;
+  runStart.reserve(n / 2 + 1);
+  for (std::size_t i = 0; i < n; ++i)
+    if (i == 0 || keyed[i].key != keyed[i - 1].key)
+      runStart.push_back(static_cast<std::uint32_t>(i));
+  const std::uint32_t count = static_cast<std::uint32_t>(runStart.size());
+  runStart.push_back(static_cast<std::uint32_t>(n));
+
+  VoxelSet voxels;
+  voxels.voxelSize = voxelSize;
+  voxels.count = count;
+  voxels.pointToVoxel.resize(n);
+  voxels.pointCount.resize(count);
+  voxels.xyz.resize(3 * std::size_t(count));
+  voxels.intensity.assign(count, 0.f);
+  voxels.features.assign(std::size_t(count) * kVoxelFeatureCount, 0.f);
+
+  const std::uint8_t* labels = cloud.hasLabels() ? cloud.labels() : nullptr;
+  if (labels)
+  {
+    int maxLabel = -1;
+    maxLabel = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, n, 1 << 16), -1,
+      [&](const tbb::blocked_range<std::size_t>& r, int m)
+      {
+        for (std::size_t i = r.begin(); i < r.end(); ++i)
+          if (labels[i] != kUnlabelled)
+            m = std::max(m, int(labels[i]));
+        return m;
+      },
+      [](int a, int b) { return std::max(a, b); });
+    voxels.classCount = maxLabel + 1;
+    voxels.labelHistogram.assign(std::size_t(count) * (voxels.classCount + 1), 0);
+  }
+
+  const Column* intensityColumn = findIntensity(cloud);
+  double iLo = 0, iScale = 0;
+  if (intensityColumn)
+  {
+    auto [lo, hi] = intensityColumn->range();
+    if (std::isfinite(lo) && std::isfinite(hi) && hi > lo)
+    {
+      iLo = lo;
+      iScale = 1.0 / (hi - lo);
+    }
+  }
+  const int bins = voxels.classCount + 1;
+
+  parallelForBlocks(count,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t v = b; v < e; ++v)
+      {
+        double sum[3] = { 0, 0, 0 };
+        double iSum = 0;
+        std::size_t iCount = 0;
+        for (std::uint32_t k = runStart[v]; k < runStart[v + 1]; ++k)
+        {
+          const std::uint32_t p = keyed[k].point;
+          voxels.pointToVoxel[p] = static_cast<std::uint32_t>(v);
+          for (int a = 0; a < 3; ++a)
+            sum[a] += xyz[3 * std::size_t(p) + a];
+          if (labels)
+          {
+            const int l = labels[p];
+            ++voxels.labelHistogram[v * bins + (l < voxels.classCount ? l : bins - 1)];
+          }
+          if (iScale > 0)
+          {
+            const double value = intensityColumn->get(p);
+            if (std::isfinite(value))
+            {
+              iSum += (value - iLo) * iScale;
+              ++iCount;
+            }
+          }
+        }
+        const std::uint32_t pts = runStart[v + 1] - runStart[v];
+        voxels.pointCount[v] = pts;
+        for (int a = 0; a < 3; ++a)
+          voxels.xyz[3 * v + a] = static_cast<float>(sum[a] / pts);
+        voxels.intensity[v] = iCount ? static_cast<float>(iSum / double(iCount)) : 0.f;
+      }
+    },
+    1 << 14);
+  reportProgress(progress, 1.0);
+  return voxels;
+}
+
+} // namespace trestle
