@@ -1,9 +1,9 @@
 # io_tests: readers and writers of every format. Each format's tests are their own files; add
 # new ones to this list.
 set(IO_TEST_SOURCES
-  IoTestFiles.h
-  PlyRoundTripTest.cpp
-  PlyBadInputTest.cpp
+  LasRoundTripTest.cpp
+  LasRealDataTest.cpp
+  LasBadInputTest.cpp
 )
 trestle_add_gtest(io_tests
   SOURCES ${IO_TEST_SOURCES}
