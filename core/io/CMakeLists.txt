@@ -1,4 +1,5 @@
 trestle_core_module(io
   SOURCES CloudFormat.cpp CloudIO.cpp FormatStubs.cpp
     LasHeader.cpp LasRecordLayout.cpp LasIO.cpp LasWriter.cpp
+    FileByteSource.cpp LineChunkReader.cpp OutputFile.cpp PlyHeader.cpp PlyIO.cpp PlyWriter.cpp
   DEPENDS cloud util)

@@ -2,7 +2,6 @@
 // Each function moves to its format's own file when it is written.
 #include "core/io/AsciiIO.h"
 #include "core/io/PcdIO.h"
-#include "core/io/PlyIO.h"
 #include "core/util/Error.h"
 
 namespace trestle
@@ -14,9 +13,6 @@ namespace
   throw FileError(f, std::string(what) + " is not implemented yet");
 }
 } // namespace
-PointCloud readPly(const std::filesystem::path& f, Progress*) { notYet(f, "PLY reading"); }
-PointCloud readPlyBuffer(const void*, std::size_t, const std::string& n) { notYet(n, "PLY reading"); }
-void writePly(const PointCloud&, const std::filesystem::path& f, PlyEncoding, Progress*) { notYet(f, "PLY writing"); }
 PointCloud readAscii(const std::filesystem::path& f, Progress*) { notYet(f, "ASCII reading"); }
 PointCloud readAsciiBuffer(const void*, std::size_t, const std::string& n) { notYet(n, "ASCII reading"); }
 void writeAscii(const PointCloud&, const std::filesystem::path& f, const WriteOptions&, Progress*) { notYet(f, "ASCII writing"); }

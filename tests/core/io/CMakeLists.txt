@@ -4,6 +4,9 @@ set(IO_TEST_SOURCES
   LasRoundTripTest.cpp
   LasRealDataTest.cpp
   LasBadInputTest.cpp
+  IoTestFiles.h
+  PlyRoundTripTest.cpp
+  PlyBadInputTest.cpp
 )
 trestle_add_gtest(io_tests
   SOURCES ${IO_TEST_SOURCES}
