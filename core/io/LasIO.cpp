@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -26,7 +27,8 @@ namespace trestle
 {
 namespace
 {
-constexpr std::size_t kChunkBytes = 2u << 20;
+constexpr std::size_t kChunkBytes = 4u << 20;
+constexpr std::size_t kDecodeBlockBytes = 32u << 10;
 
 /// Where the bytes come from: a file read with pread, or a buffer in memory (the fuzz target).
 class ByteSource
@@ -111,6 +113,17 @@ private:
   int fd_ = -1;
   std::uint64_t size_ = 0;
 };
+
+/// Asks for transparent huge pages on a fresh column: first-touch page faults on 4 KB pages are a
+/// large part of a load's time here, and 2 MB pages cut their number by 512.
+void adviseHugePages(void* data, std::size_t bytes)
+{
+  constexpr std::uintptr_t kHuge = std::uintptr_t{ 2 } << 20;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
+  if (end > begin)
+    ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
 
 std::string number(double v)
 {
@@ -343,6 +356,7 @@ PointCloud readFromSource(const ByteSource& src, Progress* progress)
   const std::array<double, 3> origin = chooseOrigin(src, h);
   cloud.setOrigin(origin);
   cloud.resize(n);
+  adviseHugePages(cloud.xyz(), 3 * n * sizeof(float));
   std::vector<las::DecodeTarget> targets;
   targets.reserve(fields.size());
   for (const auto& f : fields)
@@ -350,6 +364,7 @@ PointCloud readFromSource(const ByteSource& src, Progress* progress)
     las::RecordField named = f;
     named.name = uniqueColumnName(cloud, f.name);
     Column& column = cloud.addColumn(named.name, f.type);
+    adviseHugePages(column.data(), column.bytes());
     targets.push_back({ named, column.data() });
   }
   las::CoordinateMapping mapping;
@@ -377,7 +392,11 @@ PointCloud readFromSource(const ByteSource& src, Progress* progress)
         const std::uint8_t* records =
           src.view(h.pointDataOffset + static_cast<std::uint64_t>(first) * stride, count * stride,
             buffer);
-        las::decodeRecords(records, count, stride, first, mapping, xyz, targets);
+        // Field-by-field decoding passes over the records once per field: keep each pass in L1/L2.
+        const std::size_t block = std::max<std::size_t>(1, kDecodeBlockBytes / stride);
+        for (std::size_t b = 0; b < count; b += block)
+          las::decodeRecords(records + b * stride, std::min(block, count - b), stride, first + b,
+            mapping, xyz, targets);
         const std::size_t done = ++chunksDone;
         if (progress && (done % 16 == 0 || done == chunks))
           reportProgress(progress, static_cast<double>(done) / static_cast<double>(chunks));
