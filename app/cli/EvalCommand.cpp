@@ -1,0 +1,128 @@
+// trestle-cli eval --truth A --pred B [--truth C --pred D ...] --report OUT.json|.csv|.html:
+// confusion matrix, per-class IoU (Eq. 5), mIoU, accuracy, per cloud and over all clouds.
+
+#include "CliCommand.h"
+#include "TerminalProgress.h"
+
+#include "core/cloud/ClassSchema.h"
+#include "core/eval/EvaluationReport.h"
+#include "core/eval/ReportWriters.h"
+#include "core/io/CloudIO.h"
+#include "core/util/Error.h"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace trestle::cli
+{
+namespace
+{
+
+std::string percent(const std::optional<double>& v)
+{
+  if (!v)
+    return "n/a";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", *v * 100.0);
+  return buf;
+}
+
+void printMetrics(const std::string& title, const SegmentationMetrics& m)
+{
+  std::printf("%s\n", title.c_str());
+  std::printf("  %-20s %9s %11s %9s %14s\n", "class", "IoU %", "precision", "recall", "truth points");
+  for (const ClassMetrics& c : m.classes)
+    std::printf("  %-20s %9s %11s %9s %14llu\n", c.name.c_str(), percent(c.iou).c_str(),
+      percent(c.precision).c_str(), percent(c.recall).c_str(),
+      static_cast<unsigned long long>(c.truthPoints));
+  std::printf("  mIoU %s %% (%zu classes), overall accuracy %s %%, %llu points evaluated, "
+              "%llu ignored",
+    percent(m.meanIou).c_str(), m.classesInMean, percent(m.overallAccuracy).c_str(),
+    static_cast<unsigned long long>(m.evaluatedPoints),
+    static_cast<unsigned long long>(m.ignoredPoints));
+  if (m.invalidPredictions)
+    std::printf(", %llu predicted outside the schema",
+      static_cast<unsigned long long>(m.invalidPredictions));
+  std::printf("\n");
+}
+
+class EvalCommand final : public CliCommand
+{
+public:
+  void setup(CLI::App& app) override
+  {
+    app.add_option("--truth", truth_, "Cloud whose class column is the truth (repeatable)")
+      ->required();
+    app.add_option("--pred", pred_,
+         "Cloud whose prediction column (or class column, when it has no prediction) is "
+         "evaluated; pairs with the --truth of the same position")
+      ->required();
+    app.add_option("--report", reports_, "Report file(s): .json, .csv or .html (repeatable)");
+    app.add_option("--schema", schemaFile_, "Class schema JSON (default: bridge-4class)");
+    app.add_flag("--quiet,-q", quiet_, "No progress output");
+  }
+
+  int run() override
+  {
+    if (truth_.size() != pred_.size())
+      throw Error("eval: " + std::to_string(truth_.size()) + " --truth but " +
+        std::to_string(pred_.size()) + " --pred; give them in pairs");
+    for (const std::string& r : reports_)
+      reportFormatFor(r); // refuse a bad extension before reading any cloud
+    const ClassSchema schema =
+      schemaFile_.empty() ? ClassSchema::bridge4() : ClassSchema::fromFile(schemaFile_);
+    EvaluationReport report(schema);
+    for (std::size_t i = 0; i < truth_.size(); ++i)
+    {
+      PointCloud truth, pred;
+      {
+        TerminalProgress progress(quiet_);
+        truth = readCloud(truth_[i], {}, &progress);
+      }
+      if (!truth.hasLabels())
+        throw FileError(truth_[i], "has no class column (class, label, classification, ...) "
+                                   "to use as the truth");
+      {
+        TerminalProgress progress(quiet_);
+        pred = readCloud(pred_[i], {}, &progress);
+      }
+      const std::uint8_t* predicted = pred.hasPrediction() ? pred.prediction()
+        : pred.hasLabels()                                 ? pred.labels()
+                                                           : nullptr;
+      if (!predicted)
+        throw FileError(pred_[i], "has neither a prediction column (pred, prediction, ...) "
+                                  "nor a class column to evaluate");
+      if (truth.size() != pred.size())
+        throw Error("eval: truth '" + truth_[i] + "' has " + std::to_string(truth.size()) +
+          " points but prediction '" + pred_[i] + "' has " + std::to_string(pred.size()) +
+          "; they must be the same cloud in the same point order");
+      const std::string field = pred.hasPrediction() ? pred.predictionOrigin().name
+                                                     : pred.labelOrigin().name;
+      report.addCloud(std::filesystem::path(truth_[i]).stem().string(), truth_[i],
+        pred_[i] + " (" + field + ")", truth.labels(), truth.size(), predicted, pred.size());
+      printMetrics(report.clouds().back().name, report.clouds().back().metrics);
+    }
+    if (report.clouds().size() > 1)
+      printMetrics("all clouds", report.totalMetrics());
+    for (const std::string& r : reports_)
+    {
+      writeReport(report, r);
+      std::printf("report: %s\n", r.c_str());
+    }
+    return 0;
+  }
+
+private:
+  std::vector<std::string> truth_;
+  std::vector<std::string> pred_;
+  std::vector<std::string> reports_;
+  std::string schemaFile_;
+  bool quiet_ = false;
+};
+
+} // namespace
+
+TRESTLE_REGISTER_COMMAND(EvalCommand, "eval", 60,
+  "Confusion matrix, per-class IoU, mIoU and accuracy of predictions against truth clouds");
+
+} // namespace trestle::cli
