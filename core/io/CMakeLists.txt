@@ -1,5 +1,6 @@
 trestle_core_module(io
   SOURCES CloudFormat.cpp CloudIO.cpp FormatStubs.cpp
-    LasHeader.cpp LasRecordLayout.cpp LasIO.cpp LasWriter.cpp
+    LasHeader.cpp LasRecordLayout.cpp LasIO.cpp LasWriter.cpp PcdIO.cpp
     FileByteSource.cpp LineChunkReader.cpp OutputFile.cpp PlyHeader.cpp PlyIO.cpp PlyWriter.cpp
-  DEPENDS cloud util)
+  DEPENDS cloud util
+  LIBS ${PCL_LIBRARIES})

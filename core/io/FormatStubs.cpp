@@ -1,7 +1,6 @@
 // Temporary: formats whose reader/writer has not landed yet say so instead of failing to link.
 // Each function moves to its format's own file when it is written.
 #include "core/io/AsciiIO.h"
-#include "core/io/PcdIO.h"
 #include "core/util/Error.h"
 
 namespace trestle
@@ -16,6 +15,4 @@ namespace
 PointCloud readAscii(const std::filesystem::path& f, Progress*) { notYet(f, "ASCII reading"); }
 PointCloud readAsciiBuffer(const void*, std::size_t, const std::string& n) { notYet(n, "ASCII reading"); }
 void writeAscii(const PointCloud&, const std::filesystem::path& f, const WriteOptions&, Progress*) { notYet(f, "ASCII writing"); }
-PointCloud readPcd(const std::filesystem::path& f, Progress*) { notYet(f, "PCD reading"); }
-void writePcd(const PointCloud&, const std::filesystem::path& f, PcdEncoding, Progress*) { notYet(f, "PCD writing"); }
 } // namespace trestle

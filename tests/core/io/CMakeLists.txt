@@ -4,11 +4,13 @@ set(IO_TEST_SOURCES
   LasRoundTripTest.cpp
   LasRealDataTest.cpp
   LasBadInputTest.cpp
+  PcdRoundTripTest.cpp
+  PcdBadInputTest.cpp
   IoTestFiles.h
   PlyRoundTripTest.cpp
   PlyBadInputTest.cpp
 )
 trestle_add_gtest(io_tests
   SOURCES ${IO_TEST_SOURCES}
-  LIBS trestle::core_io
+  LIBS trestle::core_io ${PCL_LIBRARIES}
   LABELS core)
