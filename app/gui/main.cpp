@@ -1,10 +1,143 @@
+// trestle: the desktop application. `trestle FILE` opens a cloud; `trestle --screenshot OUT.png
+// FILE` renders one to a PNG and exits.
+
+#include "MainWindow.h"
+#include "Screenshot.h"
+
+#include "widgets/CloudView.h"
+
 #include <QApplication>
-#include <QLabel>
+#include <QCommandLineParser>
+#include <QRegularExpression>
+#include <QTimer>
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+namespace
+{
+/// --help and --version print text and exit: they must work without a display.
+bool wantsTextOnly(int argc, char** argv)
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if (arg == "-h" || arg == "--help" || arg == "--help-all" || arg == "-v" || arg == "--version")
+      return true;
+  }
+  return false;
+}
+
+bool haveDisplay()
+{
+  return std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY") || std::getenv("QT_QPA_PLATFORM");
+}
+} // namespace
 
 int main(int argc, char** argv)
 {
-  QApplication app(argc, argv);
-  QLabel label("Trestle");
-  label.show();
+  trestle::widgets::CloudView::installSurfaceFormat();
+  const bool textOnly = wantsTextOnly(argc, argv);
+  if (!textOnly && !haveDisplay())
+  {
+    std::fprintf(stderr, "trestle: no display (DISPLAY is not set); run it under a desktop "
+                         "session or xvfb-run, or use trestle-cli for headless work\n");
+    return 3;
+  }
+  std::unique_ptr<QCoreApplication> application = textOnly
+    ? std::make_unique<QCoreApplication>(argc, argv)
+    : std::make_unique<QApplication>(argc, argv);
+  QCoreApplication& app = *application;
+  QCoreApplication::setApplicationName("trestle");
+  QCoreApplication::setOrganizationName("Trestle");
+  QCoreApplication::setApplicationVersion(TRESTLE_VERSION);
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QCoreApplication::translate("main",
+    "Trestle - annotation and review of bridge point clouds.\n"
+    "Opens FILE (PLY, LAS, PCD, XYZ/TXT/CSV) when given. Mouse: left drag rotates, middle drag "
+    "pans, wheel zooms; Help > Keyboard shortcuts lists the keys.\n\n"
+    "Example: trestle --screenshot bridge.png --size 1280x800 --color class bridge.ply"));
+  parser.addHelpOption();
+  parser.addVersionOption();
+  parser.addPositionalArgument("FILE", QCoreApplication::translate("main", "Point cloud to open."),
+    "[FILE]");
+  QCommandLineOption screenshot("screenshot",
+    QCoreApplication::translate("main", "Render FILE (whole cloud) to the PNG OUT and exit."), "OUT");
+  QCommandLineOption size("size",
+    QCoreApplication::translate("main", "Screenshot size in pixels (default 1280x800)."), "WxH",
+    "1280x800");
+  QCommandLineOption color("color",
+    QCoreApplication::translate("main",
+      "Screenshot colour mode: rgb, intensity, elevation, class, prediction (default: class if "
+      "labelled, else rgb, intensity, elevation)."),
+    "MODE");
+  QCommandLineOption view("view",
+    QCoreApplication::translate("main", "Screenshot view: top, front, side, iso (default iso)."),
+    "VIEW", "iso");
+  QCommandLineOption edl("edl",
+    QCoreApplication::translate("main", "Screenshot eye-dome lighting: on or off (default on)."),
+    "on|off");
+  QCommandLineOption pointSize("point-size",
+    QCoreApplication::translate("main", "Screenshot point size in pixels (default 2)."), "PIXELS",
+    "2");
+  parser.addOptions({ screenshot, size, color, view, edl, pointSize });
+  parser.process(app);
+  const QStringList files = parser.positionalArguments();
+
+  if (parser.isSet(screenshot))
+  {
+    if (files.size() != 1)
+    {
+      std::fprintf(stderr, "trestle: --screenshot needs exactly one FILE (see --help)\n");
+      return 2;
+    }
+    trestle::gui::ScreenshotRequest request;
+    request.input = files.front();
+    request.output = parser.value(screenshot);
+    const auto match = QRegularExpression("^(\\d+)x(\\d+)$").match(parser.value(size));
+    if (!match.hasMatch() || match.captured(1).toInt() < 16 || match.captured(2).toInt() < 16)
+    {
+      std::fprintf(stderr, "trestle: --size wants WIDTHxHEIGHT, e.g. 1280x800\n");
+      return 2;
+    }
+    request.size = QSize(match.captured(1).toInt(), match.captured(2).toInt());
+    request.colorMode = parser.value(color);
+    request.view = parser.value(view);
+    if (parser.isSet(edl))
+    {
+      const QString value = parser.value(edl).toLower();
+      if (value != "on" && value != "off")
+      {
+        std::fprintf(stderr, "trestle: --edl wants on or off\n");
+        return 2;
+      }
+      request.eyeDome = value == "on";
+    }
+    bool ok = false;
+    request.pointSize = parser.value(pointSize).toDouble(&ok);
+    if (!ok || request.pointSize < 1 || request.pointSize > 10)
+    {
+      std::fprintf(stderr, "trestle: --point-size wants a number from 1 to 10\n");
+      return 2;
+    }
+    return trestle::gui::takeScreenshot(request);
+  }
+  if (files.size() > 1)
+  {
+    std::fprintf(stderr, "trestle: give at most one FILE (see --help)\n");
+    return 2;
+  }
+
+  trestle::gui::MainWindow window;
+  window.resize(1280, 860);
+  window.show();
+  if (!files.isEmpty())
+  {
+    const QString file = files.front();
+    QTimer::singleShot(0, &window, [&window, file] { window.openFile(file); });
+  }
   return app.exec();
 }

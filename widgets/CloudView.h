@@ -1,0 +1,115 @@
+#pragma once
+// The 3D view of a point cloud: a QVTKOpenGLNativeWidget that draws a bounded number of points
+// (the point budget) while the camera moves and the whole cloud once it rests, coloured by RGB,
+// intensity, elevation, class or prediction, with optional eye-dome lighting.
+//
+// Colours live in one RGBA buffer that can be recomputed for any list of points (updateColors)
+// and is uploaded block by block: the brush changes labels in the cloud and calls updateColors
+// for the points it touched. VTK stays behind the pimpl; GUI thread only.
+
+#include "widgets/ColorMode.h"
+
+#include <QImage>
+#include <QWidget>
+
+#include <array>
+#include <bitset>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+
+namespace trestle
+{
+class PointCloud;
+class ClassSchema;
+} // namespace trestle
+
+namespace trestle::widgets
+{
+
+enum class StandardView
+{
+  Top,
+  Front,
+  Side,
+  Iso
+};
+
+class CloudView : public QWidget
+{
+  Q_OBJECT
+
+public:
+  /// Call once before constructing the QApplication: VTK needs its own OpenGL surface format.
+  static void installSurfaceFormat();
+
+  static constexpr std::size_t kDefaultPointBudget = 1'500'000;
+
+  explicit CloudView(QWidget* parent = nullptr);
+  ~CloudView() override;
+
+  /// Shows a cloud (replacing any other), colours it in its default mode and frames it. The view
+  /// shares ownership; the cloud's xyz buffer must not be reallocated while it is shown.
+  void setCloud(std::shared_ptr<PointCloud> cloud);
+  void clearCloud();
+  const std::shared_ptr<PointCloud>& cloud() const;
+  bool hasCloud() const;
+
+  void setSchema(const ClassSchema& schema);
+
+  bool isColorModeAvailable(ColorMode mode) const;
+  ColorMode colorMode() const;
+  /// Ignored when the mode is not available for the cloud shown.
+  void setColorMode(ColorMode mode);
+
+  /// Recolours the listed points from the cloud's current columns (after their labels changed).
+  void updateColors(const std::uint32_t* indices, std::size_t count);
+  void updateAllColors();
+
+  /// Hides points by class id (hide/solo); bit i set = class i hidden.
+  void setHiddenClasses(const std::bitset<256>& hidden);
+  std::bitset<256> hiddenClasses() const;
+
+  /// Points drawn while the camera moves (the whole cloud when it has fewer).
+  void setPointBudget(std::size_t budget);
+  std::size_t pointBudget() const;
+  void setPointSize(double pixels);
+  double pointSize() const;
+  void setEyeDomeLighting(bool on);
+  bool eyeDomeLighting() const;
+  /// How long the camera must rest before the whole cloud is drawn.
+  void setRestDelay(std::chrono::milliseconds delay);
+
+  void setStandardView(StandardView view);
+  void resetView();
+
+  /// Draws the whole cloud now and returns the frame.
+  QImage renderImage();
+  /// Draws one frame now, of the budget subset or of the whole cloud (benchmarks, tests).
+  void renderFrame(bool budget);
+
+  /// True while the budget subset is drawn (the camera is moving or has not rested yet).
+  bool isDrawingBudget() const;
+  std::size_t lastDrawnPointCount() const;
+  std::chrono::steady_clock::time_point lastDrawIssued() const;
+  /// The VTK render widget (for synthesized input in tests).
+  QWidget* renderWidget() const;
+  /// Camera direction of projection (for tests).
+  std::array<double, 3> viewDirection() const;
+
+Q_SIGNALS:
+  void colorModeChanged(trestle::widgets::ColorMode mode);
+  void interactionStarted();
+  /// The camera rested and the whole cloud was drawn.
+  void fullCloudDrawn();
+
+private:
+  void startInteraction();
+  void endInteraction();
+  void drawFullCloud();
+
+  struct Internals;
+  std::unique_ptr<Internals> d_;
+};
+
+} // namespace trestle::widgets

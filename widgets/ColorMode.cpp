@@ -1,0 +1,32 @@
+#include "widgets/ColorMode.h"
+
+namespace trestle::widgets
+{
+
+std::string colorModeKey(ColorMode mode)
+{
+  switch (mode)
+  {
+    case ColorMode::Rgb:
+      return "rgb";
+    case ColorMode::Intensity:
+      return "intensity";
+    case ColorMode::Elevation:
+      return "elevation";
+    case ColorMode::Class:
+      return "class";
+    case ColorMode::Prediction:
+      return "prediction";
+  }
+  return "elevation";
+}
+
+std::optional<ColorMode> parseColorMode(const std::string& key)
+{
+  for (ColorMode mode : kAllColorModes)
+    if (colorModeKey(mode) == key)
+      return mode;
+  return std::nullopt;
+}
+
+} // namespace trestle::widgets

@@ -1,0 +1,113 @@
+#pragma once
+// A VTK mapper that draws a point cloud straight from Trestle's interleaved float xyz buffer,
+// with one RGBA colour per point that can be rewritten in place for any subset of points
+// (brush strokes) and uploaded block by block, and a "budget" mode that draws only a
+// precomputed subset of point indices while the camera moves.
+//
+// Why not vtkPolyDataMapper: it needs a vertex cell array (8-16 bytes per point on top of the
+// positions) and rebuilds its index buffer and every vertex buffer whenever one array changes,
+// which is far too slow for 20 M points edited at 60 strokes per second. This mapper holds the
+// positions once on the GPU (the CPU copy stays the cloud's own), the colours once on the CPU and
+// once on the GPU, and the budget as a small index buffer over the same vertex buffers.
+//
+// GUI thread only (it is a VTK object). The caller keeps the xyz buffer alive while it is set.
+
+#include <vtkMapper.h>
+#include <vtkNew.h>
+
+#include "core/util/Array.h"
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+class vtkOpenGLBufferObject;
+class vtkOpenGLVertexArrayObject;
+class vtkShaderProgram;
+
+namespace trestle::widgets
+{
+
+class PointCloudMapper : public vtkMapper
+{
+public:
+  static PointCloudMapper* New();
+  vtkTypeMacro(PointCloudMapper, vtkMapper)
+
+  /// Sets the points to draw (count interleaved xyz triples, not owned) and their bounds in the
+  /// same local coordinates. Allocates the colour buffer (opaque white) and clears the subset.
+  void SetPoints(const float* xyz, std::size_t count, const double bounds[6]);
+  void ClearPoints();
+  std::size_t GetPointCount() const { return this->Count; }
+
+  /// RGBA8 per point (4 * GetPointCount() bytes). Alpha 0 hides a point; any other alpha draws it
+  /// opaque. After writing, call MarkColorsModified for what changed.
+  std::uint8_t* GetColors() { return this->Colors.data(); }
+  /// Marks colours of points [first, last) for upload before the next frame.
+  void MarkColorsModified(std::size_t first, std::size_t last);
+  /// Marks the colours of the given points (any order) for upload before the next frame.
+  void MarkColorsModified(const std::uint32_t* indices, std::size_t count);
+  void MarkAllColorsModified();
+
+  /// Point indices drawn in budget mode (sorted ascending for memory locality).
+  void SetSubset(std::vector<std::uint32_t> indices);
+  std::size_t GetSubsetSize() const { return this->Subset.size(); }
+  /// Budget mode draws only the subset; otherwise every point.
+  void SetDrawSubset(bool subset);
+  bool GetDrawSubset() const { return this->DrawSubset; }
+
+  void SetPointSize(float size);
+  float GetPointSize() const { return this->PointSize; }
+
+  /// Points drawn by the last frame and when its draw call was issued (for the benchmarks).
+  std::size_t GetLastDrawnCount() const { return this->LastDrawnCount; }
+  std::chrono::steady_clock::time_point GetLastDrawIssued() const { return this->LastDrawIssued; }
+  /// Bytes of colour data uploaded by the last frame (0 when nothing changed).
+  std::size_t GetLastUploadBytes() const { return this->LastUploadBytes; }
+
+  double* GetBounds() override;
+  void GetBounds(double bounds[6]) override { vtkMapper::GetBounds(bounds); }
+  void Render(vtkRenderer* renderer, vtkActor* actor) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  PointCloudMapper();
+  ~PointCloudMapper() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+private:
+  PointCloudMapper(const PointCloudMapper&) = delete;
+  void operator=(const PointCloudMapper&) = delete;
+
+  void UploadBuffers();
+  void BindAttributes(vtkShaderProgram* program);
+
+  // Colour uploads are tracked in blocks of points: a stroke touches few blocks, and contiguous
+  // dirty blocks go up in one glBufferSubData.
+  static constexpr std::size_t kBlockPoints = 1 << 15;
+
+  const float* Xyz = nullptr;
+  std::size_t Count = 0;
+  trestle::Array<std::uint8_t> Colors;
+  std::vector<std::uint8_t> DirtyBlocks;
+  bool AnyDirty = false;
+  std::vector<std::uint32_t> Subset;
+  bool DrawSubset = false;
+  float PointSize = 2.0f;
+
+  bool PositionsUploaded = false;
+  bool ColorsAllocated = false;
+  bool SubsetUploaded = false;
+  vtkNew<vtkOpenGLBufferObject> PositionBuffer;
+  vtkNew<vtkOpenGLBufferObject> ColorBuffer;
+  vtkNew<vtkOpenGLBufferObject> SubsetBuffer;
+  vtkNew<vtkOpenGLVertexArrayObject> VertexArray;
+  vtkShaderProgram* BoundProgram = nullptr;
+
+  std::size_t LastDrawnCount = 0;
+  std::size_t LastUploadBytes = 0;
+  std::chrono::steady_clock::time_point LastDrawIssued{};
+};
+
+} // namespace trestle::widgets
