@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <unordered_set>
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
@@ -29,6 +30,8 @@ namespace
 {
 constexpr std::size_t kChunkBytes = 4u << 20;
 constexpr std::size_t kDecodeBlockBytes = 32u << 10;
+/// More attributes than any real survey carries; bounds the work a hostile header can ask for.
+constexpr std::size_t kMaxFields = 1024;
 
 /// Where the bytes come from: a file read with pread, or a buffer in memory (the fuzz target).
 class ByteSource
@@ -229,16 +232,17 @@ VlrScan scanVlrs(const ByteSource& src, const las::Header& h)
   return scan;
 }
 
-std::string uniqueColumnName(const PointCloud& cloud, std::string base)
+/// A column name not yet in `taken` (which it is added to): "name", else "name_1", "name_2", ...
+std::string uniqueColumnName(std::unordered_set<std::string>& taken, std::string base)
 {
   if (base.empty())
     base = "extra";
-  if (!cloud.findColumn(base))
+  if (taken.insert(base).second)
     return base;
   for (int i = 1;; ++i)
   {
     std::string candidate = base + "_" + std::to_string(i);
-    if (!cloud.findColumn(candidate))
+    if (taken.insert(candidate).second)
       return candidate;
   }
 }
@@ -277,6 +281,9 @@ std::vector<las::RecordField> recordFields(const las::Header& h, const VlrScan& 
       fields.push_back(std::move(f));
     }
   }
+  if (fields.size() + (h.recordLength - at) > kMaxFields)
+    throw las::Invalid("declares " + std::to_string(fields.size() + (h.recordLength - at)) +
+      " attributes per point; Trestle reads at most " + std::to_string(kMaxFields));
   for (; at < h.recordLength; ++at)
     fields.push_back(las::RecordField{ "extra_" + std::to_string(at - standard), ScalarType::UInt8,
       static_cast<std::uint16_t>(at), false, 0, 0xff });
@@ -359,10 +366,11 @@ PointCloud readFromSource(const ByteSource& src, Progress* progress)
   adviseHugePages(cloud.xyz(), 3 * n * sizeof(float));
   std::vector<las::DecodeTarget> targets;
   targets.reserve(fields.size());
+  std::unordered_set<std::string> taken;
   for (const auto& f : fields)
   {
     las::RecordField named = f;
-    named.name = uniqueColumnName(cloud, f.name);
+    named.name = uniqueColumnName(taken, f.name);
     Column& column = cloud.addColumn(named.name, f.type);
     adviseHugePages(column.data(), column.bytes());
     targets.push_back({ named, column.data() });

@@ -143,6 +143,31 @@ TEST_F(LasBadInput, ZeroPointsIsReported)
   EXPECT_TRUE(mentions(m, "no points")) << m;
 }
 
+TEST_F(LasBadInput, ThousandsOfUndeclaredBytesPerPointAreRefused)
+{
+  auto bytes = good_;
+  test::storeLe<std::uint16_t>(bytes, 105, 2000); // one record of 2000 bytes fits in the file
+  test::storeLe<std::uint32_t>(bytes, 107, 1);
+  const std::string m = errorFor(bytes);
+  EXPECT_TRUE(mentions(m, "attributes per point")) << m;
+}
+
+TEST_F(LasBadInput, UndeclaredTrailingBytesAreKeptAsColumns)
+{
+  auto bytes = good_;
+  test::storeLe<std::uint16_t>(bytes, 105, 30); // format 1 is 28 bytes: two more per point
+  test::storeLe<std::uint32_t>(bytes, 107, 50);
+  bytes[227 + 28] = 0xab;
+  bytes[227 + 29] = 0xcd;
+  test::writeBytes(dir_ / "trailing.las", bytes);
+  const PointCloud cloud = readCloud(dir_ / "trailing.las");
+  ASSERT_EQ(cloud.size(), 50u);
+  ASSERT_NE(cloud.findColumn("extra_0"), nullptr);
+  ASSERT_NE(cloud.findColumn("extra_1"), nullptr);
+  EXPECT_EQ(cloud.findColumn("extra_0")->get(0), 0xab);
+  EXPECT_EQ(cloud.findColumn("extra_1")->get(0), 0xcd);
+}
+
 TEST_F(LasBadInput, ZeroScaleIsReported)
 {
   auto bytes = good_;
