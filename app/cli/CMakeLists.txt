@@ -5,7 +5,9 @@ add_executable(trestle-cli
   TerminalProgress.cpp
   InfoCommand.cpp
   ConvertCommand.cpp
-  EvalCommand.cpp)
+  EvalCommand.cpp
+  SceneCommand.cpp
+  SimulateCommand.cpp)
 target_link_libraries(trestle-cli PRIVATE trestle::core trestle::compile_options CLI11::CLI11)
 target_compile_definitions(trestle-cli PRIVATE TRESTLE_VERSION="${PROJECT_VERSION}")
 set_target_properties(trestle-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

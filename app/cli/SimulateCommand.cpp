@@ -1,0 +1,161 @@
+// trestle-cli simulate SCENE --mode uav|sampling --out cloud.ply: a synthetic labelled cloud from
+// a labelled mesh scene, by simulated UAV LiDAR or by area-weighted surface sampling.
+
+#include "CliCommand.h"
+#include "TerminalProgress.h"
+
+#include "core/cloud/ClassSchema.h"
+#include "core/io/CloudIO.h"
+#include "core/mesh/MeshIO.h"
+#include "core/sim/BridgeGenerator.h"
+#include "core/sim/LidarSimulator.h"
+#include "core/sim/SurfaceSampler.h"
+#include "core/util/Error.h"
+
+#include <array>
+#include <chrono>
+#include <cinttypes>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace trestle::cli
+{
+namespace
+{
+
+/// Keeps only the named attribute columns (labels always stay).
+void keepColumns(PointCloud& cloud, const std::vector<std::string>& names)
+{
+  auto& cols = cloud.columns();
+  for (const auto& n : names)
+    if (!cloud.findColumn(n))
+      throw Error("--columns names '" + n + "' but the cloud has no such column");
+  cols.erase(std::remove_if(cols.begin(), cols.end(),
+               [&](const Column& c) { return std::find(names.begin(), names.end(), c.name()) == names.end(); }),
+    cols.end());
+}
+
+void printClassTable(const PointCloud& cloud)
+{
+  std::array<std::uint64_t, 256> counts{};
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    ++counts[cloud.labels()[i]];
+  const ClassSchema& schema = ClassSchema::bridge4();
+  for (int id = 0; id < 256; ++id)
+    if (counts[id])
+      std::printf("  %3d %-16s %12" PRIu64 "  %6.2f %%\n", id, schema.label(std::uint8_t(id)).c_str(),
+        counts[id], 100.0 * double(counts[id]) / double(cloud.size()));
+}
+
+class SimulateCommand final : public CliCommand
+{
+public:
+  void setup(CLI::App& app) override
+  {
+    app.add_option("SCENE", scene_,
+      "Labelled mesh (.obj with groups/materials, .ply with face class, .off/.stl) or "
+      "'seed:N' for the generated scene of seed N")->required();
+    app.add_option("--mode", mode_, "uav (simulated VLP-16 on the paper's flight path) or sampling")
+      ->check(CLI::IsMember({ "uav", "sampling" }));
+    app.add_option("--points", points_, "sampling: about this many points in total");
+    app.add_option("--density", density_, "sampling: points per m² (default 100)");
+    app.add_option("--seed", seed_, "Seed of the noise, sampling and flight (same seed, same bytes)");
+    app.add_option("--voxel", voxel_, "uav: keep the first point per voxel of this size (m); 0 = all");
+    app.add_option("--max-seconds", maxSeconds_, "uav: stop the flight after this many seconds");
+    app.add_option("--speed", speed_, "uav: flight speed in m/s (default 2.5)");
+    app.add_option("--mount-pitch", mountPitch_, "uav: tilt of the sensor spin axis from vertical, degrees");
+    app.add_flag("--no-registration-error", noRegistration_, "uav: a perfectly registered cloud");
+    app.add_option("--trajectory", trajectory_, "uav: trajectory CSV (default: OUT with .trajectory.csv)");
+    app.add_option("--mapping", mapping_, "OBJ: class mapping file (default: SCENE.classes.txt beside it)");
+    app.add_option("--class", fileClass_, "OFF/STL: the class of every face (a name or an id)");
+    app.add_option("--columns", columns_, "Attribute columns to keep (default all), e.g. intensity")
+      ->delimiter(',');
+    app.add_option("--out", out_, "Output cloud (.ply, .las, .pcd, .xyz)")->required();
+    app.add_flag("--quiet,-q", quiet_, "No progress output");
+  }
+
+  int run() override
+  {
+    const ClassSchema& schema = ClassSchema::bridge4();
+    LabelledMesh mesh;
+    if (scene_.rfind("seed:", 0) == 0)
+      mesh = sim::generateBridgeScene(std::stoull(scene_.substr(5))).mesh;
+    else
+    {
+      MeshReadOptions ro;
+      if (!mapping_.empty())
+        ro.mapping = ClassMapping::fromFile(mapping_, schema);
+      if (!fileClass_.empty())
+        ro.defaultClass = ClassMapping::parse("x " + fileClass_, schema, "--class").rules()[0].classId;
+      mesh = readMesh(scene_, ro);
+    }
+    TerminalProgress progress(quiet_);
+    const auto start = std::chrono::steady_clock::now();
+    PointCloud cloud;
+    std::string summary;
+    if (mode_ == "sampling")
+    {
+      sim::SamplingOptions so;
+      so.seed = seed_;
+      if (points_)
+        so.count = points_;
+      if (density_ > 0)
+        so.density = density_;
+      progress.setStage("Sampling");
+      cloud = sim::sampleMesh(mesh, so, &progress);
+    }
+    else
+    {
+      sim::LidarOptions lo;
+      lo.seed = seed_;
+      lo.outputVoxel = voxel_;
+      if (maxSeconds_ > 0)
+        lo.maxFlightSeconds = maxSeconds_;
+      if (speed_ > 0)
+        lo.plan.speed = speed_;
+      lo.motion.mountPitchDeg = mountPitch_;
+      lo.registration.enabled = !noRegistration_;
+      progress.setStage("Simulating UAV LiDAR");
+      sim::LidarResult r = sim::simulateUavLidar(mesh, lo, &progress);
+      cloud = std::move(r.cloud);
+      std::ostringstream s;
+      s << "flight " << r.flightSeconds << " s over " << r.path.length() << " m, " << r.raysCast
+        << " rays";
+      summary = s.str();
+      std::filesystem::path traj = trajectory_;
+      if (traj.empty())
+        traj = std::filesystem::path(out_).replace_extension(".trajectory.csv");
+      std::ofstream(traj) << sim::trajectoryCsv(r.trajectory);
+    }
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!columns_.empty())
+      keepColumns(cloud, columns_);
+    progress.setStage("Writing " + out_);
+    writeCloud(cloud, out_);
+    progress.finish();
+    if (!quiet_)
+    {
+      std::printf("%s: %zu points in %.2f s%s%s\n", mode_.c_str(), cloud.size(), seconds,
+        summary.empty() ? "" : "; ", summary.c_str());
+      printClassTable(cloud);
+    }
+    return 0;
+  }
+
+private:
+  std::string scene_, mode_ = "uav", out_, trajectory_, mapping_, fileClass_;
+  std::size_t points_ = 0;
+  double density_ = 0, voxel_ = 0, maxSeconds_ = 0, speed_ = 0, mountPitch_ = 0;
+  std::uint64_t seed_ = 1;
+  bool noRegistration_ = false, quiet_ = false;
+  std::vector<std::string> columns_;
+};
+
+} // namespace
+
+TRESTLE_REGISTER_COMMAND(SimulateCommand, "simulate", 61,
+  "Synthetic labelled cloud from a mesh scene: simulated UAV VLP-16 LiDAR or surface sampling");
+
+} // namespace trestle::cli

@@ -1,0 +1,4 @@
+trestle_core_module(mesh
+  SOURCES LabelledMesh.cpp ClassMapping.cpp MeshIO.cpp ObjMeshIO.cpp OpenMeshIO.cpp
+  DEPENDS cloud util
+  LIBS OpenMeshCore)

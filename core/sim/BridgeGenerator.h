@@ -1,0 +1,47 @@
+#pragma once
+// Builds the labelled mesh of a generated bridge scene: the bridge (classes 1–3) and its
+// background (class 0): terrain with a road or river under the bridge, embankments, trees,
+// buildings, vehicles, streetlamps standing on the parapets and barriers that continue past the
+// bridge ends — the two error sources of the paper's Fig. 11.
+
+#include "core/mesh/LabelledMesh.h"
+#include "core/sim/BridgeParameters.h"
+#include "core/sim/MeshBuilder.h"
+
+namespace trestle::sim
+{
+
+/// Class ids of the bridge-4class schema, as the generator writes them.
+enum SceneClass : std::uint8_t
+{
+  kBackground = 0,
+  kSubstructure = 1,
+  kSuperstructure = 2,
+  kParapet = 3
+};
+
+struct BridgeScene
+{
+  BridgeParameters parameters;
+  LabelledMesh mesh;
+};
+
+/// The scene for `parameters` (deterministic: equal parameters give an identical mesh).
+BridgeScene generateBridgeScene(const BridgeParameters& parameters);
+/// generateBridgeScene(BridgeParameters::random(seed)).
+BridgeScene generateBridgeScene(std::uint64_t seed);
+
+/// Ground height of a generated scene at (x, y), for placing objects and for tests.
+double sceneGroundHeight(const BridgeParameters& p, double x, double y);
+
+// The two halves of the generator (BridgeStructure.cpp, SceneBackground.cpp).
+void addBridgeStructure(const BridgeParameters& p, LabelledMesh& mesh);
+void addSceneBackground(const BridgeParameters& p, LabelledMesh& mesh);
+/// A parapet (barrier or railing) along x on side -1 or +1 of the deck, base at z0, in the
+/// builder's current class (the bridge's parapet, or a background barrier past the ends).
+void addBarrier(MeshBuilder& builder, const BridgeParameters& p, double side, double x0, double x1,
+  double z0);
+/// x of the centre of the road or river under the bridge.
+double crossingCentreX(const BridgeParameters& p);
+
+} // namespace trestle::sim

@@ -1,0 +1,243 @@
+// The bridge itself: girders and deck (superstructure), parapets, piers with caps and abutments
+// with wing walls (substructure).
+
+#include "core/sim/BridgeGenerator.h"
+#include "core/sim/MeshBuilder.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace trestle::sim
+{
+namespace
+{
+
+// I girder (PSC I): bottom flange, tapered web, top flange; y-z profile centred on y = 0.
+std::vector<Vec2> iGirderProfile(double depth, double z0)
+{
+  const double bf = 0.35, tf = 0.45, web = 0.1;
+  const double bh = 0.25, bt = 0.15, th = 0.15, tt = 0.1;
+  return { { -bf, z0 }, { bf, z0 }, { bf, z0 + bh }, { web, z0 + bh + bt },
+    { web, z0 + depth - th - tt }, { tf, z0 + depth - th }, { tf, z0 + depth },
+    { -tf, z0 + depth }, { -tf, z0 + depth - th }, { -web, z0 + depth - th - tt },
+    { -web, z0 + bh + bt }, { -bf, z0 + bh } };
+}
+
+// T girder: wide top flange (half width `flange`), web with a small fillet.
+std::vector<Vec2> tGirderProfile(double depth, double z0, double flange)
+{
+  const double web = 0.2, th = 0.2;
+  return { { -web, z0 }, { web, z0 }, { web, z0 + depth - th - 0.1 },
+    { web + 0.15, z0 + depth - th }, { flange, z0 + depth - th }, { flange, z0 + depth },
+    { -flange, z0 + depth }, { -flange, z0 + depth - th }, { -web - 0.15, z0 + depth - th },
+    { -web, z0 + depth - th - 0.1 } };
+}
+
+// New Jersey barrier profile for the barrier at y in [inner, outer] (outer = deck edge side),
+// base at z0. `dir` = +1 for the +y side.
+std::vector<Vec2> barrierProfile(double outer, double base, double height, double z0, double dir)
+{
+  const double inner = outer - dir * base;
+  const double top = 0.18;
+  auto y = [&](double fromOuter) { return outer - dir * fromOuter; };
+  std::vector<Vec2> p = { { outer, z0 }, { inner, z0 }, { y(base - 0.05), z0 + 0.08 },
+    { y(top + 0.08), z0 + 0.33 }, { y(top), z0 + height }, { outer, z0 + height } };
+  (void)inner;
+  if (dir < 0)
+    std::reverse(p.begin(), p.end());
+  return p;
+}
+
+} // namespace
+
+void addBarrier(MeshBuilder& b, const BridgeParameters& p, double side, double x0, double x1,
+  double z0)
+{
+  const double outer = side * 0.5 * p.width;
+  if (p.parapetType == ParapetType::ConcreteBarrier)
+  {
+    b.extrudeAlongX(barrierProfile(outer, p.parapetBaseWidth, p.parapetHeight, z0, side), x0, x1);
+    return;
+  }
+  // Steel railing: a low concrete curb, posts every 2 m and three rails.
+  const double curbH = 0.25;
+  const double yIn = outer - side * 0.4, yMid = outer - side * 0.2;
+  b.box({ x0, std::min(yIn, outer), z0 }, { x1, std::max(yIn, outer), z0 + curbH });
+  const int posts = std::max(1, static_cast<int>((x1 - x0) / 2.0));
+  for (int i = 0; i <= posts; ++i)
+  {
+    const double x = x0 + (x1 - x0) * i / posts;
+    b.box({ x - 0.05, yMid - 0.05, z0 + curbH }, { x + 0.05, yMid + 0.05, z0 + p.parapetHeight });
+  }
+  for (double h : { 0.45, 0.75, 1.0 })
+  {
+    const double z = z0 + curbH + (p.parapetHeight - curbH) * h - 0.04;
+    b.box({ x0, yMid - 0.06, z }, { x1, yMid + 0.06, z + 0.08 });
+  }
+}
+
+void addBridgeStructure(const BridgeParameters& p, LabelledMesh& mesh)
+{
+  MeshBuilder b(mesh);
+  const double halfW = 0.5 * p.width;
+  const double halfL = 0.5 * p.length;
+  const double zGb = p.clearance;
+  const double zGt = p.girderTopZ();
+  const double zDt = p.deckTopZ();
+  const double deckEnd = p.deckEndX();
+  const double girderEnd = halfL + 1.0; // 0.1 m into the backwall: hidden from every sensor
+  const std::vector<double> piers = p.pierPositions();
+
+  // ---- superstructure: deck with cross-fall, girders ------------------------------------------
+  b.setClass(kSuperstructure, SurfaceMaterial::Concrete);
+  const double crown = zDt + p.crossFall * halfW;
+  b.extrudeAlongX({ { -halfW, zGt }, { halfW, zGt }, { halfW, zDt }, { 0, crown }, { -halfW, zDt } },
+    -deckEnd, deckEnd);
+
+  std::vector<double> girderY;
+  if (p.girderType == GirderType::BoxGirder)
+  {
+    // Trapezoidal single-cell boxes, continuous over the piers.
+    const int n = p.girderCount;
+    const double topW = 0.55 * p.width / n;
+    for (int i = 0; i < n; ++i)
+    {
+      const double yc = -halfW + p.width * (i + 0.5) / n;
+      girderY.push_back(yc);
+      const double t = 0.5 * topW, bt = 0.35 * topW;
+      b.extrudeAlongX({ { yc - bt, zGb }, { yc + bt, zGb }, { yc + t, zGt }, { yc - t, zGt } },
+        -girderEnd, girderEnd);
+    }
+  }
+  else
+  {
+    const int n = p.girderCount;
+    const double overhang = std::min(1.2, 0.08 * p.width);
+    const double spacing = (p.width - 2 * overhang) / (n - 1);
+    for (int i = 0; i < n; ++i)
+      girderY.push_back(-halfW + overhang + i * spacing);
+    // Simply supported spans: girders stop 5 cm short of the pier centre line on each side.
+    std::vector<double> ends = { -girderEnd };
+    for (double x : piers)
+    {
+      ends.push_back(x - 0.05);
+      ends.push_back(x + 0.05);
+    }
+    ends.push_back(girderEnd);
+    for (std::size_t s = 0; s + 1 < ends.size(); s += 2)
+      for (double yc : girderY)
+      {
+        std::vector<Vec2> prof = p.girderType == GirderType::IGirder
+          ? iGirderProfile(p.girderDepth, zGb)
+          : tGirderProfile(p.girderDepth, zGb, std::min(0.5 * spacing - 0.02, 1.2));
+        for (Vec2& v : prof)
+          v.x += yc;
+        b.extrudeAlongX(prof, ends[s], ends[s + 1]);
+      }
+  }
+
+  // ---- parapets on the bridge -----------------------------------------------------------------
+  b.setClass(kParapet, p.parapetType == ParapetType::ConcreteBarrier ? SurfaceMaterial::Concrete
+                                                                     : SurfaceMaterial::Steel);
+  for (double side : { -1.0, 1.0 })
+    addBarrier(b, p, side, -deckEnd, deckEnd, zDt);
+
+  // ---- substructure: piers, caps, footings ----------------------------------------------------
+  b.setClass(kSubstructure, SurfaceMaterial::Concrete);
+  const double zCapBottom = zGb - p.capHeight;
+  const double supportHalf = p.girderType == GirderType::BoxGirder
+    ? 0.5 * p.width * (1.0 - 0.45 / p.girderCount) // boxes sit inside the width
+    : std::max(std::fabs(girderY.front()), std::fabs(girderY.back())) + 0.6;
+  for (double xp : piers)
+  {
+    const double cw = 0.5 * p.capWidth;
+    const double footingZ = -2.0, footingTop = -0.6;
+    switch (p.pierType)
+    {
+      case PierType::SingleColumn:
+      {
+        b.box({ xp - cw, -supportHalf, zCapBottom }, { xp + cw, supportHalf, zGb });
+        b.cylinder({ xp, 0, footingTop }, 0.5 * p.columnDiameter, 0.5 * p.columnDiameter,
+          zCapBottom - footingTop + 0.05, 24);
+        b.box({ xp - 2.0, -2.5, footingZ }, { xp + 2.0, 2.5, footingTop });
+        break;
+      }
+      case PierType::MultiColumn:
+      {
+        b.box({ xp - cw, -supportHalf, zCapBottom }, { xp + cw, supportHalf, zGb });
+        const int m = p.columnsPerPier;
+        const double span = 2 * (supportHalf - 1.2);
+        for (int c = 0; c < m; ++c)
+        {
+          const double yc = m == 1 ? 0.0 : -0.5 * span + span * c / (m - 1);
+          b.cylinder({ xp, yc, footingTop }, 0.5 * p.columnDiameter, 0.5 * p.columnDiameter,
+            zCapBottom - footingTop + 0.05, 20);
+          b.box({ xp - 1.3, yc - 1.3, footingZ }, { xp + 1.3, yc + 1.3, footingTop });
+        }
+        break;
+      }
+      case PierType::WallPier:
+      {
+        b.box({ xp - cw, -supportHalf, zCapBottom }, { xp + cw, supportHalf, zGb });
+        const double t = 0.5 * std::min(1.2, p.capWidth - 0.4);
+        b.box({ xp - t, -(supportHalf - 0.8), footingTop }, { xp + t, supportHalf - 0.8, zCapBottom + 0.05 });
+        b.box({ xp - 1.8, -(supportHalf - 0.3), footingZ }, { xp + 1.8, supportHalf - 0.3, footingTop });
+        break;
+      }
+      case PierType::Hammerhead:
+      {
+        // Tapered cantilever cap over a rectangular shaft.
+        const double shaftHalfY = std::clamp(0.12 * p.width, 1.5, 2.8);
+        const double capH = p.capHeight * 1.3;
+        b.extrudeAlongX({ { -supportHalf, zGb - 0.6 * capH }, { -shaftHalfY, zGb - capH },
+                          { shaftHalfY, zGb - capH }, { supportHalf, zGb - 0.6 * capH },
+                          { supportHalf, zGb }, { -supportHalf, zGb } },
+          xp - cw, xp + cw);
+        b.box({ xp - 0.75, -shaftHalfY, footingTop }, { xp + 0.75, shaftHalfY, zGb - capH + 0.05 });
+        b.box({ xp - 2.2, -shaftHalfY - 1.0, footingZ }, { xp + 2.2, shaftHalfY + 1.0, footingTop });
+        break;
+      }
+    }
+  }
+
+  // ---- abutments with backwall and wing walls (partly buried in the embankment) --------------
+  for (double s : { -1.0, 1.0 })
+  {
+    const double front = s * halfL;
+    const double back = s * (halfL + p.abutmentThickness);
+    const double backwallFront = s * (halfL + 0.9);
+    auto lo = [](double a, double c) { return std::min(a, c); };
+    auto hi = [](double a, double c) { return std::max(a, c); };
+    const double ay = halfW + 0.3;
+    b.box({ lo(front, back), -ay, -2.0 }, { hi(front, back), ay, zGb }); // stem + seat
+    b.box({ lo(backwallFront, back), -ay, zGb }, { hi(backwallFront, back), ay, zDt }); // backwall
+    b.box({ lo(front, back) - 0.8, -ay - 0.5, -3.0 }, { hi(front, back) + 0.8, ay + 0.5, -2.0 });
+    const double wingEnd = s * (halfL + p.abutmentThickness + p.wingWallLength);
+    for (double side : { -1.0, 1.0 })
+    {
+      const double y0 = side * ay, y1 = side * (ay + 0.45);
+      // Wing top falls from the deck top at the abutment to 1.5 m lower at its far end.
+      b.extrudeAlongY({ { front, -2.0 }, { wingEnd, -2.0 }, { wingEnd, zDt - 1.5 }, { front, zDt + 0.2 } },
+        lo(y0, y1), hi(y0, y1));
+    }
+  }
+}
+
+BridgeScene generateBridgeScene(const BridgeParameters& parameters)
+{
+  BridgeScene scene;
+  scene.parameters = parameters;
+  scene.mesh.reserve(200000, 300000);
+  addBridgeStructure(parameters, scene.mesh);
+  addSceneBackground(parameters, scene.mesh);
+  scene.mesh.comments.emplace_back("generator", "trestle bridge generator 1");
+  scene.mesh.comments.emplace_back("seed", std::to_string(parameters.seed));
+  return scene;
+}
+
+BridgeScene generateBridgeScene(std::uint64_t seed)
+{
+  return generateBridgeScene(BridgeParameters::random(seed));
+}
+
+} // namespace trestle::sim

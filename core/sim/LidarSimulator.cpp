@@ -1,0 +1,317 @@
+#include "core/sim/LidarSimulator.h"
+
+#include "core/sim/BridgeLayout.h"
+#include "core/sim/Random.h"
+#include "core/sim/RayCaster.h"
+#include "core/sim/VoxelFilter.h"
+#include "core/util/Error.h"
+#include "core/util/Log.h"
+#include "core/util/Progress.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace trestle::sim
+{
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+struct Mat3
+{
+  double m[3][3];
+  static Mat3 identity() { return { { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } } }; }
+  Mat3 operator*(const Mat3& o) const
+  {
+    Mat3 r{};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        r.m[i][j] = m[i][0] * o.m[0][j] + m[i][1] * o.m[1][j] + m[i][2] * o.m[2][j];
+    return r;
+  }
+  void apply(const double v[3], double out[3]) const
+  {
+    for (int i = 0; i < 3; ++i)
+      out[i] = m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2];
+  }
+};
+
+Mat3 rotZ(double a)
+{
+  const double c = std::cos(a), s = std::sin(a);
+  return { { { c, -s, 0 }, { s, c, 0 }, { 0, 0, 1 } } };
+}
+Mat3 rotY(double a)
+{
+  const double c = std::cos(a), s = std::sin(a);
+  return { { { c, 0, s }, { 0, 1, 0 }, { -s, 0, c } } };
+}
+Mat3 rotX(double a)
+{
+  const double c = std::cos(a), s = std::sin(a);
+  return { { { 1, 0, 0 }, { 0, c, -s }, { 0, s, c } } };
+}
+/// Rotation by a rotation vector (Rodrigues).
+Mat3 rotVec(const std::array<double, 3>& v)
+{
+  const double a = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (a < 1e-15)
+    return Mat3::identity();
+  const double x = v[0] / a, y = v[1] / a, z = v[2] / a, c = std::cos(a), s = std::sin(a), t = 1 - c;
+  return { { { t * x * x + c, t * x * y - s * z, t * x * z + s * y },
+    { t * x * y + s * z, t * y * y + c, t * y * z - s * x },
+    { t * x * z - s * y, t * y * z + s * x, t * z * z + c } } };
+}
+
+struct ScanBuffer
+{
+  std::vector<float> xyz;
+  std::vector<float> intensity;
+  std::vector<double> time;
+  std::vector<std::uint8_t> cls, ring;
+  void clear()
+  {
+    xyz.clear();
+    intensity.clear();
+    time.clear();
+    cls.clear();
+    ring.clear();
+  }
+};
+
+struct Attitude
+{
+  double roll, pitch, yaw; // radians
+};
+
+/// Platform pose at time t: smooth flight attitude plus vibration.
+class Platform
+{
+public:
+  Platform(const FlightPath& path, const PlatformMotion& m, std::uint64_t seed)
+    : path_(path)
+    , m_(m)
+  {
+    SceneRandom r(mixSeed(seed ^ 0xa77ull));
+    for (double& p : phase_)
+      p = r.uniform(0, 2 * kPi);
+  }
+  void pose(double t, double pos[3], Attitude& att) const
+  {
+    const Point3 p = path_.position(t);
+    const auto h = path_.heading(t);
+    const double w = 2 * kPi * m_.wobbleHz * t, v = 2 * kPi * m_.vibrationHz * t;
+    const double vib = m_.vibrationDeg * kDeg;
+    const double vp = m_.vibrationPosition;
+    pos[0] = p[0] + vp * std::sin(v * 1.13 + phase_[6]);
+    pos[1] = p[1] + vp * std::sin(v * 0.91 + phase_[7]);
+    pos[2] = p[2] + vp * std::sin(v * 1.37 + phase_[8]);
+    att.yaw = std::atan2(h[1], h[0]) + 0.5 * m_.wobbleDeg * kDeg * std::sin(0.61 * w + phase_[0]) +
+      0.5 * vib * std::sin(1.21 * v + phase_[5]);
+    att.pitch = -m_.cruisePitchDeg * kDeg + m_.wobbleDeg * kDeg * std::sin(0.83 * w + phase_[1]) +
+      vib * std::sin(v + phase_[2]);
+    att.roll = m_.wobbleDeg * kDeg * std::sin(w + phase_[3]) + vib * std::sin(1.57 * v + phase_[4]);
+  }
+
+private:
+  const FlightPath& path_;
+  PlatformMotion m_;
+  double phase_[9];
+};
+
+} // namespace
+
+std::string trajectoryCsv(const std::vector<TrajectorySample>& trajectory)
+{
+  std::string s = "gps_time,x,y,z,roll,pitch,yaw\n";
+  char line[200];
+  for (const auto& t : trajectory)
+  {
+    std::snprintf(line, sizeof line, "%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", t.time, t.x, t.y, t.z,
+      t.roll, t.pitch, t.yaw);
+    s += line;
+  }
+  return s;
+}
+
+LidarResult simulateLidarAlong(const RayCaster& caster, FlightPath path, const LidarOptions& o,
+  Progress* progress)
+{
+  const Vlp16Model& s = o.sensor;
+  if (s.beams < 1 || s.beams > 16)
+    throw Error("the sensor model must have 1 to 16 beams");
+  if (!(s.rotationHz > 0) || !(s.azimuthStepDeg > 0) || !(s.maxRange > s.minRange))
+    throw Error("the sensor model needs a positive rotation rate, azimuth step and range");
+  LidarResult result;
+  result.warnings = path.checkAndRepair(caster, o.pathClearance);
+  for (const auto& w : result.warnings)
+    log::warning(w);
+  result.path = path;
+  const LabelledMesh& mesh = caster.mesh();
+
+  const double duration = o.maxFlightSeconds ? std::min(*o.maxFlightSeconds, path.duration())
+                                             : path.duration();
+  const int firingsPerTurn = static_cast<int>(std::lround(360.0 / s.azimuthStepDeg));
+  const double firingRate = s.rotationHz * firingsPerTurn;
+  const auto turns = static_cast<std::size_t>(std::ceil(duration * s.rotationHz));
+  result.flightSeconds = double(turns) / s.rotationHz;
+
+  const Platform platform(result.path, o.motion, o.seed);
+  const RegistrationError registration(o.registration, o.seed);
+  const Mat3 mount = rotY(o.motion.mountPitchDeg * kDeg);
+  const std::uint64_t noiseSeed = mixSeed(o.seed ^ 0x4015eull);
+  const double azimuth0 = SceneRandom(mixSeed(o.seed ^ 0xa2ull)).uniform(0, 360);
+
+  // Beam directions in the sensor frame are fixed per (firing-in-turn, beam).
+  std::vector<double> cosEl(s.beams), sinEl(s.beams);
+  for (int b = 0; b < s.beams; ++b)
+  {
+    const double e = (s.lowestElevationDeg + s.elevationStepDeg * b) * kDeg;
+    cosEl[b] = std::cos(e);
+    sinEl[b] = std::sin(e);
+  }
+  const float cosGrazing = static_cast<float>(std::cos(s.grazingLimitDeg * kDeg));
+
+  std::vector<float> xyz;
+  std::vector<float> intensity;
+  std::vector<double> gpsTime;
+  std::vector<std::uint8_t> cls, ring;
+  result.trajectory.resize(turns);
+
+  const std::size_t chunk = 32;
+  std::vector<ScanBuffer> buffers(chunk);
+  for (std::size_t first = 0; first < turns; first += chunk)
+  {
+    const std::size_t last = std::min(turns, first + chunk);
+    tbb::parallel_for(first, last, [&](std::size_t turn) {
+      ScanBuffer& buf = buffers[turn - first];
+      buf.clear();
+      const double turnStart = double(turn) / s.rotationHz;
+      const PoseError err = registration.at(turnStart, turn);
+      const Mat3 errRot = rotVec(err.rotation);
+      {
+        double pos[3];
+        Attitude a{};
+        platform.pose(turnStart, pos, a);
+        result.trajectory[turn] = { turnStart, pos[0], pos[1], pos[2], a.roll / kDeg, a.pitch / kDeg,
+          a.yaw / kDeg };
+      }
+      RayPacket16 rays;
+      HitPacket16 hits;
+      for (int b = 0; b < 16; ++b)
+      {
+        rays.tnear[b] = static_cast<float>(s.minRange);
+        rays.tfar[b] = static_cast<float>(s.maxRange);
+        rays.valid[b] = b < s.beams ? -1 : 0;
+      }
+      for (int f = 0; f < firingsPerTurn; ++f)
+      {
+        const std::uint64_t firing = std::uint64_t(turn) * firingsPerTurn + std::uint64_t(f);
+        const double t = double(firing) / firingRate;
+        if (t > duration)
+          break;
+        double pos[3];
+        Attitude a{};
+        platform.pose(t, pos, a);
+        const Mat3 sensor = rotZ(a.yaw) * rotY(a.pitch) * rotX(a.roll) * mount;
+        const Mat3 estimated = errRot * sensor;
+        const double az = (azimuth0 + s.azimuthStepDeg * double(firing % std::uint64_t(firingsPerTurn))) * kDeg;
+        const double ca = std::cos(az), sa = std::sin(az);
+        double local[16][3];
+        for (int b = 0; b < s.beams; ++b)
+        {
+          local[b][0] = cosEl[b] * ca;
+          local[b][1] = cosEl[b] * sa;
+          local[b][2] = sinEl[b];
+          double w[3];
+          sensor.apply(local[b], w);
+          rays.ox[b] = static_cast<float>(pos[0]);
+          rays.oy[b] = static_cast<float>(pos[1]);
+          rays.oz[b] = static_cast<float>(pos[2]);
+          rays.dx[b] = static_cast<float>(w[0]);
+          rays.dy[b] = static_cast<float>(w[1]);
+          rays.dz[b] = static_cast<float>(w[2]);
+        }
+        caster.cast16(rays, hits);
+        FastRandom noise(streamSeed(noiseSeed, firing));
+        for (int b = 0; b < s.beams; ++b)
+        {
+          const std::uint32_t face = hits.face[b];
+          if (face == kNoFace)
+            continue;
+          const float r = hits.distance[b];
+          const float nl = std::sqrt(hits.nx[b] * hits.nx[b] + hits.ny[b] * hits.ny[b] + hits.nz[b] * hits.nz[b]);
+          if (!(nl > 0))
+            continue;
+          const float cosInc = std::fabs(hits.nx[b] * rays.dx[b] + hits.ny[b] * rays.dy[b] + hits.nz[b] * rays.dz[b]) / nl;
+          if (cosInc < cosGrazing)
+            continue;
+          const auto material = static_cast<SurfaceMaterial>(mesh.faceMaterial()[face]);
+          const float reflect = materialReflectivity(material);
+          // Calm water is a mirror: it returns only close to normal incidence.
+          if (material == SurfaceMaterial::Water && cosInc < 0.9f)
+            continue;
+          const float fall = std::min(1.0f, (25.0f / r) * (25.0f / r));
+          if (reflect * cosInc * fall < s.detectionThreshold)
+            continue;
+          const double measured = r + s.rangeNoiseSigma * noise.normal();
+          if (measured > s.maxRange || measured < s.minRange)
+            continue;
+          const double l[3] = { local[b][0] * measured, local[b][1] * measured, local[b][2] * measured };
+          double p[3];
+          estimated.apply(l, p);
+          buf.xyz.push_back(static_cast<float>(pos[0] + err.translation[0] + p[0]));
+          buf.xyz.push_back(static_cast<float>(pos[1] + err.translation[1] + p[1]));
+          buf.xyz.push_back(static_cast<float>(pos[2] + err.translation[2] + p[2]));
+          buf.intensity.push_back(std::min(255.0f, 255.0f * reflect * (0.25f + 0.75f * cosInc)));
+          buf.time.push_back(t);
+          buf.cls.push_back(mesh.faceClass()[face]);
+          buf.ring.push_back(static_cast<std::uint8_t>(b));
+        }
+      }
+    });
+    for (std::size_t k = 0; k < last - first; ++k)
+    {
+      const ScanBuffer& b = buffers[k];
+      xyz.insert(xyz.end(), b.xyz.begin(), b.xyz.end());
+      intensity.insert(intensity.end(), b.intensity.begin(), b.intensity.end());
+      gpsTime.insert(gpsTime.end(), b.time.begin(), b.time.end());
+      cls.insert(cls.end(), b.cls.begin(), b.cls.end());
+      ring.insert(ring.end(), b.ring.begin(), b.ring.end());
+    }
+    reportProgress(progress, 0.95 * double(last) / double(std::max<std::size_t>(1, turns)));
+  }
+  result.raysCast = static_cast<std::size_t>(std::min(duration * firingRate, double(turns) * firingsPerTurn)) *
+    static_cast<std::size_t>(s.beams);
+
+  PointCloud& c = result.cloud;
+  const std::size_t n = cls.size();
+  c.resize(n);
+  std::copy(xyz.begin(), xyz.end(), c.xyz());
+  c.ensureLabels();
+  std::copy(cls.begin(), cls.end(), c.labels());
+  std::copy(intensity.begin(), intensity.end(), c.addColumn("intensity", ScalarType::Float32).as<float>());
+  std::copy(gpsTime.begin(), gpsTime.end(), c.addColumn("gps_time", ScalarType::Float64).as<double>());
+  std::copy(ring.begin(), ring.end(), c.addColumn("ring", ScalarType::UInt8).as<std::uint8_t>());
+  c.metadata()["synthetic.method"] = "uav-lidar (VLP-16)";
+  c.metadata()["synthetic.seed"] = std::to_string(o.seed);
+  if (o.outputVoxel > 0)
+    result.cloud = voxelDownsample(result.cloud, o.outputVoxel);
+  reportProgress(progress, 1.0);
+  return result;
+}
+
+LidarResult simulateUavLidar(const LabelledMesh& scene, const LidarOptions& options, Progress* progress)
+{
+  const BridgeLayout layout = estimateBridgeLayout(scene);
+  const RayCaster caster(scene);
+  FlightPath path = planFlightPath(layout, caster, options.plan);
+  return simulateLidarAlong(caster, std::move(path), options, progress);
+}
+
+} // namespace trestle::sim
