@@ -14,6 +14,7 @@
 
 #include "core/io/ByteOrder.h"
 #include "core/io/FileByteSource.h"
+#include "core/io/HugePages.h"
 #include "core/io/LineBlocks.h"
 #include "core/io/LineChunkReader.h"
 #include "core/io/MemoryByteSource.h"
@@ -711,6 +712,9 @@ PointCloud readPlySource(ByteSource& source, Progress* progress)
   for (std::size_t i = 0; i < vertex.properties.size(); ++i)
     if (plan.column[i] >= 0)
       cloud.addColumn(vertex.properties[i].name, vertex.properties[i].type);
+  adviseHugePages(cloud.xyz(), 3 * sizeof(float) * cloud.size());
+  for (auto& c : cloud.columns())
+    adviseHugePages(c.data(), c.bytes());
 
   if (header.encoding == PlyEncoding::Ascii)
   {

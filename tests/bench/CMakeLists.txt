@@ -4,9 +4,15 @@
 add_executable(trestle-bench
   main.cpp
   BenchCommand.cpp
-  BenchUtil.cpp)
+  BenchUtil.cpp
+  BenchClouds.cpp LoadBench.cpp SaveBench.cpp)
 target_link_libraries(trestle-bench PRIVATE trestle::core trestle::compile_options CLI11::CLI11)
 set_target_properties(trestle-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# The load benchmark measures peak memory in this small process (only the I/O library linked).
+add_executable(trestle-load-probe LoadProbe.cpp)
+target_link_libraries(trestle-load-probe PRIVATE trestle::core_io trestle::compile_options)
+set_target_properties(trestle-load-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+add_dependencies(trestle-bench trestle-load-probe)
 
 # CI runs every subcommand in --quick mode; each prints its figures and fails on broken output.
 add_test(NAME bench.quick COMMAND trestle-bench all --quick --workdir ${CMAKE_CURRENT_BINARY_DIR}/quick)
