@@ -308,6 +308,42 @@ std::uint8_t extraBytesTypeCode(ScalarType type) noexcept
   return 10;
 }
 
+std::string toHex(const std::uint8_t* data, std::size_t n)
+{
+  static constexpr char kDigits[] = "0123456789abcdef";
+  std::string out(2 * n, '0');
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    out[2 * i] = kDigits[data[i] >> 4];
+    out[2 * i + 1] = kDigits[data[i] & 15];
+  }
+  return out;
+}
+
+std::optional<std::vector<std::uint8_t>> fromHex(const std::string& hex)
+{
+  if (hex.size() % 2 != 0)
+    return std::nullopt;
+  auto digit = [](char c) -> int {
+    if (c >= '0' && c <= '9')
+      return c - '0';
+    if (c >= 'a' && c <= 'f')
+      return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F')
+      return c - 'A' + 10;
+    return -1;
+  };
+  std::vector<std::uint8_t> out(hex.size() / 2);
+  for (std::size_t i = 0; i < out.size(); ++i)
+  {
+    const int hi = digit(hex[2 * i]), lo = digit(hex[2 * i + 1]);
+    if (hi < 0 || lo < 0)
+      return std::nullopt;
+    out[i] = static_cast<std::uint8_t>(hi * 16 + lo);
+  }
+  return out;
+}
+
 std::vector<std::uint8_t> serializeVlr(const Vlr& vlr)
 {
   std::vector<std::uint8_t> out(kVlrHeaderSize + vlr.payload.size(), 0);

@@ -95,6 +95,10 @@ std::vector<std::uint8_t> serializeExtraBytes(const std::vector<ExtraBytesDescri
 /// The extra-bytes data type code (1-10) for a column type.
 std::uint8_t extraBytesTypeCode(ScalarType type) noexcept;
 
+/// Payload bytes as lowercase hex (VLRs carried through metadata) and back; nullopt on bad hex.
+std::string toHex(const std::uint8_t* data, std::size_t n);
+std::optional<std::vector<std::uint8_t>> fromHex(const std::string& hex);
+
 /// Serialises one VLR (54-byte header + payload).
 std::vector<std::uint8_t> serializeVlr(const Vlr& vlr);
 

@@ -145,6 +145,9 @@ struct VlrScan
   std::vector<las::ExtraBytesDescriptor> extraBytes;
   bool foundExtraBytes = false;
   std::string wkt;
+  /// Coordinate-system records (GeoTIFF keys, WKT) as metadata key -> hex payload, so that the
+  /// writer can give them back: "las.vlr.LASF_Projection.<record id>".
+  std::vector<std::pair<std::string, std::string>> projection;
 };
 
 void takeRecord(VlrScan& scan, const std::string& userId, std::uint16_t recordId,
@@ -155,12 +158,18 @@ void takeRecord(VlrScan& scan, const std::string& userId, std::uint16_t recordId
     scan.extraBytes = las::parseExtraBytes(std::vector<std::uint8_t>(payload, payload + length));
     scan.foundExtraBytes = true;
   }
-  else if (userId == "LASF_Projection" && recordId == 2112)
+  else if (userId == "LASF_Projection")
   {
-    std::size_t n = 0;
-    while (n < length && payload[n] != 0)
-      ++n;
-    scan.wkt.assign(reinterpret_cast<const char*>(payload), n);
+    if (recordId == 2112)
+    {
+      std::size_t n = 0;
+      while (n < length && payload[n] != 0)
+        ++n;
+      scan.wkt.assign(reinterpret_cast<const char*>(payload), n);
+    }
+    if (length <= 0xffff)
+      scan.projection.emplace_back(
+        "las.vlr.LASF_Projection." + std::to_string(recordId), las::toHex(payload, length));
   }
 }
 
@@ -222,7 +231,7 @@ VlrScan scanVlrs(const ByteSource& src, const las::Header& h)
       if (length > src.size() - at)
         throw las::Invalid("has an extended variable-length record longer than the file");
       const bool wanted = (userId == las::kSpecUserId && recordId == las::kExtraBytesRecordId) ||
-        (userId == "LASF_Projection" && recordId == 2112);
+        (userId == "LASF_Projection" && length <= 0xffff);
       if (wanted && length > 0)
         takeRecord(scan, userId, recordId, src.view(at, static_cast<std::size_t>(length), scratch),
           static_cast<std::size_t>(length));
@@ -342,6 +351,8 @@ void fillMetadata(PointCloud& cloud, const las::Header& h, const VlrScan& scan)
   m["las.creation_year"] = std::to_string(h.creationYear);
   if (!scan.wkt.empty())
     m["las.wkt"] = scan.wkt;
+  for (const auto& [key, hex] : scan.projection)
+    m[key] = hex;
 }
 
 PointCloud readFromSource(const ByteSource& src, Progress* progress)

@@ -236,6 +236,34 @@ las::Header makeHeader(const PointCloud& cloud, const Plan& plan)
   h.creationYear = static_cast<std::uint16_t>(utc.tm_year + 1900);
   return h;
 }
+/// The coordinate-system VLRs the cloud was read with (kept in metadata as hex). Formats 6-10
+/// describe their CRS in WKT only, so GeoTIFF keys are dropped there when a WKT record exists.
+std::vector<las::Vlr> projectionVlrs(const PointCloud& cloud, int format)
+{
+  const std::string prefix = "las.vlr.LASF_Projection.";
+  std::vector<las::Vlr> list;
+  bool haveWkt = false;
+  for (const auto& [key, value] : cloud.metadata())
+  {
+    if (key.compare(0, prefix.size(), prefix) != 0)
+      continue;
+    const unsigned long id = std::strtoul(key.c_str() + prefix.size(), nullptr, 10);
+    auto payload = las::fromHex(value);
+    if (!payload || id > 0xffff || payload->size() > 0xffff)
+      continue;
+    las::Vlr v;
+    v.userId = "LASF_Projection";
+    v.recordId = static_cast<std::uint16_t>(id);
+    v.payload = std::move(*payload);
+    haveWkt = haveWkt || v.recordId == 2112;
+    list.push_back(std::move(v));
+  }
+  if (format >= 6 && haveWkt)
+    list.erase(std::remove_if(list.begin(), list.end(),
+                 [](const las::Vlr& v) { return v.recordId >= 34735 && v.recordId <= 34737; }),
+      list.end());
+  return list;
+}
 } // namespace
 
 void writeLas(const PointCloud& cloud, const std::filesystem::path& file, Progress* progress)
@@ -259,6 +287,11 @@ void writeLas(const PointCloud& cloud, const std::filesystem::path& file, Progre
   countReturns(cloud, h);
 
   std::vector<std::uint8_t> vlrs;
+  auto appendVlr = [&](const las::Vlr& v) {
+    const std::vector<std::uint8_t> bytes = las::serializeVlr(v);
+    vlrs.insert(vlrs.end(), bytes.begin(), bytes.end());
+    ++h.vlrCount;
+  };
   if (!plan.extraBytes.empty())
   {
     las::Vlr v;
@@ -268,8 +301,13 @@ void writeLas(const PointCloud& cloud, const std::filesystem::path& file, Progre
     v.payload = las::serializeExtraBytes(plan.extraBytes);
     if (v.payload.size() > 0xffff)
       throw FileError(file, "has too many columns for one LAS extra-bytes record");
-    vlrs = las::serializeVlr(v);
-    h.vlrCount = 1;
+    appendVlr(v);
+  }
+  for (las::Vlr& v : projectionVlrs(cloud, plan.format))
+  {
+    if (v.recordId == 2112 && plan.format >= 6)
+      h.globalEncoding |= 1u << 4; // the coordinate system is given as WKT
+    appendVlr(v);
   }
   h.pointDataOffset = static_cast<std::uint32_t>(h.headerSize + vlrs.size());
 

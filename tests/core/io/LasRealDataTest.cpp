@@ -117,6 +117,24 @@ TEST(LasRealData, ExtraBytesSurviveLasToLas)
   }
 }
 
+TEST(LasRealData, CoordinateSystemRecordsSurviveLasToLas)
+{
+  REQUIRE_SHARED("pdal/autzen_trim.las");
+  test::TempDir dir;
+  const PointCloud a = readCloud(kShared / "pdal/autzen_trim.las");
+  const auto& m = a.metadata();
+  ASSERT_TRUE(m.count("las.vlr.LASF_Projection.34735")); // GeoTIFF keys
+  ASSERT_TRUE(m.count("las.vlr.LASF_Projection.2112"));  // WKT
+  writeCloud(a, dir / "copy.las");
+  const PointCloud b = readCloud(dir / "copy.las");
+  for (const char* key : { "las.vlr.LASF_Projection.34735", "las.vlr.LASF_Projection.34736",
+         "las.vlr.LASF_Projection.34737", "las.vlr.LASF_Projection.2112", "las.wkt" })
+  {
+    ASSERT_TRUE(b.metadata().count(key)) << key;
+    EXPECT_EQ(b.metadata().at(key), m.at(key)) << key;
+  }
+}
+
 TEST(LasRealData, GeographicCoordinatesStayDistinctInFloat)
 {
   REQUIRE_SHARED("pdal/epsg_4326.las");
