@@ -1,6 +1,7 @@
 trestle_core_module(io
-  SOURCES CloudFormat.cpp CloudIO.cpp FormatStubs.cpp
+  SOURCES CloudFormat.cpp CloudIO.cpp
     LasHeader.cpp LasRecordLayout.cpp LasIO.cpp LasWriter.cpp PcdIO.cpp
     FileByteSource.cpp LineChunkReader.cpp OutputFile.cpp PlyHeader.cpp PlyIO.cpp PlyWriter.cpp
+    AsciiIO.cpp
   DEPENDS cloud util
   LIBS ${PCL_LIBRARIES})

@@ -3,6 +3,7 @@
 #include "core/io/ByteOrder.h"
 #include "core/io/OutputFile.h"
 #include "core/io/PlyHeader.h"
+#include "core/io/TextRowWriter.h"
 #include "core/util/Array.h"
 #include "core/util/Error.h"
 #include "core/util/Parallel.h"
@@ -254,53 +255,23 @@ void PlyWriter::writeBinary(OutputFile& out, Progress* progress) const
 
 void PlyWriter::writeAscii(OutputFile& out, Progress* progress) const
 {
-  const std::size_t n = cloud_.size();
-  std::size_t maxRecord = 1;
+  std::size_t maxRow = 1;
   for (const auto& f : fields_)
-    maxRecord += maxTextChars(f.type) + 1;
-  constexpr std::size_t kTextBlock = 4096;
-  const std::size_t perChunk = std::max<std::size_t>(kTextBlock, kChunkBytes / maxRecord);
-  Array<char> buffer(std::min(n, perChunk) * maxRecord + 1);
-  std::vector<std::size_t> used;
-  for (std::size_t first = 0; first < n; first += perChunk)
-  {
-    const std::size_t count = std::min(perChunk, n - first);
-    const std::size_t blocks = (count + kTextBlock - 1) / kTextBlock;
-    used.assign(blocks, 0);
-    tbb::parallel_for(std::size_t{ 0 }, blocks, [&](std::size_t b) {
-      const std::size_t begin = b * kTextBlock;
-      const std::size_t len = std::min(count, begin + kTextBlock) - begin;
-      char* const start = buffer.data() + begin * maxRecord;
-      // Per-record write positions: values of one field are formatted for the whole block.
-      std::vector<char*> cursor(len);
-      for (std::size_t i = 0; i < len; ++i)
-        cursor[i] = start + i * maxRecord;
+    maxRow += maxTextChars(f.type) + 1;
+  writeTextRows(out, cloud_.size(), maxRow,
+    [&](std::size_t first, std::size_t count, char** cursor) {
+      // One field at a time over the whole block: the type dispatch stays out of the row loop.
       for (std::size_t f = 0; f < fields_.size(); ++f)
       {
-        const bool last = f + 1 == fields_.size();
-        forFieldValues(fields_[f], cloud_, first + begin, len, [&](std::size_t i, auto v) {
-          char* p = cursor[i];
-          p = std::to_chars(p, p + 32, v).ptr;
-          *p++ = last ? '\n' : ' ';
+        const char separator = f + 1 == fields_.size() ? '\n' : ' ';
+        forFieldValues(fields_[f], cloud_, first, count, [&](std::size_t i, auto v) {
+          char* p = std::to_chars(cursor[i], cursor[i] + 32, v).ptr;
+          *p++ = separator;
           cursor[i] = p;
         });
       }
-      // Close the gaps between records so the block is one contiguous run.
-      char* w = start;
-      for (std::size_t i = 0; i < len; ++i)
-      {
-        char* r = start + i * maxRecord;
-        const std::size_t bytes = static_cast<std::size_t>(cursor[i] - r);
-        if (w != r)
-          std::memmove(w, r, bytes);
-        w += bytes;
-      }
-      used[b] = static_cast<std::size_t>(w - start);
-    });
-    for (std::size_t b = 0; b < blocks; ++b)
-      out.write(buffer.data() + b * kTextBlock * maxRecord, used[b]);
-    reportProgress(progress, static_cast<double>(first + count) / static_cast<double>(n));
-  }
+    },
+    progress);
 }
 
 } // namespace trestle

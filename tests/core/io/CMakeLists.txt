@@ -9,6 +9,7 @@ set(IO_TEST_SOURCES
   IoTestFiles.h
   PlyRoundTripTest.cpp
   PlyBadInputTest.cpp
+  AsciiIOTest.cpp
 )
 trestle_add_gtest(io_tests
   SOURCES ${IO_TEST_SOURCES}
