@@ -11,7 +11,7 @@ namespace
 {
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "LAS is little endian; so is the host");
 
-template <class T>
+template<class T>
 T load(const std::uint8_t* p) noexcept
 {
   T v;
@@ -19,7 +19,7 @@ T load(const std::uint8_t* p) noexcept
   return v;
 }
 
-template <class T>
+template<class T>
 void store(std::uint8_t* p, T v) noexcept
 {
   std::memcpy(p, &v, sizeof v);
@@ -63,7 +63,7 @@ Header parseHeader(const std::uint8_t* b, std::size_t available, std::uint64_t f
 {
   if (available < kHeaderSize12 || fileSize < kHeaderSize12)
     throw Invalid("is too short for a LAS header (" + std::to_string(fileSize) +
-      " bytes; a LAS header alone takes 227)");
+                  " bytes; a LAS header alone takes 227)");
   if (std::memcmp(b, "LASF", 4) != 0)
     throw Invalid("does not start with the LAS signature \"LASF\"");
   Header h;
@@ -99,15 +99,16 @@ Header parseHeader(const std::uint8_t* b, std::size_t available, std::uint64_t f
   const std::size_t minimumHeader =
     h.versionMinor >= 4 ? kHeaderSize14 : (h.versionMinor == 3 ? kHeaderSize13 : kHeaderSize12);
   if (h.headerSize < minimumHeader)
-    throw Invalid("has a header size of " + std::to_string(h.headerSize) + " bytes, less than the " +
-      std::to_string(minimumHeader) + " that LAS " + version + " requires");
+    throw Invalid("has a header size of " + std::to_string(h.headerSize) +
+                  " bytes, less than the " + std::to_string(minimumHeader) + " that LAS " +
+                  version + " requires");
   if (h.headerSize > fileSize)
     throw Invalid("has a header size of " + std::to_string(h.headerSize) +
-      " bytes, more than the whole file (" + std::to_string(fileSize) + " bytes)");
+                  " bytes, more than the whole file (" + std::to_string(fileSize) + " bytes)");
   if (h.pointDataOffset < h.headerSize || h.pointDataOffset > fileSize)
     throw Invalid("has an offset to point data of " + std::to_string(h.pointDataOffset) +
-      " bytes, outside the file (header " + std::to_string(h.headerSize) + " bytes, file " +
-      std::to_string(fileSize) + " bytes)");
+                  " bytes, outside the file (header " + std::to_string(h.headerSize) +
+                  " bytes, file " + std::to_string(fileSize) + " bytes)");
 
   h.pointCount = legacyCount;
   if (h.versionMinor >= 3)
@@ -132,11 +133,11 @@ Header parseHeader(const std::uint8_t* b, std::size_t available, std::uint64_t f
   const std::size_t standard = standardRecordLength(format);
   if (standard == 0)
     throw Invalid("has point data format " + std::to_string(format) +
-      ", which does not exist (LAS defines formats 0 to 10)");
+                  ", which does not exist (LAS defines formats 0 to 10)");
   if (h.recordLength < standard)
     throw Invalid("declares point records of " + std::to_string(h.recordLength) +
-      " bytes, shorter than the " + std::to_string(standard) + " bytes of point format " +
-      std::to_string(format));
+                  " bytes, shorter than the " + std::to_string(standard) +
+                  " bytes of point format " + std::to_string(format));
   for (int k = 0; k < 3; ++k)
   {
     if (!std::isfinite(h.scale[k]) || h.scale[k] == 0)
@@ -148,9 +149,9 @@ Header parseHeader(const std::uint8_t* b, std::size_t available, std::uint64_t f
   // Overflow-safe form of pointCount * recordLength > available.
   if (h.pointCount > pointBytesAvailable / h.recordLength)
     throw Invalid("claims " + std::to_string(h.pointCount) + " points of " +
-      std::to_string(h.recordLength) + " bytes, but holds only " +
-      std::to_string(pointBytesAvailable / h.recordLength) +
-      " (the file is truncated or its header is wrong)");
+                  std::to_string(h.recordLength) + " bytes, but holds only " +
+                  std::to_string(pointBytesAvailable / h.recordLength) +
+                  " (the file is truncated or its header is wrong)");
   return h;
 }
 
@@ -178,8 +179,9 @@ std::vector<std::uint8_t> serializeHeader(const Header& h)
   store<std::uint32_t>(b + 107, legacyFits ? static_cast<std::uint32_t>(h.pointCount) : 0u);
   for (int i = 0; i < 5; ++i)
     store<std::uint32_t>(b + 111 + 4 * i,
-      legacyFits ? static_cast<std::uint32_t>(std::min<std::uint64_t>(h.pointsByReturn[i], 0xffffffffu))
-                 : 0u);
+                         legacyFits ? static_cast<std::uint32_t>(
+                                        std::min<std::uint64_t>(h.pointsByReturn[i], 0xffffffffu))
+                                    : 0u);
   for (int k = 0; k < 3; ++k)
   {
     store<double>(b + 131 + 8 * k, h.scale[k]);
@@ -204,9 +206,11 @@ std::optional<ScalarType> ExtraBytesDescriptor::elementType() const
 {
   if (dataType == 0 || dataType > 30)
     return std::nullopt;
-  static constexpr ScalarType kTypes[] = { ScalarType::UInt8, ScalarType::Int8, ScalarType::UInt16,
-    ScalarType::Int16, ScalarType::UInt32, ScalarType::Int32, ScalarType::UInt64, ScalarType::Int64,
-    ScalarType::Float32, ScalarType::Float64 };
+  static constexpr ScalarType kTypes[] = { ScalarType::UInt8,   ScalarType::Int8,
+                                           ScalarType::UInt16,  ScalarType::Int16,
+                                           ScalarType::UInt32,  ScalarType::Int32,
+                                           ScalarType::UInt64,  ScalarType::Int64,
+                                           ScalarType::Float32, ScalarType::Float64 };
   return kTypes[(dataType - 1) % 10];
 }
 
@@ -228,7 +232,7 @@ std::vector<ExtraBytesDescriptor> parseExtraBytes(const std::vector<std::uint8_t
 {
   if (payload.size() % kExtraBytesDescriptorSize != 0)
     throw Invalid("has an extra-bytes record of " + std::to_string(payload.size()) +
-      " bytes, not a whole number of 192-byte descriptors");
+                  " bytes, not a whole number of 192-byte descriptors");
   std::vector<ExtraBytesDescriptor> list;
   for (std::size_t at = 0; at < payload.size(); at += kExtraBytesDescriptorSize)
   {
@@ -240,7 +244,7 @@ std::vector<ExtraBytesDescriptor> parseExtraBytes(const std::vector<std::uint8_t
     e.description = fixedString(d + 160, 32);
     if (e.dataType > 30)
       throw Invalid("declares an extra-bytes attribute '" + e.name + "' of unknown data type " +
-        std::to_string(int(e.dataType)));
+                    std::to_string(int(e.dataType)));
     if (e.dataType != 0)
     {
       for (int k = 0; k < 3; ++k)
@@ -324,7 +328,8 @@ std::optional<std::vector<std::uint8_t>> fromHex(const std::string& hex)
 {
   if (hex.size() % 2 != 0)
     return std::nullopt;
-  auto digit = [](char c) -> int {
+  auto digit = [](char c) -> int
+  {
     if (c >= '0' && c <= '9')
       return c - '0';
     if (c >= 'a' && c <= 'f')

@@ -14,15 +14,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <unordered_set>
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
-#include <unistd.h>
-
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <unistd.h>
+#include <unordered_set>
 
 namespace trestle
 {
@@ -41,8 +40,9 @@ public:
   virtual std::uint64_t size() const = 0;
   /// `n` bytes at `offset`, either in place or copied into `scratch`. Throws las::Invalid when the
   /// bytes are not all there.
-  virtual const std::uint8_t* view(std::uint64_t offset, std::size_t n,
-    std::vector<std::uint8_t>& scratch) const = 0;
+  virtual const std::uint8_t* view(std::uint64_t offset,
+                                   std::size_t n,
+                                   std::vector<std::uint8_t>& scratch) const = 0;
 };
 
 class MemorySource final : public ByteSource
@@ -54,8 +54,9 @@ public:
   {
   }
   std::uint64_t size() const override { return size_; }
-  const std::uint8_t* view(std::uint64_t offset, std::size_t n,
-    std::vector<std::uint8_t>&) const override
+  const std::uint8_t* view(std::uint64_t offset,
+                           std::size_t n,
+                           std::vector<std::uint8_t>&) const override
   {
     if (offset > size_ || n > size_ - offset)
       throw las::Invalid("ends before the data its header describes");
@@ -89,8 +90,9 @@ public:
   FileSource& operator=(const FileSource&) = delete;
 
   std::uint64_t size() const override { return size_; }
-  const std::uint8_t* view(std::uint64_t offset, std::size_t n,
-    std::vector<std::uint8_t>& scratch) const override
+  const std::uint8_t* view(std::uint64_t offset,
+                           std::size_t n,
+                           std::vector<std::uint8_t>& scratch) const override
   {
     if (offset > size_ || n > size_ - offset)
       throw las::Invalid("ends before the data its header describes");
@@ -99,8 +101,8 @@ public:
     std::size_t done = 0;
     while (done < n)
     {
-      const ssize_t got = ::pread(fd_, scratch.data() + done, n - done,
-        static_cast<off_t>(offset + done));
+      const ssize_t got =
+        ::pread(fd_, scratch.data() + done, n - done, static_cast<off_t>(offset + done));
       if (got < 0 && errno == EINTR)
         continue;
       if (got < 0)
@@ -150,8 +152,11 @@ struct VlrScan
   std::vector<std::pair<std::string, std::string>> projection;
 };
 
-void takeRecord(VlrScan& scan, const std::string& userId, std::uint16_t recordId,
-  const std::uint8_t* payload, std::size_t length)
+void takeRecord(VlrScan& scan,
+                const std::string& userId,
+                std::uint16_t recordId,
+                const std::uint8_t* payload,
+                std::size_t length)
 {
   if (userId == las::kSpecUserId && recordId == las::kExtraBytesRecordId && !scan.foundExtraBytes)
   {
@@ -168,8 +173,8 @@ void takeRecord(VlrScan& scan, const std::string& userId, std::uint16_t recordId
       scan.wkt.assign(reinterpret_cast<const char*>(payload), n);
     }
     if (length <= 0xffff)
-      scan.projection.emplace_back(
-        "las.vlr.LASF_Projection." + std::to_string(recordId), las::toHex(payload, length));
+      scan.projection.emplace_back("las.vlr.LASF_Projection." + std::to_string(recordId),
+                                   las::toHex(payload, length));
   }
 }
 
@@ -190,8 +195,8 @@ VlrScan scanVlrs(const ByteSource& src, const las::Header& h)
   {
     if (at + las::kVlrHeaderSize > h.pointDataOffset)
       throw las::Invalid("declares " + std::to_string(h.vlrCount) +
-        " variable-length records, but record " + std::to_string(i + 1) +
-        " would run into the point data");
+                         " variable-length records, but record " + std::to_string(i + 1) +
+                         " would run into the point data");
     const std::uint8_t* v = src.view(at, las::kVlrHeaderSize, scratch);
     const std::string userId = fixedString(v + 2, 16);
     std::uint16_t recordId, length;
@@ -202,8 +207,8 @@ VlrScan scanVlrs(const ByteSource& src, const las::Header& h)
     at += las::kVlrHeaderSize;
     if (at + length > h.pointDataOffset)
       throw las::Invalid("has a variable-length record (" + userId + " " +
-        std::to_string(recordId) + ") of " + std::to_string(length) +
-        " bytes that runs into the point data");
+                         std::to_string(recordId) + ") of " + std::to_string(length) +
+                         " bytes that runs into the point data");
     if (length > 0)
       takeRecord(scan, userId, recordId, src.view(at, length, scratch), length);
     at += length;
@@ -215,8 +220,8 @@ VlrScan scanVlrs(const ByteSource& src, const las::Header& h)
       static_cast<std::uint64_t>(h.pointDataOffset) + h.pointCount * h.recordLength;
     at = h.evlrStart;
     if (at < pointsEnd || at > src.size())
-      throw las::Invalid("has its extended variable-length records at byte " +
-        std::to_string(at) + ", outside the space after the point data");
+      throw las::Invalid("has its extended variable-length records at byte " + std::to_string(at) +
+                         ", outside the space after the point data");
     for (std::uint32_t i = 0; i < h.evlrCount; ++i)
     {
       if (at + las::kEvlrHeaderSize > src.size())
@@ -231,10 +236,13 @@ VlrScan scanVlrs(const ByteSource& src, const las::Header& h)
       if (length > src.size() - at)
         throw las::Invalid("has an extended variable-length record longer than the file");
       const bool wanted = (userId == las::kSpecUserId && recordId == las::kExtraBytesRecordId) ||
-        (userId == "LASF_Projection" && length <= 0xffff);
+                          (userId == "LASF_Projection" && length <= 0xffff);
       if (wanted && length > 0)
-        takeRecord(scan, userId, recordId, src.view(at, static_cast<std::size_t>(length), scratch),
-          static_cast<std::size_t>(length));
+        takeRecord(scan,
+                   userId,
+                   recordId,
+                   src.view(at, static_cast<std::size_t>(length), scratch),
+                   static_cast<std::size_t>(length));
       at += length;
     }
   }
@@ -257,8 +265,9 @@ std::string uniqueColumnName(std::unordered_set<std::string>& taken, std::string
 }
 
 /// Standard fields, declared extra bytes and any undeclared trailing bytes, as record fields.
-std::vector<las::RecordField> recordFields(const las::Header& h, const VlrScan& scan,
-  PointCloud& cloud)
+std::vector<las::RecordField> recordFields(const las::Header& h,
+                                           const VlrScan& scan,
+                                           PointCloud& cloud)
 {
   std::vector<las::RecordField> fields = las::standardFields(h.pointFormat());
   const std::size_t standard = las::standardRecordLength(h.pointFormat());
@@ -268,8 +277,9 @@ std::vector<las::RecordField> recordFields(const las::Header& h, const VlrScan& 
     declared += e.bytes();
   if (standard + declared > h.recordLength)
     throw las::Invalid("declares " + std::to_string(declared) +
-      " extra bytes per point, more than the " + std::to_string(h.recordLength - standard) +
-      " its point records have beyond the standard fields");
+                       " extra bytes per point, more than the " +
+                       std::to_string(h.recordLength - standard) +
+                       " its point records have beyond the standard fields");
   for (const auto& e : scan.extraBytes)
   {
     const auto type = e.elementType();
@@ -292,10 +302,15 @@ std::vector<las::RecordField> recordFields(const las::Header& h, const VlrScan& 
   }
   if (fields.size() + (h.recordLength - at) > kMaxFields)
     throw las::Invalid("declares " + std::to_string(fields.size() + (h.recordLength - at)) +
-      " attributes per point; Trestle reads at most " + std::to_string(kMaxFields));
+                       " attributes per point; Trestle reads at most " +
+                       std::to_string(kMaxFields));
   for (; at < h.recordLength; ++at)
-    fields.push_back(las::RecordField{ "extra_" + std::to_string(at - standard), ScalarType::UInt8,
-      static_cast<std::uint16_t>(at), false, 0, 0xff });
+    fields.push_back(las::RecordField{ "extra_" + std::to_string(at - standard),
+                                       ScalarType::UInt8,
+                                       static_cast<std::uint16_t>(at),
+                                       false,
+                                       0,
+                                       0xff });
   return fields;
 }
 
@@ -335,7 +350,8 @@ std::array<double, 3> chooseOrigin(const ByteSource& src, const las::Header& h)
 void fillMetadata(PointCloud& cloud, const las::Header& h, const VlrScan& scan)
 {
   auto& m = cloud.metadata();
-  m["las.version"] = std::to_string(int(h.versionMajor)) + "." + std::to_string(int(h.versionMinor));
+  m["las.version"] =
+    std::to_string(int(h.versionMajor)) + "." + std::to_string(int(h.versionMinor));
   m["las.point_format"] = std::to_string(h.pointFormat());
   const char* axes = "xyz";
   for (int k = 0; k < 3; ++k)
@@ -401,21 +417,27 @@ PointCloud readFromSource(const ByteSource& src, Progress* progress)
   float* xyz = cloud.xyz();
   if (progress)
     progress->setStage("Reading LAS");
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1),
-    [&](const tbb::blocked_range<std::size_t>& range) {
+  tbb::parallel_for(
+    tbb::blocked_range<std::size_t>(0, chunks, 1),
+    [&](const tbb::blocked_range<std::size_t>& range)
+    {
       auto& buffer = buffers.local();
       for (std::size_t c = range.begin(); c != range.end(); ++c)
       {
         const std::size_t first = c * chunkPoints;
         const std::size_t count = std::min(chunkPoints, n - first);
-        const std::uint8_t* records =
-          src.view(h.pointDataOffset + static_cast<std::uint64_t>(first) * stride, count * stride,
-            buffer);
+        const std::uint8_t* records = src.view(
+          h.pointDataOffset + static_cast<std::uint64_t>(first) * stride, count * stride, buffer);
         // Field-by-field decoding passes over the records once per field: keep each pass in L1/L2.
         const std::size_t block = std::max<std::size_t>(1, kDecodeBlockBytes / stride);
         for (std::size_t b = 0; b < count; b += block)
-          las::decodeRecords(records + b * stride, std::min(block, count - b), stride, first + b,
-            mapping, xyz, targets);
+          las::decodeRecords(records + b * stride,
+                             std::min(block, count - b),
+                             stride,
+                             first + b,
+                             mapping,
+                             xyz,
+                             targets);
         const std::size_t done = ++chunksDone;
         if (progress && (done % 16 == 0 || done == chunks))
           reportProgress(progress, static_cast<double>(done) / static_cast<double>(chunks));

@@ -39,7 +39,7 @@ void addWavePacket(std::vector<RecordField>& f, std::uint16_t at)
   f.push_back(value("wave_dz", ScalarType::Float32, at + 25));
 }
 
-template <class T>
+template<class T>
 T loadAt(const std::uint8_t* p) noexcept
 {
   T v;
@@ -48,7 +48,7 @@ T loadAt(const std::uint8_t* p) noexcept
 }
 
 /// Converts to D with rounding and clamping (NaN becomes 0): what a LAS field can hold.
-template <class D, class S>
+template<class D, class S>
 D convertClamped(S s, double factor) noexcept
 {
   if constexpr (std::is_same_v<D, S>)
@@ -64,8 +64,9 @@ D convertClamped(S s, double factor) noexcept
     if (!(v == v))
       return D{};
     v = std::round(v);
-    v = std::clamp(v, static_cast<double>(std::numeric_limits<D>::lowest()),
-      static_cast<double>(std::numeric_limits<D>::max()));
+    v = std::clamp(v,
+                   static_cast<double>(std::numeric_limits<D>::lowest()),
+                   static_cast<double>(std::numeric_limits<D>::max()));
     return static_cast<D>(v);
   }
 }
@@ -123,8 +124,13 @@ std::vector<RecordField> standardFields(int format)
   return f;
 }
 
-void decodeRecords(const std::uint8_t* records, std::size_t count, std::size_t stride,
-  std::size_t first, const CoordinateMapping& m, float* xyz, const std::vector<DecodeTarget>& targets)
+void decodeRecords(const std::uint8_t* records,
+                   std::size_t count,
+                   std::size_t stride,
+                   std::size_t first,
+                   const CoordinateMapping& m,
+                   float* xyz,
+                   const std::vector<DecodeTarget>& targets)
 {
   float* out = xyz + 3 * first;
   const double sx = m.scale[0], sy = m.scale[1], sz = m.scale[2];
@@ -147,17 +153,24 @@ void decodeRecords(const std::uint8_t* records, std::size_t count, std::size_t s
         d[i] = static_cast<std::uint8_t>((src[i * stride] >> shift) & mask);
       continue;
     }
-    visitScalarType(t.field.type, [&](auto tag) {
-      using T = decltype(tag);
-      T* d = static_cast<T*>(t.out) + first;
-      for (std::size_t i = 0; i < count; ++i)
-        d[i] = loadAt<T>(src + i * stride);
-    });
+    visitScalarType(t.field.type,
+                    [&](auto tag)
+                    {
+                      using T = decltype(tag);
+                      T* d = static_cast<T*>(t.out) + first;
+                      for (std::size_t i = 0; i < count; ++i)
+                        d[i] = loadAt<T>(src + i * stride);
+                    });
   }
 }
 
-void encodeRecords(std::uint8_t* records, std::size_t count, std::size_t stride, std::size_t first,
-  const CoordinateMapping& m, const float* xyz, const std::vector<EncodeSource>& sources)
+void encodeRecords(std::uint8_t* records,
+                   std::size_t count,
+                   std::size_t stride,
+                   std::size_t first,
+                   const CoordinateMapping& m,
+                   const float* xyz,
+                   const std::vector<EncodeSource>& sources)
 {
   const float* in = xyz + 3 * first;
   for (std::size_t i = 0; i < count; ++i)
@@ -173,29 +186,34 @@ void encodeRecords(std::uint8_t* records, std::size_t count, std::size_t stride,
   for (const auto& s : sources)
   {
     std::uint8_t* dst = records + s.field.offset;
-    visitScalarType(s.type, [&](auto srcTag) {
-      using S = decltype(srcTag);
-      const S* src = static_cast<const S*>(s.data) + first;
-      if (s.field.bits)
-      {
-        const double mask = s.field.mask;
-        for (std::size_t i = 0; i < count; ++i)
-        {
-          double v = static_cast<double>(src[i]) * s.factor;
-          v = (v == v) ? std::clamp(std::round(v), 0.0, mask) : 0.0;
-          dst[i * stride] |= static_cast<std::uint8_t>(static_cast<unsigned>(v) << s.field.shift);
-        }
-        return;
-      }
-      visitScalarType(s.field.type, [&](auto dstTag) {
-        using D = decltype(dstTag);
-        for (std::size_t i = 0; i < count; ++i)
-        {
-          const D v = convertClamped<D>(src[i], s.factor);
-          std::memcpy(dst + i * stride, &v, sizeof v);
-        }
-      });
-    });
+    visitScalarType(s.type,
+                    [&](auto srcTag)
+                    {
+                      using S = decltype(srcTag);
+                      const S* src = static_cast<const S*>(s.data) + first;
+                      if (s.field.bits)
+                      {
+                        const double mask = s.field.mask;
+                        for (std::size_t i = 0; i < count; ++i)
+                        {
+                          double v = static_cast<double>(src[i]) * s.factor;
+                          v = (v == v) ? std::clamp(std::round(v), 0.0, mask) : 0.0;
+                          dst[i * stride] |=
+                            static_cast<std::uint8_t>(static_cast<unsigned>(v) << s.field.shift);
+                        }
+                        return;
+                      }
+                      visitScalarType(s.field.type,
+                                      [&](auto dstTag)
+                                      {
+                                        using D = decltype(dstTag);
+                                        for (std::size_t i = 0; i < count; ++i)
+                                        {
+                                          const D v = convertClamped<D>(src[i], s.factor);
+                                          std::memcpy(dst + i * stride, &v, sizeof v);
+                                        }
+                                      });
+                    });
   }
 }
 

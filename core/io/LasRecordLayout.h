@@ -45,9 +45,13 @@ struct DecodeTarget
 
 /// Decodes `count` records starting at `records` into entries [first, first + count) of the
 /// targets and of the interleaved xyz array.
-void decodeRecords(const std::uint8_t* records, std::size_t count, std::size_t stride,
-  std::size_t first, const CoordinateMapping& mapping, float* xyz,
-  const std::vector<DecodeTarget>& targets);
+void decodeRecords(const std::uint8_t* records,
+                   std::size_t count,
+                   std::size_t stride,
+                   std::size_t first,
+                   const CoordinateMapping& mapping,
+                   float* xyz,
+                   const std::vector<DecodeTarget>& targets);
 
 /// A field being written from a source array of any scalar type. Values are multiplied by
 /// `factor`, rounded (for integer fields) and clamped to the field's range (or bit mask).
@@ -61,7 +65,12 @@ struct EncodeSource
 
 /// Encodes entries [first, first + count) into zeroed `records`. X, Y, Z are computed as
 /// round((local - shift) / scale); the caller has checked that they fit int32.
-void encodeRecords(std::uint8_t* records, std::size_t count, std::size_t stride, std::size_t first,
-  const CoordinateMapping& mapping, const float* xyz, const std::vector<EncodeSource>& sources);
+void encodeRecords(std::uint8_t* records,
+                   std::size_t count,
+                   std::size_t stride,
+                   std::size_t first,
+                   const CoordinateMapping& mapping,
+                   const float* xyz,
+                   const std::vector<EncodeSource>& sources);
 
 } // namespace trestle::las

@@ -57,8 +57,9 @@ int choosePointFormat(const PointCloud& cloud)
   const bool rgb = hasRgb(cloud);
   const bool nir = rgb && cloud.findColumn("nir");
   const auto previous = metadataNumber(cloud, "las.point_format");
-  const bool extended = nir || (previous && *previous >= 6) || cloud.findColumn("scanner_channel") ||
-    cloud.findColumn("scan_angle") || (!cloud.empty() && largestClass(cloud) > 31);
+  const bool extended = nir || (previous && *previous >= 6) ||
+                        cloud.findColumn("scanner_channel") || cloud.findColumn("scan_angle") ||
+                        (!cloud.empty() && largestClass(cloud) > 31);
   if (extended)
     return nir ? 8 : (rgb ? 7 : 6);
   if (gps)
@@ -116,13 +117,14 @@ Plan planRecords(const PointCloud& cloud)
   }
   std::size_t at = las::standardRecordLength(plan.format);
   std::set<std::string> extraNames;
-  auto addExtra = [&](const std::string& columnName, const void* data, ScalarType type) {
+  auto addExtra = [&](const std::string& columnName, const void* data, ScalarType type)
+  {
     las::ExtraBytesDescriptor e;
     e.dataType = las::extraBytesTypeCode(type);
     e.name = columnName.substr(0, 32);
     if (!extraNames.insert(e.name).second)
       throw Error("two columns share the name '" + e.name +
-        "' once cut to the 32 characters a LAS extra-bytes name can hold");
+                  "' once cut to the 32 characters a LAS extra-bytes name can hold");
     const std::string key = "las.extra_bytes." + columnName;
     if (auto s = metadataNumber(cloud, key + ".scale"))
     {
@@ -135,7 +137,7 @@ Plan planRecords(const PointCloud& cloud)
       e.offset[0] = *o;
     }
     las::RecordField f{ e.name, type, static_cast<std::uint16_t>(std::min<std::size_t>(at, 0xffff)),
-      false, 0, 0xff };
+                        false,  0,    0xff };
     plan.sources.push_back({ f, data, type, 1.0 });
     plan.extraBytes.push_back(std::move(e));
     at += scalarSize(type);
@@ -147,7 +149,7 @@ Plan planRecords(const PointCloud& cloud)
     addExtra(cloud.predictionOrigin().name, cloud.prediction(), ScalarType::UInt8);
   if (at > 0xffff)
     throw Error("the columns need " + std::to_string(at) +
-      " bytes per point, more than the 65535 a LAS point record can hold");
+                " bytes per point, more than the 65535 a LAS point record can hold");
   plan.recordLength = at;
   return plan;
 }
@@ -174,10 +176,11 @@ void chooseQuantisation(const PointCloud& cloud, const Bounds& b, las::Header& h
       continue;
     const double lo = std::round((b.min[k] - h.offset[k]) / h.scale[k]);
     const double hi = std::round((b.max[k] - h.offset[k]) / h.scale[k]);
-    if (lo < std::numeric_limits<std::int32_t>::min() || hi > std::numeric_limits<std::int32_t>::max())
+    if (lo < std::numeric_limits<std::int32_t>::min() ||
+        hi > std::numeric_limits<std::int32_t>::max())
       throw Error(axis + " coordinates from " + number(b.min[k]) + " to " + number(b.max[k]) +
-        " do not fit LAS's 32-bit integer coordinates with scale " + number(h.scale[k]) +
-        " and offset " + number(h.offset[k]) + " (too large a range for this scale)");
+                  " do not fit LAS's 32-bit integer coordinates with scale " + number(h.scale[k]) +
+                  " and offset " + number(h.offset[k]) + " (too large a range for this scale)");
     h.min[k] = h.offset[k] + lo * h.scale[k];
     h.max[k] = h.offset[k] + hi * h.scale[k];
   }
@@ -259,9 +262,11 @@ std::vector<las::Vlr> projectionVlrs(const PointCloud& cloud, int format)
     list.push_back(std::move(v));
   }
   if (format >= 6 && haveWkt)
-    list.erase(std::remove_if(list.begin(), list.end(),
-                 [](const las::Vlr& v) { return v.recordId >= 34735 && v.recordId <= 34737; }),
-      list.end());
+    list.erase(std::remove_if(list.begin(),
+                              list.end(),
+                              [](const las::Vlr& v)
+                              { return v.recordId >= 34735 && v.recordId <= 34737; }),
+               list.end());
   return list;
 }
 } // namespace
@@ -287,7 +292,8 @@ void writeLas(const PointCloud& cloud, const std::filesystem::path& file, Progre
   countReturns(cloud, h);
 
   std::vector<std::uint8_t> vlrs;
-  auto appendVlr = [&](const las::Vlr& v) {
+  auto appendVlr = [&](const las::Vlr& v)
+  {
     const std::vector<std::uint8_t> bytes = las::serializeVlr(v);
     vlrs.insert(vlrs.end(), bytes.begin(), bytes.end());
     ++h.vlrCount;
@@ -336,9 +342,10 @@ void writeLas(const PointCloud& cloud, const std::filesystem::path& file, Progre
     std::memset(buffer.data(), 0, count * stride);
     parallelForBlocks(
       count,
-      [&](std::size_t b, std::size_t e) {
-        las::encodeRecords(buffer.data() + b * stride, e - b, stride, first + b, mapping,
-          cloud.xyz(), plan.sources);
+      [&](std::size_t b, std::size_t e)
+      {
+        las::encodeRecords(
+          buffer.data() + b * stride, e - b, stride, first + b, mapping, cloud.xyz(), plan.sources);
       },
       1 << 14);
     writeAll(out.get(), buffer.data(), count * stride, file);

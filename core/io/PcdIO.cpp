@@ -7,14 +7,13 @@
 #include "core/util/Parallel.h"
 #include "core/util/Progress.h"
 
-#include <pcl/PCLPointCloud2.h>
-#include <pcl/console/print.h>
-#include <pcl/io/pcd_io.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/console/print.h>
+#include <pcl/io/pcd_io.h>
 #include <sstream>
 
 namespace trestle
@@ -98,7 +97,7 @@ std::uint8_t pclTypeOf(ScalarType type)
   return F::FLOAT64;
 }
 
-template <class T>
+template<class T>
 T loadAt(const std::uint8_t* p) noexcept
 {
   T v;
@@ -107,28 +106,39 @@ T loadAt(const std::uint8_t* p) noexcept
 }
 
 /// Copies one strided field of the blob into a column of the same type.
-void copyField(const std::uint8_t* data, std::size_t n, std::size_t step, std::size_t offset,
-  Column& column)
+void copyField(const std::uint8_t* data,
+               std::size_t n,
+               std::size_t step,
+               std::size_t offset,
+               Column& column)
 {
-  column.visit([&](auto* out) {
-    using T = std::remove_pointer_t<decltype(out)>;
-    parallelForBlocks(n, [&](std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i)
-        out[i] = loadAt<T>(data + i * step + offset);
+  column.visit(
+    [&](auto* out)
+    {
+      using T = std::remove_pointer_t<decltype(out)>;
+      parallelForBlocks(n,
+                        [&](std::size_t b, std::size_t e)
+                        {
+                          for (std::size_t i = b; i < e; ++i)
+                            out[i] = loadAt<T>(data + i * step + offset);
+                        });
     });
-  });
 }
 
 /// World coordinate of point i along one axis, whatever the field's type.
-double coordinate(const std::uint8_t* data, std::size_t step, const pcl::PCLPointField& f,
-  std::size_t i)
+double coordinate(const std::uint8_t* data,
+                  std::size_t step,
+                  const pcl::PCLPointField& f,
+                  std::size_t i)
 {
   const std::uint8_t* p = data + i * step + f.offset;
   return f.datatype == pcl::PCLPointField::FLOAT64 ? loadAt<double>(p) : loadAt<float>(p);
 }
 
-void readPositions(const pcl::PCLPointCloud2& blob, std::size_t n,
-  const std::array<const pcl::PCLPointField*, 3>& axes, PointCloud& cloud)
+void readPositions(const pcl::PCLPointCloud2& blob,
+                   std::size_t n,
+                   const std::array<const pcl::PCLPointField*, 3>& axes,
+                   PointCloud& cloud)
 {
   const std::uint8_t* data = blob.data.data();
   const std::size_t step = blob.point_step;
@@ -150,11 +160,14 @@ void readPositions(const pcl::PCLPointCloud2& blob, std::size_t n,
   }
   cloud.setOrigin(origin);
   float* xyz = cloud.xyz();
-  parallelForBlocks(n, [&](std::size_t b, std::size_t e) {
-    for (int k = 0; k < 3; ++k)
-      for (std::size_t i = b; i < e; ++i)
-        xyz[3 * i + k] = static_cast<float>(coordinate(data, step, *axes[k], i) - origin[k]);
-  });
+  parallelForBlocks(n,
+                    [&](std::size_t b, std::size_t e)
+                    {
+                      for (int k = 0; k < 3; ++k)
+                        for (std::size_t i = b; i < e; ++i)
+                          xyz[3 * i + k] =
+                            static_cast<float>(coordinate(data, step, *axes[k], i) - origin[k]);
+                    });
 }
 
 std::string uniqueName(const PointCloud& cloud, const std::string& base)
@@ -175,7 +188,8 @@ PointCloud readPcdChecked(const std::filesystem::path& file, Progress* progress)
 {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
-    throw FileError(file, std::filesystem::exists(file, ec) ? "is not a regular file" : "no such file");
+    throw FileError(file,
+                    std::filesystem::exists(file, ec) ? "is not a regular file" : "no such file");
   if (progress)
     progress->setStage("Reading PCD");
   pcl::PCLPointCloud2 blob;
@@ -186,11 +200,12 @@ PointCloud readPcdChecked(const std::filesystem::path& file, Progress* progress)
   pcl::PCDReader reader;
   {
     QuietPcl quiet;
-    if (reader.readHeader(file.string(), blob, sensorOrigin, sensorOrientation, version, dataType,
-          dataIndex) < 0)
+    if (reader.readHeader(
+          file.string(), blob, sensorOrigin, sensorOrientation, version, dataType, dataIndex) < 0)
       throw FileError(file, "is not a valid PCD file (its header could not be parsed)");
     if (reader.read(file.string(), blob, sensorOrigin, sensorOrientation, version) < 0)
-      throw FileError(file,
+      throw FileError(
+        file,
         "could not be read as PCD: its data is truncated, corrupt or does not match the header");
   }
   reportProgress(progress, 0.5);
@@ -204,7 +219,7 @@ PointCloud readPcdChecked(const std::filesystem::path& file, Progress* progress)
   for (const auto& f : blob.fields)
     for (int k = 0; k < 3; ++k)
       if (f.name == std::string(1, "xyz"[k]) && f.count == 1 &&
-        (f.datatype == pcl::PCLPointField::FLOAT32 || f.datatype == pcl::PCLPointField::FLOAT64))
+          (f.datatype == pcl::PCLPointField::FLOAT32 || f.datatype == pcl::PCLPointField::FLOAT64))
         axes[k] = &f;
   if (!axes[0] || !axes[1] || !axes[2])
     throw FileError(file, "has no float or double x, y, z fields");
@@ -220,8 +235,9 @@ PointCloud readPcdChecked(const std::filesystem::path& file, Progress* progress)
       continue;
     const auto type = scalarTypeOfPcl(f.datatype);
     if (!type)
-      throw FileError(file, "field '" + f.name + "' has an unknown type (" +
-        std::to_string(int(f.datatype)) + ")");
+      throw FileError(file,
+                      "field '" + f.name + "' has an unknown type (" +
+                        std::to_string(int(f.datatype)) + ")");
     const std::size_t size = scalarSize(*type);
     if (f.offset + size * std::max<std::uint32_t>(1, f.count) > step)
       throw FileError(file, "field '" + f.name + "' lies outside the point record");
@@ -232,18 +248,21 @@ PointCloud readPcdChecked(const std::filesystem::path& file, Progress* progress)
       std::uint8_t* channels[4] = { nullptr, nullptr, nullptr, nullptr };
       const char* names[4] = { "red", "green", "blue", "alpha" };
       for (int c = 0; c < (alpha ? 4 : 3); ++c)
-        channels[c] = cloud.addColumn(uniqueName(cloud, names[c]), ScalarType::UInt8).as<std::uint8_t>();
-      parallelForBlocks(n, [&](std::size_t b, std::size_t e) {
-        for (std::size_t i = b; i < e; ++i)
-        {
-          const auto v = loadAt<std::uint32_t>(data + i * step + f.offset);
-          channels[0][i] = static_cast<std::uint8_t>(v >> 16);
-          channels[1][i] = static_cast<std::uint8_t>(v >> 8);
-          channels[2][i] = static_cast<std::uint8_t>(v);
-          if (channels[3])
-            channels[3][i] = static_cast<std::uint8_t>(v >> 24);
-        }
-      });
+        channels[c] =
+          cloud.addColumn(uniqueName(cloud, names[c]), ScalarType::UInt8).as<std::uint8_t>();
+      parallelForBlocks(n,
+                        [&](std::size_t b, std::size_t e)
+                        {
+                          for (std::size_t i = b; i < e; ++i)
+                          {
+                            const auto v = loadAt<std::uint32_t>(data + i * step + f.offset);
+                            channels[0][i] = static_cast<std::uint8_t>(v >> 16);
+                            channels[1][i] = static_cast<std::uint8_t>(v >> 8);
+                            channels[2][i] = static_cast<std::uint8_t>(v);
+                            if (channels[3])
+                              channels[3][i] = static_cast<std::uint8_t>(v >> 24);
+                          }
+                        });
       continue;
     }
     const std::uint32_t count = std::max<std::uint32_t>(1, f.count);
@@ -302,14 +321,20 @@ void addField(pcl::PCLPointCloud2& blob, const std::string& name, ScalarType typ
 }
 
 /// Writes a uint8 class column back under the name and type it was read with.
-void addClassField(pcl::PCLPointCloud2& blob, std::vector<OutField>& extra, const FieldOrigin& origin,
-  const std::uint8_t* classes, std::vector<Column>& converted, std::size_t n)
+void addClassField(pcl::PCLPointCloud2& blob,
+                   std::vector<OutField>& extra,
+                   const FieldOrigin& origin,
+                   const std::uint8_t* classes,
+                   std::vector<Column>& converted,
+                   std::size_t n)
 {
   Column c(pcdFieldName(origin.name), origin.type, n);
-  c.visit([&](auto* out) {
-    for (std::size_t i = 0; i < n; ++i)
-      out[i] = static_cast<std::remove_pointer_t<decltype(out)>>(classes[i]);
-  });
+  c.visit(
+    [&](auto* out)
+    {
+      for (std::size_t i = 0; i < n; ++i)
+        out[i] = static_cast<std::remove_pointer_t<decltype(out)>>(classes[i]);
+    });
   converted.push_back(std::move(c));
   addField(blob, converted.back().name(), origin.type);
   extra.push_back({ converted.back().name(), origin.type, nullptr });
@@ -350,8 +375,10 @@ PointCloud readPcd(const std::filesystem::path& file, Progress* progress)
   }
 }
 
-void writePcd(const PointCloud& cloud, const std::filesystem::path& file, PcdEncoding encoding,
-  Progress* progress)
+void writePcd(const PointCloud& cloud,
+              const std::filesystem::path& file,
+              PcdEncoding encoding,
+              Progress* progress)
 {
   const std::size_t n = cloud.size();
   if (n > 0xffffffffu)
@@ -378,23 +405,22 @@ void writePcd(const PointCloud& cloud, const std::filesystem::path& file, PcdEnc
   const Column* blue = cloud.findColumn("blue");
   const Column* alpha = cloud.findColumn("alpha");
   const bool packRgb = red && green && blue && red->type() == ScalarType::UInt8 &&
-    green->type() == ScalarType::UInt8 && blue->type() == ScalarType::UInt8;
+                       green->type() == ScalarType::UInt8 && blue->type() == ScalarType::UInt8;
   const bool packAlpha = packRgb && alpha && alpha->type() == ScalarType::UInt8;
   std::size_t rgbOffset = 0;
   if (packRgb)
   {
     rgbOffset = blob.point_step;
-    addField(blob, packAlpha ? "rgba" : "rgb",
-      packAlpha ? ScalarType::UInt32 : ScalarType::Float32);
+    addField(
+      blob, packAlpha ? "rgba" : "rgb", packAlpha ? ScalarType::UInt32 : ScalarType::Float32);
   }
 
   std::vector<OutField> fields;
   std::vector<Column> converted;
   converted.reserve(2);
   std::vector<std::string> taken{ "x", "y", "z", "rgb", "rgba" };
-  auto isTaken = [&](const std::string& name) {
-    return std::find(taken.begin(), taken.end(), name) != taken.end();
-  };
+  auto isTaken = [&](const std::string& name)
+  { return std::find(taken.begin(), taken.end(), name) != taken.end(); };
   for (const Column& c : cloud.columns())
   {
     if (packRgb && (&c == red || &c == green || &c == blue || (packAlpha && &c == alpha)))
@@ -419,30 +445,33 @@ void writePcd(const PointCloud& cloud, const std::filesystem::path& file, PcdEnc
   std::uint8_t* out = blob.data.data();
   const std::size_t step = blob.point_step;
   const float* xyz = cloud.xyz();
-  parallelForBlocks(n, [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i)
-    {
-      std::uint8_t* r = out + i * step;
-      for (int k = 0; k < 3; ++k)
-      {
-        if (doubles)
-        {
-          const double v = origin[k] + static_cast<double>(xyz[3 * i + k]);
-          std::memcpy(r + 8 * k, &v, 8);
-        }
-        else
-          std::memcpy(r + 4 * k, &xyz[3 * i + k], 4);
-      }
-      if (packRgb)
-      {
-        std::uint32_t v = std::uint32_t(red->as<std::uint8_t>()[i]) << 16 |
-          std::uint32_t(green->as<std::uint8_t>()[i]) << 8 | blue->as<std::uint8_t>()[i];
-        if (packAlpha)
-          v |= std::uint32_t(alpha->as<std::uint8_t>()[i]) << 24;
-        std::memcpy(r + rgbOffset, &v, 4);
-      }
-    }
-  });
+  parallelForBlocks(n,
+                    [&](std::size_t b, std::size_t e)
+                    {
+                      for (std::size_t i = b; i < e; ++i)
+                      {
+                        std::uint8_t* r = out + i * step;
+                        for (int k = 0; k < 3; ++k)
+                        {
+                          if (doubles)
+                          {
+                            const double v = origin[k] + static_cast<double>(xyz[3 * i + k]);
+                            std::memcpy(r + 8 * k, &v, 8);
+                          }
+                          else
+                            std::memcpy(r + 4 * k, &xyz[3 * i + k], 4);
+                        }
+                        if (packRgb)
+                        {
+                          std::uint32_t v = std::uint32_t(red->as<std::uint8_t>()[i]) << 16 |
+                                            std::uint32_t(green->as<std::uint8_t>()[i]) << 8 |
+                                            blue->as<std::uint8_t>()[i];
+                          if (packAlpha)
+                            v |= std::uint32_t(alpha->as<std::uint8_t>()[i]) << 24;
+                          std::memcpy(r + rgbOffset, &v, 4);
+                        }
+                      }
+                    });
   // Fields after x, y, z (and the packed colour) in the order they were added.
   std::size_t fieldIndex = 3 + (packRgb ? 1 : 0);
   for (const OutField& f : fields)
@@ -450,10 +479,12 @@ void writePcd(const PointCloud& cloud, const std::filesystem::path& file, PcdEnc
     const std::size_t offset = blob.fields[fieldIndex++].offset;
     const std::size_t size = scalarSize(f.type);
     const auto* src = static_cast<const std::uint8_t*>(f.data);
-    parallelForBlocks(n, [&](std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i)
-        std::memcpy(out + i * step + offset, src + i * size, size);
-    });
+    parallelForBlocks(n,
+                      [&](std::size_t b, std::size_t e)
+                      {
+                        for (std::size_t i = b; i < e; ++i)
+                          std::memcpy(out + i * step + offset, src + i * size, size);
+                      });
   }
   reportProgress(progress, 0.5);
 

@@ -1,6 +1,5 @@
 // Damaged and hostile LAS files: each gives one FileError naming the file and the problem.
 #include "LasTestUtil.h"
-
 #include "core/io/CloudIO.h"
 #include "core/io/LasIO.h"
 #include "core/util/Error.h"
@@ -166,6 +165,31 @@ TEST_F(LasBadInput, UndeclaredTrailingBytesAreKeptAsColumns)
   ASSERT_NE(cloud.findColumn("extra_1"), nullptr);
   EXPECT_EQ(cloud.findColumn("extra_0")->get(0), 0xab);
   EXPECT_EQ(cloud.findColumn("extra_1")->get(0), 0xcd);
+}
+
+TEST_F(LasBadInput, WaveformFormatExposesThePacketFields)
+{
+  auto bytes = good_;
+  bytes[104] = 4; // format 1 + a 29-byte wave packet
+  test::storeLe<std::uint16_t>(bytes, 105, 57);
+  test::storeLe<std::uint32_t>(bytes, 107, 40);                   // 40 * 57 bytes fit in the file
+  test::storeLe<std::uint64_t>(bytes, 227 + 29, 123456789012ull); // point 0's packet offset
+  test::writeBytes(dir_ / "wave.las", bytes);
+  const PointCloud cloud = readCloud(dir_ / "wave.las");
+  ASSERT_EQ(cloud.size(), 40u);
+  EXPECT_EQ(cloud.metadata().at("las.point_format"), "4");
+  const Column* offset = cloud.findColumn("wave_packet_offset");
+  ASSERT_NE(offset, nullptr);
+  EXPECT_EQ(offset->type(), ScalarType::UInt64);
+  EXPECT_EQ(offset->as<std::uint64_t>()[0], 123456789012ull);
+  for (const char* name : { "wave_packet_descriptor_index",
+                            "wave_packet_size",
+                            "wave_return_point",
+                            "wave_dx",
+                            "wave_dy",
+                            "wave_dz",
+                            "gps_time" })
+    EXPECT_NE(cloud.findColumn(name), nullptr) << name;
 }
 
 TEST_F(LasBadInput, ZeroScaleIsReported)

@@ -1,14 +1,13 @@
-// The LAS reader on real files from PDAL's test data (../shared/data/real/pdal) and the LAZ refusal.
+// The LAS reader on real files from PDAL's test data (../shared/data/real/pdal) and the LAZ
+// refusal.
 #include "LasTestUtil.h"
-
 #include "core/io/CloudFormat.h"
 #include "core/io/CloudIO.h"
 #include "core/io/LasIO.h"
 #include "core/util/Error.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
+#include <gtest/gtest.h>
 #include <set>
 #include <tuple>
 
@@ -60,8 +59,16 @@ TEST(LasRealData, AutzenHasTheStandardFieldsAndClassesAsLabels)
 {
   REQUIRE_SHARED("pdal/autzen_trim.las");
   const PointCloud cloud = readCloud(kShared / "pdal/autzen_trim.las");
-  for (const char* name : { "intensity", "return_number", "number_of_returns", "gps_time", "red",
-         "green", "blue", "point_source_id", "scan_angle_rank", "classification_flags" })
+  for (const char* name : { "intensity",
+                            "return_number",
+                            "number_of_returns",
+                            "gps_time",
+                            "red",
+                            "green",
+                            "blue",
+                            "point_source_id",
+                            "scan_angle_rank",
+                            "classification_flags" })
     EXPECT_NE(cloud.findColumn(name), nullptr) << name;
   EXPECT_EQ(cloud.findColumn("gps_time")->type(), ScalarType::Float64);
   EXPECT_EQ(cloud.findColumn("intensity")->type(), ScalarType::UInt16);
@@ -83,9 +90,12 @@ TEST(LasRealData, ExtraBytesBecomeNamedTypedColumns)
     ScalarType type;
   };
   for (const auto& e : { Expect{ "Colors_0", ScalarType::UInt16 },
-         Expect{ "Colors_2", ScalarType::UInt16 }, Expect{ "Flags_0", ScalarType::Int8 },
-         Expect{ "Flags_1", ScalarType::Int8 }, Expect{ "Intensity", ScalarType::UInt32 },
-         Expect{ "Time", ScalarType::UInt64 }, Expect{ "Reserved_6", ScalarType::UInt8 } })
+                         Expect{ "Colors_2", ScalarType::UInt16 },
+                         Expect{ "Flags_0", ScalarType::Int8 },
+                         Expect{ "Flags_1", ScalarType::Int8 },
+                         Expect{ "Intensity", ScalarType::UInt32 },
+                         Expect{ "Time", ScalarType::UInt64 },
+                         Expect{ "Reserved_6", ScalarType::UInt8 } })
   {
     const Column* c = cloud.findColumn(e.name);
     ASSERT_NE(c, nullptr) << e.name;
@@ -127,8 +137,11 @@ TEST(LasRealData, CoordinateSystemRecordsSurviveLasToLas)
   ASSERT_TRUE(m.count("las.vlr.LASF_Projection.2112"));  // WKT
   writeCloud(a, dir / "copy.las");
   const PointCloud b = readCloud(dir / "copy.las");
-  for (const char* key : { "las.vlr.LASF_Projection.34735", "las.vlr.LASF_Projection.34736",
-         "las.vlr.LASF_Projection.34737", "las.vlr.LASF_Projection.2112", "las.wkt" })
+  for (const char* key : { "las.vlr.LASF_Projection.34735",
+                           "las.vlr.LASF_Projection.34736",
+                           "las.vlr.LASF_Projection.34737",
+                           "las.vlr.LASF_Projection.2112",
+                           "las.wkt" })
   {
     ASSERT_TRUE(b.metadata().count(key)) << key;
     EXPECT_EQ(b.metadata().at(key), m.at(key)) << key;

@@ -1,14 +1,12 @@
 // LAS writer -> reader round trips: every point format the writer produces, extra bytes, labels,
 // coordinates to the millimetre, and the writer's refusals.
 #include "LasTestUtil.h"
-
 #include "core/io/CloudIO.h"
 #include "core/io/LasIO.h"
 #include "core/util/Error.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <map>
 #include <random>
 
@@ -30,30 +28,36 @@ std::vector<StandardColumn> standardColumns(int format)
   if (format <= 5)
   {
     c.insert(c.end(),
-      { { "return_number", ScalarType::UInt8, 7 }, { "number_of_returns", ScalarType::UInt8, 7 },
-        { "scan_direction_flag", ScalarType::UInt8, 1 },
-        { "edge_of_flight_line", ScalarType::UInt8, 1 },
-        { "classification_flags", ScalarType::UInt8, 7 },
-        { "scan_angle_rank", ScalarType::Int8, 90 }, { "user_data", ScalarType::UInt8, 255 },
-        { "point_source_id", ScalarType::UInt16, 65535 } });
+             { { "return_number", ScalarType::UInt8, 7 },
+               { "number_of_returns", ScalarType::UInt8, 7 },
+               { "scan_direction_flag", ScalarType::UInt8, 1 },
+               { "edge_of_flight_line", ScalarType::UInt8, 1 },
+               { "classification_flags", ScalarType::UInt8, 7 },
+               { "scan_angle_rank", ScalarType::Int8, 90 },
+               { "user_data", ScalarType::UInt8, 255 },
+               { "point_source_id", ScalarType::UInt16, 65535 } });
     if (format == 1 || format == 3)
       c.push_back({ "gps_time", ScalarType::Float64, 1e6 });
   }
   else
   {
     c.insert(c.end(),
-      { { "return_number", ScalarType::UInt8, 15 }, { "number_of_returns", ScalarType::UInt8, 15 },
-        { "classification_flags", ScalarType::UInt8, 15 },
-        { "scanner_channel", ScalarType::UInt8, 3 },
-        { "scan_direction_flag", ScalarType::UInt8, 1 },
-        { "edge_of_flight_line", ScalarType::UInt8, 1 }, { "user_data", ScalarType::UInt8, 255 },
-        { "scan_angle", ScalarType::Int16, 30000 }, { "point_source_id", ScalarType::UInt16, 65535 },
-        { "gps_time", ScalarType::Float64, 1e6 } });
+             { { "return_number", ScalarType::UInt8, 15 },
+               { "number_of_returns", ScalarType::UInt8, 15 },
+               { "classification_flags", ScalarType::UInt8, 15 },
+               { "scanner_channel", ScalarType::UInt8, 3 },
+               { "scan_direction_flag", ScalarType::UInt8, 1 },
+               { "edge_of_flight_line", ScalarType::UInt8, 1 },
+               { "user_data", ScalarType::UInt8, 255 },
+               { "scan_angle", ScalarType::Int16, 30000 },
+               { "point_source_id", ScalarType::UInt16, 65535 },
+               { "gps_time", ScalarType::Float64, 1e6 } });
   }
   if (format == 2 || format == 3 || format == 7 || format == 8)
     c.insert(c.end(),
-      { { "red", ScalarType::UInt16, 65535 }, { "green", ScalarType::UInt16, 65535 },
-        { "blue", ScalarType::UInt16, 65535 } });
+             { { "red", ScalarType::UInt16, 65535 },
+               { "green", ScalarType::UInt16, 65535 },
+               { "blue", ScalarType::UInt16, 65535 } });
   if (format == 8)
     c.push_back({ "nir", ScalarType::UInt16, 65535 });
   return c;
@@ -62,7 +66,7 @@ std::vector<StandardColumn> standardColumns(int format)
 void fillRandom(Column& column, double max, std::mt19937& rng)
 {
   const bool isSigned = column.type() == ScalarType::Int8 || column.type() == ScalarType::Int16 ||
-    column.type() == ScalarType::Int32 || isFloating(column.type());
+                        column.type() == ScalarType::Int32 || isFloating(column.type());
   std::uniform_real_distribution<double> u(isSigned ? -max : 0.0, max);
   for (std::size_t i = 0; i < column.size(); ++i)
     column.set(i, isFloating(column.type()) ? u(rng) : std::round(u(rng)));
@@ -126,8 +130,11 @@ TEST_P(LasFormatRoundTrip, KeepsEveryColumnLabelsAndCoordinates)
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(PointFormats, LasFormatRoundTrip, ::testing::Values(0, 1, 2, 3, 6, 7, 8),
-  [](const ::testing::TestParamInfo<int>& p) { return "Format" + std::to_string(p.param); });
+INSTANTIATE_TEST_SUITE_P(PointFormats,
+                         LasFormatRoundTrip,
+                         ::testing::Values(0, 1, 2, 3, 6, 7, 8),
+                         [](const ::testing::TestParamInfo<int>& p)
+                         { return "Format" + std::to_string(p.param); });
 
 TEST(LasRoundTrip, GeoreferencedPointSurvivesToTheMillimetre)
 {

@@ -25,7 +25,7 @@ public:
   {
     static std::atomic<int> counter{ 0 };
     path_ = std::filesystem::temp_directory_path() /
-      ("trestle-io-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+            ("trestle-io-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
     std::filesystem::create_directories(path_);
   }
   ~TempDir()
@@ -50,10 +50,11 @@ inline std::vector<std::uint8_t> readBytes(const std::filesystem::path& file)
 inline void writeBytes(const std::filesystem::path& file, const std::vector<std::uint8_t>& bytes)
 {
   std::ofstream out(file, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
 }
 
-template <class T>
+template<class T>
 T loadLe(const std::vector<std::uint8_t>& b, std::size_t at)
 {
   T v;
@@ -61,7 +62,7 @@ T loadLe(const std::vector<std::uint8_t>& b, std::size_t at)
   return v;
 }
 
-template <class T>
+template<class T>
 void storeLe(std::vector<std::uint8_t>& b, std::size_t at, T v)
 {
   std::memcpy(b.data() + at, &v, sizeof v);
@@ -79,8 +80,8 @@ inline std::vector<std::array<double, 3>> rawLasWorld(const std::filesystem::pat
   std::vector<std::array<double, 3>> out(count);
   for (std::uint64_t i = 0; i < count; ++i)
     for (int k = 0; k < 3; ++k)
-      out[i][k] = loadLe<std::int32_t>(b, offset + i * length + 4 * k) *
-          loadLe<double>(b, 131 + 8 * k) +
+      out[i][k] =
+        loadLe<std::int32_t>(b, offset + i * length + 4 * k) * loadLe<double>(b, 131 + 8 * k) +
         loadLe<double>(b, 155 + 8 * k);
   return out;
 }

@@ -1,12 +1,10 @@
 // Damaged PCD files: each gives one FileError naming the file and the problem.
 #include "LasTestUtil.h"
-
 #include "core/io/CloudIO.h"
 #include "core/util/Error.h"
 
-#include <gtest/gtest.h>
-
 #include <fstream>
+#include <gtest/gtest.h>
 
 namespace trestle
 {

@@ -1,16 +1,13 @@
 // PCD round trips through PCL in all three encodings, and clouds written by PCL itself.
 #include "LasTestUtil.h"
-
 #include "core/io/CloudIO.h"
 #include "core/io/PcdIO.h"
 #include "core/util/Error.h"
 
+#include <fstream>
+#include <gtest/gtest.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
-
-#include <gtest/gtest.h>
-
-#include <fstream>
 
 namespace trestle
 {
@@ -86,9 +83,12 @@ std::string encodingTestName(const ::testing::TestParamInfo<PcdEncoding>& info)
   return kNames[static_cast<int>(info.param)];
 }
 
-INSTANTIATE_TEST_SUITE_P(Encodings, PcdEncodingRoundTrip,
-  ::testing::Values(PcdEncoding::Binary, PcdEncoding::BinaryCompressed, PcdEncoding::Ascii),
-  encodingTestName);
+INSTANTIATE_TEST_SUITE_P(Encodings,
+                         PcdEncodingRoundTrip,
+                         ::testing::Values(PcdEncoding::Binary,
+                                           PcdEncoding::BinaryCompressed,
+                                           PcdEncoding::Ascii),
+                         encodingTestName);
 
 class PcdMillimetre : public ::testing::TestWithParam<PcdEncoding>
 {
@@ -116,9 +116,12 @@ TEST_P(PcdMillimetre, GeoreferencedPointSurvives)
     EXPECT_NEAR(p[k], want[k], 0.001) << k;
 }
 
-INSTANTIATE_TEST_SUITE_P(Encodings, PcdMillimetre,
-  ::testing::Values(PcdEncoding::Binary, PcdEncoding::BinaryCompressed, PcdEncoding::Ascii),
-  encodingTestName);
+INSTANTIATE_TEST_SUITE_P(Encodings,
+                         PcdMillimetre,
+                         ::testing::Values(PcdEncoding::Binary,
+                                           PcdEncoding::BinaryCompressed,
+                                           PcdEncoding::Ascii),
+                         encodingTestName);
 
 TEST(PcdRead, PclPointXYZRGBPackedColourBecomesChannels)
 {
