@@ -98,7 +98,12 @@ public:
           "; they must be the same cloud in the same point order");
       const std::string field = pred.hasPrediction() ? pred.predictionOrigin().name
                                                      : pred.labelOrigin().name;
-      report.addCloud(std::filesystem::path(truth_[i]).stem().string(), truth_[i],
+      // Name clouds by the truth file; a truth file evaluated twice gets its pair number.
+      std::string name = std::filesystem::path(truth_[i]).stem().string();
+      for (const CloudEvaluation& done : report.clouds())
+        if (done.name == name)
+          name += " #" + std::to_string(i + 1);
+      report.addCloud(name, truth_[i],
         pred_[i] + " (" + field + ")", truth.labels(), truth.size(), predicted, pred.size());
       printMetrics(report.clouds().back().name, report.clouds().back().metrics);
     }

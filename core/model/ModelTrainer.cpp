@@ -1,0 +1,180 @@
+#include "core/model/ModelTrainer.h"
+
+#include "core/model/detail/ModelImpl.h"
+#include "core/model/detail/SegmentOps.h"
+#include "core/partition/Partition.h"
+#include "core/util/Error.h"
+#include "core/util/Progress.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace trestle
+{
+
+struct ModelTrainer::State
+{
+  SuperpointTransformer& model;
+  TrainingOptions options;
+  std::unique_ptr<torch::optim::AdamW> optimizer;
+  int epochsDone = 0;
+  std::mt19937_64 rng;
+
+  State(SuperpointTransformer& m, const TrainingOptions& o)
+    : model(m)
+    , options(o)
+    , rng(o.seed)
+  {
+  }
+};
+
+namespace
+{
+
+/// Up to `cap` random voxels of every level-1 superpoint, grouped by superpoint.
+void sampleVoxels(const SceneFeatures& scene, int cap, std::mt19937_64& rng,
+  std::vector<std::uint32_t>& voxels, std::vector<std::int64_t>& offsets)
+{
+  voxels.clear();
+  offsets.assign(1, 0);
+  std::vector<std::uint32_t> pool;
+  for (std::uint32_t s = 0; s < scene.level1.count; ++s)
+  {
+    const auto begin = scene.voxelOrder.begin() + scene.voxelOffsets[s];
+    const auto end = scene.voxelOrder.begin() + scene.voxelOffsets[s + 1];
+    const std::size_t n = static_cast<std::size_t>(end - begin);
+    if (cap <= 0 || n <= static_cast<std::size_t>(cap))
+      voxels.insert(voxels.end(), begin, end);
+    else
+    {
+      pool.assign(begin, end);
+      // Partial Fisher-Yates with our own draws: std::shuffle's use of the engine is not
+      // specified, which would make runs differ between standard libraries.
+      for (int i = 0; i < cap; ++i)
+      {
+        const std::size_t j = i + static_cast<std::size_t>(rng() % (n - i));
+        std::swap(pool[i], pool[j]);
+      }
+      voxels.insert(voxels.end(), pool.begin(), pool.begin() + cap);
+    }
+    offsets.push_back(static_cast<std::int64_t>(voxels.size()));
+  }
+}
+
+} // namespace
+
+ModelTrainer::ModelTrainer(SuperpointTransformer& model, const TrainingOptions& options)
+  : state_(std::make_unique<State>(model, options))
+{
+  auto& network = model.impl().network;
+  state_->optimizer = std::make_unique<torch::optim::AdamW>(network->parameters(),
+    torch::optim::AdamWOptions(options.learningRate).weight_decay(options.weightDecay));
+}
+
+ModelTrainer::~ModelTrainer() = default;
+
+int ModelTrainer::epochsDone() const noexcept { return state_->epochsDone; }
+void ModelTrainer::setEpochsDone(int epochs) noexcept { state_->epochsDone = epochs; }
+
+EpochStats ModelTrainer::trainEpoch(const std::vector<const Partition*>& clouds,
+  Progress* progress)
+{
+  State& st = *state_;
+  const TrainingOptions& o = st.options;
+  SuperpointTransformer::Impl& impl = st.model.impl();
+  model::SptNetworkImpl& network = *impl.network;
+  const int classCount = static_cast<int>(impl.schema.size());
+  const torch::Device device = impl.device;
+
+  EpochStats stats;
+  stats.epoch = ++st.epochsDone;
+  const double t = std::min(1.0, static_cast<double>(stats.epoch - 1) / std::max(1, o.epochs - 1));
+  stats.learningRate = o.finalLearningRate +
+    0.5 * (o.learningRate - o.finalLearningRate) * (1.0 + std::cos(3.141592653589793 * t));
+  for (auto& group : st.optimizer->param_groups())
+    static_cast<torch::optim::AdamWOptions&>(group.options()).lr(stats.learningRate);
+
+  // Visit clouds in a seeded random order.
+  std::vector<std::size_t> order(clouds.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    order[i] = i;
+  for (std::size_t i = order.size(); i > 1; --i)
+    std::swap(order[i - 1], order[st.rng() % i]);
+
+  network.train();
+  double correct = 0, labelled = 0;
+  std::vector<std::uint32_t> voxels;
+  std::vector<std::int64_t> offsets;
+  std::vector<float> rows;
+  for (std::size_t step = 0; step < order.size(); ++step)
+  {
+    const Partition& partition = *clouds[order[step]];
+    Augmentation aug;
+    if (o.augment)
+    {
+      std::uniform_real_distribution<double> unit(0.0, 1.0);
+      aug.rotation = 2.0 * 3.141592653589793 * unit(st.rng);
+      aug.scale = 1.0 + o.maxScaleChange * (2.0 * unit(st.rng) - 1.0);
+      aug.jitter = o.jitter;
+      aug.seed = st.rng();
+    }
+    const SceneFeatures scene =
+      assembleScene(partition, classCount, impl.config.elevationScale, aug);
+    if (scene.level1.labelHistogram.empty())
+      throw Error("training needs labelled clouds; a partition has no label histograms");
+    sampleVoxels(scene, o.maxVoxelsPerSuperpoint, st.rng, voxels, offsets);
+    rows.resize(voxels.size() * kVoxelInputCount);
+    assembleVoxelInputs(partition, scene, voxels.data(), voxels.size(), rows.data());
+    const torch::Tensor inputs = torch::from_blob(rows.data(),
+      { static_cast<std::int64_t>(voxels.size()), kVoxelInputCount }, torch::kFloat32)
+                                   .to(device);
+    const model::SceneTensors tensors = model::toTensors(scene, device);
+    const torch::Tensor pooled = model::segmentMax(network.pointStage(inputs), offsets);
+    const model::NetworkOutput out = network.forward(pooled, tensors);
+
+    // Eq. 4. Sizes count labelled raw points only; |C| is the cloud's labelled point count.
+    const torch::Tensor hist1 = torch::from_blob(const_cast<float*>(scene.level1.labelHistogram.data()),
+      { static_cast<std::int64_t>(scene.level1.count), classCount }, torch::kFloat32)
+                                  .to(device);
+    const torch::Tensor hist2 = torch::from_blob(const_cast<float*>(scene.level2.labelHistogram.data()),
+      { static_cast<std::int64_t>(scene.level2.count), classCount }, torch::kFloat32)
+                                  .to(device);
+    const torch::Tensor size1 = hist1.sum(1);
+    const torch::Tensor size2 = hist2.sum(1);
+    const double total = size1.sum().item<double>();
+    if (total <= 0)
+      continue; // a cloud without a single labelled point teaches nothing
+    const torch::Tensor majority = hist1.argmax(1);
+    const torch::Tensor logp1 = torch::log_softmax(out.level1Logits, 1);
+    const torch::Tensor ce1 = -logp1.gather(1, majority.unsqueeze(1)).squeeze(1);
+    const torch::Tensor loss1 = (size1 * ce1).sum() / total;
+    const torch::Tensor distribution = hist2 / size2.clamp_min(1.0).unsqueeze(1);
+    const torch::Tensor ce2 = -(distribution * torch::log_softmax(out.level2Logits, 1)).sum(1);
+    const torch::Tensor loss2 = (size2 * ce2).sum() / total;
+    const torch::Tensor loss = loss1 + o.mu * loss2;
+
+    st.optimizer->zero_grad();
+    loss.backward();
+    st.optimizer->step();
+
+    stats.loss += loss.item<double>();
+    stats.level1Loss += loss1.item<double>();
+    stats.level2Loss += loss2.item<double>();
+    {
+      torch::NoGradGuard noGrad;
+      const torch::Tensor hit = out.level1Logits.argmax(1).eq(majority).to(torch::kFloat32);
+      correct += (hit * hist1.gather(1, majority.unsqueeze(1)).squeeze(1)).sum().item<double>();
+      labelled += total;
+    }
+    reportProgress(progress, static_cast<double>(step + 1) / static_cast<double>(order.size()));
+  }
+  const double n = std::max<std::size_t>(1, order.size());
+  stats.loss /= n;
+  stats.level1Loss /= n;
+  stats.level2Loss /= n;
+  stats.level1Accuracy = labelled > 0 ? correct / labelled : 0.0;
+  return stats;
+}
+
+} // namespace trestle

@@ -1,0 +1,61 @@
+#pragma once
+// Trains a SuperpointTransformer on partitioned, labelled clouds: the loss of Eq. 4 (level-1
+// cross-entropy on each superpoint's majority label weighted by its size, plus mu times the
+// level-2 cross-entropy against each superpoint's label distribution), AdamW with a cosine
+// learning-rate schedule, rotation about z, scaling and jitter, one cloud per step (batch 1, as
+// in the paper). Deterministic on the CPU: the same seed trains the same weights.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace trestle
+{
+
+struct Partition;
+class Progress;
+class SuperpointTransformer;
+
+struct TrainingOptions
+{
+  int epochs = 200; ///< length of the cosine schedule
+  double learningRate = 3e-3;
+  double finalLearningRate = 3e-5;
+  double weightDecay = 1e-4;
+  double mu = 0.5; ///< weight of the level-2 term of Eq. 4
+  bool augment = true;
+  double maxScaleChange = 0.1; ///< scale drawn from [1 - x, 1 + x]
+  double jitter = 0.01; ///< std-dev of noise on voxel inputs
+  int maxVoxelsPerSuperpoint = 32; ///< point-stage sampling per level-1 superpoint
+  std::uint64_t seed = 0;
+};
+
+struct EpochStats
+{
+  int epoch = 0; ///< 1-based
+  double loss = 0; ///< mean over the epoch's clouds
+  double level1Loss = 0;
+  double level2Loss = 0;
+  double learningRate = 0;
+  double level1Accuracy = 0; ///< share of labelled points whose superpoint got its majority label
+};
+
+class ModelTrainer
+{
+public:
+  ModelTrainer(SuperpointTransformer& model, const TrainingOptions& options);
+  ~ModelTrainer();
+
+  /// One pass over the clouds (each must be partitioned with labels). Throws Error when one has
+  /// no labels or another class count.
+  EpochStats trainEpoch(const std::vector<const Partition*>& clouds, Progress* progress = nullptr);
+  int epochsDone() const noexcept;
+  /// Continues a schedule (resume): the next epoch is `epochs + 1`.
+  void setEpochsDone(int epochs) noexcept;
+
+private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+} // namespace trestle

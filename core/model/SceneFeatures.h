@@ -1,0 +1,82 @@
+#pragma once
+// Feature assembly: turns a Partition (core/partition/Partition.h) into the inputs of the
+// Superpoint Transformer — per-voxel point-MLP rows, handcrafted superpoint rows at levels 1 and
+// 2, directed superpoint-graph edges with adjacency features, and label histograms for Eq. 4.
+// Plain arrays, no LibTorch.
+//
+// Positions are made scale-free the way the reference SPT does: a voxel's offset from its level-1
+// centroid is divided by that superpoint's radius, a level-1 centroid's offset from its level-2
+// parent by the parent's radius, a level-2 centroid's offset from the cloud centroid by the cloud
+// radius; sizes and radii enter as logarithms. Edges carry the unit direction between centroids,
+// log(1 + distance), the log size ratio and |cos| of the normal angle; every superpoint also
+// attends to itself (a self edge, flagged), so isolated superpoints are well defined.
+
+#include "core/model/ModelConfig.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace trestle
+{
+
+struct Partition;
+
+/// Geometric augmentation applied while assembling (training only).
+struct Augmentation
+{
+  double rotation = 0; ///< radians about z
+  double scale = 1; ///< multiplies metric quantities (elevation, radii, distances)
+  double jitter = 0; ///< std-dev of Gaussian noise added to voxel inputs
+  std::uint64_t seed = 0; ///< seeds the jitter (a hash of seed and voxel id: order independent)
+};
+
+struct LevelInputs
+{
+  std::uint32_t count = 0;
+  std::vector<float> features; ///< count * kSuperpointInputCount
+  std::vector<float> centroid; ///< count * 3, local cloud coordinates
+  std::vector<float> radius; ///< count, metres (at least half a voxel)
+  std::vector<float> logSize; ///< count, log(1 + raw points)
+  /// Directed edges (both directions of each undirected graph edge, plus a self edge per
+  /// superpoint), sorted by source; edgeOffsets[s]..edgeOffsets[s+1] are the edges of s.
+  std::vector<std::int64_t> edgeSource;
+  std::vector<std::int64_t> edgeTarget;
+  std::vector<std::int64_t> edgeOffsets;
+  std::vector<float> edgeFeatures; ///< edgeCount * kEdgeInputCount
+  /// Labelled raw points per class, count * classCount (empty when the cloud has no labels).
+  std::vector<float> labelHistogram;
+  std::size_t edgeCount() const noexcept { return edgeSource.size(); }
+};
+
+struct SceneFeatures
+{
+  int classCount = 0;
+  double elevationScale = 10.0;
+  Augmentation augmentation;
+  LevelInputs level1;
+  LevelInputs level2;
+  std::vector<std::int64_t> level1Parent; ///< level-1 superpoint -> level-2 superpoint
+  /// Level-1 superpoints grouped by level-2 parent: level1ByParent[level2Offsets[p] ..
+  /// level2Offsets[p+1]) are the children of p.
+  std::vector<std::int64_t> level1ByParent;
+  std::vector<std::int64_t> level2Offsets;
+  /// Voxels grouped by level-1 superpoint, the same way.
+  std::vector<std::uint32_t> voxelOrder;
+  std::vector<std::int64_t> voxelOffsets;
+};
+
+/// Checks that a partition is complete and consistent (sizes, index ranges, at least two
+/// levels); throws Error saying what is wrong.
+void validatePartition(const Partition& partition);
+
+/// Assembles everything but the voxel rows. `classCount` is the model's class count; label
+/// histograms are filled when the partition has labels (their class count must match).
+SceneFeatures assembleScene(const Partition& partition, int classCount, double elevationScale,
+  const Augmentation& augmentation = {});
+
+/// Writes kVoxelInputCount floats per voxel for `n` voxels (ids into the partition's VoxelSet)
+/// to `out`. Cheap and streaming: callers assemble voxel rows chunk by chunk.
+void assembleVoxelInputs(const Partition& partition, const SceneFeatures& scene,
+  const std::uint32_t* voxels, std::size_t n, float* out);
+
+} // namespace trestle

@@ -1,0 +1,4 @@
+trestle_add_gtest(model_tests
+  SOURCES SuperpointTransformerTest.cpp SegmentOpsTest.cpp SyntheticPartition.cpp
+  LIBS trestle::core_model "${TORCH_LIBRARIES}"
+  LABELS core)
