@@ -1,1 +1,21 @@
-# Qt translations (trestle_<lang>.ts), built with lrelease.
+# Qt translations. translations/trestle_<lang>.ts are committed; the build turns them into .qm
+# with lrelease and installs them into share/trestle/translations. `cmake --build . --target
+# lupdate` refreshes the .ts files from the sources (opt-in: it rewrites files in the source tree).
+if(NOT TRESTLE_BUILD_GUI)
+  return()
+endif()
+file(GLOB _ts_files ${CMAKE_CURRENT_SOURCE_DIR}/trestle_*.ts)
+if(_ts_files)
+  set_source_files_properties(${_ts_files} PROPERTIES OUTPUT_LOCATION ${PROJECT_BINARY_DIR}/translations)
+  qt5_add_translation(_qm_files ${_ts_files})
+  add_custom_target(translations ALL DEPENDS ${_qm_files})
+  install(FILES ${_qm_files} DESTINATION ${CMAKE_INSTALL_DATADIR}/trestle/translations)
+endif()
+
+get_target_property(_lupdate Qt5::lupdate IMPORTED_LOCATION)
+add_custom_target(lupdate
+  COMMAND ${_lupdate} -no-obsolete -locations relative ${PROJECT_SOURCE_DIR}/app ${PROJECT_SOURCE_DIR}/widgets
+    -ts ${CMAKE_CURRENT_SOURCE_DIR}/trestle_ko.ts
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  COMMENT "Updating translations/trestle_ko.ts from the sources"
+  VERBATIM)
