@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <optional>
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/console/print.h>
@@ -179,6 +180,64 @@ std::string uniqueName(const PointCloud& cloud, const std::string& base)
       return base + "_" + std::to_string(i);
 }
 
+/// PCL allocates the declared point count while it parses the header; a header that claims far
+/// more points than the file can hold is refused here first, from a light reading of the header.
+void checkDeclaredSize(const std::filesystem::path& file)
+{
+  std::ifstream in(file, std::ios::binary);
+  std::uint64_t points = 0, width = 0, height = 1, values = 0, pointBytes = 0;
+  std::vector<std::uint64_t> sizes, counts;
+  std::string line, data;
+  std::uint64_t headerBytes = 0;
+  for (int lines = 0; lines < 64 && std::getline(in, line); ++lines)
+  {
+    headerBytes += line.size() + 1;
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    std::uint64_t v = 0;
+    if (key == "POINTS")
+      words >> points;
+    else if (key == "WIDTH")
+      words >> width;
+    else if (key == "HEIGHT")
+      words >> height;
+    else if (key == "SIZE")
+      while (words >> v)
+        sizes.push_back(v);
+    else if (key == "COUNT")
+      while (words >> v)
+        counts.push_back(v);
+    else if (key == "DATA")
+    {
+      words >> data;
+      break;
+    }
+  }
+  if (data.empty())
+    return; // not a header this check understands; PCL will say what is wrong
+  points = std::max(points, width * height);
+  for (std::size_t i = 0; i < sizes.size(); ++i)
+  {
+    const std::uint64_t count = i < counts.size() ? std::max<std::uint64_t>(1, counts[i]) : 1;
+    values += count;
+    pointBytes += sizes[i] * count;
+  }
+  std::error_code ec;
+  const std::uint64_t fileSize = std::filesystem::file_size(file, ec);
+  const std::uint64_t body = !ec && fileSize > headerBytes ? fileSize - headerBytes : 0;
+  // An ascii value takes at least two characters (a digit and a separator); LZF, which
+  // binary_compressed uses, shrinks data at most about 100 times.
+  const bool ascii = data == "ascii";
+  const std::uint64_t bytesPerPoint = std::max<std::uint64_t>(1, ascii ? 2 * values : pointBytes);
+  const std::uint64_t capacity = data == "binary_compressed" ? body * 100 : body + 1;
+  if (points > capacity / bytesPerPoint + 1)
+    throw FileError(file,
+                    "claims " + std::to_string(points) + " points, but holds only " +
+                      std::to_string(body) +
+                      " bytes of point data (truncated, or the header is wrong)");
+}
+
 const char* encodingName(int dataType)
 {
   return dataType == 0 ? "ascii" : (dataType == 1 ? "binary" : "binary_compressed");
@@ -197,6 +256,7 @@ PointCloud readPcdChecked(const std::filesystem::path& file, Progress* progress)
   Eigen::Quaternionf sensorOrientation;
   int version = 0, dataType = 0;
   unsigned int dataIndex = 0;
+  checkDeclaredSize(file);
   pcl::PCDReader reader;
   {
     QuietPcl quiet;

@@ -50,6 +50,21 @@ TEST(PcdBadInput, HeaderClaimingMorePointsThanTheAsciiBodyIsReported)
   EXPECT_NE(m.find("short.pcd"), std::string::npos) << m;
 }
 
+TEST(PcdBadInput, BillionsOfDeclaredPointsAreRefusedBeforeAllocating)
+{
+  test::TempDir dir;
+  for (const char* data : { "ascii", "binary", "binary_compressed" })
+  {
+    const auto file = dir / (std::string(data) + ".pcd");
+    std::ofstream(file) << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 8 8 8\n"
+                           "TYPE F F F\nCOUNT 1 1 1\nWIDTH 4000000000\nHEIGHT 1\n"
+                           "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 4000000000\nDATA "
+                        << data << "\n1 2 3\n";
+    const std::string m = readError(file);
+    EXPECT_NE(m.find("claims 4000000000 points"), std::string::npos) << data << ": " << m;
+  }
+}
+
 TEST(PcdBadInput, GarbageHeaderIsReported)
 {
   test::TempDir dir;
