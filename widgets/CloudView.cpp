@@ -296,6 +296,9 @@ void CloudView::setStandardView(StandardView view)
 void CloudView::resetView()
 {
   d_->renderer->ResetCamera();
+  // ResetCamera fits the bounding sphere, which leaves a long bridge small in the frame.
+  d_->renderer->GetActiveCamera()->Zoom(1.3);
+  d_->renderer->ResetCameraClippingRange();
   drawFullCloud();
 }
 

@@ -1,1 +1,38 @@
+# GUI tests: the real MainWindow on an X display (the test command runs ctest under xvfb-run).
+# Tests are listed at test time (PRE_TEST), which needs no display; without one they skip.
+add_executable(gui_tests
+  GuiTestMain.cpp
+  ImageCompare.cpp
+  MainWindowTest.cpp)
+target_link_libraries(gui_tests PRIVATE trestle::gui trestle::core Qt5::Test GTest::gtest
+  trestle::compile_options)
+target_include_directories(gui_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/gui)
+target_compile_definitions(gui_tests PRIVATE
+  TRESTLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TRESTLE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+gtest_discover_tests(gui_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS gui TIMEOUT 300)
 
+# Widget logic without a window: colours, budget samples.
+trestle_add_gtest(widgets_tests
+  SOURCES PointColorizerTest.cpp BudgetSampleTest.cpp
+  LIBS trestle::widgets
+  LABELS widgets)
+
+# The binary itself, as docs and scripts use it.
+set(_shots ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
+file(MAKE_DIRECTORY ${_shots})
+add_test(NAME gui.screenshot
+  COMMAND sh -c "rm -f '${_shots}/small-bridge.png' && \"$0\" --screenshot '${_shots}/small-bridge.png' --size 480x300 '${PROJECT_SOURCE_DIR}/tests/data/gui/small-bridge.ply' && test -s '${_shots}/small-bridge.png'"
+    $<TARGET_FILE:trestle>)
+add_test(NAME gui.screenshot_missing_file_fails
+  COMMAND trestle --screenshot ${_shots}/never.png ${_shots}/no-such-cloud.ply)
+set_tests_properties(gui.screenshot_missing_file_fails PROPERTIES WILL_FAIL TRUE)
+add_test(NAME gui.screenshot_missing_file_message
+  COMMAND trestle --screenshot ${_shots}/never.png ${_shots}/no-such-cloud.ply)
+set_tests_properties(gui.screenshot_missing_file_message PROPERTIES
+  PASS_REGULAR_EXPRESSION "no-such-cloud\\.ply")
+add_test(NAME gui.help COMMAND trestle --help)
+set_tests_properties(gui.help PROPERTIES PASS_REGULAR_EXPRESSION "--screenshot <OUT>")
+set_tests_properties(gui.screenshot gui.screenshot_missing_file_fails
+  gui.screenshot_missing_file_message gui.help PROPERTIES LABELS gui TIMEOUT 120)
