@@ -4,7 +4,16 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash packaging/install-deps.sh
-bash packaging/build.sh
+# libFuzzer targets first: clang with ASan + UBSan (UB aborts), only the fuzz binaries, in their
+# own build folder; the main build then runs each for a bounded time as ctest tests fuzz.<format>.
+mkdir -p build-fuzz
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_CXX_FLAGS=-fno-sanitize-recover=all \
+  -DTRESTLE_FUZZ=ON -DTRESTLE_BUILD_GUI=OFF -DTRESTLE_BUILD_BENCH=OFF \
+  "-DTRESTLE_SANITIZE=fuzzer-no-link;address;undefined" >build-fuzz/configure.log 2>&1 ||
+  { tail -40 build-fuzz/configure.log; exit 1; }
+cmake --build build-fuzz --target trestle-fuzz -j "$(nproc 2>/dev/null || echo 2)"
+bash packaging/build.sh -DTRESTLE_FUZZ_BIN_DIR="$PWD/build-fuzz/tests/fuzz"
 cd build
 # GUI tests open a real window: give the whole run one virtual X display.
 exec xvfb-run -a -s "-screen 0 1600x1200x24" ctest --output-on-failure --timeout 900 -j 2

@@ -31,3 +31,5 @@ endif()
 if(TRESTLE_FUZZ)
   add_subdirectory(fuzz)
 endif()
+# Bounded runs of fuzzers built by a clang build (packaging/run-tests.sh): fuzz.<format> tests.
+include(fuzz/FuzzTests.cmake)
