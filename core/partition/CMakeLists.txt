@@ -1,4 +1,5 @@
 trestle_core_module(partition
-  SOURCES BinaryGraphCut.cpp CutPursuit.cpp
+  SOURCES BinaryGraphCut.cpp CutPursuit.cpp HierarchicalPartition.cpp PartitionFile.cpp
+    PartitionQuality.cpp
   DEPENDS geometry cloud util
   LIBS Boost::graph)

@@ -11,6 +11,8 @@
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -145,13 +147,18 @@ public:
   {
     CutPursuitResult result;
     comp_.resize(n_);
-    // Start from the connected components of the graph: cut pursuit's components are connected.
+    // Start from the connected components of the graph (cut pursuit's components are
+    // connected) within blocks of consecutive vertices: on Morton-ordered voxels these are
+    // compact cells, so the first splits of one giant component, which would each be a graph cut
+    // over the whole graph, are skipped; the merge step joins blocks again where that pays.
     {
       std::vector<std::uint32_t> parent(n_);
       std::iota(parent.begin(), parent.end(), 0u);
+      const std::uint64_t block = params_.initialBlockSize ? params_.initialBlockSize : n_;
       for (std::uint32_t v = 0; v < n_; ++v)
         for (std::uint64_t k = g_.offsets[v]; k < g_.offsets[v + 1]; ++k)
-          unite(parent, v, g_.targets[k]);
+          if (v / block == g_.targets[k] / block)
+            unite(parent, v, g_.targets[k]);
       count_ = 0;
       for (std::uint32_t v = 0; v < n_; ++v)
       {
@@ -173,8 +180,12 @@ public:
         result.converged = true;
         break;
       }
+      const std::uint32_t afterSplit = count_;
       mergeStep();
       const double next = energy(comp_, count_);
+      if (std::getenv("TRESTLE_CP_DEBUG"))
+        std::fprintf(stderr, "cp it %d: splits %zu, components %u after split, %u after merge, J %.6g\n",
+          it, splits, afterSplit, count_, next);
       result.energyHistory.push_back(next);
       reportProgress(progress_, double(it) / params_.maxIterations);
       const bool small = e - next <= params_.tolerance * std::abs(e);

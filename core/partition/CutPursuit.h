@@ -10,7 +10,8 @@
 //       when it lowers the component's energy;
 //   (b) reduces: new components are the connected pieces of each label, values are their means;
 //   (c) merges adjacent components while that lowers J (greedy rounds of disjoint pairs).
-// So J never increases from one iteration to the next. A component whose split was refused is
+// So J never increases from one iteration to the next. The start partition is the connected
+// components of the graph cut into blocks of consecutive vertices (see initialBlockSize). A component whose split was refused is
 // saturated and skipped until a merge changes it.
 
 #include "core/geometry/AdjacencyGraph.h"
@@ -41,6 +42,9 @@ struct CutPursuitParameters
   std::uint32_t pieceSize = 16384; ///< vertices per parallel graph cut
   int kmeansIterations = 3;
   int cutsPerSplit = 1; ///< graph cuts per split, re-centring the two values in between
+  /// The start partition: connected pieces of blocks of this many consecutive vertices
+  /// (0: the connected components of the whole graph, the textbook start).
+  std::uint32_t initialBlockSize = 16384;
 };
 
 struct CutPursuitResult

@@ -90,6 +90,10 @@ struct PartitionLevel
   /// Eq. 1 energy reached by cut pursuit at this level, and the iterations it took.
   double energy = 0;
   int iterations = 0;
+  /// Eq. 1 at the start and after each cut-pursuit iteration (before the minimum-size merge).
+  std::vector<double> energyHistory;
+  /// Voxels per superpoint (the weights cut pursuit used at the next level).
+  std::vector<std::uint32_t> voxelCount;
 };
 
 struct PartitionParameters
@@ -102,6 +106,10 @@ struct PartitionParameters
   std::vector<int> minSizes{ 10, 30, 100 }; ///< minimum superpoint size per level, in voxels
   int maxIterations = 15;
   int threads = 0; ///< 0 = all cores
+  /// Scale of the elevation (metres) in the cut-pursuit signal; the shape features are in [0, 1].
+  double elevationScale = 0.1;
+  double groundCellSize = 1.0; ///< metres, XY cell of the ground model's lowest-point grid
+  double groundOpeningRadius = 12.0; ///< metres, objects narrower than twice this are not ground
 };
 
 /// The whole hierarchy of one cloud.

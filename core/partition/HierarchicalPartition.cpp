@@ -1,0 +1,324 @@
+#include "core/partition/HierarchicalPartition.h"
+
+#include "core/cloud/PointCloud.h"
+#include "core/geometry/VoxelFeatures.h"
+#include "core/geometry/VoxelGrid.h"
+#include "core/partition/Checksum.h"
+#include "core/partition/CutPursuit.h"
+#include "core/util/Error.h"
+#include "core/util/Parallel.h"
+#include "core/util/Progress.h"
+
+#include <tbb/global_control.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+namespace trestle
+{
+namespace
+{
+
+constexpr int kSignalDimension = 8;
+
+template <class T>
+T levelValue(const std::vector<T>& values, std::size_t level)
+{
+  return values.empty() ? T{} : values[std::min(level, values.size() - 1)];
+}
+
+class StageClock
+{
+public:
+  explicit StageClock(PartitionTimings* timings)
+    : timings_(timings)
+    , start_(std::chrono::steady_clock::now())
+  {
+  }
+  void lap(const std::string& name)
+  {
+    const auto now = std::chrono::steady_clock::now();
+    if (timings_)
+      timings_->stages.emplace_back(name, std::chrono::duration<double>(now - start_).count());
+    start_ = now;
+  }
+
+private:
+  PartitionTimings* timings_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+/// Per-voxel raw signal: xyz relative to the centre, four shape features, elevation (metres).
+std::vector<float> voxelSignal(const VoxelSet& voxels, double centre[3])
+{
+  const std::size_t n = voxels.count;
+  double sum[3] = { 0, 0, 0 };
+  for (std::size_t v = 0; v < n; ++v)
+    for (int a = 0; a < 3; ++a)
+      sum[a] += voxels.xyz[3 * v + a];
+  for (int a = 0; a < 3; ++a)
+    centre[a] = sum[a] / double(n);
+  std::vector<float> signal(n * kSignalDimension);
+  parallelForBlocks(n,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t v = b; v < e; ++v)
+      {
+        float* s = &signal[v * kSignalDimension];
+        const float* f = &voxels.features[v * kVoxelFeatureCount];
+        for (int a = 0; a < 3; ++a)
+          s[a] = float(voxels.xyz[3 * v + a] - centre[a]);
+        s[3] = f[int(VoxelFeature::Linearity)];
+        s[4] = f[int(VoxelFeature::Planarity)];
+        s[5] = f[int(VoxelFeature::Scattering)];
+        s[6] = f[int(VoxelFeature::Verticality)];
+        s[7] = f[int(VoxelFeature::Elevation)];
+      }
+    });
+  return signal;
+}
+
+/// The raw signal scaled for one level's cut pursuit.
+std::vector<float> scaledSignal(const std::vector<float>& raw, double spatialWeight,
+  double elevationScale)
+{
+  std::vector<float> out(raw.size());
+  const std::size_t n = raw.size() / kSignalDimension;
+  parallelForBlocks(n,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t v = b; v < e; ++v)
+      {
+        const float* r = &raw[v * kSignalDimension];
+        float* o = &out[v * kSignalDimension];
+        for (int a = 0; a < 3; ++a)
+          o[a] = float(r[a] * spatialWeight);
+        for (int a = 3; a < 7; ++a)
+          o[a] = r[a];
+        o[7] = float(r[7] * elevationScale);
+      }
+    });
+  return out;
+}
+
+/// Fills a level's per-superpoint statistics from the voxels (voxelToSp: voxel -> superpoint).
+void describeLevel(const VoxelSet& voxels, const std::vector<std::uint32_t>& voxelToSp,
+  PartitionLevel& level)
+{
+  const std::uint32_t count = level.count;
+  std::vector<double> centroid(3 * std::size_t(count), 0.0);
+  std::vector<double> features(std::size_t(count) * kVoxelFeatureCount, 0.0);
+  std::vector<std::uint64_t> points(count, 0);
+  level.voxelCount.assign(count, 0);
+  for (std::size_t v = 0; v < voxels.count; ++v)
+  {
+    const std::uint32_t s = voxelToSp[v];
+    const double w = voxels.pointCount[v];
+    points[s] += voxels.pointCount[v];
+    ++level.voxelCount[s];
+    for (int a = 0; a < 3; ++a)
+      centroid[3 * std::size_t(s) + a] += w * voxels.xyz[3 * v + a];
+    for (int k = 0; k < kVoxelFeatureCount; ++k)
+      features[std::size_t(s) * kVoxelFeatureCount + k] += w * voxels.features[v * kVoxelFeatureCount + k];
+  }
+  level.pointCount.resize(count);
+  level.centroid.resize(3 * std::size_t(count));
+  level.features.resize(std::size_t(count) * kVoxelFeatureCount);
+  for (std::uint32_t s = 0; s < count; ++s)
+  {
+    const double inv = points[s] ? 1.0 / double(points[s]) : 0.0;
+    level.pointCount[s] = std::uint32_t(std::min<std::uint64_t>(points[s], 0xffffffffu));
+    for (int a = 0; a < 3; ++a)
+      level.centroid[3 * std::size_t(s) + a] = float(centroid[3 * std::size_t(s) + a] * inv);
+    for (int k = 0; k < kVoxelFeatureCount; ++k)
+      level.features[std::size_t(s) * kVoxelFeatureCount + k] =
+        float(features[std::size_t(s) * kVoxelFeatureCount + k] * inv);
+  }
+}
+
+/// The superpoint graph of a level with its edge features, from the level's reduced graph.
+void describeGraph(const AdjacencyGraph& reduced, PartitionLevel& level)
+{
+  SuperpointGraph& g = level.graph;
+  const std::size_t edges = reduced.edgeCount();
+  g.source.resize(edges);
+  g.target.resize(edges);
+  g.edgeFeatures.resize(edges * kEdgeFeatureCount);
+  for (std::uint32_t a = 0; a < reduced.vertexCount; ++a)
+    for (std::uint64_t k = reduced.offsets[a]; k < reduced.offsets[a + 1]; ++k)
+    {
+      const std::uint32_t b = reduced.targets[k];
+      g.source[k] = a;
+      g.target[k] = b;
+      float* f = &g.edgeFeatures[k * kEdgeFeatureCount];
+      double d2 = 0;
+      for (int c = 0; c < 3; ++c)
+      {
+        const float off = level.centroid[3 * std::size_t(b) + c] - level.centroid[3 * std::size_t(a) + c];
+        f[int(EdgeFeature::OffsetX) + c] = off;
+        d2 += double(off) * off;
+      }
+      f[int(EdgeFeature::Distance)] = float(std::sqrt(d2));
+      f[int(EdgeFeature::LogSizeRatio)] =
+        float(std::log(double(std::max(1u, level.pointCount[b])) / std::max(1u, level.pointCount[a])));
+      const float* na = &level.features[std::size_t(a) * kVoxelFeatureCount + int(VoxelFeature::NormalX)];
+      const float* nb = &level.features[std::size_t(b) * kVoxelFeatureCount + int(VoxelFeature::NormalX)];
+      const double dot = double(na[0]) * nb[0] + double(na[1]) * nb[1] + double(na[2]) * nb[2];
+      const double la = std::sqrt(double(na[0]) * na[0] + double(na[1]) * na[1] + double(na[2]) * na[2]);
+      const double lb = std::sqrt(double(nb[0]) * nb[0] + double(nb[1]) * nb[1] + double(nb[2]) * nb[2]);
+      f[int(EdgeFeature::NormalAngle)] = la > 0 && lb > 0 ? float(std::abs(dot) / (la * lb)) : 0.f;
+    }
+}
+
+} // namespace
+
+void validatePartitionParameters(const PartitionParameters& p)
+{
+  if (!(p.voxelSize > 0) || !std::isfinite(p.voxelSize))
+    throw Error("voxel size must be a positive number of metres");
+  if (p.knn < 1 || p.knn > 1000)
+    throw Error("knn must be between 1 and 1000");
+  if (p.adjacencyK < 1 || p.adjacencyK > 100)
+    throw Error("adjacency k must be between 1 and 100");
+  if (p.lambdas.empty() || p.lambdas.size() > 16)
+    throw Error("give between 1 and 16 regularisation strengths (one per level)");
+  for (double l : p.lambdas)
+    if (!(l > 0) || !std::isfinite(l))
+      throw Error("every lambda must be a positive number");
+  for (double s : p.spatialWeights)
+    if (!(s >= 0) || !std::isfinite(s))
+      throw Error("spatial weights must be >= 0");
+  for (int m : p.minSizes)
+    if (m < 0)
+      throw Error("minimum superpoint sizes must be >= 0");
+  if (p.maxIterations < 1 || p.maxIterations > 1000)
+    throw Error("cut pursuit iterations must be between 1 and 1000");
+  if (p.threads < 0)
+    throw Error("threads must be >= 0 (0 = all cores)");
+  if (!(p.elevationScale >= 0) || !(p.groundCellSize > 0) || !(p.groundOpeningRadius >= 0))
+    throw Error("elevation scale, ground cell size and opening radius must be positive");
+}
+
+std::string cloudPositionChecksum(const PointCloud& cloud)
+{
+  Checksum sum;
+  sum.add(cloud.origin().data(), sizeof(double) * 3);
+  if (cloud.size())
+    sum.add(cloud.xyz(), cloud.size() * 3 * sizeof(float));
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(sum.value()));
+  return text;
+}
+
+Partition computePartition(const PointCloud& cloud, const PartitionParameters& parameters,
+  Progress* progress, PartitionTimings* timings)
+{
+  validatePartitionParameters(parameters);
+  std::unique_ptr<tbb::global_control> threadLimit;
+  if (parameters.threads > 0)
+    threadLimit = std::make_unique<tbb::global_control>(
+      tbb::global_control::max_allowed_parallelism, std::size_t(parameters.threads));
+
+  const std::size_t levels = parameters.lambdas.size();
+  // Progress: voxels 10 %, features 30 %, levels the rest (level 1 dominates).
+  auto span = [&](double a, double b) { return ProgressSpan(progress, a, b); };
+  StageClock clock(timings);
+  Partition partition;
+  partition.parameters = parameters;
+  partition.cloudPointCount = cloud.size();
+
+  if (progress)
+    progress->setStage("Voxel grid");
+  {
+    ProgressSpan s = span(0.0, 0.1);
+    partition.voxels = voxelize(cloud, parameters.voxelSize, &s);
+  }
+  partition.cloudChecksum = cloudPositionChecksum(cloud);
+  clock.lap("voxel grid");
+
+  if (progress)
+    progress->setStage("Neighbours and features");
+  AdjacencyGraph graph;
+  {
+    VoxelFeatureParameters fp;
+    fp.knn = parameters.knn;
+    fp.adjacencyK = parameters.adjacencyK;
+    fp.ground.cellSize = parameters.groundCellSize;
+    fp.ground.openingRadius = parameters.groundOpeningRadius;
+    ProgressSpan s = span(0.1, 0.4);
+    computeVoxelFeatures(partition.voxels, fp, &graph, &s);
+  }
+  clock.lap("features and adjacency");
+
+  const VoxelSet& voxels = partition.voxels;
+  double centre[3];
+  std::vector<float> raw = voxelSignal(voxels, centre);
+  std::vector<float> weights; // empty at level 1: every voxel weighs 1
+  std::vector<std::uint32_t> voxelToSp(voxels.count);
+  for (std::uint32_t v = 0; v < voxels.count; ++v)
+    voxelToSp[v] = v;
+
+  for (std::size_t l = 0; l < levels; ++l)
+  {
+    char stage[64];
+    std::snprintf(stage, sizeof stage, "Cut pursuit level %zu", l + 1);
+    if (progress)
+      progress->setStage(stage);
+    const double begin = 0.4 + 0.6 * (l == 0 ? 0.0 : 0.8 + 0.2 * double(l - 1) / double(levels));
+    const double end = 0.4 + 0.6 * (l == 0 ? 0.8 : 0.8 + 0.2 * double(l) / double(levels));
+    ProgressSpan s = span(begin, end);
+
+    const std::vector<float> signal = scaledSignal(raw, levelValue(parameters.spatialWeights, l),
+      parameters.elevationScale);
+    CutPursuitProblem problem;
+    problem.vertexCount = graph.vertexCount;
+    problem.dimension = kSignalDimension;
+    problem.values = signal.data();
+    problem.vertexWeights = weights.empty() ? nullptr : weights.data();
+    problem.graph = &graph;
+    CutPursuitParameters cp;
+    cp.lambda = parameters.lambdas[l];
+    cp.maxIterations = parameters.maxIterations;
+    CutPursuitResult result = solveCutPursuit(problem, cp, &s);
+    mergeSmallComponents(problem, cp.lambda, levelValue(parameters.minSizes, l), result);
+    throwIfCancelled(progress);
+
+    PartitionLevel level;
+    level.lambda = cp.lambda;
+    level.count = result.componentCount;
+    level.energy = result.energy;
+    level.iterations = result.iterations;
+    level.energyHistory = result.energyHistory;
+    level.parent = result.component;
+    for (auto& sp : voxelToSp)
+      sp = level.parent[sp];
+    describeLevel(voxels, voxelToSp, level);
+
+    // The next level's graph and signal: superpoints as weighted vertices.
+    AdjacencyGraph reduced = reduceGraph(graph, result.component.data(), result.componentCount);
+    describeGraph(reduced, level);
+    std::vector<double> sum(std::size_t(level.count) * kSignalDimension, 0.0);
+    std::vector<double> w(level.count, 0.0);
+    for (std::uint32_t v = 0; v < graph.vertexCount; ++v)
+    {
+      const std::uint32_t c = result.component[v];
+      const double wv = weights.empty() ? 1.0 : weights[v];
+      w[c] += wv;
+      for (int k = 0; k < kSignalDimension; ++k)
+        sum[std::size_t(c) * kSignalDimension + k] += wv * raw[std::size_t(v) * kSignalDimension + k];
+    }
+    raw.assign(sum.size(), 0.f);
+    for (std::size_t i = 0; i < sum.size(); ++i)
+      raw[i] = float(sum[i] / w[i / kSignalDimension]);
+    weights.assign(w.begin(), w.end());
+    graph = std::move(reduced);
+    partition.levels.push_back(std::move(level));
+    clock.lap(std::string("cut pursuit level ") + std::to_string(l + 1));
+  }
+  reportProgress(progress, 1.0);
+  return partition;
+}
+
+} // namespace trestle

@@ -1,0 +1,50 @@
+#pragma once
+// The whole superpoint hierarchy of a cloud: voxel grid -> k-NN features and adjacency graph ->
+// one l0 cut pursuit per level, each on the reduced graph of the level below.
+//
+// Cut-pursuit signal, per voxel (level 1) or per superpoint (levels >= 2, the voxel-count
+// weighted mean of its voxels' signal), 8 values:
+//   [ (x, y, z) - centre ] * spatialWeight[l],  linearity, planarity, scattering, verticality,
+//   elevation * elevationScale
+// with vertex weights 1 per voxel (level 1) or the voxel count (levels >= 2), edge weights
+// 1 / (1 + d / mean d) on the voxel graph and their sums between superpoints above. Minimum
+// sizes are in voxels.
+
+#include "core/partition/Partition.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace trestle
+{
+
+class PointCloud;
+class Progress;
+
+/// Wall time of each stage of computePartition, seconds, in order.
+struct PartitionTimings
+{
+  std::vector<std::pair<std::string, double>> stages;
+  double total() const
+  {
+    double t = 0;
+    for (const auto& s : stages)
+      t += s.second;
+    return t;
+  }
+};
+
+/// Computes the hierarchy. Throws Error on unusable input or parameters (see voxelize) and
+/// Cancelled when `progress` asks to stop. A cloud of one point, or of identical points, gives
+/// one voxel and one superpoint per level.
+Partition computePartition(const PointCloud& cloud, const PartitionParameters& parameters,
+  Progress* progress = nullptr, PartitionTimings* timings = nullptr);
+
+/// Fails with Error naming the first unusable parameter.
+void validatePartitionParameters(const PartitionParameters& parameters);
+
+/// A digest of a cloud's positions and origin (hex), as stored in Partition::cloudChecksum.
+std::string cloudPositionChecksum(const PointCloud& cloud);
+
+} // namespace trestle

@@ -1,0 +1,132 @@
+// trestle-bench partition: the whole hierarchical partition (voxel grid -> features and
+// adjacency -> cut pursuit per level) on generated labelled bridge clouds: time per stage,
+// total, peak memory, superpoints, purity and oracle mIoU per level, and the growth ratio
+// time(20 M) / time(5 M). --input measures a cloud file instead (e.g. a simulator output).
+
+#include "BenchCommand.h"
+#include "BenchUtil.h"
+
+#include "../core/partition/SyntheticScenes.h"
+#include "core/io/CloudIO.h"
+#include "core/partition/HierarchicalPartition.h"
+#include "core/partition/PartitionQuality.h"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+
+namespace trestle::bench
+{
+namespace
+{
+
+double cpuSeconds()
+{
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+class PartitionBench final : public BenchCommand
+{
+public:
+  void setup(CLI::App& app) override
+  {
+    app.add_option("--points", sizes_, "Point counts of the generated bridges (default 5e6 2e7)");
+    app.add_option("--input", input_, "Measure this cloud file instead of generated ones");
+    app.add_option("--threads", threads_, "Threads (0 = all cores)");
+    app.add_option("--voxel", params_.voxelSize, "Voxel size, metres");
+    app.add_option("--lambda", params_.lambdas, "Regularisation per level")->delimiter(',');
+    app.add_option("--spatial-weight", params_.spatialWeights, "Spatial weight per level")->delimiter(',');
+    app.add_option("--min-size", params_.minSizes, "Minimum superpoint size per level, voxels")->delimiter(',');
+    app.add_option("--elevation-scale", params_.elevationScale, "Elevation scale in the signal");
+    app.add_option("--density", density_, "Points per square metre of the generated bridges");
+  }
+
+  int run(const BenchContext& context) override
+  {
+    if (!input_.empty())
+    {
+      PointCloud cloud = readCloud(input_);
+      measure("input", cloud);
+      return failures_;
+    }
+    std::vector<double> sizes = sizes_;
+    if (sizes.empty())
+      sizes = context.quick ? std::vector<double>{ 2.5e5, 1e6 } : std::vector<double>{ 5e6, 2e7 };
+    std::vector<double> totals;
+    for (double size : sizes)
+    {
+      PointCloud cloud = scenes::bridgeScene(std::size_t(size), density_);
+      char name[32];
+      std::snprintf(name, sizeof name, "%.3gM", double(cloud.size()) / 1e6);
+      totals.push_back(measure(name, cloud));
+    }
+    if (totals.size() == 2 && totals[0] > 0)
+      report("partition.time_ratio_" + std::to_string(int(sizes[1] / sizes[0])) + "x", totals[1] / totals[0], "");
+    return failures_;
+  }
+
+private:
+  double measure(const std::string& name, const PointCloud& cloud)
+  {
+    const std::string prefix = "partition." + name + ".";
+    report(prefix + "points", double(cloud.size()), "points");
+    PartitionParameters params = params_;
+    params.threads = threads_;
+    PartitionTimings timings;
+    resetPeakRss();
+    const double cpuStart = cpuSeconds();
+    const auto start = std::chrono::steady_clock::now();
+    const Partition partition = computePartition(cloud, params, nullptr, &timings);
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (const auto& [stage, seconds] : timings.stages)
+    {
+      std::string key = stage;
+      for (char& c : key)
+        if (c == ' ')
+          c = '_';
+      report(prefix + "time." + key, seconds, "s");
+    }
+    report(prefix + "time.total", total, "s");
+    // CPU time tells a loaded machine from a slow partition (wall <= 60 s is the target).
+    report(prefix + "time.cpu", cpuSeconds() - cpuStart, "s");
+    report(prefix + "peak_rss", double(peakRssBytes()) / (1 << 20), "MiB");
+    report(prefix + "voxels", partition.voxels.count, "voxels");
+    for (std::size_t l = 0; l < partition.levels.size(); ++l)
+    {
+      const PartitionLevel& level = partition.levels[l];
+      const LevelQuality q = evaluateLevel(partition, int(l + 1));
+      const std::string lp = prefix + "level" + std::to_string(l + 1) + ".";
+      report(lp + "superpoints", level.count, "superpoints");
+      report(lp + "voxels_per_superpoint", double(partition.voxels.count) / std::max(1u, level.count), "");
+      report(lp + "graph_edges", double(level.graph.edgeCount()), "edges");
+      report(lp + "energy", level.energy, "");
+      report(lp + "iterations", level.iterations, "");
+      if (q.hasLabels)
+      {
+        report(lp + "purity", q.purity, "");
+        report(lp + "oracle_miou", q.oracleMiou, "");
+      }
+      if (l == 0 && q.hasLabels && (q.purity < 0.99 || q.oracleMiou < 0.97))
+        std::printf("# warning: level-1 quality below the issue's targets\n");
+    }
+    std::fflush(stdout);
+    return total;
+  }
+
+  std::vector<double> sizes_;
+  std::string input_;
+  int threads_ = 0;
+  double density_ = 800;
+  PartitionParameters params_;
+  int failures_ = 0;
+};
+
+} // namespace
+
+TRESTLE_REGISTER_BENCH(PartitionBench, "partition", 40,
+  "Hierarchical superpoint partition: stages, peak memory, quality, growth 5 M -> 20 M");
+
+} // namespace trestle::bench

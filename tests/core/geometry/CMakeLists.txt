@@ -1,0 +1,4 @@
+trestle_add_gtest(geometry_tests
+  SOURCES VoxelGridTest.cpp VoxelFeaturesTest.cpp
+  LIBS trestle::core_geometry
+  LABELS core)

@@ -1,0 +1,134 @@
+#include "core/cloud/PointCloud.h"
+#include "core/geometry/GroundModel.h"
+#include "core/geometry/VoxelFeatures.h"
+#include "core/geometry/VoxelGrid.h"
+#include "core/util/Error.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+
+using namespace trestle;
+
+namespace
+{
+
+/// n points sampled on the parallelogram origin + s a + t b, plus a little noise.
+PointCloud sampled(std::size_t n, std::array<float, 3> o, std::array<float, 3> a,
+  std::array<float, 3> b, unsigned seed = 1)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0, 1);
+  std::normal_distribution<float> noise(0, 0.001f);
+  PointCloud c;
+  c.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const float s = u(rng), t = u(rng);
+    for (int k = 0; k < 3; ++k)
+      c.xyz()[3 * i + k] = o[k] + s * a[k] + t * b[k] + noise(rng);
+  }
+  return c;
+}
+
+float meanFeature(const VoxelSet& v, VoxelFeature f)
+{
+  double s = 0;
+  for (std::uint32_t i = 0; i < v.count; ++i)
+    s += v.features[std::size_t(i) * kVoxelFeatureCount + int(f)];
+  return float(s / v.count);
+}
+
+} // namespace
+
+TEST(VoxelFeatures, FloorIsPlanarAndNotVertical)
+{
+  PointCloud c = sampled(20000, { 0, 0, 0 }, { 4, 0, 0 }, { 0, 4, 0 });
+  VoxelSet v = voxelize(c, 0.05);
+  computeVoxelFeatures(v, {}, nullptr);
+  EXPECT_GT(meanFeature(v, VoxelFeature::Planarity), 0.7f);
+  EXPECT_LT(meanFeature(v, VoxelFeature::Verticality), 0.1f);
+  EXPECT_GT(meanFeature(v, VoxelFeature::NormalZ), 0.95f);
+}
+
+TEST(VoxelFeatures, WallAndPoleAreVertical)
+{
+  PointCloud wall = sampled(20000, { 0, 0, 0 }, { 4, 0, 0 }, { 0, 0, 4 });
+  VoxelSet v = voxelize(wall, 0.05);
+  computeVoxelFeatures(v, {}, nullptr);
+  EXPECT_GT(meanFeature(v, VoxelFeature::Verticality), 0.9f);
+  EXPECT_GT(meanFeature(v, VoxelFeature::Planarity), 0.7f);
+
+  PointCloud pole = sampled(5000, { 0, 0, 0 }, { 0, 0, 6 }, { 0.01f, 0, 0 });
+  VoxelSet p = voxelize(pole, 0.05);
+  computeVoxelFeatures(p, {}, nullptr);
+  EXPECT_GT(meanFeature(p, VoxelFeature::Linearity), 0.8f);
+  EXPECT_GT(meanFeature(p, VoxelFeature::Verticality), 0.9f);
+}
+
+TEST(VoxelFeatures, AdjacencyIsSymmetricOnceConnectedAndWeighted)
+{
+  PointCloud c = sampled(30000, { 0, 0, 0 }, { 3, 0, 0 }, { 0, 3, 1 });
+  VoxelSet v = voxelize(c, 0.05);
+  AdjacencyGraph g;
+  computeVoxelFeatures(v, {}, &g);
+  ASSERT_EQ(g.vertexCount, v.count);
+  ASSERT_EQ(g.offsets.size(), v.count + 1u);
+  std::vector<int> degree(v.count, 0);
+  std::set<std::pair<std::uint32_t, std::uint32_t>> seen;
+  for (std::uint32_t u = 0; u < v.count; ++u)
+    for (auto k = g.offsets[u]; k < g.offsets[u + 1]; ++k)
+    {
+      const std::uint32_t t = g.targets[k];
+      ASSERT_GT(t, u);
+      ASSERT_TRUE(seen.insert({ u, t }).second) << "edge stored twice";
+      ASSERT_GT(g.weights[k], 0.f);
+      ASSERT_LE(g.weights[k], 1.f);
+      ++degree[u];
+      ++degree[t];
+    }
+  for (int d : degree)
+    ASSERT_GE(d, 10); // its own 10 neighbours at least
+  EXPECT_GT(g.meanDistance, 0.03);
+  EXPECT_LT(g.meanDistance, 0.15);
+}
+
+TEST(VoxelFeatures, FewerVoxelsThanNeighboursAndIdenticalPoints)
+{
+  PointCloud few = sampled(4, { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 });
+  VoxelSet v = voxelize(few, 0.05);
+  AdjacencyGraph g;
+  computeVoxelFeatures(v, {}, &g);
+  EXPECT_EQ(g.edgeCount(), 6u); // complete graph on 4 voxels
+  for (float f : v.features)
+    EXPECT_TRUE(std::isfinite(f));
+
+  PointCloud one = sampled(1, { 1, 2, 3 }, { 0, 0, 0 }, { 0, 0, 0 });
+  VoxelSet o = voxelize(one, 0.05);
+  computeVoxelFeatures(o, {}, &g);
+  EXPECT_EQ(g.edgeCount(), 0u);
+  EXPECT_EQ(o.features[int(VoxelFeature::NormalZ)], 1.f);
+}
+
+TEST(GroundModel, FollowsRollingTerrainUnderADeck)
+{
+  // Terrain z = 2 sin(x / 15) over 120 x 40 m and a 12 m wide deck 8 m above it that hides
+  // the ground under it (no ground points there).
+  std::vector<float> xyz;
+  for (float x = 0; x < 120; x += 0.5f)
+    for (float y = -20; y < 20; y += 0.5f)
+    {
+      if (std::abs(y) < 6)
+        xyz.insert(xyz.end(), { x, y, 8 + 2 * std::sin(x / 15) });
+      else
+        xyz.insert(xyz.end(), { x, y, 2 * std::sin(x / 15) });
+    }
+  GroundModel ground(xyz.data(), xyz.size() / 3, {});
+  double worst = 0;
+  for (float x = 5; x < 115; x += 1.3f)
+    for (float y : { -15.f, 0.f, 4.f, 15.f })
+      worst = std::max(worst, double(std::abs(ground.heightAt(x, y) - 2 * std::sin(x / 15))));
+  EXPECT_LT(worst, 0.7) << "a single plane would be off by up to 2 m here";
+}

@@ -1,0 +1,4 @@
+trestle_add_gtest(partition_tests
+  SOURCES CutPursuitTest.cpp HierarchicalPartitionTest.cpp PartitionFileTest.cpp
+  LIBS trestle::core_partition
+  LABELS core)
