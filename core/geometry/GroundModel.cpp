@@ -81,8 +81,15 @@ GroundModel::GroundModel(const float* xyz, std::size_t count, const GroundParame
   const int r = std::clamp(int(std::lround(p.openingRadius / cell_)), 0, 256);
   if (r > 0)
   {
+    const std::vector<float> lowest = height_;
     filterWindow(height_, nx_, ny_, r, true);
     filterWindow(height_, nx_, ny_, r, false);
+    // The opening flattens convex terrain (hill tops) by up to r^2 * curvature / 2; a cell whose
+    // lowest point is close above the opened surface is ground itself and keeps its own height.
+    for (std::size_t c = 0; c < height_.size(); ++c)
+      if (!std::isnan(lowest[c]) && !std::isnan(height_[c]) &&
+        lowest[c] - height_[c] < p.groundTolerance)
+        height_[c] = lowest[c];
   }
 
   // Fill cells the opening could not reach from their filled neighbours, ring by ring.

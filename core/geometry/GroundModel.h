@@ -3,7 +3,8 @@
 // of a single plane. Each XY cell keeps the lowest voxel above it; a grey-scale morphological
 // opening (minimum then maximum filter over a square window of `openingRadius`) removes
 // everything narrower than the window (decks, girders, parapets, vehicles) while reproducing
-// sloped planes exactly; cells without data take the values of their nearest filled cells.
+// sloped planes exactly; cells whose lowest point lies within groundTolerance above the opened
+// surface keep their own height (the opening alone would flatten hill tops); cells without data take the values of their nearest filled cells.
 // Heights between cell centres are interpolated bilinearly.
 
 #include <cstddef>
@@ -17,6 +18,8 @@ struct GroundParameters
 {
   double cellSize = 1.0; ///< metres; raised automatically so that the grid has <= 2048^2 cells
   double openingRadius = 12.0; ///< metres; objects narrower than twice this are not ground
+  /// metres; a cell whose lowest point is within this of the opened surface is ground itself
+  double groundTolerance = 1.0;
 };
 
 class GroundModel
