@@ -172,7 +172,8 @@ FlightPath planFlightPath(const BridgeLayout& L, const RayCaster& caster, const 
   std::vector<Point3> w;
   const double left = L.acrossMin - o.superstructureDistance;
   const double right = L.acrossMax + o.superstructureDistance;
-  const double sideZ = L.topZ + 1.0;
+  // High enough that the lowest beams clear the parapets and reach the deck top.
+  const double sideZ = L.topZ + 2.5;
   const double underZ = std::max(L.groundZ + o.minGroundHeight, L.bottomZ - 2.0);
   const double start = L.alongMin - o.runOut, end = L.alongMax + o.runOut;
 
@@ -210,14 +211,33 @@ FlightPath planFlightPath(const BridgeLayout& L, const RayCaster& caster, const 
   w.push_back({ start, right, sideZ });
   w.push_back({ end, right, sideZ });
 
-  // Keep clear of the ground (embankment slopes in front of abutments, river banks).
-  for (Point3& p : w)
-  {
-    const float org[3] = { float(L.alongY ? p[1] : p[0]), float(L.alongY ? p[0] : p[1]), float(p[2]) };
+  // Keep clear of the ground (embankment slopes in front of abutments, river banks): under the
+  // deck, each segment is lifted to minGroundHeight above the highest ground found beneath it,
+  // probing from just under the girders so that the deck itself is not taken for ground.
+  auto groundBelow = [&](double along, double across, double fromZ) {
+    const float org[3] = { float(L.alongY ? across : along), float(L.alongY ? along : across), float(fromZ) };
     const float down[3] = { 0, 0, -1 };
-    const RayHit h = caster.cast(org, down, float(o.minGroundHeight + 20));
-    if (h.hit && h.distance < o.minGroundHeight && p[2] < L.bottomZ)
-      p[2] += o.minGroundHeight - h.distance;
+    const RayHit h = caster.cast(org, down, 50.0f);
+    return h.hit ? fromZ - h.distance : -1e9;
+  };
+  const double ceiling = L.bottomZ - 0.8;
+  for (std::size_t i = 0; i + 1 < w.size(); ++i)
+  {
+    Point3& a = w[i];
+    Point3& b = w[i + 1];
+    if (a[2] >= L.bottomZ || b[2] >= L.bottomZ)
+      continue;
+    const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+    const int steps = std::max(1, static_cast<int>(std::ceil(len)));
+    double highest = -1e9;
+    for (int k = 0; k <= steps; ++k)
+    {
+      const double t = double(k) / steps;
+      highest = std::max(highest, groundBelow(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), ceiling));
+    }
+    const double z = std::min(ceiling, highest + o.minGroundHeight);
+    a[2] = std::max(a[2], z);
+    b[2] = std::max(b[2], z);
   }
   if (L.alongY)
     for (Point3& p : w)

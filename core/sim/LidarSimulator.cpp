@@ -1,5 +1,6 @@
 #include "core/sim/LidarSimulator.h"
 
+#include "core/io/HugePages.h"
 #include "core/sim/BridgeLayout.h"
 #include "core/sim/Random.h"
 #include "core/sim/RayCaster.h"
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 
 namespace trestle::sim
@@ -177,11 +179,36 @@ LidarResult simulateLidarAlong(const RayCaster& caster, FlightPath path, const L
   }
   const float cosGrazing = static_cast<float>(std::cos(s.grazingLimitDeg * kDeg));
 
-  std::vector<float> xyz;
-  std::vector<float> intensity;
-  std::vector<double> gpsTime;
-  std::vector<std::uint8_t> cls, ring;
+  // The cloud is allocated for every ray returning and shrunk at the end: untouched pages cost
+  // nothing, and scans are copied once, straight into their final place.
+  const std::size_t maxPoints = turns * std::size_t(firingsPerTurn) * std::size_t(s.beams);
+  PointCloud& c = result.cloud;
+  c.resize(maxPoints);
+  c.ensureLabels();
+  float* outXyz = c.xyz();
+  std::uint8_t* outCls = c.labels();
+  float* outIntensity = c.addColumn("intensity", ScalarType::Float32).as<float>();
+  double* outTime = c.addColumn("gps_time", ScalarType::Float64).as<double>();
+  std::uint8_t* outRing = c.addColumn("ring", ScalarType::UInt8).as<std::uint8_t>();
+  adviseHugePages(outXyz, 3 * maxPoints * sizeof(float));
+  adviseHugePages(outCls, maxPoints);
+  adviseHugePages(outIntensity, maxPoints * sizeof(float));
+  adviseHugePages(outTime, maxPoints * sizeof(double));
+  adviseHugePages(outRing, maxPoints);
+  std::size_t written = 0;
   result.trajectory.resize(turns);
+
+  // Azimuth of firing k within a turn, as a table (the spin is uniform).
+  std::vector<double> cosAz(static_cast<std::size_t>(firingsPerTurn)), sinAz(cosAz.size());
+  for (int f = 0; f < firingsPerTurn; ++f)
+  {
+    const double az = (azimuth0 + s.azimuthStepDeg * f) * kDeg;
+    cosAz[static_cast<std::size_t>(f)] = std::cos(az);
+    sinAz[static_cast<std::size_t>(f)] = std::sin(az);
+  }
+  // The attitude is evaluated every kPoseStride firings (0.44 ms): vibration at tens of Hz is
+  // still sampled finely, and the trigonometry stops dominating the loop.
+  constexpr int kPoseStride = 8;
 
   const std::size_t chunk = 32;
   std::vector<ScanBuffer> buffers(chunk);
@@ -209,19 +236,28 @@ LidarResult simulateLidarAlong(const RayCaster& caster, FlightPath path, const L
         rays.tfar[b] = static_cast<float>(s.maxRange);
         rays.valid[b] = b < s.beams ? -1 : 0;
       }
+      Mat3 sensor = Mat3::identity(), estimated = Mat3::identity();
+      double vibration[3] = { 0, 0, 0 };
       for (int f = 0; f < firingsPerTurn; ++f)
       {
         const std::uint64_t firing = std::uint64_t(turn) * firingsPerTurn + std::uint64_t(f);
         const double t = double(firing) / firingRate;
         if (t > duration)
           break;
-        double pos[3];
-        Attitude a{};
-        platform.pose(t, pos, a);
-        const Mat3 sensor = rotZ(a.yaw) * rotY(a.pitch) * rotX(a.roll) * mount;
-        const Mat3 estimated = errRot * sensor;
-        const double az = (azimuth0 + s.azimuthStepDeg * double(firing % std::uint64_t(firingsPerTurn))) * kDeg;
-        const double ca = std::cos(az), sa = std::sin(az);
+        if (f % kPoseStride == 0)
+        {
+          double vp[3];
+          Attitude a{};
+          platform.pose(t, vp, a);
+          const Point3 smooth = result.path.position(t);
+          for (int k = 0; k < 3; ++k)
+            vibration[k] = vp[k] - smooth[k];
+          sensor = rotZ(a.yaw) * rotY(a.pitch) * rotX(a.roll) * mount;
+          estimated = errRot * sensor;
+        }
+        const Point3 path = result.path.position(t);
+        const double pos[3] = { path[0] + vibration[0], path[1] + vibration[1], path[2] + vibration[2] };
+        const double ca = cosAz[static_cast<std::size_t>(f)], sa = sinAz[static_cast<std::size_t>(f)];
         double local[16][3];
         for (int b = 0; b < s.beams; ++b)
         {
@@ -245,10 +281,11 @@ LidarResult simulateLidarAlong(const RayCaster& caster, FlightPath path, const L
           if (face == kNoFace)
             continue;
           const float r = hits.distance[b];
-          const float nl = std::sqrt(hits.nx[b] * hits.nx[b] + hits.ny[b] * hits.ny[b] + hits.nz[b] * hits.nz[b]);
-          if (!(nl > 0))
+          const float n2 = hits.nx[b] * hits.nx[b] + hits.ny[b] * hits.ny[b] + hits.nz[b] * hits.nz[b];
+          if (!(n2 > 0))
             continue;
-          const float cosInc = std::fabs(hits.nx[b] * rays.dx[b] + hits.ny[b] * rays.dy[b] + hits.nz[b] * rays.dz[b]) / nl;
+          const float cosInc = std::fabs(hits.nx[b] * rays.dx[b] + hits.ny[b] * rays.dy[b] + hits.nz[b] * rays.dz[b]) /
+            std::sqrt(n2);
           if (cosInc < cosGrazing)
             continue;
           const auto material = static_cast<SurfaceMaterial>(mesh.faceMaterial()[face]);
@@ -275,29 +312,27 @@ LidarResult simulateLidarAlong(const RayCaster& caster, FlightPath path, const L
         }
       }
     });
+    // Scans in order, each one memcpy into its final place (in parallel: they do not overlap).
+    std::vector<std::size_t> at(last - first + 1, written);
     for (std::size_t k = 0; k < last - first; ++k)
-    {
+      at[k + 1] = at[k] + buffers[k].cls.size();
+    tbb::parallel_for(std::size_t(0), last - first, [&](std::size_t k) {
       const ScanBuffer& b = buffers[k];
-      xyz.insert(xyz.end(), b.xyz.begin(), b.xyz.end());
-      intensity.insert(intensity.end(), b.intensity.begin(), b.intensity.end());
-      gpsTime.insert(gpsTime.end(), b.time.begin(), b.time.end());
-      cls.insert(cls.end(), b.cls.begin(), b.cls.end());
-      ring.insert(ring.end(), b.ring.begin(), b.ring.end());
-    }
+      const std::size_t o = at[k], n = b.cls.size();
+      if (!n)
+        return;
+      std::memcpy(outXyz + 3 * o, b.xyz.data(), 3 * n * sizeof(float));
+      std::memcpy(outIntensity + o, b.intensity.data(), n * sizeof(float));
+      std::memcpy(outTime + o, b.time.data(), n * sizeof(double));
+      std::memcpy(outCls + o, b.cls.data(), n);
+      std::memcpy(outRing + o, b.ring.data(), n);
+    });
+    written = at.back();
     reportProgress(progress, 0.95 * double(last) / double(std::max<std::size_t>(1, turns)));
   }
   result.raysCast = static_cast<std::size_t>(std::min(duration * firingRate, double(turns) * firingsPerTurn)) *
     static_cast<std::size_t>(s.beams);
-
-  PointCloud& c = result.cloud;
-  const std::size_t n = cls.size();
-  c.resize(n);
-  std::copy(xyz.begin(), xyz.end(), c.xyz());
-  c.ensureLabels();
-  std::copy(cls.begin(), cls.end(), c.labels());
-  std::copy(intensity.begin(), intensity.end(), c.addColumn("intensity", ScalarType::Float32).as<float>());
-  std::copy(gpsTime.begin(), gpsTime.end(), c.addColumn("gps_time", ScalarType::Float64).as<double>());
-  std::copy(ring.begin(), ring.end(), c.addColumn("ring", ScalarType::UInt8).as<std::uint8_t>());
+  c.resize(written);
   c.metadata()["synthetic.method"] = "uav-lidar (VLP-16)";
   c.metadata()["synthetic.seed"] = std::to_string(o.seed);
   if (o.outputVoxel > 0)
@@ -311,6 +346,17 @@ LidarResult simulateUavLidar(const LabelledMesh& scene, const LidarOptions& opti
   const BridgeLayout layout = estimateBridgeLayout(scene);
   const RayCaster caster(scene);
   FlightPath path = planFlightPath(layout, caster, options.plan);
+  if (options.passes > 1)
+  {
+    std::vector<Point3> w = path.waypoints();
+    const std::vector<Point3> once = w;
+    for (int p = 1; p < options.passes; ++p)
+      if (p % 2)
+        w.insert(w.end(), once.rbegin() + 1, once.rend());
+      else
+        w.insert(w.end(), once.begin() + 1, once.end());
+    path = FlightPath(std::move(w), path.speed());
+  }
   return simulateLidarAlong(caster, std::move(path), options, progress);
 }
 

@@ -58,6 +58,9 @@ struct LidarOptions
   RegistrationErrorModel registration;
   FlightPlanOptions plan;
   std::uint64_t seed = 0;
+  /// The planned path is flown this many times, alternately forwards and backwards (long
+  /// flights for benchmarks; the paper's real flights took 273–782 s).
+  int passes = 1;
   /// Stop after this many seconds of flight (the whole path when unset).
   std::optional<double> maxFlightSeconds;
   /// Side of the output voxel grid (keeps the first point per voxel, as a SLAM map filter

@@ -1,5 +1,6 @@
 #include "core/sim/SurfaceSampler.h"
 
+#include "core/io/HugePages.h"
 #include "core/sim/Random.h"
 #include "core/util/Error.h"
 #include "core/util/Parallel.h"
@@ -69,6 +70,11 @@ PointCloud sampleMesh(const LabelledMesh& mesh, const SamplingOptions& options, 
     intensity = cloud.addColumn("intensity", ScalarType::Float32).as<float>();
   float* xyz = cloud.xyz();
   std::uint8_t* labels = cloud.labels();
+  // Hundreds of MB of fresh columns: huge pages cut the first-touch page faults.
+  adviseHugePages(xyz, 3 * n * sizeof(float));
+  adviseHugePages(labels, n);
+  if (intensity)
+    adviseHugePages(intensity, n * sizeof(float));
   const float* pos = mesh.positions().data();
   const std::uint32_t* tri = mesh.triangles().data();
   const std::uint8_t* cls = mesh.faceClass().data();

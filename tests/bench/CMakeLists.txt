@@ -6,7 +6,8 @@ add_executable(trestle-bench
   BenchCommand.cpp
   BenchUtil.cpp
   BenchClouds.cpp LoadBench.cpp SaveBench.cpp
-  PartitionBench.cpp)
+  PartitionBench.cpp
+  SimBench.cpp)
 target_link_libraries(trestle-bench PRIVATE trestle::core trestle::compile_options CLI11::CLI11)
 set_target_properties(trestle-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 # The load benchmark measures peak memory in this small process (only the I/O library linked).
