@@ -5,6 +5,8 @@ add_executable(trestle-cli
   TerminalProgress.cpp
   InfoCommand.cpp
   ConvertCommand.cpp
+  PartitionCommand.cpp
+  FeaturesCommand.cpp
   EvalCommand.cpp
   SceneCommand.cpp
   SimulateCommand.cpp)

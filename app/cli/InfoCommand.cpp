@@ -5,6 +5,7 @@
 
 #include "core/cloud/ClassSchema.h"
 #include "core/io/CloudIO.h"
+#include "core/partition/PartitionFile.h"
 #include "core/util/Error.h"
 
 #include <array>
@@ -14,6 +15,8 @@
 
 namespace trestle::cli
 {
+int printPartitionInfo(const std::string& file, bool quiet); // PartitionCommand.cpp
+
 namespace
 {
 
@@ -48,6 +51,8 @@ public:
 
   int run() override
   {
+    if (isPartitionFile(file_))
+      return printPartitionInfo(file_, quiet_);
     const ClassSchema schema =
       schemaFile_.empty() ? ClassSchema::bridge4() : ClassSchema::fromFile(schemaFile_);
     ReadOptions options;

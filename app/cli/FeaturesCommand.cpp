@@ -1,0 +1,84 @@
+// trestle-cli features IN --out OUT.ply: the five geometric features of the paper's Fig. 4
+// (linearity, planarity, scattering, verticality, elevation) as scalar fields of every point,
+// computed per voxel and given to the voxel's points.
+
+#include "CliCommand.h"
+#include "TerminalProgress.h"
+
+#include "core/geometry/VoxelFeatures.h"
+#include "core/geometry/VoxelGrid.h"
+#include "core/io/CloudIO.h"
+#include "core/util/Error.h"
+#include "core/util/Parallel.h"
+
+#include <cstdio>
+
+namespace trestle::cli
+{
+namespace
+{
+
+class FeaturesCommand final : public CliCommand
+{
+public:
+  void setup(CLI::App& app) override
+  {
+    app.add_option("IN", in_, "Input point cloud (PLY, LAS, PCD, XYZ/TXT/CSV)")->required();
+    app.add_option("--out,-o", out_, "Output cloud (the extension names the format)")->required();
+    app.add_option("--voxel", voxel_, "Voxel size, metres")->check(CLI::PositiveNumber);
+    app.add_option("--knn", params_.knn, "Neighbours for the PCA")->check(CLI::Range(1, 1000));
+    app.add_option("--ground-radius", params_.ground.openingRadius,
+      "Objects narrower than twice this (metres) are not ground");
+    app.add_flag("--quiet,-q", quiet_, "No progress output");
+  }
+
+  int run() override
+  {
+    TerminalProgress progress(quiet_);
+    ProgressSpan readPart(&progress, 0.0, 0.3), voxelPart(&progress, 0.3, 0.4),
+      featurePart(&progress, 0.4, 0.8), writePart(&progress, 0.8, 1.0);
+    progress.setStage("Reading " + in_);
+    PointCloud cloud = readCloud(in_, {}, &readPart);
+    progress.setStage("Voxel grid");
+    VoxelSet voxels = voxelize(cloud, voxel_, &voxelPart);
+    progress.setStage("Features");
+    computeVoxelFeatures(voxels, params_, nullptr, &featurePart);
+    const std::pair<const char*, VoxelFeature> fields[] = { { "linearity", VoxelFeature::Linearity },
+      { "planarity", VoxelFeature::Planarity }, { "scattering", VoxelFeature::Scattering },
+      { "verticality", VoxelFeature::Verticality }, { "elevation", VoxelFeature::Elevation } };
+    for (const auto& [name, feature] : fields)
+    {
+      if (cloud.findColumn(name))
+        cloud.takeColumn(name);
+      float* out = cloud.addColumn(name, ScalarType::Float32).as<float>();
+      const int k = int(feature);
+      parallelForBlocks(cloud.size(),
+        [&](std::size_t b, std::size_t e)
+        {
+          for (std::size_t i = b; i < e; ++i)
+            out[i] = voxels.features[std::size_t(voxels.pointToVoxel[i]) * kVoxelFeatureCount + k];
+        });
+    }
+    progress.setStage("Writing " + out_);
+    writeCloud(cloud, out_, {}, &writePart);
+    progress.finish();
+    if (!quiet_)
+      std::fprintf(stderr, "wrote %zu points with linearity, planarity, scattering, verticality, "
+                           "elevation (%u voxels of %.3g m) to %s\n",
+        cloud.size(), voxels.count, voxel_, out_.c_str());
+    return 0;
+  }
+
+private:
+  std::string in_, out_;
+  double voxel_ = 0.05;
+  VoxelFeatureParameters params_;
+  bool quiet_ = false;
+};
+
+} // namespace
+
+TRESTLE_REGISTER_COMMAND(FeaturesCommand, "features", 41,
+  "Per-point geometric features (Fig. 4: linearity, planarity, scattering, verticality, elevation)");
+
+} // namespace trestle::cli

@@ -1,0 +1,140 @@
+// trestle-cli partition IN --out OUT.tpart: the hierarchical superpoint partition of a cloud,
+// optionally with the cloud written back with one superpoint-id column per level. Also the
+// summary `trestle-cli info` prints for a partition file.
+
+#include "CliCommand.h"
+#include "TerminalProgress.h"
+
+#include "core/io/CloudIO.h"
+#include "core/partition/HierarchicalPartition.h"
+#include "core/partition/PartitionFile.h"
+#include "core/partition/PartitionQuality.h"
+#include "core/util/Error.h"
+
+#include <chrono>
+#include <cstdio>
+
+namespace trestle::cli
+{
+
+/// Prints what a partition file holds; used by `trestle-cli info`.
+int printPartitionInfo(const std::string& file, bool quiet)
+{
+  Partition p;
+  {
+    TerminalProgress progress(quiet);
+    progress.setStage("Reading " + file);
+    p = readPartition(file, &progress);
+    progress.finish();
+  }
+  std::printf("file:        %s\n", file.c_str());
+  std::printf("format:      Trestle partition (version %u)\n", kPartitionFileVersion);
+  std::printf("points:      %llu\n", static_cast<unsigned long long>(p.cloudPointCount));
+  std::printf("cloud digest %s\n", p.cloudChecksum.c_str());
+  std::printf("voxels:      %u (%.3g m), knn %d, adjacency k %d\n", p.voxels.count,
+    p.voxels.voxelSize, p.parameters.knn, p.parameters.adjacencyK);
+  const bool labels = !p.voxels.labelHistogram.empty();
+  std::printf("%-6s %10s %9s %9s %9s %9s %8s %8s %12s %5s\n", "level", "count", "min pts",
+    "median", "mean", "max pts", "purity", "oracle", "energy", "iter");
+  for (int l = 0; l <= int(p.levelCount()); ++l)
+  {
+    const LevelQuality q = evaluateLevel(p, l);
+    std::printf("%-6d %10u %9u %9.0f %9.1f %9u", l, q.count, q.minPoints, q.medianPoints,
+      q.meanPoints, q.maxPoints);
+    if (q.hasLabels)
+      std::printf(" %7.2f%% %7.2f%%", 100 * q.purity, 100 * q.oracleMiou);
+    else
+      std::printf(" %8s %8s", "-", "-");
+    if (l > 0)
+      std::printf(" %12.6g %5d  (lambda %g)", p.levels[l - 1].energy, p.levels[l - 1].iterations,
+        p.levels[l - 1].lambda);
+    std::printf("\n");
+  }
+  if (!labels)
+    std::printf("purity / oracle mIoU: the cloud had no labels when it was partitioned\n");
+  return 0;
+}
+
+namespace
+{
+
+class PartitionCommand final : public CliCommand
+{
+public:
+  void setup(CLI::App& app) override
+  {
+    app.add_option("IN", in_, "Input point cloud (PLY, LAS, PCD, XYZ/TXT/CSV)")->required();
+    app.add_option("--out,-o", out_, "Partition file to write (.tpart)")->required();
+    app.add_option("--cloud-out", cloudOut_,
+      "Also write the cloud with one uint32 column per level (sp1, sp2, ...)");
+    app.add_option("--voxel", params_.voxelSize, "Voxel size, metres")->check(CLI::PositiveNumber);
+    app.add_option("--knn", params_.knn, "Neighbours for the PCA features")->check(CLI::Range(1, 1000));
+    app.add_option("--adjacency-k", params_.adjacencyK, "Neighbours joined in the adjacency graph")
+      ->check(CLI::Range(1, 100));
+    app.add_option("--lambda", params_.lambdas, "Regularisation per level, comma separated")
+      ->delimiter(',');
+    app.add_option("--spatial-weight", params_.spatialWeights, "Weight of xyz per level")->delimiter(',');
+    app.add_option("--min-size", params_.minSizes, "Minimum superpoint size per level, voxels")
+      ->delimiter(',');
+    app.add_option("--elevation-scale", params_.elevationScale, "Weight of the elevation (per metre)");
+    app.add_option("--max-iterations", params_.maxIterations, "Cut-pursuit iterations per level")
+      ->check(CLI::Range(1, 1000));
+    app.add_option("--threads", params_.threads, "Threads (0 = all cores)")->check(CLI::Range(0, 1024));
+    app.add_flag("--quiet,-q", quiet_, "No progress output");
+  }
+
+  int run() override
+  {
+    validatePartitionParameters(params_);
+    TerminalProgress progress(quiet_);
+    ProgressSpan readPart(&progress, 0.0, 0.15), computePart(&progress, 0.15, 0.9),
+      writePart(&progress, 0.9, 0.95), cloudPart(&progress, 0.95, 1.0);
+    progress.setStage("Reading " + in_);
+    PointCloud cloud = readCloud(in_, {}, &readPart);
+    PartitionTimings timings;
+    const Partition partition = computePartition(cloud, params_, &computePart, &timings);
+    progress.setStage("Writing " + out_);
+    writePartition(partition, out_, &writePart);
+    if (!cloudOut_.empty())
+    {
+      progress.setStage("Writing " + cloudOut_);
+      for (std::size_t l = 1; l <= partition.levelCount(); ++l)
+      {
+        const std::string name = "sp" + std::to_string(l);
+        if (cloud.findColumn(name))
+          cloud.takeColumn(name);
+        const std::vector<std::uint32_t> sp = pointSuperpoints(partition, int(l));
+        std::uint32_t* column = cloud.addColumn(name, ScalarType::UInt32).as<std::uint32_t>();
+        std::copy(sp.begin(), sp.end(), column);
+      }
+      writeCloud(cloud, cloudOut_, {}, &cloudPart);
+    }
+    progress.finish();
+    if (!quiet_)
+    {
+      std::fprintf(stderr, "%zu points -> %u voxels", cloud.size(), partition.voxels.count);
+      for (const PartitionLevel& l : partition.levels)
+        std::fprintf(stderr, " -> %u", l.count);
+      std::fprintf(stderr, " superpoints\n");
+      for (std::size_t l = 0; l < partition.levelCount(); ++l)
+        std::fprintf(stderr, "level %zu: lambda %g, energy %.6g after %d iterations\n", l + 1,
+          partition.levels[l].lambda, partition.levels[l].energy, partition.levels[l].iterations);
+      for (const auto& [stage, seconds] : timings.stages)
+        std::fprintf(stderr, "%-24s %8.2f s\n", stage.c_str(), seconds);
+      std::fprintf(stderr, "%-24s %8.2f s\n", "total", timings.total());
+    }
+    return 0;
+  }
+
+private:
+  std::string in_, out_, cloudOut_;
+  PartitionParameters params_;
+  bool quiet_ = false;
+};
+
+} // namespace
+
+TRESTLE_REGISTER_COMMAND(PartitionCommand, "partition", 40,
+  "Hierarchical superpoint partition (voxels, features, l0 cut pursuit per level) to a file");
+
+} // namespace trestle::cli
