@@ -1,0 +1,4 @@
+trestle_add_gtest(sim_tests
+  SOURCES LidarSimulatorTest.cpp BridgeGeneratorTest.cpp SurfaceSamplerTest.cpp
+  LIBS trestle::core_sim trestle::core_io
+  LABELS core)
