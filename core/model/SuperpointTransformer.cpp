@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cmath>
 #include <limits>
 #include <atomic>
 #include <thread>
@@ -87,46 +88,131 @@ SceneTensors toTensors(const SceneFeatures& scene, torch::Device device)
   return t;
 }
 
+namespace
+{
+
+/// In place: LayerNorm (torch's definition: biased variance, eps inside the root) then ReLU,
+/// row by row, in parallel.
+void layerNormRelu(float* rows, std::int64_t n, std::int64_t width, const float* gamma,
+  const float* beta, double eps)
+{
+  at::parallel_for(0, n, 1024,
+    [&](std::int64_t begin, std::int64_t end)
+    {
+      for (std::int64_t r = begin; r < end; ++r)
+      {
+        float* x = rows + r * width;
+        double mean = 0, square = 0;
+        for (std::int64_t c = 0; c < width; ++c)
+          mean += x[c];
+        mean /= static_cast<double>(width);
+        for (std::int64_t c = 0; c < width; ++c)
+          square += (x[c] - mean) * (x[c] - mean);
+        const float inv = static_cast<float>(1.0 / std::sqrt(square / static_cast<double>(width) + eps));
+        const float m = static_cast<float>(mean);
+        for (std::int64_t c = 0; c < width; ++c)
+          x[c] = std::max(0.0f, (x[c] - m) * inv * gamma[c] + beta[c]);
+      }
+    });
+}
+
+} // namespace
+
 torch::Tensor pooledPointFeatures(SptNetworkImpl& network, const Partition& partition,
   const SceneFeatures& scene, torch::Device device, Progress* progress)
 {
-  // Chunks of a few thousand rows keep the MLP's temporaries in cache and reuse one input
-  // buffer (fresh multi-GB temporaries are slow here, ARCHITECTURE.md).
-  constexpr std::size_t kChunk = 16384;
+  torch::InferenceMode inference;
+  const Mlp& mlp = network.pointMlp();
+  if (device.type() != torch::kCPU)
+  {
+    // Accelerators: plain module calls per chunk, max-pooled on the host.
+    constexpr std::size_t kChunk = 1 << 18;
+    std::vector<std::uint32_t> ids;
+    std::vector<float> inputs;
+    torch::Tensor pooled;
+    for (std::size_t begin = 0; begin < scene.voxelOrder.size(); begin += kChunk)
+    {
+      const std::size_t n = std::min(kChunk, scene.voxelOrder.size() - begin);
+      inputs.resize(n * kVoxelInputCount);
+      assembleVoxelInputs(partition, scene, scene.voxelOrder.data() + begin, n, inputs.data());
+      const torch::Tensor rows = torch::from_blob(inputs.data(),
+        { static_cast<std::int64_t>(n), kVoxelInputCount }, torch::kFloat32).to(device);
+      const torch::Tensor f = network.pointStage(rows);
+      const torch::Tensor segment = torch::from_blob(
+        const_cast<std::uint32_t*>(partition.levels[0].parent.data()),
+        { static_cast<std::int64_t>(partition.levels[0].parent.size()) }, torch::kInt32)
+        .to(torch::kInt64).index_select(0, torch::from_blob(
+          const_cast<std::uint32_t*>(scene.voxelOrder.data() + begin),
+          { static_cast<std::int64_t>(n) }, torch::kInt32).to(torch::kInt64)).to(device);
+      if (!pooled.defined())
+        pooled = torch::zeros({ static_cast<std::int64_t>(scene.level1.count), f.size(1) },
+          f.options());
+      pooled = pooled.scatter_reduce(0, segment.unsqueeze(1).expand_as(f), f, "amax");
+    }
+    return pooled;
+  }
+
+  // CPU: the point MLP by hand on buffers reused for every chunk (fresh multi-MB temporaries
+  // per chunk cost more in page faults than the arithmetic, ARCHITECTURE.md); GEMMs through
+  // addmm_out, LayerNorm + ReLU and the max-pool fused in parallel loops — on LibTorch's own
+  // pool (OpenMP), not TBB: mixing the two makes OpenMP's idle workers spin against TBB's.
+  constexpr std::int64_t kChunk = 16384;
   const std::size_t voxels = scene.voxelOrder.size();
   const std::uint32_t* parent = partition.levels[0].parent.data();
-  torch::InferenceMode inference;
-  std::vector<float> inputs(kChunk * kVoxelInputCount);
-  torch::Tensor pooled;
-  float* pooledData = nullptr;
-  std::int64_t width = 0;
+  const auto& linears = mlp->linears();
+  const auto& norms = mlp->norms();
+  std::vector<torch::Tensor> weightsT, biases, gammas, betas;
+  std::vector<std::int64_t> widths{ kVoxelInputCount };
+  for (std::size_t l = 0; l < linears.size(); ++l)
+  {
+    weightsT.push_back(linears[l]->weight.t().contiguous());
+    biases.push_back(linears[l]->bias.contiguous());
+    gammas.push_back(norms[l]->weight.contiguous());
+    betas.push_back(norms[l]->bias.contiguous());
+    widths.push_back(linears[l]->weight.size(0));
+  }
+  std::vector<torch::Tensor> buffers;
+  for (std::int64_t w : widths)
+    buffers.push_back(torch::empty({ kChunk, w }, torch::kFloat32));
+  const std::int64_t width = widths.back();
+  torch::Tensor pooled = torch::zeros({ static_cast<std::int64_t>(scene.level1.count), width });
+  float* pooledData = pooled.data_ptr<float>();
   for (std::size_t begin = 0; begin < voxels; begin += kChunk)
   {
-    const std::size_t n = std::min(kChunk, voxels - begin);
+    const std::int64_t n = static_cast<std::int64_t>(std::min<std::size_t>(kChunk, voxels - begin));
     const std::uint32_t* ids = scene.voxelOrder.data() + begin;
-    assembleVoxelInputs(partition, scene, ids, n, inputs.data());
-    torch::Tensor rows = torch::from_blob(inputs.data(),
-      { static_cast<std::int64_t>(n), kVoxelInputCount }, torch::kFloat32);
-    torch::Tensor features = network.pointStage(rows.to(device)).to(torch::kCPU).contiguous();
-    if (!pooled.defined())
+    float* in = buffers[0].data_ptr<float>();
+    at::parallel_for(0, n, 2048,
+      [&](std::int64_t b, std::int64_t e)
+      {
+        assembleVoxelInputs(partition, scene, ids + b, static_cast<std::size_t>(e - b),
+          in + b * kVoxelInputCount);
+      });
+    for (std::size_t l = 0; l < linears.size(); ++l)
     {
-      width = features.size(1);
-      // The point MLP ends in a ReLU, so 0 is both the identity of the max and the value of a
-      // superpoint without voxels (as in segmentMax).
-      pooled = torch::zeros({ static_cast<std::int64_t>(scene.level1.count), width });
-      pooledData = pooled.data_ptr<float>();
+      torch::Tensor x = buffers[l].narrow(0, 0, n);
+      torch::Tensor y = buffers[l + 1].narrow(0, 0, n);
+      at::addmm_out(y, biases[l], x, weightsT[l]);
+      layerNormRelu(y.data_ptr<float>(), n, widths[l + 1], gammas[l].data_ptr<float>(),
+        betas[l].data_ptr<float>(), norms[l]->options.eps());
     }
-    const float* f = features.data_ptr<float>();
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      float* target = pooledData + static_cast<std::int64_t>(parent[ids[i]]) * width;
-      const float* row = f + static_cast<std::int64_t>(i) * width;
-      for (std::int64_t c = 0; c < width; ++c)
-        target[c] = std::max(target[c], row[c]);
-    }
+    // Max-pool by channel blocks: threads never write the same superpoint channel. The MLP ends
+    // in a ReLU, so 0 is the identity and the value of a superpoint without voxels.
+    const float* f = buffers.back().data_ptr<float>();
+    at::parallel_for(0, width, std::max<std::int64_t>(8, width / 2),
+      [&](std::int64_t c0, std::int64_t c1)
+      {
+        for (std::int64_t i = 0; i < n; ++i)
+        {
+          float* target = pooledData + static_cast<std::int64_t>(parent[ids[i]]) * width;
+          const float* row = f + i * width;
+          for (std::int64_t c = c0; c < c1; ++c)
+            target[c] = std::max(target[c], row[c]);
+        }
+      });
     reportProgress(progress, 0.9 * static_cast<double>(begin + n) / static_cast<double>(voxels));
   }
-  return pooled.to(device);
+  return pooled;
 }
 
 } // namespace model

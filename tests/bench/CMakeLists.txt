@@ -6,6 +6,7 @@ add_executable(trestle-bench
   BenchCommand.cpp
   BenchUtil.cpp
   BenchClouds.cpp LoadBench.cpp SaveBench.cpp
+  InferBench.cpp
   PartitionBench.cpp
   SimBench.cpp)
 target_link_libraries(trestle-bench PRIVATE trestle::core trestle::compile_options CLI11::CLI11)

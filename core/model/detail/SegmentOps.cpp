@@ -1,6 +1,5 @@
 #include "core/model/detail/SegmentOps.h"
 
-#include "core/util/Parallel.h"
 
 #include <limits>
 
@@ -15,14 +14,15 @@ torch::Tensor segmentArgmax(const torch::Tensor& x, const std::vector<std::int64
   torch::Tensor index = torch::empty({ segments, channels }, torch::kInt64);
   const float* v = values.data_ptr<float>();
   std::int64_t* out = index.data_ptr<std::int64_t>();
-  parallelForBlocks(
-    static_cast<std::size_t>(segments),
-    [&](std::size_t begin, std::size_t end)
+  // LibTorch's own pool (OpenMP), not TBB: mixing the two makes OpenMP's idle workers spin
+  // against TBB's on the same cores.
+  at::parallel_for(0, segments, 256,
+    [&](std::int64_t begin, std::int64_t end)
     {
       std::vector<float> best(static_cast<std::size_t>(channels));
-      for (std::size_t s = begin; s < end; ++s)
+      for (std::int64_t s = begin; s < end; ++s)
       {
-        std::int64_t* idx = out + static_cast<std::int64_t>(s) * channels;
+        std::int64_t* idx = out + s * channels;
         std::fill(best.begin(), best.end(), -std::numeric_limits<float>::infinity());
         std::fill(idx, idx + channels, rows);
         for (std::int64_t r = offsets[s]; r < offsets[s + 1]; ++r)
@@ -36,8 +36,7 @@ torch::Tensor segmentArgmax(const torch::Tensor& x, const std::vector<std::int64
             }
         }
       }
-    },
-    256);
+    });
   return index.to(x.device());
 }
 

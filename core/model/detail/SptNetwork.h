@@ -40,6 +40,8 @@ class MlpImpl : public torch::nn::Module
 public:
   explicit MlpImpl(const std::vector<std::int64_t>& widths);
   torch::Tensor forward(torch::Tensor x);
+  const std::vector<torch::nn::Linear>& linears() const noexcept { return linears_; }
+  const std::vector<torch::nn::LayerNorm>& norms() const noexcept { return norms_; }
 
 private:
   std::vector<torch::nn::Linear> linears_;
@@ -77,6 +79,7 @@ public:
   SptNetworkImpl(const ModelConfig& config, int classCount);
   /// Point MLP on voxel rows [V, kVoxelInputCount] -> [V, pointDim].
   torch::Tensor pointStage(torch::Tensor voxelInputs);
+  const Mlp& pointMlp() const noexcept { return pointMlp_; }
   /// Everything above the point stage; `pooled` = point features max-pooled per level-1 superpoint.
   NetworkOutput forward(torch::Tensor pooled, const SceneTensors& scene);
 

@@ -1,4 +1,4 @@
 trestle_add_gtest(model_tests
-  SOURCES SuperpointTransformerTest.cpp SegmentOpsTest.cpp SyntheticPartition.cpp
+  SOURCES SuperpointTransformerTest.cpp SegmentOpsTest.cpp PointStageTest.cpp SyntheticPartition.cpp
   LIBS trestle::core_model "${TORCH_LIBRARIES}"
   LABELS core)

@@ -1,0 +1,40 @@
+// The inference point stage (hand-fused, chunked, core/model/SuperpointTransformer.cpp) must
+// compute what the training path computes with the LibTorch modules.
+
+#include "SyntheticPartition.h"
+
+#include "core/model/detail/ModelImpl.h"
+#include "core/model/detail/SegmentOps.h"
+
+#include <gtest/gtest.h>
+
+namespace trestle
+{
+namespace
+{
+
+TEST(PointStage, ChunkedInferenceEqualsTheModulesUpToRounding)
+{
+  const test::SyntheticScene scene = test::makeToyBridge(9, 0.2); // > one 16 k chunk of voxels
+  ASSERT_GT(scene.partition.voxels.count, 16384u);
+  SuperpointTransformer model(ClassSchema::bridge4(), ModelConfig{}, 21);
+  auto& network = *model.impl().network;
+  const SceneFeatures features = assembleScene(scene.partition, 4, 10.0);
+  const torch::Tensor fused =
+    model::pooledPointFeatures(network, scene.partition, features, torch::kCPU, nullptr);
+  std::vector<float> rows(features.voxelOrder.size() * kVoxelInputCount);
+  assembleVoxelInputs(scene.partition, features, features.voxelOrder.data(),
+    features.voxelOrder.size(), rows.data());
+  torch::NoGradGuard noGrad;
+  const torch::Tensor inputs = torch::from_blob(rows.data(),
+    { static_cast<std::int64_t>(features.voxelOrder.size()), kVoxelInputCount });
+  const torch::Tensor reference =
+    model::segmentMax(network.pointStage(inputs), features.voxelOffsets);
+  ASSERT_EQ(fused.sizes(), reference.sizes());
+  EXPECT_TRUE(torch::allclose(fused, reference, 1e-4, 1e-5))
+    << (fused - reference).abs().max().item<float>();
+  EXPECT_GT(reference.abs().sum().item<float>(), 0.0f);
+}
+
+} // namespace
+} // namespace trestle
