@@ -9,7 +9,8 @@ add_executable(trestle-cli
   FeaturesCommand.cpp
   EvalCommand.cpp
   SceneCommand.cpp
-  SimulateCommand.cpp)
+  SimulateCommand.cpp
+  DatasetCommand.cpp)
 target_link_libraries(trestle-cli PRIVATE trestle::core trestle::compile_options CLI11::CLI11)
 target_compile_definitions(trestle-cli PRIVATE TRESTLE_VERSION="${PROJECT_VERSION}")
 set_target_properties(trestle-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

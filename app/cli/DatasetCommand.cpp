@@ -1,0 +1,158 @@
+// trestle-cli dataset --count N --seed S --out DIR: a whole synthetic training set — generated
+// bridge scenes, their simulated (or sampled) clouds, a manifest and a per-class point-count
+// table like the paper's Table 3. The same seed gives identical bytes.
+
+#include "CliCommand.h"
+#include "TerminalProgress.h"
+
+#include "core/io/CloudIO.h"
+#include "core/mesh/MeshIO.h"
+#include "core/sim/BridgeGenerator.h"
+#include "core/sim/LidarSimulator.h"
+#include "core/sim/SurfaceSampler.h"
+#include "core/util/Error.h"
+
+#include <array>
+#include <cinttypes>
+#include <cstdio>
+#include <fstream>
+
+namespace trestle::cli
+{
+namespace
+{
+
+std::string jsonEscape(const std::string& s)
+{
+  std::string o;
+  for (char c : s)
+  {
+    if (c == '"' || c == '\\')
+      o += '\\';
+    o += c;
+  }
+  return o;
+}
+
+void writeFile(const std::filesystem::path& file, const std::string& text)
+{
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  if (!out || !(out << text) || !out.flush())
+    throw FileError(file, "could not be written");
+}
+
+class DatasetCommand final : public CliCommand
+{
+public:
+  void setup(CLI::App& app) override
+  {
+    app.add_option("--count", count_, "Number of bridges")->check(CLI::Range(1, 10000));
+    app.add_option("--seed", seed_, "Seed of the first bridge; bridge i uses seed + i");
+    app.add_option("--out", out_, "Output folder (created)")->required();
+    app.add_option("--mode", mode_, "uav (simulated VLP-16, default) or sampling")
+      ->check(CLI::IsMember({ "uav", "sampling" }));
+    app.add_option("--voxel", voxel_, "uav: output voxel (m) of the registered clouds (default 0.05)");
+    app.add_option("--density", density_, "sampling: points per m² (default 100)");
+    app.add_option("--mesh-format", meshFormat_, "Scene mesh files: ply (default) or obj")
+      ->check(CLI::IsMember({ "ply", "obj" }));
+    app.add_flag("--quiet,-q", quiet_, "No progress output");
+  }
+
+  int run() override
+  {
+    std::filesystem::create_directories(out_);
+    TerminalProgress progress(quiet_);
+    std::string bridgesJson, csv = "bridge,seed,background,substructure,superstructure,parapet,total\n";
+    std::array<std::uint64_t, 4> sum{};
+    std::string table;
+    char line[512];
+    for (int i = 0; i < count_; ++i)
+    {
+      const std::uint64_t seed = seed_ + std::uint64_t(i);
+      char stem[32];
+      std::snprintf(stem, sizeof stem, "bridge_%03d", i);
+      progress.setStage(std::string("Bridge ") + stem);
+      ProgressSpan span(&progress, double(i) / count_, double(i + 1) / count_);
+      const sim::BridgeScene scene = sim::generateBridgeScene(seed);
+      const std::string sceneFile = std::string(stem) + ".scene." + meshFormat_;
+      writeMesh(scene.mesh, out_ / sceneFile);
+      PointCloud cloud;
+      std::string extra;
+      if (mode_ == "sampling")
+      {
+        sim::SamplingOptions so;
+        so.seed = seed;
+        so.density = density_;
+        cloud = sim::sampleMesh(scene.mesh, so, &span);
+      }
+      else
+      {
+        sim::LidarOptions lo;
+        lo.seed = seed;
+        lo.outputVoxel = voxel_;
+        sim::LidarResult r = sim::simulateUavLidar(scene.mesh, lo, &span);
+        cloud = std::move(r.cloud);
+        const std::string traj = std::string(stem) + ".trajectory.csv";
+        writeFile(out_ / traj, sim::trajectoryCsv(r.trajectory));
+        std::snprintf(line, sizeof line, ", \"trajectory\": \"%s\", \"flight_seconds\": %.1f, \"path_metres\": %.1f, \"path_warnings\": %zu",
+          traj.c_str(), r.flightSeconds, r.path.length(), r.warnings.size());
+        extra = line;
+      }
+      const std::string cloudFile = std::string(stem) + ".ply";
+      writeCloud(cloud, out_ / cloudFile);
+      std::array<std::uint64_t, 4> n{};
+      for (std::size_t k = 0; k < cloud.size(); ++k)
+        if (cloud.labels()[k] < 4)
+          ++n[cloud.labels()[k]];
+      const std::uint64_t total = n[0] + n[1] + n[2] + n[3];
+      for (int c = 0; c < 4; ++c)
+        sum[c] += n[c];
+      std::snprintf(line, sizeof line, "%s,%" PRIu64 ",%" PRIu64 ",%" PRIu64 ",%" PRIu64 ",%" PRIu64 ",%" PRIu64 "\n",
+        stem, seed, n[0], n[1], n[2], n[3], total);
+      csv += line;
+      std::snprintf(line, sizeof line, "%-11s %12" PRIu64 " %12" PRIu64 " %12" PRIu64 " %12" PRIu64 " %13" PRIu64
+        "   %5.1f %5.1f %5.1f %5.1f\n", stem, n[0], n[1], n[2], n[3], total,
+        100.0 * n[0] / total, 100.0 * n[1] / total, 100.0 * n[2] / total, 100.0 * n[3] / total);
+      table += line;
+      std::snprintf(line, sizeof line,
+        "%s    {\"name\": \"%s\", \"seed\": %" PRIu64 ", \"scene\": \"%s\", \"cloud\": \"%s\", \"points\": %" PRIu64
+        ", \"classes\": {\"background\": %" PRIu64 ", \"substructure\": %" PRIu64 ", \"superstructure\": %" PRIu64
+        ", \"parapet\": %" PRIu64 "}",
+        i ? ",\n" : "", stem, seed, sceneFile.c_str(), cloudFile.c_str(), total, n[0], n[1], n[2], n[3]);
+      bridgesJson += line;
+      bridgesJson += extra + ", \"description\": \"" + jsonEscape(scene.parameters.describe()) + "\"}";
+    }
+    progress.finish();
+    const std::uint64_t all = sum[0] + sum[1] + sum[2] + sum[3];
+    std::snprintf(line, sizeof line, "%-11s %12" PRIu64 " %12" PRIu64 " %12" PRIu64 " %12" PRIu64 " %13" PRIu64
+      "   %5.1f %5.1f %5.1f %5.1f\n", "all", sum[0], sum[1], sum[2], sum[3], all,
+      100.0 * sum[0] / all, 100.0 * sum[1] / all, 100.0 * sum[2] / all, 100.0 * sum[3] / all);
+    const std::string header = "bridge        background  substructure superstructure  parapet        total   back%  sub% super% para%\n";
+    const std::string fullTable = header + table + line;
+    writeFile(out_ / "classes.csv", csv);
+    writeFile(out_ / "classes.txt", fullTable);
+    std::snprintf(line, sizeof line,
+      "{\n  \"generator\": \"trestle dataset\",\n  \"schema\": \"bridge-4class\",\n  \"mode\": \"%s\",\n"
+      "  \"first_seed\": %" PRIu64 ",\n  \"count\": %d,\n  \"voxel\": %g,\n  \"density\": %g,\n  \"bridges\": [\n",
+      mode_.c_str(), seed_, count_, mode_ == "uav" ? voxel_ : 0.0, mode_ == "sampling" ? density_ : 0.0);
+    writeFile(out_ / "manifest.json", std::string(line) + bridgesJson + "\n  ]\n}\n");
+    if (!quiet_)
+      std::printf("%s", fullTable.c_str());
+    return 0;
+  }
+
+private:
+  int count_ = 8;
+  std::uint64_t seed_ = 1;
+  std::filesystem::path out_;
+  std::string mode_ = "uav", meshFormat_ = "ply";
+  double voxel_ = 0.05, density_ = 100;
+  bool quiet_ = false;
+};
+
+} // namespace
+
+TRESTLE_REGISTER_COMMAND(DatasetCommand, "dataset", 62,
+  "A synthetic training set: N generated bridges, their clouds, a manifest and a Table 3 class table");
+
+} // namespace trestle::cli
