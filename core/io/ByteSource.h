@@ -2,6 +2,8 @@
 // A file or memory buffer read in chunks. Readers stream through it with a bounded buffer instead
 // of mapping or slurping the whole file, so peak memory stays the size of the columns they fill.
 
+#include "core/util/Array.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -18,6 +20,9 @@ public:
   /// Returns bytes [offset, offset + length) (clamped to size()); valid until the next call.
   /// `length` is the number of bytes actually returned. Throws FileError on a read failure.
   virtual const char* view(std::uint64_t offset, std::size_t& length) = 0;
+  /// Like view(), but safe to call from several threads at once: a file is read into `scratch`
+  /// (grown as needed and reused by the caller), memory is returned in place.
+  virtual const char* viewAt(std::uint64_t offset, std::size_t& length, Array<char>& scratch) const = 0;
   /// The name used in error messages (a path, or a label for memory buffers).
   virtual const std::string& name() const noexcept = 0;
 };

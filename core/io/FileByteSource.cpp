@@ -37,19 +37,29 @@ FileByteSource::~FileByteSource()
 
 const char* FileByteSource::view(std::uint64_t offset, std::size_t& length)
 {
+  return viewAt(offset, length, buffer_);
+}
+
+const char* FileByteSource::viewAt(std::uint64_t offset, std::size_t& length, Array<char>& scratch) const
+{
   if (offset >= size_)
   {
     length = 0;
-    return buffer_.data();
+    return scratch.data();
   }
   length = static_cast<std::size_t>(std::min<std::uint64_t>(length, size_ - offset));
-  if (buffer_.size() < length)
-    buffer_ = Array<char>(length);
+  if (scratch.size() < length)
+    scratch = Array<char>(length);
+  readInto(offset, length, scratch.data());
+  return scratch.data();
+}
+
+void FileByteSource::readInto(std::uint64_t offset, std::size_t length, char* out) const
+{
   std::size_t got = 0;
   while (got < length)
   {
-    const ssize_t r = ::pread(fd_, buffer_.data() + got, length - got,
-      static_cast<off_t>(offset + got));
+    const ssize_t r = ::pread(fd_, out + got, length - got, static_cast<off_t>(offset + got));
     if (r < 0)
     {
       if (errno == EINTR)
@@ -60,7 +70,6 @@ const char* FileByteSource::view(std::uint64_t offset, std::size_t& length)
       throw FileError(name_, "ended early while being read (was it truncated meanwhile?)");
     got += static_cast<std::size_t>(r);
   }
-  return buffer_.data();
 }
 
 } // namespace trestle

@@ -20,9 +20,12 @@ public:
 
   std::uint64_t size() const noexcept override { return size_; }
   const char* view(std::uint64_t offset, std::size_t& length) override;
+  const char* viewAt(std::uint64_t offset, std::size_t& length, Array<char>& scratch) const override;
   const std::string& name() const noexcept override { return name_; }
 
 private:
+  void readInto(std::uint64_t offset, std::size_t length, char* out) const;
+
   int fd_ = -1;
   std::uint64_t size_ = 0;
   std::string name_;

@@ -28,6 +28,16 @@ public:
     length = static_cast<std::size_t>(std::min<std::uint64_t>(length, size_ - offset));
     return data_ + offset;
   }
+  const char* viewAt(std::uint64_t offset, std::size_t& length, Array<char>&) const override
+  {
+    if (offset >= size_)
+    {
+      length = 0;
+      return data_;
+    }
+    length = static_cast<std::size_t>(std::min<std::uint64_t>(length, size_ - offset));
+    return data_ + offset;
+  }
   const std::string& name() const noexcept override { return name_; }
 
 private:

@@ -41,6 +41,24 @@ void OutputFile::write(const void* data, std::size_t size)
   }
 }
 
+void OutputFile::writeAt(std::uint64_t offset, const void* data, std::size_t size) const
+{
+  const char* p = static_cast<const char*>(data);
+  while (size > 0)
+  {
+    const ssize_t w = ::pwrite(fd_, p, size, static_cast<off_t>(offset));
+    if (w < 0)
+    {
+      if (errno == EINTR)
+        continue;
+      throw FileError(file_, std::string("write failed: ") + std::strerror(errno));
+    }
+    p += w;
+    offset += static_cast<std::uint64_t>(w);
+    size -= static_cast<std::size_t>(w);
+  }
+}
+
 void OutputFile::close()
 {
   if (fd_ < 0)

@@ -3,6 +3,7 @@
 // into a FileError naming the file instead of a silently short file.
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -19,6 +20,9 @@ public:
 
   void write(const void* data, std::size_t size);
   void write(const std::string& text) { write(text.data(), text.size()); }
+  /// Writes at an absolute offset without moving the write position; safe from several threads
+  /// at once for distinct ranges (pwrite).
+  void writeAt(std::uint64_t offset, const void* data, std::size_t size) const;
   /// Closes the file, reporting a failure; the destructor closes silently.
   void close();
 

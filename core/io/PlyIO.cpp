@@ -33,6 +33,8 @@
 #include <mutex>
 #include <sstream>
 
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 namespace trestle
@@ -41,6 +43,7 @@ namespace
 {
 constexpr std::size_t kChunkBytes = 4 << 20;
 constexpr std::size_t kBlockRecords = 16384;
+constexpr std::size_t kTaskBytes = 1 << 20;
 
 std::string plural(std::uint64_t n, const std::string& word)
 {
@@ -367,26 +370,35 @@ std::uint64_t readBinaryVertices(ByteSource& source, std::uint64_t offset, const
         " bytes but only " + std::to_string(available) +
         " bytes follow it (the file is truncated)");
 
+  // One parallel loop over the whole element: each task reads its own slice of the file into
+  // its thread's reused buffer (pread is positional) and deinterleaves it, so reading and
+  // deinterleaving overlap on every core with a single synchronisation at the end.
+  const std::size_t perTask = std::max<std::size_t>(1, kTaskBytes / stride);
+  const std::size_t tasks = (n + perTask - 1) / perTask;
+  tbb::enumerable_thread_specific<Array<char>> scratch;
   std::array<double, 3> origin = cloud.origin();
   for (int attempt = 0; attempt < 2; ++attempt)
   {
     FixedRecordReader<Swap> reader(vertex, plan, cloud, origin);
-    const std::size_t perChunk = std::max<std::size_t>(1, kChunkBytes / stride);
-    for (std::size_t first = 0; first < n; first += perChunk)
-    {
-      const std::size_t count = std::min(perChunk, n - first);
-      std::size_t length = count * stride;
-      const char* data = source.view(offset + first * stride, length);
-      if (length < count * stride)
-        throw FileError(source.name(), "ended early while being read");
-      const std::size_t blocks = (count + kBlockRecords - 1) / kBlockRecords;
-      tbb::parallel_for(std::size_t{ 0 }, blocks, [&](std::size_t b) {
-        const std::size_t begin = b * kBlockRecords;
-        const std::size_t end = std::min(count, begin + kBlockRecords);
-        reader.block(data + begin * stride, first + begin, end - begin);
+    std::atomic<std::size_t> done{ 0 };
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tasks, 1),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        Array<char>& buffer = scratch.local();
+        for (std::size_t t = range.begin(); t < range.end(); ++t)
+        {
+          const std::size_t first = t * perTask;
+          const std::size_t count = std::min(perTask, n - first);
+          std::size_t length = count * stride;
+          const char* data = source.viewAt(offset + first * stride, length, buffer);
+          if (length < count * stride)
+            throw FileError(source.name(), "ended early while being read");
+          for (std::size_t b = 0; b < count; b += kBlockRecords)
+            reader.block(data + b * stride, first + b, std::min(kBlockRecords, count - b));
+          const std::size_t total = done.fetch_add(count) + count;
+          if (progress)
+            reportProgress(progress, static_cast<double>(total) / static_cast<double>(n));
+        }
       });
-      reportProgress(progress, static_cast<double>(first + count) / static_cast<double>(n));
-    }
     bool again = false;
     for (int k = 0; k < 3; ++k)
       if (reader.inexact(k))

@@ -17,13 +17,15 @@
 #include <set>
 #include <sstream>
 
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 namespace trestle
 {
 namespace
 {
-constexpr std::size_t kChunkBytes = 4 << 20;
+constexpr std::size_t kTaskBytes = 1 << 20;
 constexpr std::size_t kBlockRecords = 16384;
 constexpr double kFloatTolerance = 1e-4; // metres a float coordinate may move before double is used
 
@@ -215,16 +217,17 @@ void PlyWriter::write(const std::filesystem::path& file, Progress* progress)
   if (progress)
     progress->setStage("Writing PLY");
   OutputFile out(file);
-  out.write(header());
+  const std::string head = header();
+  out.write(head);
   if (encoding_ == PlyEncoding::Ascii)
     writeAscii(out, progress);
   else
-    writeBinary(out, progress);
+    writeBinary(out, head.size(), progress);
   out.close();
   reportProgress(progress, 1.0);
 }
 
-void PlyWriter::writeBinary(OutputFile& out, Progress* progress) const
+void PlyWriter::writeBinary(OutputFile& out, std::uint64_t bodyOffset, Progress* progress) const
 {
   const std::size_t n = cloud_.size();
   if (n == 0)
@@ -233,24 +236,36 @@ void PlyWriter::writeBinary(OutputFile& out, Progress* progress) const
   const auto& o = cloud_.origin();
   const bool packedFloatXyz = !swap && fields_[0].type == ScalarType::Float32 && o[0] == 0 &&
     o[1] == 0 && o[2] == 0;
-  const std::size_t perChunk = std::max<std::size_t>(1, kChunkBytes / stride_);
-  Array<char> buffer(std::min(n, perChunk) * stride_);
-  for (std::size_t first = 0; first < n; first += perChunk)
-  {
-    const std::size_t count = std::min(perChunk, n - first);
-    const std::size_t blocks = (count + kBlockRecords - 1) / kBlockRecords;
-    tbb::parallel_for(std::size_t{ 0 }, blocks, [&](std::size_t b) {
-      const std::size_t begin = b * kBlockRecords;
-      const std::size_t len = std::min(count, begin + kBlockRecords) - begin;
-      char* dst = buffer.data() + begin * stride_;
-      if (swap)
-        interleaveBlock<true>(fields_, cloud_, stride_, dst, first + begin, len, false);
-      else
-        interleaveBlock<false>(fields_, cloud_, stride_, dst, first + begin, len, packedFloatXyz);
+  // Each task interleaves its slice into its thread's buffer and writes it in place (pwrite):
+  // formatting and copying into the page cache run on every core, synchronised once.
+  const std::size_t perTask = std::max<std::size_t>(1, kTaskBytes / stride_);
+  const std::size_t tasks = (n + perTask - 1) / perTask;
+  tbb::enumerable_thread_specific<Array<char>> scratch;
+  std::atomic<std::size_t> done{ 0 };
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tasks, 1),
+    [&](const tbb::blocked_range<std::size_t>& range) {
+      Array<char>& buffer = scratch.local();
+      if (buffer.size() < perTask * stride_)
+        buffer = Array<char>(perTask * stride_);
+      for (std::size_t t = range.begin(); t < range.end(); ++t)
+      {
+        const std::size_t first = t * perTask;
+        const std::size_t count = std::min(perTask, n - first);
+        for (std::size_t b = 0; b < count; b += kBlockRecords)
+        {
+          const std::size_t len = std::min(kBlockRecords, count - b);
+          char* dst = buffer.data() + b * stride_;
+          if (swap)
+            interleaveBlock<true>(fields_, cloud_, stride_, dst, first + b, len, false);
+          else
+            interleaveBlock<false>(fields_, cloud_, stride_, dst, first + b, len, packedFloatXyz);
+        }
+        out.writeAt(bodyOffset + static_cast<std::uint64_t>(first) * stride_, buffer.data(), count * stride_);
+        const std::size_t total = done.fetch_add(count) + count;
+        if (progress)
+          reportProgress(progress, static_cast<double>(total) / static_cast<double>(n));
+      }
     });
-    out.write(buffer.data(), count * stride_);
-    reportProgress(progress, static_cast<double>(first + count) / static_cast<double>(n));
-  }
 }
 
 void PlyWriter::writeAscii(OutputFile& out, Progress* progress) const

@@ -12,6 +12,7 @@
 #include "core/cloud/PointCloud.h"
 #include "core/io/CloudIO.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -49,7 +50,7 @@ public:
 
 private:
   std::string header() const;
-  void writeBinary(class OutputFile& out, Progress* progress) const;
+  void writeBinary(class OutputFile& out, std::uint64_t bodyOffset, Progress* progress) const;
   void writeAscii(class OutputFile& out, Progress* progress) const;
 
   const PointCloud& cloud_;
