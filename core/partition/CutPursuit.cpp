@@ -11,6 +11,7 @@
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cmath>
@@ -154,7 +155,9 @@ public:
     {
       std::vector<std::uint32_t> parent(n_);
       std::iota(parent.begin(), parent.end(), 0u);
-      const std::uint64_t block = params_.initialBlockSize ? params_.initialBlockSize : n_;
+      std::uint64_t block = params_.initialBlockSize ? params_.initialBlockSize : n_;
+      if (const char* env = std::getenv("TRESTLE_CP_BLOCK"))
+        block = std::max<std::uint64_t>(1, std::strtoull(env, nullptr, 10));
       for (std::uint32_t v = 0; v < n_; ++v)
         for (std::uint64_t k = g_.offsets[v]; k < g_.offsets[v + 1]; ++k)
           if (v / block == g_.targets[k] / block)
@@ -170,6 +173,7 @@ public:
     label_.assign(n_, 0);
     double e = energy(comp_, count_);
     result.energyHistory.push_back(e);
+    const auto started = std::chrono::steady_clock::now();
     for (int it = 1; it <= params_.maxIterations; ++it)
     {
       throwIfCancelled(progress_);
@@ -184,8 +188,9 @@ public:
       mergeStep();
       const double next = energy(comp_, count_);
       if (std::getenv("TRESTLE_CP_DEBUG"))
-        std::fprintf(stderr, "cp it %d: splits %zu, components %u after split, %u after merge, J %.6g\n",
-          it, splits, afterSplit, count_, next);
+        std::fprintf(stderr, "cp it %d: splits %zu, components %u after split, %u after merge, J %.6g, %.2f s\n",
+          it, splits, afterSplit, count_, next,
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
       result.energyHistory.push_back(next);
       reportProgress(progress_, double(it) / params_.maxIterations);
       const bool small = e - next <= params_.tolerance * std::abs(e);

@@ -44,7 +44,7 @@ struct CutPursuitParameters
   int cutsPerSplit = 1; ///< graph cuts per split, re-centring the two values in between
   /// The start partition: connected pieces of blocks of this many consecutive vertices
   /// (0: the connected components of the whole graph, the textbook start).
-  std::uint32_t initialBlockSize = 16384;
+  std::uint32_t initialBlockSize = 1024;
 };
 
 struct CutPursuitResult
