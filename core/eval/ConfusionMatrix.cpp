@@ -57,6 +57,18 @@ void ConfusionMatrix::add(const std::uint8_t* truth, const std::uint8_t* predict
     });
 }
 
+void ConfusionMatrix::addCount(std::uint8_t truth, std::uint8_t prediction,
+  std::uint64_t n) noexcept
+{
+  const int ti = indexOfId_[truth];
+  if (ti < 0)
+    ignored_[truth] += n;
+  else if (indexOfId_[prediction] < 0)
+    invalidPrediction_[ti] += n;
+  else
+    counts_[ti * classCount_ + indexOfId_[prediction]] += n;
+}
+
 void ConfusionMatrix::merge(const ConfusionMatrix& other)
 {
   if (other.schema_.fingerprint() != schema_.fingerprint())

@@ -25,6 +25,8 @@ public:
 
   /// Counts n points; truth[i] and prediction[i] are class ids. Runs in parallel.
   void add(const std::uint8_t* truth, const std::uint8_t* prediction, std::size_t n);
+  /// Counts `n` points of truth id `truth` predicted as id `prediction` (same rules as add()).
+  void addCount(std::uint8_t truth, std::uint8_t prediction, std::uint64_t n) noexcept;
   /// Adds another matrix's counts; throws Error when it was made for another schema.
   void merge(const ConfusionMatrix& other);
 

@@ -3,6 +3,7 @@
 # include it; detail/ holds the headers that do.
 trestle_core_module(model
   SOURCES SceneFeatures.cpp SuperpointTransformer.cpp ModelFile.cpp ModelTrainer.cpp
+    PartitionEvaluation.cpp
     detail/SegmentOps.cpp detail/SptNetwork.cpp
-  DEPENDS cloud util
+  DEPENDS eval cloud util
   LIBS "${TORCH_LIBRARIES}" nlohmann_json::nlohmann_json)

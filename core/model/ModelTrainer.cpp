@@ -120,7 +120,7 @@ EpochStats ModelTrainer::trainEpoch(const std::vector<const Partition*>& clouds,
       aug.seed = st.rng();
     }
     const SceneFeatures scene =
-      assembleScene(partition, classCount, impl.config.elevationScale, aug);
+      assembleScene(partition, impl.schema, impl.config.elevationScale, aug);
     if (scene.level1.labelHistogram.empty())
       throw Error("training needs labelled clouds; a partition has no label histograms");
     sampleVoxels(scene, o.maxVoxelsPerSuperpoint, st.rng, voxels, offsets);

@@ -217,9 +217,10 @@ void validatePartition(const Partition& partition)
       "voxel label histograms have the wrong size");
 }
 
-SceneFeatures assembleScene(const Partition& partition, int classCount, double elevationScale,
-  const Augmentation& augmentation)
+SceneFeatures assembleScene(const Partition& partition, const ClassSchema& schema,
+  double elevationScale, const Augmentation& augmentation)
 {
+  const int classCount = static_cast<int>(schema.size());
   validatePartition(partition);
   const VoxelSet& voxels = partition.voxels;
   const PartitionLevel& l1 = partition.levels[0];
@@ -284,10 +285,12 @@ SceneFeatures assembleScene(const Partition& partition, int classCount, double e
 
   if (!voxels.labelHistogram.empty())
   {
-    if (voxels.classCount != classCount)
-      throw Error("the partition's labels have " + std::to_string(voxels.classCount) +
-        " classes but the model has " + std::to_string(classCount));
-    const std::size_t stride = static_cast<std::size_t>(classCount) + 1;
+    const std::size_t stride = static_cast<std::size_t>(voxels.classCount) + 1;
+    // Schema index -> histogram bin (the class id), or -1 when the partition has no such bin.
+    std::vector<int> bin(static_cast<std::size_t>(classCount), -1);
+    for (int k = 0; k < classCount; ++k)
+      if (schema.classes()[k].id < voxels.classCount)
+        bin[k] = schema.classes()[k].id;
     scene.level1.labelHistogram.assign(static_cast<std::size_t>(l1.count) * classCount, 0.0f);
     scene.level2.labelHistogram.assign(static_cast<std::size_t>(l2.count) * classCount, 0.0f);
     for (std::uint32_t v = 0; v < voxels.count; ++v)
@@ -296,7 +299,9 @@ SceneFeatures assembleScene(const Partition& partition, int classCount, double e
       const std::uint32_t q = l2.parent[p];
       for (int k = 0; k < classCount; ++k)
       {
-        const float n = static_cast<float>(voxels.labelHistogram[v * stride + k]);
+        if (bin[k] < 0)
+          continue;
+        const float n = static_cast<float>(voxels.labelHistogram[v * stride + bin[k]]);
         scene.level1.labelHistogram[static_cast<std::size_t>(p) * classCount + k] += n;
         scene.level2.labelHistogram[static_cast<std::size_t>(q) * classCount + k] += n;
       }

@@ -11,6 +11,7 @@
 // log(1 + distance), the log size ratio and |cos| of the normal angle; every superpoint also
 // attends to itself (a self edge, flagged), so isolated superpoints are well defined.
 
+#include "core/cloud/ClassSchema.h"
 #include "core/model/ModelConfig.h"
 
 #include <cstdint>
@@ -69,10 +70,11 @@ struct SceneFeatures
 /// levels); throws Error saying what is wrong.
 void validatePartition(const Partition& partition);
 
-/// Assembles everything but the voxel rows. `classCount` is the model's class count; label
-/// histograms are filled when the partition has labels (their class count must match).
-SceneFeatures assembleScene(const Partition& partition, int classCount, double elevationScale,
-  const Augmentation& augmentation = {});
+/// Assembles everything but the voxel rows. Label histograms (columns = the schema's classes in
+/// schema order) are filled when the partition has labels; a voxel histogram bin is a class id
+/// (bins past the partition's classCount are empty, bins of ids outside the schema ignored).
+SceneFeatures assembleScene(const Partition& partition, const ClassSchema& schema,
+  double elevationScale, const Augmentation& augmentation = {});
 
 /// Writes kVoxelInputCount floats per voxel for `n` voxels (ids into the partition's VoxelSet)
 /// to `out`. Cheap and streaming: callers assemble voxel rows chunk by chunk.

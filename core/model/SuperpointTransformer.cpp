@@ -274,8 +274,7 @@ std::vector<float> SuperpointTransformer::flatParameters() const
 SuperpointPrediction SuperpointTransformer::predict(const Partition& partition,
   Progress* progress) const
 {
-  const SceneFeatures scene = assembleScene(partition, static_cast<int>(impl_->schema.size()),
-    impl_->config.elevationScale);
+  const SceneFeatures scene = assembleScene(partition, impl_->schema, impl_->config.elevationScale);
   model::SptNetworkImpl& network = *impl_->network;
   network.eval();
   const torch::Tensor pooled =
@@ -348,8 +347,33 @@ std::string partitionParametersToJson(const PartitionParameters& p)
   return nlohmann::json{ { "voxel_size", p.voxelSize }, { "knn", p.knn },
     { "adjacency_k", p.adjacencyK }, { "lambdas", p.lambdas },
     { "spatial_weights", p.spatialWeights }, { "min_sizes", p.minSizes },
-    { "max_iterations", p.maxIterations } }
+    { "max_iterations", p.maxIterations }, { "elevation_scale", p.elevationScale },
+    { "ground_cell_size", p.groundCellSize }, { "ground_opening_radius", p.groundOpeningRadius } }
     .dump();
+}
+
+PartitionParameters partitionParametersFromJson(const std::string& text)
+{
+  PartitionParameters p;
+  try
+  {
+    const nlohmann::json j = nlohmann::json::parse(text.empty() ? std::string("{}") : text);
+    p.voxelSize = j.value("voxel_size", p.voxelSize);
+    p.knn = j.value("knn", p.knn);
+    p.adjacencyK = j.value("adjacency_k", p.adjacencyK);
+    p.lambdas = j.value("lambdas", p.lambdas);
+    p.spatialWeights = j.value("spatial_weights", p.spatialWeights);
+    p.minSizes = j.value("min_sizes", p.minSizes);
+    p.maxIterations = j.value("max_iterations", p.maxIterations);
+    p.elevationScale = j.value("elevation_scale", p.elevationScale);
+    p.groundCellSize = j.value("ground_cell_size", p.groundCellSize);
+    p.groundOpeningRadius = j.value("ground_opening_radius", p.groundOpeningRadius);
+  }
+  catch (const nlohmann::json::exception& e)
+  {
+    throw Error(std::string("partition parameters in the model are unreadable: ") + e.what());
+  }
+  return p;
 }
 
 } // namespace trestle

@@ -89,5 +89,7 @@ void setModelThreadCount(int threads);
 
 /// Partition parameters as the JSON stored in model files.
 std::string partitionParametersToJson(const PartitionParameters& parameters);
+/// The inverse; missing fields keep their defaults. Throws Error on unreadable JSON.
+PartitionParameters partitionParametersFromJson(const std::string& json);
 
 } // namespace trestle

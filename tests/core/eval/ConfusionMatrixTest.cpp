@@ -234,6 +234,22 @@ TEST(EvaluationReport, AllCloudsPoolsPointsRatherThanAveragingClouds)
   EXPECT_EQ(all.evaluatedPoints, 10u);
 }
 
+TEST(ConfusionMatrix, AddCountFollowsTheSameRulesAsAdd)
+{
+  HandScene s;
+  ConfusionMatrix a(ClassSchema::bridge4()), b(ClassSchema::bridge4());
+  a.add(s.truth.data(), s.pred.data(), s.truth.size());
+  for (std::size_t i = 0; i < s.truth.size(); ++i)
+    b.addCount(s.truth[i], s.pred[i], 1);
+  for (std::size_t t = 0; t < 4; ++t)
+  {
+    for (std::size_t p = 0; p < 4; ++p)
+      EXPECT_EQ(a.count(t, p), b.count(t, p));
+    EXPECT_EQ(a.invalidPredictions(t), b.invalidPredictions(t));
+  }
+  EXPECT_EQ(a.ignoredByTruthId(), b.ignoredByTruthId());
+}
+
 TEST(ConfusionMatrix, MergingAnotherSchemaIsRefused)
 {
   const ClassSchema other = ClassSchema::fromJson(

@@ -19,7 +19,7 @@ TEST(PointStage, ChunkedInferenceEqualsTheModulesUpToRounding)
   ASSERT_GT(scene.partition.voxels.count, 16384u);
   SuperpointTransformer model(ClassSchema::bridge4(), ModelConfig{}, 21);
   auto& network = *model.impl().network;
-  const SceneFeatures features = assembleScene(scene.partition, 4, 10.0);
+  const SceneFeatures features = assembleScene(scene.partition, ClassSchema::bridge4(), 10.0);
   const torch::Tensor fused =
     model::pooledPointFeatures(network, scene.partition, features, torch::kCPU, nullptr);
   std::vector<float> rows(features.voxelOrder.size() * kVoxelInputCount);

@@ -222,7 +222,7 @@ TEST(SuperpointTransformer, PredictRefusesAPartitionWithOneLevel)
 TEST(SceneFeatures, EdgesAreBothDirectionsPlusSelfSortedBySource)
 {
   const test::SyntheticScene scene = test::makeToyBridge(1);
-  const SceneFeatures f = assembleScene(scene.partition, 4, 10.0);
+  const SceneFeatures f = assembleScene(scene.partition, ClassSchema::bridge4(), 10.0);
   const auto& g = scene.partition.levels[0].graph;
   EXPECT_EQ(f.level1.edgeCount(), 2 * g.edgeCount() + f.level1.count);
   ASSERT_EQ(f.level1.edgeOffsets.size(), f.level1.count + 1u);
@@ -248,8 +248,8 @@ TEST(SceneFeatures, RotationTurnsOffsetsButKeepsEverythingElse)
   const test::SyntheticScene scene = test::makeToyBridge(1);
   Augmentation quarter;
   quarter.rotation = 1.5707963267948966;
-  const SceneFeatures plain = assembleScene(scene.partition, 4, 10.0);
-  const SceneFeatures turned = assembleScene(scene.partition, 4, 10.0, quarter);
+  const SceneFeatures plain = assembleScene(scene.partition, ClassSchema::bridge4(), 10.0);
+  const SceneFeatures turned = assembleScene(scene.partition, ClassSchema::bridge4(), 10.0, quarter);
   std::vector<std::uint32_t> ids(plain.voxelOrder.begin(), plain.voxelOrder.begin() + 50);
   std::vector<float> a(ids.size() * kVoxelInputCount), b(a.size());
   assembleVoxelInputs(scene.partition, plain, ids.data(), ids.size(), a.data());
