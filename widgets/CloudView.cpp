@@ -6,6 +6,7 @@
 #include "widgets/PointCloudMapper.h"
 #include "widgets/PointColorizer.h"
 
+#include <QStringList>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -313,6 +314,22 @@ void CloudView::renderFrame(bool budget)
   d_->mapper->SetDrawSubset(budget);
   d_->window->Render();
   d_->window->WaitForCompletion();
+}
+
+void CloudView::finishDrawing()
+{
+  d_->window->WaitForCompletion();
+}
+
+QString CloudView::graphicsDescription() const
+{
+  // VTK's capability report holds "OpenGL renderer string: ..." and "OpenGL version string: ...".
+  const char* report = d_->window->ReportCapabilities();
+  QStringList parts;
+  for (const QString& line : QString::fromUtf8(report ? report : "").split('\n'))
+    if (line.startsWith("OpenGL renderer string:") || line.startsWith("OpenGL version string:"))
+      parts << line.section(':', 1).trimmed();
+  return parts.isEmpty() ? QStringLiteral("unknown") : parts.join(QStringLiteral(", OpenGL "));
 }
 
 bool CloudView::isDrawingBudget() const

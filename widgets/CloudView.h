@@ -88,6 +88,11 @@ public:
   /// Draws one frame now, of the budget subset or of the whole cloud (benchmarks, tests).
   void renderFrame(bool budget);
 
+  /// Waits until the GPU (or the software rasterizer) has finished the frames issued.
+  void finishDrawing();
+  /// The OpenGL renderer in use ("llvmpipe ..." under Xvfb), once the window has been drawn.
+  QString graphicsDescription() const;
+
   /// True while the budget subset is drawn (the camera is moving or has not rested yet).
   bool isDrawingBudget() const;
   std::size_t lastDrawnPointCount() const;

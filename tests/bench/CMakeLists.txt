@@ -11,6 +11,11 @@ add_executable(trestle-bench
   SimBench.cpp)
 target_link_libraries(trestle-bench PRIVATE trestle::core trestle::compile_options CLI11::CLI11)
 set_target_properties(trestle-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# render draws through the real CloudView, so it exists only in GUI builds.
+if(TRESTLE_BUILD_GUI)
+  target_sources(trestle-bench PRIVATE RenderBench.cpp)
+  target_link_libraries(trestle-bench PRIVATE trestle::widgets)
+endif()
 # The load benchmark measures peak memory in this small process (only the I/O library linked).
 add_executable(trestle-load-probe LoadProbe.cpp)
 target_link_libraries(trestle-load-probe PRIVATE trestle::core_io trestle::compile_options)
