@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cinttypes>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -34,6 +35,52 @@ void keepColumns(PointCloud& cloud, const std::vector<std::string>& names)
   cols.erase(std::remove_if(cols.begin(), cols.end(),
                [&](const Column& c) { return std::find(names.begin(), names.end(), c.name()) == names.end(); }),
     cols.end());
+}
+
+/// Keeps the points whose horizontal position lies within `margin` metres of the bridge's
+/// footprint (the faces of classes 1–3): a demo cloud without the far background.
+PointCloud cropToBridge(const PointCloud& cloud, const LabelledMesh& mesh, double margin)
+{
+  float lo[2] = { 1e30f, 1e30f }, hi[2] = { -1e30f, -1e30f };
+  for (std::size_t f = 0; f < mesh.faceCount(); ++f)
+    if (mesh.faceClass()[f] >= 1 && mesh.faceClass()[f] <= 3)
+      for (int k = 0; k < 3; ++k)
+      {
+        const auto v = mesh.vertex(mesh.triangles()[3 * f + k]);
+        for (int a = 0; a < 2; ++a)
+        {
+          lo[a] = std::min(lo[a], v[a]);
+          hi[a] = std::max(hi[a], v[a]);
+        }
+      }
+  if (lo[0] > hi[0])
+    throw Error("--crop needs bridge faces (classes 1-3) in the scene");
+  std::vector<std::size_t> keep;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+  {
+    const float* p = cloud.xyz() + 3 * i;
+    if (p[0] >= lo[0] - margin && p[0] <= hi[0] + margin && p[1] >= lo[1] - margin && p[1] <= hi[1] + margin)
+      keep.push_back(i);
+  }
+  PointCloud out;
+  out.resize(keep.size());
+  out.setOrigin(cloud.origin());
+  out.ensureLabels();
+  for (std::size_t j = 0; j < keep.size(); ++j)
+  {
+    std::copy_n(cloud.xyz() + 3 * keep[j], 3, out.xyz() + 3 * j);
+    out.labels()[j] = cloud.labels()[keep[j]];
+  }
+  for (const Column& c : cloud.columns())
+  {
+    Column& d = out.addColumn(c.name(), c.type());
+    const std::size_t w = scalarSize(c.type());
+    for (std::size_t j = 0; j < keep.size(); ++j)
+      std::memcpy(static_cast<std::byte*>(d.data()) + j * w,
+        static_cast<const std::byte*>(c.data()) + keep[j] * w, w);
+  }
+  out.metadata() = cloud.metadata();
+  return out;
 }
 
 void printClassTable(const PointCloud& cloud)
@@ -71,6 +118,7 @@ public:
     app.add_option("--class", fileClass_, "OFF/STL: the class of every face (a name or an id)");
     app.add_option("--columns", columns_, "Attribute columns to keep (default all), e.g. intensity")
       ->delimiter(',');
+    app.add_option("--crop", crop_, "Keep only points within this many metres of the bridge footprint");
     app.add_option("--out", out_, "Output cloud (.ply, .las, .pcd, .xyz)")->required();
     app.add_flag("--quiet,-q", quiet_, "No progress output");
   }
@@ -132,6 +180,8 @@ public:
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!columns_.empty())
       keepColumns(cloud, columns_);
+    if (crop_ > 0)
+      cloud = cropToBridge(cloud, mesh, crop_);
     progress.setStage("Writing " + out_);
     writeCloud(cloud, out_);
     progress.finish();
@@ -147,7 +197,7 @@ public:
 private:
   std::string scene_, mode_ = "uav", out_, trajectory_, mapping_, fileClass_;
   std::size_t points_ = 0;
-  double density_ = 0, voxel_ = 0, maxSeconds_ = 0, speed_ = 0, mountPitch_ = 0;
+  double density_ = 0, voxel_ = 0, crop_ = 0, maxSeconds_ = 0, speed_ = 0, mountPitch_ = 0;
   std::uint64_t seed_ = 1;
   bool noRegistration_ = false, quiet_ = false;
   std::vector<std::string> columns_;

@@ -131,8 +131,11 @@ std::string BridgeParameters::describe() const
   if (pierType == PierType::MultiColumn)
     s << " (" << columnsPerPier << " columns)";
   s << "; crossing " << crossingName(crossing) << " " << crossingWidth << " m; "
-    << trees << " trees, " << buildings << " buildings, " << vehicles << " vehicles, lamps every "
-    << lampSpacing << " m" << (lampsBothSides ? " both sides" : " one side");
+    << trees << " trees, " << buildings << " buildings, " << vehicles << " vehicles, ";
+  if (lampSpacing > 0)
+    s << "lamps every " << lampSpacing << " m" << (lampsBothSides ? " both sides" : " one side");
+  else
+    s << "no streetlamps";
   return s.str();
 }
 
