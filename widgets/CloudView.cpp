@@ -78,6 +78,8 @@ CloudView::CloudView(QWidget* parent)
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(d_->vtkWidget);
 
+  // Multisampling buys nothing for square points and costs every frame on software GL.
+  d_->window->SetMultiSamples(0);
   d_->window->AddRenderer(d_->renderer);
   d_->renderer->GradientBackgroundOn();
   d_->renderer->SetBackground(0.05, 0.06, 0.08);
@@ -312,6 +314,7 @@ QImage CloudView::renderImage()
 void CloudView::renderFrame(bool budget)
 {
   d_->mapper->SetDrawSubset(budget);
+  d_->renderer->SetPass(d_->eyeDome && !budget ? d_->edl.GetPointer() : nullptr);
   d_->window->Render();
   d_->window->WaitForCompletion();
 }
@@ -364,6 +367,10 @@ void CloudView::startInteraction()
   d_->restTimer.stop();
   if (d_->mapper->GetSubsetSize() < d_->mapper->GetPointCount())
     d_->mapper->SetDrawSubset(true);
+  // Eye-dome lighting is a handful of full-window passes: nothing on a GPU, but on software GL
+  // it costs more than the budget's points, so moving frames go without it.
+  if (d_->eyeDome)
+    d_->renderer->SetPass(nullptr);
   Q_EMIT interactionStarted();
 }
 
@@ -376,6 +383,8 @@ void CloudView::drawFullCloud()
 {
   d_->restTimer.stop();
   d_->mapper->SetDrawSubset(false);
+  if (d_->eyeDome)
+    d_->renderer->SetPass(d_->edl);
   d_->window->Render();
   Q_EMIT fullCloudDrawn();
 }

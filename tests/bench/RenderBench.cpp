@@ -91,6 +91,8 @@ public:
     // Nothing may draw the whole cloud behind the benchmark's back between frames.
     view.setRestDelay(std::chrono::hours(1));
 
+    // Warm-up: llvmpipe compiles each shader and state combination on first use.
+    measure(view, small / 4, 2, 1);
     const FrameFigures smallFigures = measure(view, small, frames, 1);
     const FrameFigures largeFigures = measure(view, large, frames, context.quick ? 3 : 2);
     std::printf("# render: %s, window %dx%d, budget %zu points, point size %g, "
