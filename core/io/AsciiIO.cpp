@@ -28,6 +28,7 @@
 #include "core/util/Progress.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <charconv>
 #include <cmath>
@@ -142,6 +143,18 @@ int writtenDecimals(const char* b, const char* e)
     decimals -= exponent;
   }
   return decimals;
+}
+
+/// Half a unit of the last written decimal place: how far float may be from the written value.
+double halfUnitOfLastDecimal(int decimals)
+{
+  static const auto table = [] {
+    std::array<double, 81> t{};
+    for (int d = -40; d <= 40; ++d)
+      t[static_cast<std::size_t>(d + 40)] = 0.5 * std::pow(10.0, -d);
+    return t;
+  }();
+  return table[static_cast<std::size_t>(std::clamp(decimals, -40, 40) + 40)];
 }
 
 /// What the first lines of the file say.
@@ -396,9 +409,8 @@ PointCloud readAsciiSource(ByteSource& source, Progress* progress)
               if (!blockNeedsDouble[c])
               {
                 const double asFloat = static_cast<double>(static_cast<float>(v));
-                const int decimals = writtenDecimals(start, p);
-                blockNeedsDouble[c] = std::isfinite(v) && decimals < 40 &&
-                  std::fabs(asFloat - v) > 0.5 * std::pow(10.0, -decimals);
+                blockNeedsDouble[c] = std::isfinite(v) &&
+                  std::fabs(asFloat - v) > halfUnitOfLastDecimal(writtenDecimals(start, p));
               }
               if (plans[c].colour && !blockNotByte[c])
                 blockNotByte[c] = !(v >= 0 && v <= 255 && v == std::floor(v));

@@ -1,7 +1,8 @@
 // trestle-bench load: median load time of a binary PLY (float x, y, z, float intensity, uchar
 // class; 20 M points, 340 MB; --quick 1 M) from the page cache, against CloudCompare 2.11 loading
 // the same file in the same run; peak memory of our load against the bytes of the columns held;
-// and the load rate of a LAS point format 1 file of the same size.
+// the load rate of a LAS point format 1 file of the same size; and of an ASCII XYZ file
+// ("x y z intensity class", 2 M points; --quick 200 k).
 #include "BenchClouds.h"
 #include "BenchCommand.h"
 #include "BenchUtil.h"
@@ -24,6 +25,7 @@ public:
     int failures = 0;
     failures += plyFigures(context, points);
     failures += lasFigures(context, points);
+    failures += asciiFigures(context, context.quick ? 200'000 : 2'000'000);
     return failures;
   }
 
@@ -100,6 +102,28 @@ private:
     const double cc = median(times);
     report("load.ply.cloudcompare", cc, "s");
     report("load.ply.speedup_vs_cloudcompare", cc / seconds, "x");
+    return 0;
+  }
+
+  int asciiFigures(const BenchContext& context, std::size_t points)
+  {
+    const auto file = context.workdir / ("load-" + std::to_string(points) + ".xyz");
+    ensureBenchFile(file, points, false);
+    warmPageCache(file.string());
+    const double fileBytes = static_cast<double>(std::filesystem::file_size(file));
+    {
+      PointCloud cloud = readCloud(file);
+      if (cloud.size() != points)
+      {
+        std::fprintf(stderr, "load: ASCII read %zu points, expected %zu\n", cloud.size(), points);
+        return 1;
+      }
+    }
+    const double seconds = medianSeconds(context.repeats, [&] { PointCloud c = readCloud(file); });
+    report("load.ascii.points", static_cast<double>(points), "points");
+    report("load.ascii.file_size", fileBytes / 1e6, "MB");
+    report("load.ascii.trestle", seconds, "s");
+    report("load.ascii.trestle_rate", fileBytes / seconds / 1e6, "MB/s");
     return 0;
   }
 

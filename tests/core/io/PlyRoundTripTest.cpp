@@ -125,7 +125,7 @@ TEST_P(PlyEncodingRoundTrip, GeoreferencedPointSurvivesToTheMillimetre)
 
 INSTANTIATE_TEST_SUITE_P(Encodings, PlyEncodingRoundTrip,
   ::testing::Values(PlyEncoding::BinaryLittleEndian, PlyEncoding::BinaryBigEndian, PlyEncoding::Ascii),
-  [](const auto& info) { return encodingName(info.param); });
+  [](const auto& param) { return encodingName(param.param); });
 
 TEST(PlyReader, ReadsHandWrittenBigEndianBytes)
 {
