@@ -23,5 +23,6 @@ set_target_properties(trestle-load-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${P
 add_dependencies(trestle-bench trestle-load-probe)
 
 # CI runs every subcommand in --quick mode; each prints its figures and fails on broken output.
-add_test(NAME bench.quick COMMAND trestle-bench all --quick --workdir ${CMAKE_CURRENT_BINARY_DIR}/quick)
+# Global options go before the subcommand (CLI11).
+add_test(NAME bench.quick COMMAND trestle-bench --quick --workdir ${CMAKE_CURRENT_BINARY_DIR}/quick all)
 set_tests_properties(bench.quick PROPERTIES LABELS bench TIMEOUT 900)
