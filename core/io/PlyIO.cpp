@@ -59,7 +59,7 @@ struct VertexPlan
   std::vector<int> column; ///< per property, -1 when not a column
   std::vector<std::size_t> offset; ///< per property byte offset (fixed-size records)
   int xyz[3] = { -1, -1, -1 }; ///< property index of x, y, z
-  std::size_t stride = 0;
+  std::size_t stride = 0; ///< bytes per record; the least a record takes when it has lists
   bool fixedSize = true;
 };
 
@@ -76,7 +76,8 @@ VertexPlan planVertex(const PlyElement& vertex, const std::string& name)
   {
     const PlyProperty& p = vertex.properties[i];
     plan.offset[i] = offset;
-    offset += scalarSize(p.type);
+    // For lists this counts the length field only: with lists the stride is a lower bound.
+    offset += scalarSize(p.isList ? p.countType : p.type);
     if (p.isList)
     {
       plan.fixedSize = false;

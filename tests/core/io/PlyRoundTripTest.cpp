@@ -328,3 +328,20 @@ TEST(PlyReader, ZeroVerticesIsAValidEmptyCloud)
   writeCloud(c, dir / "again.ply");
   EXPECT_EQ(readCloud(dir / "again.ply").size(), 0u);
 }
+
+TEST(PlyReader, VerticesWithEmptyListsAreNotMistakenForATruncatedFile)
+{
+  // Each vertex takes 13 bytes (3 floats + an empty list's uchar length), less than the 16 a
+  // careless size check would count for "list uchar int".
+  std::string f = "ply\nformat binary_little_endian 1.0\nelement vertex 10\nproperty float x\n"
+                  "property float y\nproperty float z\nproperty list uchar int ids\nend_header\n";
+  for (int i = 0; i < 10; ++i)
+  {
+    for (float v : { static_cast<float>(i), 1.f, 2.f })
+      test::appendBytes(f, v, false);
+    f += '\0';
+  }
+  const PointCloud c = readPlyBuffer(f.data(), f.size(), "lists.ply");
+  ASSERT_EQ(c.size(), 10u);
+  EXPECT_EQ(c.xyz()[27], 9.f);
+}
