@@ -8,6 +8,9 @@ add_executable(trestle-cli
   PartitionCommand.cpp
   FeaturesCommand.cpp
   EvalCommand.cpp
+  ModelInputs.cpp
+  TrainCommand.cpp
+  InferCommand.cpp
   SceneCommand.cpp
   SimulateCommand.cpp
   DatasetCommand.cpp)

@@ -1,0 +1,171 @@
+// trestle-cli train --train LIST --val LIST [--init MODEL [--resume]] --epochs N --out MODEL:
+// trains the Superpoint Transformer (Eq. 4, AdamW, cosine schedule, augmentation), prints loss
+// and validation mIoU every epoch, keeps the best-on-validation model in --out and the latest in
+// --out + ".last" (for --resume; the optimizer's moments are not kept, only the schedule).
+
+#include "CliCommand.h"
+#include "ModelInputs.h"
+
+#include "core/eval/SegmentationMetrics.h"
+#include "core/model/ModelTrainer.h"
+#include "core/model/PartitionEvaluation.h"
+#include "core/model/SuperpointTransformer.h"
+#include "core/util/Error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+
+namespace trestle::cli
+{
+namespace
+{
+
+class TrainCommand final : public CliCommand
+{
+public:
+  void setup(CLI::App& app) override
+  {
+    app.add_option("--train", train_, "Training clouds or partitions (.tpart), or .txt lists")
+      ->required();
+    app.add_option("--val", val_, "Validation clouds or partitions, or .txt lists");
+    app.add_option("--init", init_, "Start from this model file");
+    app.add_flag("--resume", resume_, "Continue --init's cosine schedule where it stopped");
+    app.add_option("--epochs", options_.epochs, "Epochs (length of the cosine schedule)")
+      ->check(CLI::Range(1, 100000));
+    app.add_option("--out,-o", out_, "Model file to write (best on validation)")->required();
+    app.add_option("--lr", options_.learningRate, "Peak learning rate (AdamW)");
+    app.add_option("--weight-decay", options_.weightDecay, "AdamW weight decay");
+    app.add_option("--mu", options_.mu, "Weight of the level-2 loss of Eq. 4");
+    app.add_option("--seed", options_.seed, "Seed of weights, augmentation and sampling");
+    app.add_option("--max-voxels", options_.maxVoxelsPerSuperpoint,
+      "Voxels sampled per level-1 superpoint for the point MLP");
+    app.add_flag("--no-augment", noAugment_, "No rotation, scaling or jitter");
+    app.add_option("--dim", config_.dim, "Width of the transformer stages");
+    app.add_option("--heads", config_.heads, "Attention heads");
+    app.add_option("--threads", threads_, "LibTorch threads (0 = all cores)");
+    app.add_option("--voxel", partition_.voxelSize, "Voxel size when partitioning clouds");
+    app.add_option("--lambda", partition_.lambdas, "Regularisation per level when partitioning")
+      ->delimiter(',');
+    app.add_flag("--quiet,-q", quiet_, "No progress output");
+  }
+
+  int run() override
+  {
+    options_.augment = !noAugment_;
+    setModelThreadCount(threads_);
+    const ClassSchema& schema = ClassSchema::bridge4();
+    const std::vector<std::string> trainFiles = expandCloudList(train_);
+    const std::vector<std::string> valFiles = expandCloudList(val_);
+    if (trainFiles.empty())
+      throw Error("train: no training clouds");
+
+    SuperpointTransformer model = init_.empty()
+      ? SuperpointTransformer(schema, config_, options_.seed)
+      : SuperpointTransformer::load(init_, &schema);
+    if (!init_.empty() && model.partitionParametersJson() != "{}")
+      partition_ = partitionParametersFromJson(model.partitionParametersJson());
+    model.setPartitionParametersJson(partitionParametersToJson(partition_));
+
+    std::vector<Partition> trainSet, valSet;
+    for (const std::string& f : trainFiles)
+      trainSet.push_back(load(f, true));
+    for (const std::string& f : valFiles)
+      valSet.push_back(load(f, true));
+    std::vector<const Partition*> trainPointers;
+    for (const Partition& p : trainSet)
+      trainPointers.push_back(&p);
+
+    ModelTrainer trainer(model, options_);
+    int startEpoch = 0;
+    double best = -1;
+    if (resume_ && !init_.empty())
+    {
+      const nlohmann::json manifest = nlohmann::json::parse(model.trainingManifestJson());
+      startEpoch = manifest.value("epochs_done", 0);
+      best = manifest.value("best_validation_miou", -1.0);
+      trainer.setEpochsDone(startEpoch);
+    }
+    std::printf("model: %zu parameters; %zu training, %zu validation clouds\n",
+      model.parameterCount(), trainSet.size(), valSet.size());
+    const auto started = std::chrono::steady_clock::now();
+    for (int epoch = startEpoch; epoch < options_.epochs; ++epoch)
+    {
+      const EpochStats stats = trainer.trainEpoch(trainPointers);
+      std::optional<double> miou;
+      nlohmann::json metrics;
+      if (!valSet.empty())
+      {
+        ConfusionMatrix total(schema);
+        for (const Partition& p : valSet)
+          total.merge(evaluateOnPartition(p, model.predict(p), schema));
+        const SegmentationMetrics m = SegmentationMetrics::fromMatrix(total);
+        miou = m.meanIou;
+        metrics["miou"] = m.meanIou ? nlohmann::json(*m.meanIou) : nlohmann::json(nullptr);
+        metrics["overall_accuracy"] =
+          m.overallAccuracy ? nlohmann::json(*m.overallAccuracy) : nlohmann::json(nullptr);
+        for (const ClassMetrics& c : m.classes)
+          metrics["iou"][c.name] = c.iou ? nlohmann::json(*c.iou) : nlohmann::json(nullptr);
+        metrics["epoch"] = stats.epoch;
+      }
+      const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      std::printf("epoch %4d  lr %.2e  loss %.4f (level 1 %.4f, level 2 %.4f)  train acc %.2f %%",
+        stats.epoch, stats.learningRate, stats.loss, stats.level1Loss, stats.level2Loss,
+        100.0 * stats.level1Accuracy);
+      if (!valSet.empty())
+        std::printf("  val mIoU %s", miou ? std::to_string(100.0 * *miou).c_str() : "n/a");
+      std::printf("  %.0f s\n", seconds);
+      std::fflush(stdout);
+
+      nlohmann::json manifest{ { "train", trainFiles }, { "validation", valFiles },
+        { "epochs", options_.epochs }, { "epochs_done", stats.epoch },
+        { "learning_rate", options_.learningRate }, { "mu", options_.mu },
+        { "seed", options_.seed }, { "augment", options_.augment },
+        { "max_voxels_per_superpoint", options_.maxVoxelsPerSuperpoint },
+        { "init", init_ }, { "training_seconds", seconds } };
+      const bool improved = valSet.empty() || (miou && *miou > best);
+      if (improved)
+      {
+        best = miou ? *miou : best;
+        manifest["best_epoch"] = stats.epoch;
+      }
+      manifest["best_validation_miou"] = best;
+      model.setTrainingManifestJson(manifest.dump());
+      model.setValidationMetricsJson(metrics.is_null() ? "{}" : metrics.dump());
+      model.save(out_ + ".last");
+      if (improved)
+        model.save(out_);
+    }
+    std::printf("best validation mIoU %s; model: %s\n",
+      best >= 0 ? std::to_string(100.0 * best).c_str() : "n/a", out_.c_str());
+    return 0;
+  }
+
+private:
+  Partition load(const std::string& file, bool needLabels)
+  {
+    Partition p = partitionFor(file, partition_, quiet_);
+    if (needLabels && p.voxels.labelHistogram.empty())
+      throw FileError(file, "has no class labels to train or validate on");
+    return p;
+  }
+
+  std::vector<std::string> train_, val_;
+  std::string init_, out_;
+  bool resume_ = false;
+  bool noAugment_ = false;
+  bool quiet_ = false;
+  int threads_ = 0;
+  TrainingOptions options_;
+  ModelConfig config_;
+  PartitionParameters partition_;
+};
+
+} // namespace
+
+TRESTLE_REGISTER_COMMAND(TrainCommand, "train", 70,
+  "Train the Superpoint Transformer on labelled clouds (loss and validation mIoU per epoch)");
+
+} // namespace trestle::cli
