@@ -9,6 +9,7 @@
 #include "core/mesh/MeshIO.h"
 #include "core/sim/BridgeGenerator.h"
 #include "core/sim/LidarSimulator.h"
+#include "core/sim/RayCaster.h"
 #include "core/sim/SurfaceSampler.h"
 #include "core/util/Error.h"
 
@@ -83,6 +84,36 @@ PointCloud cropToBridge(const PointCloud& cloud, const LabelledMesh& mesh, doubl
   return out;
 }
 
+/// Waypoints from a CSV file: "x,y,z" (or space separated) per line; a header line is skipped.
+sim::FlightPath readPath(const std::string& file, double speed)
+{
+  std::ifstream in(file);
+  if (!in)
+    throw FileError(file, "cannot open the flight path file");
+  std::vector<sim::Point3> w;
+  std::string line;
+  int lineNo = 0;
+  while (std::getline(in, line))
+  {
+    ++lineNo;
+    for (char& c : line)
+      if (c == ',' || c == ';' || c == '\t')
+        c = ' ';
+    std::istringstream words(line);
+    sim::Point3 p{};
+    if (!(words >> p[0] >> p[1] >> p[2]))
+    {
+      if (lineNo == 1 || line.find_first_not_of(' ') == std::string::npos)
+        continue; // header or blank
+      throw FileError(file, "line " + std::to_string(lineNo) + " is not 'x,y,z'");
+    }
+    w.push_back(p);
+  }
+  if (w.size() < 2)
+    throw FileError(file, "a flight path needs at least two waypoints");
+  return sim::FlightPath(std::move(w), speed);
+}
+
 void printClassTable(const PointCloud& cloud)
 {
   std::array<std::uint64_t, 256> counts{};
@@ -110,6 +141,7 @@ public:
     app.add_option("--seed", seed_, "Seed of the noise, sampling and flight (same seed, same bytes)");
     app.add_option("--voxel", voxel_, "uav: keep the first point per voxel of this size (m); 0 = all");
     app.add_option("--max-seconds", maxSeconds_, "uav: stop the flight after this many seconds");
+    app.add_option("--path", pathFile_, "uav: fly these waypoints (CSV x,y,z per line) instead of the paper's path");
     app.add_option("--speed", speed_, "uav: flight speed in m/s (default 2.5)");
     app.add_option("--mount-pitch", mountPitch_, "uav: tilt of the sensor spin axis from vertical, degrees");
     app.add_flag("--no-registration-error", noRegistration_, "uav: a perfectly registered cloud");
@@ -165,7 +197,14 @@ public:
       lo.motion.mountPitchDeg = mountPitch_;
       lo.registration.enabled = !noRegistration_;
       progress.setStage("Simulating UAV LiDAR");
-      sim::LidarResult r = sim::simulateUavLidar(mesh, lo, &progress);
+      sim::LidarResult r;
+      if (pathFile_.empty())
+        r = sim::simulateUavLidar(mesh, lo, &progress);
+      else
+      {
+        const sim::RayCaster caster(mesh);
+        r = sim::simulateLidarAlong(caster, readPath(pathFile_, lo.plan.speed), lo, &progress);
+      }
       cloud = std::move(r.cloud);
       std::ostringstream s;
       s << "flight " << r.flightSeconds << " s over " << r.path.length() << " m, " << r.raysCast
@@ -195,7 +234,7 @@ public:
   }
 
 private:
-  std::string scene_, mode_ = "uav", out_, trajectory_, mapping_, fileClass_;
+  std::string scene_, mode_ = "uav", out_, trajectory_, mapping_, fileClass_, pathFile_;
   std::size_t points_ = 0;
   double density_ = 0, voxel_ = 0, crop_ = 0, maxSeconds_ = 0, speed_ = 0, mountPitch_ = 0;
   std::uint64_t seed_ = 1;

@@ -54,7 +54,7 @@ ClassMapping ClassMapping::parse(const std::string& text, const ClassSchema& sch
     std::string pattern, cls, extra;
     if (!(words >> pattern))
       continue;
-    const std::string where = source + " line " + std::to_string(lineNo);
+    const std::string where = (source.empty() ? "" : source + " ") + "line " + std::to_string(lineNo);
     if (!(words >> cls))
       throw Error(where + ": '" + pattern + "' has no class (expected '<name> <class>')");
     if (words >> extra)
@@ -95,7 +95,7 @@ ClassMapping ClassMapping::fromFile(const std::filesystem::path& file, const Cla
   buffer << in.rdbuf();
   try
   {
-    return parse(buffer.str(), schema, file.filename().string());
+    return parse(buffer.str(), schema, ""); // FileError below names the file
   }
   catch (const FileError&)
   {

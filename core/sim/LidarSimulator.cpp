@@ -255,8 +255,8 @@ LidarResult simulateLidarAlong(const RayCaster& caster, FlightPath path, const L
           sensor = rotZ(a.yaw) * rotY(a.pitch) * rotX(a.roll) * mount;
           estimated = errRot * sensor;
         }
-        const Point3 path = result.path.position(t);
-        const double pos[3] = { path[0] + vibration[0], path[1] + vibration[1], path[2] + vibration[2] };
+        const Point3 onPath = result.path.position(t);
+        const double pos[3] = { onPath[0] + vibration[0], onPath[1] + vibration[1], onPath[2] + vibration[2] };
         const double ca = cosAz[static_cast<std::size_t>(f)], sa = sinAz[static_cast<std::size_t>(f)];
         double local[16][3];
         for (int b = 0; b < s.beams; ++b)
@@ -318,14 +318,14 @@ LidarResult simulateLidarAlong(const RayCaster& caster, FlightPath path, const L
       at[k + 1] = at[k] + buffers[k].cls.size();
     tbb::parallel_for(std::size_t(0), last - first, [&](std::size_t k) {
       const ScanBuffer& b = buffers[k];
-      const std::size_t o = at[k], n = b.cls.size();
+      const std::size_t at0 = at[k], n = b.cls.size();
       if (!n)
         return;
-      std::memcpy(outXyz + 3 * o, b.xyz.data(), 3 * n * sizeof(float));
-      std::memcpy(outIntensity + o, b.intensity.data(), n * sizeof(float));
-      std::memcpy(outTime + o, b.time.data(), n * sizeof(double));
-      std::memcpy(outCls + o, b.cls.data(), n);
-      std::memcpy(outRing + o, b.ring.data(), n);
+      std::memcpy(outXyz + 3 * at0, b.xyz.data(), 3 * n * sizeof(float));
+      std::memcpy(outIntensity + at0, b.intensity.data(), n * sizeof(float));
+      std::memcpy(outTime + at0, b.time.data(), n * sizeof(double));
+      std::memcpy(outCls + at0, b.cls.data(), n);
+      std::memcpy(outRing + at0, b.ring.data(), n);
     });
     written = at.back();
     reportProgress(progress, 0.95 * double(last) / double(std::max<std::size_t>(1, turns)));
