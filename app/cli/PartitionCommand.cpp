@@ -119,8 +119,9 @@ public:
       for (std::size_t l = 0; l < partition.levelCount(); ++l)
         std::fprintf(stderr, "level %zu: lambda %g, energy %.6g after %d iterations\n", l + 1,
           partition.levels[l].lambda, partition.levels[l].energy, partition.levels[l].iterations);
-      for (const auto& [stage, seconds] : timings.stages)
-        std::fprintf(stderr, "%-24s %8.2f s\n", stage.c_str(), seconds);
+      for (std::size_t i = 0; i < timings.stages.size(); ++i)
+        std::fprintf(stderr, "%-24s %8.2f s wall %8.2f s cpu\n", timings.stages[i].first.c_str(),
+          timings.stages[i].second, timings.cpuSeconds[i]);
       std::fprintf(stderr, "%-24s %8.2f s\n", "total", timings.total());
     }
     return 0;

@@ -91,7 +91,7 @@ void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parame
     throw Error("no voxels to compute features on");
   if (parameters.knn < 1 || parameters.adjacencyK < 1)
     throw Error("the neighbour counts (knn, adjacency k) must be at least 1");
-  voxels.features.assign(n * kVoxelFeatureCount, 0.f);
+  voxels.features.resize(n * kVoxelFeatureCount); // every entry is written below
   const float* xyz = voxels.xyz.data();
 
   const std::size_t knn = std::min<std::size_t>(parameters.knn, n - 1);

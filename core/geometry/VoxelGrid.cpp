@@ -12,6 +12,7 @@
 #include <cctype>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 namespace trestle
@@ -124,7 +125,9 @@ VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress)
 
   // Sort points by the Morton key of their cell: a voxel is then a run of equal keys, and the
   // voxels come out in Z-order without any hash map.
-  std::vector<KeyedPoint> keyed(n);
+  // Uninitialised on purpose: every entry is written below (zero-filling 16 bytes x 20 M points
+  // would only add page faults).
+  std::unique_ptr<KeyedPoint[]> keyed(new KeyedPoint[n]);
   const double inv = 1.0 / voxelSize;
   parallelForBlocks(n,
     [&](std::size_t b, std::size_t e)
@@ -142,7 +145,7 @@ VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress)
       }
     });
   reportProgress(progress, 0.2);
-  tbb::parallel_sort(keyed.begin(), keyed.end());
+  tbb::parallel_sort(keyed.get(), keyed.get() + n);
   reportProgress(progress, 0.6);
 
   std::vector<std::uint32_t> runStart;
@@ -160,7 +163,6 @@ VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress)
   voxels.pointCount.resize(count);
   voxels.xyz.resize(3 * std::size_t(count));
   voxels.intensity.assign(count, 0.f);
-  voxels.features.assign(std::size_t(count) * kVoxelFeatureCount, 0.f);
 
   const std::uint8_t* labels = cloud.hasLabels() ? cloud.labels() : nullptr;
   if (labels)

@@ -9,6 +9,7 @@
 #include "core/util/Parallel.h"
 #include "core/util/Progress.h"
 
+#include <sys/resource.h>
 #include <tbb/global_control.h>
 
 #include <chrono>
@@ -35,19 +36,33 @@ public:
   explicit StageClock(PartitionTimings* timings)
     : timings_(timings)
     , start_(std::chrono::steady_clock::now())
+    , cpuStart_(cpuNow())
   {
   }
   void lap(const std::string& name)
   {
     const auto now = std::chrono::steady_clock::now();
+    const double cpu = cpuNow();
     if (timings_)
+    {
       timings_->stages.emplace_back(name, std::chrono::duration<double>(now - start_).count());
+      timings_->cpuSeconds.push_back(cpu - cpuStart_);
+    }
     start_ = now;
+    cpuStart_ = cpu;
+  }
+  static double cpuNow()
+  {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+      1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
   }
 
 private:
   PartitionTimings* timings_;
   std::chrono::steady_clock::time_point start_;
+  double cpuStart_;
 };
 
 /// Per-voxel raw signal: xyz relative to the centre, four shape features, elevation (metres).

@@ -26,6 +26,8 @@ class Progress;
 struct PartitionTimings
 {
   std::vector<std::pair<std::string, double>> stages;
+  /// Process CPU time (user + system, all threads) of each stage, seconds, same order.
+  std::vector<double> cpuSeconds;
   double total() const
   {
     double t = 0;

@@ -81,13 +81,14 @@ private:
     const auto start = std::chrono::steady_clock::now();
     const Partition partition = computePartition(cloud, params, nullptr, &timings);
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    for (const auto& [stage, seconds] : timings.stages)
+    for (std::size_t i = 0; i < timings.stages.size(); ++i)
     {
-      std::string key = stage;
+      std::string key = timings.stages[i].first;
       for (char& c : key)
         if (c == ' ')
           c = '_';
-      report(prefix + "time." + key, seconds, "s");
+      report(prefix + "time." + key, timings.stages[i].second, "s");
+      report(prefix + "cpu." + key, timings.cpuSeconds[i], "s");
     }
     report(prefix + "time.total", total, "s");
     // CPU time tells a loaded machine from a slow partition (wall <= 60 s is the target).
