@@ -166,6 +166,8 @@ struct AsciiLayout
   char delimiter = 0;
   std::size_t columns = 0; ///< values per row (0 when there are no rows)
   std::string firstRow;
+  bool plainHeader = false; ///< a names line without "//"
+  bool binary = false; ///< the first content line holds control characters
 };
 
 AsciiLayout readLayout(ByteSource& source)
@@ -176,7 +178,6 @@ AsciiLayout readLayout(ByteSource& source)
   const char* end = nullptr;
   std::uint64_t chunkStart = 0;
   std::string headerLine;
-  bool plainHeader = false;
   bool sawContent = false;
   bool done = false;
   while (!done && reader.next(begin, end))
@@ -193,6 +194,15 @@ AsciiLayout readLayout(ByteSource& source)
         return;
       }
       const std::string line = trim(std::string_view(lb, static_cast<std::size_t>(le - lb)));
+      if (std::any_of(line.begin(), line.end(), [](char c) {
+            const auto u = static_cast<unsigned char>(c);
+            return (u < 0x20 && c != '\t') || u == 0x7f;
+          }))
+      {
+        layout.binary = true;
+        done = true;
+        return;
+      }
       if (isCommentLine(lb, le))
       {
         if (!sawContent && headerLine.empty() && line.rfind("//", 0) == 0)
@@ -207,7 +217,7 @@ AsciiLayout readLayout(ByteSource& source)
       if (!sawContent && headerLine.empty() && !numeric)
       {
         headerLine = line; // a plain names line
-        plainHeader = true;
+        layout.plainHeader = true;
         layout.dataOffset = after;
         return;
       }
@@ -234,7 +244,6 @@ AsciiLayout readLayout(ByteSource& source)
     if (layout.columns && layout.names.size() != layout.columns && d != 0)
       layout.names = splitFields(headerLine, 0);
   }
-  (void)plainHeader;
   return layout;
 }
 
@@ -258,6 +267,17 @@ PointCloud readAsciiSource(ByteSource& source, Progress* progress)
   if (progress)
     progress->setStage("Reading ASCII");
   const AsciiLayout layout = readLayout(source);
+  if (layout.binary)
+    throw FileError(name, "is not a text point cloud (it holds binary data)");
+  if (layout.columns == 0 && layout.plainHeader)
+  {
+    // One line of words and nothing else is not a cloud, unless it names x, y and z.
+    std::set<std::string> names;
+    for (const auto& n : layout.names)
+      names.insert(lower(n));
+    if (!names.count("x") || !names.count("y") || !names.count("z"))
+      throw FileError(name, "holds no rows of numbers");
+  }
   if (layout.columns == 0 && layout.names.empty())
     throw FileError(name, source.size() == 0 ? "is empty" : "holds no points and no header line");
   const std::size_t columns = layout.columns ? layout.columns : layout.names.size();

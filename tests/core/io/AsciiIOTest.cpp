@@ -201,7 +201,9 @@ TEST(AsciiBadInput, GarbageAndDirectoriesAreRefused)
   std::string junk(4000, '\0');
   for (auto& ch : junk)
     ch = static_cast<char>(rng());
-  EXPECT_FALSE(errorFor(junk).empty());
+  EXPECT_TRUE(mentions(errorFor(junk), "binary")) << errorFor(junk);
+  EXPECT_TRUE(mentions(errorFor("hello world again\n"), "no rows of numbers"));
+  EXPECT_TRUE(mentions(errorFor("1 2 3\n4 5 \x01\n"), "row 2"));
   ScratchDir dir;
   std::filesystem::create_directories(dir / "cloud.xyz");
   EXPECT_THROW(readAscii(dir / "cloud.xyz"), FileError);
