@@ -12,6 +12,7 @@
 #include "widgets/CloudView.h"
 
 #include <QApplication>
+#include <QDir>
 #include <QDropEvent>
 #include <QFileInfo>
 #include <QLabel>
@@ -138,6 +139,18 @@ TEST_F(MainWindowTest, PlyFileOpensWithCountInStatusBarAndInRecentFiles)
   EXPECT_EQ(window_->cloudView()->colorMode(), ColorMode::Elevation);
   QTest::keyClick(window_.get(), Qt::Key_T);
   EXPECT_TRUE(testing::matchesBaseline(window_->cloudView()->renderImage(), "bridge-elevation-top"));
+
+  // The whole window (menus, status bar, view) for people to look at; not compared, as fonts vary.
+  QTest::keyClick(window_.get(), Qt::Key_I);
+  QTest::keyClick(window_.get(), Qt::Key_4, Qt::ControlModifier);
+  window_->cloudView()->setMinimumSize(0, 0);
+  window_->cloudView()->setMaximumSize(QWIDGETSIZE_MAX, QWIDGETSIZE_MAX);
+  window_->resize(1000, 680);
+  window_->statusBar()->clearMessage();
+  QTest::qWait(200);
+  window_->cloudView()->renderImage();
+  QDir().mkpath(TRESTLE_BINARY_DIR "/tests/gui/images");
+  EXPECT_TRUE(window_->grab().save(TRESTLE_BINARY_DIR "/tests/gui/images/main-window.png"));
 }
 
 TEST_F(MainWindowTest, ColourShortcutsSwitchOnlyToAvailableModes)
