@@ -350,6 +350,11 @@ std::chrono::steady_clock::time_point CloudView::lastDrawIssued() const
   return d_->mapper->GetLastDrawIssued();
 }
 
+std::size_t CloudView::lastColorUploadBytes() const
+{
+  return d_->mapper->GetLastUploadBytes();
+}
+
 QWidget* CloudView::renderWidget() const
 {
   return d_->vtkWidget;

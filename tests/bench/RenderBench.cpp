@@ -40,6 +40,12 @@ struct FrameFigures
   std::size_t drawnInteractive = 0;
 };
 
+struct RecolorFigures
+{
+  double cpuMs = 0;
+  double uploadMiB = 0;
+};
+
 class RenderBench final : public BenchCommand
 {
 public:
@@ -110,7 +116,10 @@ public:
     report("render_xvfb_still_frame_" + l, largeFigures.stillMs, "ms");
     report("render_event_to_draw_cpu_" + s, smallFigures.eventToDrawMs, "ms");
     report("render_event_to_draw_cpu_" + l, largeFigures.eventToDrawMs, "ms");
-    report("render_recolor_100k_points_cpu_" + l, recolorMs_, "ms");
+    report("render_recolor_100k_scattered_cpu_" + l, scattered_.cpuMs, "ms");
+    report("render_recolor_100k_scattered_upload_" + l, scattered_.uploadMiB, "MiB");
+    report("render_recolor_100k_in_runs_cpu_" + l, runs_.cpuMs, "ms");
+    report("render_recolor_100k_in_runs_upload_" + l, runs_.uploadMiB, "MiB");
     report("render_peak_rss_" + l, static_cast<double>(peakRssBytes()) / (1 << 20), "MiB");
     const bool bounded = largeFigures.drawnInteractive == budget;
     if (!bounded)
@@ -171,17 +180,32 @@ private:
       stillMs.push_back(1000.0 * timeSeconds([&] { view.renderFrame(false); }));
     figures.stillMs = median(stillMs);
 
-    // What a brush stroke costs before its frame: recolour 100 k scattered points (labels
-    // changed) and draw the budget with the changed colour blocks uploaded.
-    std::vector<std::uint32_t> touched(100'000);
+    // What a brush stroke costs before its frame: recolour 100 k points whose labels changed
+    // and issue the budget frame with the changed colour blocks uploaded. Scattered points
+    // (worst case: every upload block dirty) and ten runs of 10 k neighbours in file order
+    // (a superpoint of a scan is mostly a few runs).
+    std::vector<std::uint32_t> scattered(100'000);
     std::mt19937 random(5);
-    for (auto& i : touched)
+    for (auto& i : scattered)
       i = static_cast<std::uint32_t>(random() % points);
-    std::sort(touched.begin(), touched.end());
-    const auto t0 = Clock::now();
-    view.updateColors(touched.data(), touched.size());
-    recolorMs_ = ms(view.lastDrawIssued() - t0);
-    view.finishDrawing();
+    std::sort(scattered.begin(), scattered.end());
+    std::vector<std::uint32_t> runs;
+    for (int r = 0; r < 10; ++r)
+    {
+      const std::size_t first = (points / 10) * r + 777;
+      for (std::size_t i = first; i < first + 10'000 && i < points; ++i)
+        runs.push_back(static_cast<std::uint32_t>(i));
+    }
+    auto recolor = [&](const std::vector<std::uint32_t>& touched, RecolorFigures& out) {
+      view.finishDrawing();
+      const auto t0 = Clock::now();
+      view.updateColors(touched.data(), touched.size());
+      out.cpuMs = ms(view.lastDrawIssued() - t0);
+      out.uploadMiB = static_cast<double>(view.lastColorUploadBytes()) / (1 << 20);
+      view.finishDrawing();
+    };
+    recolor(scattered, scattered_);
+    recolor(runs, runs_);
     return figures;
   }
 
@@ -190,7 +214,8 @@ private:
   std::size_t budget_ = 0;
   bool noEyeDome_ = false;
   double pointSize_ = 2.0;
-  double recolorMs_ = 0;
+  RecolorFigures scattered_;
+  RecolorFigures runs_;
 };
 
 } // namespace
