@@ -102,16 +102,17 @@ void layerNormRelu(float* rows, std::int64_t n, std::int64_t width, const float*
       for (std::int64_t r = begin; r < end; ++r)
       {
         float* x = rows + r * width;
-        double mean = 0, square = 0;
+        // Float sums in plain loops so the compiler vectorises them (width is 32 or 64).
+        float mean = 0;
         for (std::int64_t c = 0; c < width; ++c)
           mean += x[c];
-        mean /= static_cast<double>(width);
+        mean /= static_cast<float>(width);
+        float square = 0;
         for (std::int64_t c = 0; c < width; ++c)
           square += (x[c] - mean) * (x[c] - mean);
-        const float inv = static_cast<float>(1.0 / std::sqrt(square / static_cast<double>(width) + eps));
-        const float m = static_cast<float>(mean);
+        const float inv = 1.0f / std::sqrt(square / static_cast<float>(width) + static_cast<float>(eps));
         for (std::int64_t c = 0; c < width; ++c)
-          x[c] = std::max(0.0f, (x[c] - m) * inv * gamma[c] + beta[c]);
+          x[c] = std::max(0.0f, (x[c] - mean) * inv * gamma[c] + beta[c]);
       }
     });
 }
@@ -156,7 +157,7 @@ torch::Tensor pooledPointFeatures(SptNetworkImpl& network, const Partition& part
   // per chunk cost more in page faults than the arithmetic, ARCHITECTURE.md); GEMMs through
   // addmm_out, LayerNorm + ReLU and the max-pool fused in parallel loops — on LibTorch's own
   // pool (OpenMP), not TBB: mixing the two makes OpenMP's idle workers spin against TBB's.
-  constexpr std::int64_t kChunk = 16384;
+  constexpr std::int64_t kChunk = 4096; // 4096 x 64 floats = 1 MB: stays in L2
   const std::size_t voxels = scene.voxelOrder.size();
   const std::uint32_t* parent = partition.levels[0].parent.data();
   const auto& linears = mlp->linears();
