@@ -36,3 +36,6 @@ add_test(NAME gui.help COMMAND trestle --help)
 set_tests_properties(gui.help PROPERTIES PASS_REGULAR_EXPRESSION "--screenshot <OUT>")
 set_tests_properties(gui.screenshot gui.screenshot_missing_file_fails
   gui.screenshot_missing_file_message gui.help PROPERTIES LABELS gui TIMEOUT 120)
+# trestle exits with 3 when there is no display: skipped, not failed, outside xvfb-run.
+set_tests_properties(gui.screenshot gui.screenshot_missing_file_message PROPERTIES
+  SKIP_RETURN_CODE 3)
