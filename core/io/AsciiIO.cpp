@@ -6,9 +6,9 @@
 // point. Blank lines and lines starting with '#' or "//" are skipped. The delimiter is detected
 // on the first row: ';', else ',', else blanks (spaces or tabs). x, y, z are the columns named so
 // (any case) or else the first three. Other columns become float attributes named from the header
-// (R, G, B become red, green, blue, uchar when they hold integers 0..255) or scalar_field_N; a
-// column becomes double when some value needs more precision than float holds at the number of
-// decimals it was written with.
+// or scalar_field_N; R, G, B become red, green, blue. Colours and class fields are uchar when they
+// hold integers 0..255; a column becomes double when some value needs more precision than float
+// holds at the number of decimals it was written with.
 //
 // Two passes over the file (count rows, then parse them in parallel straight into the columns),
 // each streaming chunks through one buffer. A file with a names line and no rows is a valid empty
@@ -251,7 +251,7 @@ struct ColumnPlan
 {
   std::size_t field = 0; ///< position in the row
   std::string name;
-  bool colour = false; ///< R, G or B
+  bool byteCandidate = false; ///< R, G, B or a class field: uchar when values fit
 };
 
 /// Per-column facts gathered while parsing, to choose each attribute's type afterwards.
@@ -316,8 +316,10 @@ PointCloud readAsciiSource(ByteSource& source, Progress* progress)
     if (ln == "r" || ln == "g" || ln == "b" || ln == "red" || ln == "green" || ln == "blue")
     {
       n = ln[0] == 'r' ? "red" : ln[0] == 'g' ? "green" : "blue";
-      plan.colour = true;
+      plan.byteCandidate = true;
     }
+    // Class fields come back as uchar (as LAS, PLY and SPT tooling hold them) when they fit.
+    plan.byteCandidate = plan.byteCandidate || isLabelFieldName(n) || isPredictionFieldName(n);
     if (n.empty())
       n = "scalar_field_" + std::to_string(++unnamed);
     std::string unique = n;
@@ -432,7 +434,7 @@ PointCloud readAsciiSource(ByteSource& source, Progress* progress)
                 blockNeedsDouble[c] = std::isfinite(v) &&
                   std::fabs(asFloat - v) > halfUnitOfLastDecimal(writtenDecimals(start, p));
               }
-              if (plans[c].colour && !blockNotByte[c])
+              if (plans[c].byteCandidate && !blockNotByte[c])
                 blockNotByte[c] = !(v >= 0 && v <= 255 && v == std::floor(v));
             }
           }
@@ -469,7 +471,7 @@ PointCloud readAsciiSource(ByteSource& source, Progress* progress)
   // Each attribute gets the narrowest type that holds what the file wrote.
   for (std::size_t c = 0; c < plans.size(); ++c)
   {
-    const bool byte = plans[c].colour && !facts[c].notByte.load();
+    const bool byte = plans[c].byteCandidate && !facts[c].notByte.load();
     const ScalarType type = byte ? ScalarType::UInt8
       : facts[c].needsDouble.load() ? ScalarType::Float64 : ScalarType::Float32;
     Column& column = cloud.addColumn(plans[c].name, type);

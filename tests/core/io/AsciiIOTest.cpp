@@ -81,6 +81,7 @@ TEST(AsciiReader, ReadsCloudCompareExportsInEveryStyle)
       // CloudCompare's "Classification" (from scalar_Classification) becomes the class column.
       ASSERT_TRUE(c.hasLabels());
       EXPECT_EQ(c.labelOrigin().name, "Classification");
+      EXPECT_EQ(c.labelOrigin().type, ScalarType::UInt8); // "1.000000000000" fits a uchar
       EXPECT_EQ(c.labels()[0], 1);
       EXPECT_EQ(c.labels()[2], 3);
     }
