@@ -54,11 +54,13 @@ public:
     }
     std::vector<double> sizes = sizes_;
     if (sizes.empty())
-      sizes = context.quick ? std::vector<double>{ 2.5e5, 1e6 } : std::vector<double>{ 5e6, 2e7 };
+      sizes = context.quick ? std::vector<double>{ 4e5, 1.6e6 } : std::vector<double>{ 5e6, 2e7 };
+    // Quick mode: sparser bridges (200 points / m2) so that both sizes take seconds.
+    const double density = context.quick && density_ == 800 ? 200 : density_;
     std::vector<double> totals;
     for (double size : sizes)
     {
-      PointCloud cloud = scenes::bridgeScene(std::size_t(size), density_);
+      PointCloud cloud = scenes::bridgeScene(std::size_t(size), density);
       char name[32];
       std::snprintf(name, sizeof name, "%.3gM", double(cloud.size()) / 1e6);
       totals.push_back(measure(name, cloud));
