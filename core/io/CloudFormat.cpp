@@ -67,6 +67,9 @@ CloudFormat detectFormat(const std::filesystem::path& file)
     throw FileError(file, "no such file");
   if (std::filesystem::is_directory(status))
     throw FileError(file, "is a directory, not a point cloud file");
+  // A FIFO or device would block the read below (or never end): refuse anything but a file.
+  if (!std::filesystem::is_regular_file(status))
+    throw FileError(file, "is not a regular file");
   std::ifstream in(file, std::ios::binary);
   if (!in)
     throw FileError(file, "cannot be opened for reading (permission denied?)");

@@ -182,6 +182,22 @@ TEST(PlyBadInput, DirectoryAndMissingFileAreNamed)
   }
 }
 
+TEST(PlyBadInput, PipeIsRefusedInsteadOfBlocking)
+{
+  ScratchDir dir;
+  ASSERT_EQ(::mkfifo((dir / "pipe.ply").c_str(), 0600), 0);
+  try
+  {
+    readCloud(dir / "pipe.ply");
+    FAIL() << "a pipe was read";
+  }
+  catch (const FileError& e)
+  {
+    EXPECT_TRUE(mentions(e.problem(), "not a regular file")) << e.what();
+  }
+  EXPECT_THROW(readPly(dir / "pipe.ply"), FileError);
+}
+
 TEST(PlyBadInput, UnreadableFileIsNamed)
 {
   ScratchDir dir;
