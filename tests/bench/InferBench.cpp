@@ -9,6 +9,7 @@
 #include "BenchUtil.h"
 
 #include "core/cloud/ClassSchema.h"
+#include "core/model/SceneFeatures.h"
 #include "core/model/SuperpointTransformer.h"
 #include "core/partition/Partition.h"
 
@@ -154,8 +155,17 @@ public:
     report(tag + ".voxels", partition.voxels.count, "");
     report(tag + ".level1_superpoints", partition.levels[0].count, "");
 
+    // Feature assembly alone (the part of predict() before the network), for the breakdown.
     resetPeakRss();
     const std::uint64_t before = currentRssBytes();
+    const double assembleCpu0 = cpuSeconds();
+    const double assembleSeconds = timeSeconds(
+      [&] { const SceneFeatures f = assembleScene(partition, model.schema(), 10.0); });
+    report(tag + ".assemble_scene", assembleSeconds, "s");
+    report(tag + ".assemble_scene_cpu", cpuSeconds() - assembleCpu0, "s");
+    report(tag + ".assemble_scene_peak_rss_above_partition",
+      static_cast<double>(peakRssBytes() - std::min(peakRssBytes(), before)) / 1e6, "MB");
+    resetPeakRss();
     std::vector<std::uint8_t> pointClass(partition.cloudPointCount);
     std::vector<float> confidence(partition.cloudPointCount);
     SuperpointPrediction prediction;

@@ -44,24 +44,59 @@ TransformerBlockImpl::TransformerBlockImpl(const ModelConfig& config)
   feedOut_ = register_module("feed_out", torch::nn::Linear(d * config.feedForwardMultiplier, d));
 }
 
-torch::Tensor TransformerBlockImpl::forward(torch::Tensor x, const GraphTensors& graph)
+torch::Tensor TransformerBlockImpl::attend(const torch::Tensor& q, const torch::Tensor& k,
+  const torch::Tensor& v, const GraphTensors& graph, std::int64_t s0, std::int64_t s1)
 {
-  const std::int64_t edges = graph.source.size(0);
+  const std::int64_t e0 = graph.offsets[s0], e1 = graph.offsets[s1];
+  const std::int64_t edges = e1 - e0;
   const std::int64_t perHead = dim_ / heads_;
-  const torch::Tensor h = norm1_(x);
+  const bool whole = s0 == 0 && s1 == static_cast<std::int64_t>(graph.offsets.size()) - 1;
+  const torch::Tensor source = whole ? graph.source : graph.source.slice(0, e0, e1) - s0;
+  const torch::Tensor target = whole ? graph.target : graph.target.slice(0, e0, e1);
+  const torch::Tensor features = whole ? graph.features : graph.features.slice(0, e0, e1);
+  std::vector<std::int64_t> offsets;
+  if (!whole)
+  {
+    offsets.assign(graph.offsets.begin() + s0, graph.offsets.begin() + s1 + 1);
+    for (std::int64_t& o : offsets)
+      o -= e0;
+  }
   // MLP_adj: one relational vector per edge for each of query, key and value (Eq. 3).
-  const auto relation = adjacencyOut_(torch::relu(adjacencyIn_(graph.features))).chunk(3, 1);
-  const torch::Tensor q = query_(h).index_select(0, graph.source) + relation[0];
-  const torch::Tensor k = key_(h).index_select(0, graph.target) + relation[1];
-  const torch::Tensor v = value_(h).index_select(0, graph.target) + relation[2];
+  const auto relation = adjacencyOut_(torch::relu(adjacencyIn_(features))).chunk(3, 1);
+  const torch::Tensor qe = q.slice(0, s0, s1).index_select(0, source) + relation[0];
+  const torch::Tensor ke = k.index_select(0, target) + relation[1];
+  const torch::Tensor ve = v.index_select(0, target) + relation[2];
   // Eq. 2: Hadamard product summed per head, softmax over the neighbourhood of each source.
   const torch::Tensor scores =
-    (q * k).view({ edges, heads_, perHead }).sum(2) / std::sqrt(static_cast<double>(perHead));
-  const torch::Tensor weights = segmentSoftmax(scores, graph.source, graph.offsets);
+    (qe * ke).view({ edges, heads_, perHead }).sum(2) / std::sqrt(static_cast<double>(perHead));
+  const torch::Tensor weights =
+    segmentSoftmax(scores, source, whole ? graph.offsets : offsets);
   const torch::Tensor messages =
-    (weights.unsqueeze(2) * v.view({ edges, heads_, perHead })).view({ edges, dim_ });
-  const torch::Tensor attended =
-    torch::zeros({ x.size(0), dim_ }, x.options()).index_add(0, graph.source, messages);
+    (weights.unsqueeze(2) * ve.view({ edges, heads_, perHead })).view({ edges, dim_ });
+  return torch::zeros({ s1 - s0, dim_ }, q.options()).index_add(0, source, messages);
+}
+
+torch::Tensor TransformerBlockImpl::forward(torch::Tensor x, const GraphTensors& graph)
+{
+  const torch::Tensor h = norm1_(x);
+  const torch::Tensor q = query_(h), k = key_(h), v = value_(h);
+  const std::int64_t sources = x.size(0);
+  torch::Tensor attended;
+  if (torch::GradMode::is_enabled() || graph.offsets.back() <= edgeChunk_)
+    attended = attend(q, k, v, graph, 0, sources);
+  else
+  {
+    std::vector<torch::Tensor> parts;
+    for (std::int64_t s0 = 0; s0 < sources;)
+    {
+      std::int64_t s1 = s0 + 1;
+      while (s1 < sources && graph.offsets[s1 + 1] - graph.offsets[s0] <= edgeChunk_)
+        ++s1;
+      parts.push_back(attend(q, k, v, graph, s0, s1));
+      s0 = s1;
+    }
+    attended = torch::cat(parts);
+  }
   x = x + out_(attended);
   return x + feedOut_(torch::relu(feedIn_(norm2_(x))));
 }

@@ -55,9 +55,17 @@ class TransformerBlockImpl : public torch::nn::Module
 {
 public:
   TransformerBlockImpl(const ModelConfig& config);
+  /// Without gradients (inference) the edges go through in chunks of about `edgeChunk` aligned
+  /// to sources: per-edge temporaries are E x dim floats, a gigabyte on a 20 M-point cloud.
   torch::Tensor forward(torch::Tensor x, const GraphTensors& graph);
+  void setEdgeChunk(std::int64_t edges) noexcept { edgeChunk_ = edges; }
 
 private:
+  /// Attention output of the sources [s0, s1) (their edges are contiguous).
+  torch::Tensor attend(const torch::Tensor& q, const torch::Tensor& k, const torch::Tensor& v,
+    const GraphTensors& graph, std::int64_t s0, std::int64_t s1);
+
+  std::int64_t edgeChunk_ = 32768;
   int dim_;
   int heads_;
   torch::nn::LayerNorm norm1_{ nullptr }, norm2_{ nullptr };

@@ -38,3 +38,29 @@ TEST(PointStage, ChunkedInferenceEqualsTheModulesUpToRounding)
 
 } // namespace
 } // namespace trestle
+
+namespace trestle
+{
+namespace
+{
+
+TEST(TransformerBlock, EdgeChunkedInferenceEqualsTheWholeGraph)
+{
+  const test::SyntheticScene scene = test::makeToyBridge(4);
+  const SceneFeatures features = assembleScene(scene.partition, ClassSchema::bridge4(), 10.0);
+  const model::SceneTensors tensors = model::toTensors(features, torch::kCPU);
+  torch::manual_seed(8);
+  ModelConfig config;
+  model::TransformerBlock block(config);
+  const torch::Tensor x = torch::randn({ static_cast<std::int64_t>(features.level1.count), 64 });
+  torch::NoGradGuard noGrad;
+  const torch::Tensor whole = block->forward(x, tensors.graph1);
+  block->setEdgeChunk(50); // many chunks, each a run of whole neighbourhoods
+  const torch::Tensor chunked = block->forward(x, tensors.graph1);
+  ASSERT_GT(tensors.graph1.offsets.back(), 500);
+  EXPECT_TRUE(torch::allclose(whole, chunked, 1e-5, 1e-6))
+    << (whole - chunked).abs().max().item<float>();
+}
+
+} // namespace
+} // namespace trestle
