@@ -350,6 +350,11 @@ std::chrono::steady_clock::time_point CloudView::lastDrawIssued() const
   return d_->mapper->GetLastDrawIssued();
 }
 
+std::uint64_t CloudView::frameCount() const
+{
+  return d_->mapper->GetFrameCount();
+}
+
 std::size_t CloudView::lastColorUploadBytes() const
 {
   return d_->mapper->GetLastUploadBytes();

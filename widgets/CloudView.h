@@ -97,6 +97,8 @@ public:
   bool isDrawingBudget() const;
   std::size_t lastDrawnPointCount() const;
   std::chrono::steady_clock::time_point lastDrawIssued() const;
+  /// Frames of the cloud drawn so far.
+  std::uint64_t frameCount() const;
   /// Colour bytes the last frame uploaded (only blocks holding changed points go up).
   std::size_t lastColorUploadBytes() const;
   /// The VTK render widget (for synthesized input in tests).

@@ -249,6 +249,7 @@ void PointCloudMapper::Render(vtkRenderer* renderer, vtkActor* actor)
   window->GetState()->vtkglPointSize(this->PointSize);
 
   const bool subset = this->DrawSubset && !this->Subset.empty() && this->SubsetUploaded;
+  ++this->FrameCount;
   this->LastDrawIssued = std::chrono::steady_clock::now();
   if (subset)
   {

@@ -63,6 +63,8 @@ public:
   /// Points drawn by the last frame and when its draw call was issued (for the benchmarks).
   std::size_t GetLastDrawnCount() const { return this->LastDrawnCount; }
   std::chrono::steady_clock::time_point GetLastDrawIssued() const { return this->LastDrawIssued; }
+  /// Frames drawn since the mapper was made (tests check that one event draws one frame).
+  std::uint64_t GetFrameCount() const { return this->FrameCount; }
   /// Bytes of colour data uploaded by the last frame (0 when nothing changed).
   std::size_t GetLastUploadBytes() const { return this->LastUploadBytes; }
 
@@ -106,6 +108,7 @@ private:
   vtkShaderProgram* BoundProgram = nullptr;
 
   std::size_t LastDrawnCount = 0;
+  std::uint64_t FrameCount = 0;
   std::size_t LastUploadBytes = 0;
   std::chrono::steady_clock::time_point LastDrawIssued{};
 };

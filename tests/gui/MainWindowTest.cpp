@@ -202,7 +202,11 @@ TEST_F(MainWindowTest, MouseDragDrawsTheBudgetThenTheWholeCloudAtRest)
   };
   send(QEvent::MouseButtonPress, start, Qt::LeftButton);
   for (int step = 1; step <= 5; ++step)
+  {
+    const std::uint64_t frames = view->frameCount();
     send(QEvent::MouseMove, start + QPoint(12 * step, 4 * step), Qt::LeftButton);
+    EXPECT_EQ(view->frameCount(), frames + 1) << "one mouse move draws one frame";
+  }
   EXPECT_TRUE(view->isDrawingBudget());
   EXPECT_EQ(view->lastDrawnPointCount(), 40'000u) << "a moving camera draws only the budget";
   send(QEvent::MouseButtonRelease, start + QPoint(60, 20), Qt::NoButton);
