@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <type_traits>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
@@ -33,6 +35,18 @@ void PointCloud::ensureLabels()
 {
   if (labels_.empty() && size_ > 0)
     labels_ = Array<std::uint8_t>(size_, kUnlabelled);
+}
+
+std::uint8_t* PointCloud::allocateLabels()
+{
+  labels_ = Array<std::uint8_t>(size_);
+  return labels_.data();
+}
+
+std::uint8_t* PointCloud::allocatePrediction()
+{
+  prediction_ = Array<std::uint8_t>(size_);
+  return prediction_.data();
 }
 
 void PointCloud::ensurePrediction()
@@ -133,13 +147,17 @@ std::string lower(std::string s)
 void copyAsClasses(const Column& column, std::uint8_t* out)
 {
   column.visit([&](const auto* p) {
+    using T = std::remove_const_t<std::remove_pointer_t<decltype(p)>>;
     parallelForBlocks(column.size(), [&](std::size_t b, std::size_t e) {
-      for (std::size_t i = b; i < e; ++i)
-      {
-        double v = static_cast<double>(p[i]);
-        bool ok = v >= 0 && v < 255 && v == std::floor(v);
-        out[i] = ok ? static_cast<std::uint8_t>(v) : kUnlabelled;
-      }
+      if constexpr (std::is_same_v<T, std::uint8_t>)
+        std::memcpy(out + b, p + b, e - b); // 255 already means unlabelled
+      else
+        for (std::size_t i = b; i < e; ++i)
+        {
+          const double v = static_cast<double>(p[i]);
+          const bool ok = v >= 0 && v < 255 && v == std::floor(v);
+          out[i] = ok ? static_cast<std::uint8_t>(v) : kUnlabelled;
+        }
     });
   });
 }
@@ -171,19 +189,15 @@ void adoptLabelColumns(PointCloud& cloud)
   if (!labelName.empty())
   {
     Column c = cloud.takeColumn(labelName);
-    cloud.dropLabels();
-    cloud.ensureLabels();
     if (cloud.size())
-      copyAsClasses(c, cloud.labels());
+      copyAsClasses(c, cloud.allocateLabels());
     cloud.setLabelOrigin({ c.name(), c.type() });
   }
   if (!predName.empty())
   {
     Column c = cloud.takeColumn(predName);
-    cloud.dropPrediction();
-    cloud.ensurePrediction();
     if (cloud.size())
-      copyAsClasses(c, cloud.prediction());
+      copyAsClasses(c, cloud.allocatePrediction());
     cloud.setPredictionOrigin({ c.name(), c.type() });
   }
 }

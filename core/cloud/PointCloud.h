@@ -53,6 +53,8 @@ public:
   bool hasLabels() const noexcept { return !labels_.empty(); }
   /// Adds a label column filled with kUnlabelled (no-op when present).
   void ensureLabels();
+  /// Replaces the label column by an uninitialised one of size() for the caller to fill.
+  std::uint8_t* allocateLabels();
   std::uint8_t* labels() noexcept { return labels_.data(); }
   const std::uint8_t* labels() const noexcept { return labels_.data(); }
   void dropLabels() noexcept { labels_.clear(); }
@@ -61,6 +63,7 @@ public:
 
   bool hasPrediction() const noexcept { return !prediction_.empty(); }
   void ensurePrediction();
+  std::uint8_t* allocatePrediction();
   std::uint8_t* prediction() noexcept { return prediction_.data(); }
   const std::uint8_t* prediction() const noexcept { return prediction_.data(); }
   void dropPrediction() noexcept { prediction_.clear(); }

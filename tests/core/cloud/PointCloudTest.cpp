@@ -109,3 +109,16 @@ TEST(LabelDetection, OtherNamesStayAttributes)
   EXPECT_TRUE(isLabelFieldName("Label"));
   EXPECT_TRUE(isPredictionFieldName("prediction"));
 }
+
+TEST(LabelDetection, UcharClassColumnIsCopiedAsIs)
+{
+  PointCloud c;
+  c.resize(200000); // several parallel blocks
+  Column& col = c.addColumn("class", ScalarType::UInt8);
+  for (std::size_t i = 0; i < c.size(); ++i)
+    col.as<std::uint8_t>()[i] = static_cast<std::uint8_t>(i % 7 == 0 ? 255 : i % 4);
+  adoptLabelColumns(c);
+  ASSERT_TRUE(c.hasLabels());
+  for (std::size_t i = 0; i < c.size(); ++i)
+    ASSERT_EQ(c.labels()[i], i % 7 == 0 ? 255 : i % 4) << i;
+}
