@@ -7,12 +7,15 @@
 #include "core/util/Progress.h"
 
 #include <nlohmann/json.hpp>
+#include <torch/csrc/autograd/profiler_legacy.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <atomic>
+#include <chrono>
+#include <cstdio>
 #include <thread>
 
 namespace trestle
@@ -275,15 +278,34 @@ std::vector<float> SuperpointTransformer::flatParameters() const
 SuperpointPrediction SuperpointTransformer::predict(const Partition& partition,
   Progress* progress) const
 {
+  // TRESTLE_MODEL_TRACE=1 prints the wall time of each stage to stderr.
+  static const bool trace = std::getenv("TRESTLE_MODEL_TRACE") != nullptr;
+  auto clock = std::chrono::steady_clock::now();
+  auto lap = [&](const char* stage)
+  {
+    if (!trace)
+      return;
+    const auto now = std::chrono::steady_clock::now();
+    std::fprintf(stderr, "predict: %-14s %.3f s\n", stage,
+      std::chrono::duration<double>(now - clock).count());
+    clock = now;
+  };
   const SceneFeatures scene = assembleScene(partition, impl_->schema, impl_->config.elevationScale);
+  lap("assembly");
   model::SptNetworkImpl& network = *impl_->network;
   network.eval();
   const torch::Tensor pooled =
     model::pooledPointFeatures(network, partition, scene, impl_->device, progress);
+  lap("point stage");
   torch::InferenceMode inference;
   const model::SceneTensors tensors = model::toTensors(scene, impl_->device);
+  std::unique_ptr<torch::autograd::profiler::RecordProfile> profile;
+  if (const char* file = std::getenv("TRESTLE_MODEL_PROFILE"))
+    profile = std::make_unique<torch::autograd::profiler::RecordProfile>(file);
   const torch::Tensor probabilities =
     torch::softmax(network.forward(pooled, tensors).level1Logits, 1).to(torch::kCPU).contiguous();
+  profile.reset();
+  lap("transformer");
   SuperpointPrediction out;
   out.classCount = static_cast<int>(impl_->schema.size());
   const float* p = probabilities.data_ptr<float>();

@@ -65,7 +65,7 @@ private:
   torch::Tensor attend(const torch::Tensor& q, const torch::Tensor& k, const torch::Tensor& v,
     const GraphTensors& graph, std::int64_t s0, std::int64_t s1);
 
-  std::int64_t edgeChunk_ = 32768;
+  std::int64_t edgeChunk_ = 4096;
   int dim_;
   int heads_;
   torch::nn::LayerNorm norm1_{ nullptr }, norm2_{ nullptr };
