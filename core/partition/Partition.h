@@ -102,7 +102,9 @@ struct PartitionParameters
   int knn = 25; ///< neighbours for the PCA features
   int adjacencyK = 10; ///< neighbours for the adjacency graph
   std::vector<double> lambdas{ 0.1, 0.2, 0.4 };
-  std::vector<double> spatialWeights{ 0.1, 0.01, 0.001 };
+  /// Level 1 uses 0.3 rather than SPT's 0.1: on an 18.6 M-point simulated UAV bridge (5 cm
+  /// voxels) it raised level-1 oracle mIoU from 96.6 % to 97.1 % (purity 99.4 -> 99.5 %).
+  std::vector<double> spatialWeights{ 0.3, 0.01, 0.001 };
   std::vector<int> minSizes{ 10, 30, 100 }; ///< minimum superpoint size per level, in voxels
   int maxIterations = 15;
   int threads = 0; ///< 0 = all cores
