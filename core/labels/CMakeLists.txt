@@ -1,3 +1,4 @@
 trestle_core_module(labels
-  SOURCES LabelHistory.cpp
-  DEPENDS cloud util)
+  SOURCES LabelHistory.cpp SuperpointIndex.cpp ViewProjection.cpp PointBlocks.cpp
+    BrushSelection.cpp BrushStroke.cpp
+  DEPENDS cloud util partition)

@@ -1,4 +1,4 @@
 trestle_add_gtest(labels_tests
-  SOURCES LabelHistoryTest.cpp
+  SOURCES LabelHistoryTest.cpp SuperpointIndexTest.cpp BrushSelectionTest.cpp BrushStrokeTest.cpp
   LIBS trestle::core_labels
   LABELS core)

@@ -1,0 +1,432 @@
+#include "core/labels/BrushSelection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace trestle
+{
+namespace
+{
+
+/// Blocks per TBB task in the per-point passes (a block holds up to 1024 points).
+constexpr std::size_t kBlockGrain = 8;
+
+struct WindowBox
+{
+  double x0, y0, x1, y1;
+};
+
+class CircleRegion
+{
+public:
+  CircleRegion(double x, double y, double radius)
+    : x_(x)
+    , y_(y)
+    , r2_(radius * radius)
+    , box_{ x - radius, y - radius, x + radius, y + radius }
+  {
+  }
+  const WindowBox& box() const noexcept { return box_; }
+  bool contains(double x, double y) const noexcept
+  {
+    const double dx = x - x_, dy = y - y_;
+    return dx * dx + dy * dy <= r2_;
+  }
+
+private:
+  double x_, y_, r2_;
+  WindowBox box_;
+};
+
+/// Even-odd polygon test with the edges bucketed by pixel row: a point only looks at the edges
+/// that span its row, so a lasso of hundreds of vertices costs a few edge tests per point.
+class PolygonRegion
+{
+public:
+  explicit PolygonRegion(const WindowPolygon& polygon)
+    : vertices_(polygon)
+  {
+    box_ = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+      std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest() };
+    for (const auto& v : vertices_)
+    {
+      if (!std::isfinite(v[0]) || !std::isfinite(v[1]))
+        throw std::invalid_argument("lasso vertex is not a finite window position");
+      box_.x0 = std::min(box_.x0, v[0]);
+      box_.y0 = std::min(box_.y0, v[1]);
+      box_.x1 = std::max(box_.x1, v[0]);
+      box_.y1 = std::max(box_.y1, v[1]);
+    }
+    if (vertices_.size() < 3)
+    {
+      box_ = { 0, 0, -1, -1 }; // selects nothing
+      return;
+    }
+    rowMin_ = std::floor(box_.y0);
+    const std::size_t rows = static_cast<std::size_t>(std::floor(box_.y1) - rowMin_) + 1;
+    rowFirst_.assign(rows + 1, 0);
+    const auto rowsOf = [&](std::size_t e, std::size_t& r0, std::size_t& r1) {
+      const auto& a = vertices_[e];
+      const auto& b = vertices_[(e + 1) % vertices_.size()];
+      r0 = static_cast<std::size_t>(std::floor(std::min(a[1], b[1])) - rowMin_);
+      r1 = static_cast<std::size_t>(std::floor(std::max(a[1], b[1])) - rowMin_);
+    };
+    for (std::size_t e = 0; e < vertices_.size(); ++e)
+    {
+      std::size_t r0, r1;
+      rowsOf(e, r0, r1);
+      for (std::size_t r = r0; r <= r1; ++r)
+        ++rowFirst_[r + 1];
+    }
+    for (std::size_t r = 0; r < rows; ++r)
+      rowFirst_[r + 1] += rowFirst_[r];
+    rowEdges_.resize(rowFirst_.back());
+    std::vector<std::uint32_t> cursor(rowFirst_.begin(), rowFirst_.end() - 1);
+    for (std::size_t e = 0; e < vertices_.size(); ++e)
+    {
+      std::size_t r0, r1;
+      rowsOf(e, r0, r1);
+      for (std::size_t r = r0; r <= r1; ++r)
+        rowEdges_[cursor[r]++] = static_cast<std::uint32_t>(e);
+    }
+  }
+  const WindowBox& box() const noexcept { return box_; }
+  bool contains(double x, double y) const noexcept
+  {
+    const double row = std::floor(y) - rowMin_;
+    if (!(row >= 0) || row >= double(rowFirst_.size() - 1))
+      return false;
+    const std::size_t r = static_cast<std::size_t>(row);
+    bool inside = false;
+    for (std::uint32_t k = rowFirst_[r]; k < rowFirst_[r + 1]; ++k)
+    {
+      const std::size_t e = rowEdges_[k];
+      const auto& a = vertices_[e];
+      const auto& b = vertices_[(e + 1) % vertices_.size()];
+      if ((a[1] > y) != (b[1] > y))
+      {
+        const double xCross = a[0] + (y - a[1]) * (b[0] - a[0]) / (b[1] - a[1]);
+        if (x < xCross)
+          inside = !inside;
+      }
+    }
+    return inside;
+  }
+
+private:
+  WindowPolygon vertices_;
+  WindowBox box_;
+  double rowMin_ = 0;
+  std::vector<std::uint32_t> rowFirst_{ 0 };
+  std::vector<std::uint32_t> rowEdges_;
+};
+
+std::uint32_t floatBits(float f) noexcept
+{
+  std::uint32_t u;
+  std::memcpy(&u, &f, sizeof u);
+  return u;
+}
+
+float bitsFloat(std::uint32_t u) noexcept
+{
+  float f;
+  std::memcpy(&f, &u, sizeof f);
+  return f;
+}
+
+/// True when no point of the box can be drawn inside `cull` (window box): the box lies wholly
+/// outside one clip plane, or wholly before the eye's plane, or projects beside the brush. Clip
+/// coordinates are affine in the point, so testing the eight corners is conservative.
+bool boxMisses(const ViewProjection& view, const float* box, const WindowBox& cull) noexcept
+{
+  const auto& m = view.matrix();
+  int outside[6] = { 0, 0, 0, 0, 0, 0 };
+  int behind = 0;
+  double x0 = std::numeric_limits<double>::max(), y0 = x0;
+  double x1 = std::numeric_limits<double>::lowest(), y1 = x1;
+  for (int c = 0; c < 8; ++c)
+  {
+    const double x = box[(c & 1) ? 3 : 0], y = box[(c & 2) ? 4 : 1], z = box[(c & 4) ? 5 : 2];
+    const double cx = m[0] * x + m[4] * y + m[8] * z + m[12];
+    const double cy = m[1] * x + m[5] * y + m[9] * z + m[13];
+    const double cz = m[2] * x + m[6] * y + m[10] * z + m[14];
+    const double cw = m[3] * x + m[7] * y + m[11] * z + m[15];
+    outside[0] += cx < -cw;
+    outside[1] += cx > cw;
+    outside[2] += cy < -cw;
+    outside[3] += cy > cw;
+    outside[4] += cz < -cw;
+    outside[5] += cz > cw;
+    if (cw > 0)
+    {
+      const double wx = (cx / cw + 1.0) * 0.5 * view.width();
+      const double wy = (cy / cw + 1.0) * 0.5 * view.height();
+      x0 = std::min(x0, wx);
+      x1 = std::max(x1, wx);
+      y0 = std::min(y0, wy);
+      y1 = std::max(y1, wy);
+    }
+    else
+      ++behind;
+  }
+  for (int k : outside)
+    if (k == 8)
+      return true;
+  if (behind == 8)
+    return true;
+  if (behind > 0)
+    return false; // straddles the eye's plane: its window extent is unbounded
+  return x1 < cull.x0 || x0 > cull.x1 || y1 < cull.y0 || y0 > cull.y1;
+}
+
+} // namespace
+
+BrushSelection::BrushSelection(const PointCloud& cloud, const SuperpointIndex* index)
+  : xyz_(cloud.xyz())
+  , pointCount_(cloud.size())
+  , index_(index)
+  , blocks_(cloud.xyz(), cloud.size(), index)
+{
+}
+
+BrushSelection::~BrushSelection() = default;
+
+template <class Region>
+void BrushSelection::select(const ViewProjection& view, const Region& region,
+  const BrushDepth& depth, std::vector<std::uint32_t>& out)
+{
+  out.clear();
+  lastProjected_ = 0;
+  WindowBox box = region.box();
+  box.x0 = std::max(box.x0, 0.0);
+  box.y0 = std::max(box.y0, 0.0);
+  box.x1 = std::min(box.x1, double(view.width()));
+  box.y1 = std::min(box.y1, double(view.height()));
+  if (!(box.x0 <= box.x1 && box.y0 <= box.y1))
+    return;
+  const bool visibleOnly = depth.mode == DepthMode::Visible;
+  const bool ownZ = visibleOnly && depth.depthBuffer == nullptr;
+  const double splat = std::max(1.0, depth.splatSize);
+  // Points outside the brush can hide points inside it through their splats.
+  const double margin = ownZ ? 0.5 * splat + 1.0 : 0.0;
+  const WindowBox cull{ box.x0 - margin, box.y0 - margin, box.x1 + margin, box.y1 + margin };
+
+  const std::size_t blockCount = blocks_.blockCount();
+  reached_.resize(blockCount);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blockCount, 256),
+    [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t b = r.begin(); b < r.end(); ++b)
+        reached_[b] = !boxMisses(view, blocks_.box(b), cull);
+    });
+  candidates_.clear();
+  offsets_.assign(1, 0);
+  for (std::size_t b = 0; b < blockCount; ++b)
+    if (reached_[b])
+    {
+      candidates_.push_back(static_cast<std::uint32_t>(b));
+      offsets_.push_back(offsets_.back() + (blocks_.first(b + 1) - blocks_.first(b)));
+    }
+  const std::size_t candidateCount = candidates_.size();
+  lastProjected_ = offsets_.back();
+  if (candidateCount == 0)
+    return;
+
+  // The computed z-buffer covers the brush's pixels only; cells hold float depth bits, which
+  // order like the depths themselves for depths >= 0, so an atomic min on them keeps the nearest.
+  const int i0 = static_cast<int>(std::floor(box.x0)), j0 = static_cast<int>(std::floor(box.y0));
+  const int i1 = std::min(view.width() - 1, static_cast<int>(std::floor(box.x1)));
+  const int j1 = std::min(view.height() - 1, static_cast<int>(std::floor(box.y1)));
+  const int zw = i1 - i0 + 1, zh = j1 - j0 + 1;
+  if (ownZ)
+  {
+    const std::size_t cells = std::size_t(zw) * std::size_t(zh);
+    if (cells > zbufferCapacity_)
+    {
+      zbuffer_.reset(new std::atomic<std::uint32_t>[cells]);
+      zbufferCapacity_ = cells;
+    }
+    const std::uint32_t far = floatBits(std::numeric_limits<float>::infinity());
+    for (std::size_t c = 0; c < cells; ++c)
+      zbuffer_[c].store(far, std::memory_order_relaxed);
+    const double half = 0.5 * splat;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidateCount, kBlockGrain),
+      [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t k = r.begin(); k < r.end(); ++k)
+        {
+          const std::size_t b = candidates_[k];
+          for (std::uint32_t i = blocks_.first(b); i < blocks_.first(b + 1); ++i)
+          {
+            const float* q = xyz_ + 3 * std::size_t(blocks_.pointAt(i));
+            const WindowPoint p = view.project(q[0], q[1], q[2]);
+            if (!p.drawn)
+              continue;
+            // Pixels whose centres fall inside the point's square.
+            const int a0 = std::max(i0, static_cast<int>(std::ceil(p.x - half - 0.5)));
+            const int a1 = std::min(i1, static_cast<int>(std::ceil(p.x + half - 0.5)) - 1);
+            const int c0 = std::max(j0, static_cast<int>(std::ceil(p.y - half - 0.5)));
+            const int c1 = std::min(j1, static_cast<int>(std::ceil(p.y + half - 0.5)) - 1);
+            if (a0 > a1 || c0 > c1)
+              continue;
+            const std::uint32_t bits = floatBits(static_cast<float>(p.depth));
+            for (int row = c0; row <= c1; ++row)
+              for (int col = a0; col <= a1; ++col)
+              {
+                std::atomic<std::uint32_t>& cell =
+                  zbuffer_[std::size_t(row - j0) * std::size_t(zw) + std::size_t(col - i0)];
+                std::uint32_t current = cell.load(std::memory_order_relaxed);
+                while (bits < current &&
+                  !cell.compare_exchange_weak(current, bits, std::memory_order_relaxed))
+                {
+                }
+              }
+          }
+        }
+      });
+  }
+
+  const double footprintPerW = depth.tolerancePixels * view.pixelSizeAtUnitW();
+  const auto visible = [&](const WindowPoint& p, const float* q) {
+    const int col = static_cast<int>(p.x), row = static_cast<int>(p.y);
+    float surface;
+    if (ownZ)
+    {
+      if (col < i0 || col > i1 || row < j0 || row > j1)
+        return false;
+      surface = bitsFloat(
+        zbuffer_[std::size_t(row - j0) * std::size_t(zw) + std::size_t(col - i0)].load(
+          std::memory_order_relaxed));
+    }
+    else
+      surface = depth.depthBuffer[std::size_t(row) * std::size_t(view.width()) + std::size_t(col)];
+    if (p.depth <= surface)
+      return true;
+    // Behind the front surface: how far, in world units along this pixel's ray?
+    const double tolerance = depth.toleranceWorld + footprintPerW * p.w;
+    const auto s = view.unproject(p.x, p.y, surface);
+    const double dx = q[0] - s[0], dy = q[1] - s[1], dz = q[2] - s[2];
+    return dx * dx + dy * dy + dz * dz <= tolerance * tolerance;
+  };
+
+  // Each candidate block writes its hits at its own offset of one scratch run, then the runs are
+  // packed in block order: deterministic output without locks.
+  selected_.resize(offsets_.back());
+  counts_.resize(candidateCount);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidateCount, kBlockGrain),
+    [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t k = r.begin(); k < r.end(); ++k)
+      {
+        const std::size_t b = candidates_[k];
+        std::uint32_t* write = selected_.data() + offsets_[k];
+        std::uint32_t n = 0;
+        for (std::uint32_t i = blocks_.first(b); i < blocks_.first(b + 1); ++i)
+        {
+          const std::uint32_t point = blocks_.pointAt(i);
+          const float* q = xyz_ + 3 * std::size_t(point);
+          const WindowPoint p = view.project(q[0], q[1], q[2]);
+          if (!p.drawn || !region.contains(p.x, p.y))
+            continue;
+          if (visibleOnly && !visible(p, q))
+            continue;
+          write[n++] = point;
+        }
+        counts_[k] = n;
+      }
+    });
+  std::size_t total = 0;
+  for (std::uint32_t n : counts_)
+    total += n;
+  out.reserve(total);
+  for (std::size_t k = 0; k < candidateCount; ++k)
+    out.insert(out.end(), selected_.data() + offsets_[k], selected_.data() + offsets_[k] + counts_[k]);
+}
+
+void BrushSelection::selectCircle(const ViewProjection& view, double x, double y, double radius,
+  const BrushDepth& depth, std::vector<std::uint32_t>& out)
+{
+  if (!(radius >= 0) || !std::isfinite(x) || !std::isfinite(y))
+  {
+    out.clear();
+    return;
+  }
+  select(view, CircleRegion(x, y, radius), depth, out);
+}
+
+std::vector<std::uint32_t> BrushSelection::selectCircle(
+  const ViewProjection& view, double x, double y, double radius, const BrushDepth& depth)
+{
+  std::vector<std::uint32_t> out;
+  selectCircle(view, x, y, radius, depth, out);
+  return out;
+}
+
+void BrushSelection::selectPolygon(const ViewProjection& view, const WindowPolygon& polygon,
+  const BrushDepth& depth, std::vector<std::uint32_t>& out)
+{
+  select(view, PolygonRegion(polygon), depth, out);
+}
+
+std::vector<std::uint32_t> BrushSelection::selectPolygon(
+  const ViewProjection& view, const WindowPolygon& polygon, const BrushDepth& depth)
+{
+  std::vector<std::uint32_t> out;
+  selectPolygon(view, polygon, depth, out);
+  return out;
+}
+
+void BrushSelection::checkLevel(int level) const
+{
+  const int levels = index_ ? index_->levelCount() : 0;
+  if (level < 0 || level > levels)
+    throw std::out_of_range("brush level " + std::to_string(level) + " outside 0.." +
+      std::to_string(levels) + (index_ ? "" : " (no partition)"));
+}
+
+std::vector<std::uint32_t> BrushSelection::expandToLevel(
+  const std::vector<std::uint32_t>& points, int level, SuperpointPick pick) const
+{
+  checkLevel(level);
+  if (level == 0)
+  {
+    std::vector<std::uint32_t> unique(points);
+    std::sort(unique.begin(), unique.end());
+    unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
+    if (!unique.empty() && unique.back() >= pointCount_)
+      throw std::out_of_range("point " + std::to_string(unique.back()) + " of " +
+        std::to_string(pointCount_));
+    return unique;
+  }
+  return index_->expand(level, index_->superpointsHit(points, level, pick));
+}
+
+std::optional<PickedPoint> BrushSelection::superpointUnder(const ViewProjection& view, double x,
+  double y, int level, const BrushDepth& depth, double pickRadius)
+{
+  checkLevel(level);
+  selectCircle(view, x, y, pickRadius, depth, pickScratch_);
+  std::optional<PickedPoint> best;
+  double bestDistance = 0;
+  for (std::uint32_t point : pickScratch_)
+  {
+    const float* q = xyz_ + 3 * std::size_t(point);
+    const WindowPoint p = view.project(q[0], q[1], q[2]);
+    const double d = (p.x - x) * (p.x - x) + (p.y - y) * (p.y - y);
+    if (!best || d < bestDistance || (d == bestDistance && p.depth < best->window.depth))
+    {
+      best = PickedPoint{ point, point, p };
+      bestDistance = d;
+    }
+  }
+  if (best && level > 0)
+    best->superpoint = index_->superpointOf(best->point, level);
+  return best;
+}
+
+} // namespace trestle
