@@ -8,6 +8,7 @@
 #include <string>
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 namespace trestle
@@ -17,6 +18,19 @@ namespace
 
 /// Blocks per TBB task in the per-point passes (a block holds up to 1024 points).
 constexpr std::size_t kBlockGrain = 8;
+
+/// ceil and floor without a libm call (x86-64 without SSE 4.1 has no rounding instruction) for
+/// values well inside the int range, as window coordinates are.
+inline int ceilToInt(double v) noexcept
+{
+  const int i = static_cast<int>(v);
+  return i + (v > i);
+}
+inline int floorToInt(double v) noexcept
+{
+  const int i = static_cast<int>(v);
+  return i - (v < i);
+}
 
 struct WindowBox
 {
@@ -50,7 +64,7 @@ private:
 class PolygonRegion
 {
 public:
-  explicit PolygonRegion(const WindowPolygon& polygon)
+  PolygonRegion(const WindowPolygon& polygon, int viewportHeight)
     : vertices_(polygon)
   {
     box_ = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
@@ -69,14 +83,24 @@ public:
       box_ = { 0, 0, -1, -1 }; // selects nothing
       return;
     }
-    rowMin_ = std::floor(box_.y0);
-    const std::size_t rows = static_cast<std::size_t>(std::floor(box_.y1) - rowMin_) + 1;
+    // Rows only where the viewport is: a lasso dragged far outside the window costs nothing.
+    rowMin_ = std::max(0.0, std::floor(box_.y0));
+    const double rowMax = std::min(double(viewportHeight - 1), std::floor(box_.y1));
+    if (rowMax < rowMin_)
+    {
+      box_ = { 0, 0, -1, -1 };
+      return;
+    }
+    const std::size_t rows = static_cast<std::size_t>(rowMax - rowMin_) + 1;
     rowFirst_.assign(rows + 1, 0);
+    // Edges wholly above or below the viewport rows get an empty range (r0 > r1).
     const auto rowsOf = [&](std::size_t e, std::size_t& r0, std::size_t& r1) {
       const auto& a = vertices_[e];
       const auto& b = vertices_[(e + 1) % vertices_.size()];
-      r0 = static_cast<std::size_t>(std::floor(std::min(a[1], b[1])) - rowMin_);
-      r1 = static_cast<std::size_t>(std::floor(std::max(a[1], b[1])) - rowMin_);
+      const double lo = std::max(rowMin_, std::floor(std::min(a[1], b[1])));
+      const double hi = std::min(rowMax, std::floor(std::max(a[1], b[1])));
+      r0 = lo <= hi ? static_cast<std::size_t>(lo - rowMin_) : 1;
+      r1 = lo <= hi ? static_cast<std::size_t>(hi - rowMin_) : 0;
     };
     for (std::size_t e = 0; e < vertices_.size(); ++e)
     {
@@ -100,10 +124,9 @@ public:
   const WindowBox& box() const noexcept { return box_; }
   bool contains(double x, double y) const noexcept
   {
-    const double row = std::floor(y) - rowMin_;
-    if (!(row >= 0) || row >= double(rowFirst_.size() - 1))
+    if (!(y >= rowMin_) || y >= rowMin_ + double(rowFirst_.size() - 1))
       return false;
-    const std::size_t r = static_cast<std::size_t>(row);
+    const std::size_t r = static_cast<std::size_t>(floorToInt(y - rowMin_));
     bool inside = false;
     for (std::uint32_t k = rowFirst_[r]; k < rowFirst_[r + 1]; ++k)
     {
@@ -127,20 +150,6 @@ private:
   std::vector<std::uint32_t> rowFirst_{ 0 };
   std::vector<std::uint32_t> rowEdges_;
 };
-
-std::uint32_t floatBits(float f) noexcept
-{
-  std::uint32_t u;
-  std::memcpy(&u, &f, sizeof u);
-  return u;
-}
-
-float bitsFloat(std::uint32_t u) noexcept
-{
-  float f;
-  std::memcpy(&f, &u, sizeof f);
-  return f;
-}
 
 /// True when no point of the box can be drawn inside `cull` (window box): the box lies wholly
 /// outside one clip plane, or wholly before the eye's plane, or projects beside the brush. Clip
@@ -189,11 +198,33 @@ bool boxMisses(const ViewProjection& view, const float* box, const WindowBox& cu
 
 } // namespace
 
+/// Buffers kept between queries, so a query allocates nothing once the brush has been used.
+struct BrushSelection::Scratch
+{
+  std::vector<std::uint8_t> reached;
+  std::vector<std::uint32_t> candidates;
+  std::vector<std::size_t> offsets;
+  std::vector<std::uint32_t> counts;
+  Array<std::uint32_t> selected;
+  /// Per brush pixel: the surface depth, then the deepest visible window depth.
+  std::vector<float> threshold;
+  /// Per-thread z-buffers of the splat pass; `query` says whether this query has reset it.
+  struct LocalDepth
+  {
+    std::vector<float> depth;
+    std::uint64_t query = 0;
+  };
+  tbb::enumerable_thread_specific<LocalDepth> local;
+  std::uint64_t query = 0;
+  std::vector<std::uint32_t> pick;
+};
+
 BrushSelection::BrushSelection(const PointCloud& cloud, const SuperpointIndex* index)
   : xyz_(cloud.xyz())
   , pointCount_(cloud.size())
   , index_(index)
   , blocks_(cloud.xyz(), cloud.size(), index)
+  , scratch_(std::make_unique<Scratch>())
 {
 }
 
@@ -203,6 +234,7 @@ template <class Region>
 void BrushSelection::select(const ViewProjection& view, const Region& region,
   const BrushDepth& depth, std::vector<std::uint32_t>& out)
 {
+  Scratch& sc = *scratch_;
   out.clear();
   lastProjected_ = 0;
   WindowBox box = region.box();
@@ -220,48 +252,55 @@ void BrushSelection::select(const ViewProjection& view, const Region& region,
   const WindowBox cull{ box.x0 - margin, box.y0 - margin, box.x1 + margin, box.y1 + margin };
 
   const std::size_t blockCount = blocks_.blockCount();
-  reached_.resize(blockCount);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blockCount, 256),
+  sc.reached.resize(blockCount);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks_.groupCount(), 16),
     [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t b = r.begin(); b < r.end(); ++b)
-        reached_[b] = !boxMisses(view, blocks_.box(b), cull);
+      for (std::size_t g = r.begin(); g < r.end(); ++g)
+      {
+        const std::size_t first = g * PointBlocks::kGroupSize;
+        const std::size_t last = std::min(blockCount, first + PointBlocks::kGroupSize);
+        const bool groupMisses = boxMisses(view, blocks_.groupBox(g), cull);
+        for (std::size_t b = first; b < last; ++b)
+          sc.reached[b] = !groupMisses && !boxMisses(view, blocks_.box(b), cull);
+      }
     });
-  candidates_.clear();
-  offsets_.assign(1, 0);
+  sc.candidates.clear();
+  sc.offsets.assign(1, 0);
   for (std::size_t b = 0; b < blockCount; ++b)
-    if (reached_[b])
+    if (sc.reached[b])
     {
-      candidates_.push_back(static_cast<std::uint32_t>(b));
-      offsets_.push_back(offsets_.back() + (blocks_.first(b + 1) - blocks_.first(b)));
+      sc.candidates.push_back(static_cast<std::uint32_t>(b));
+      sc.offsets.push_back(sc.offsets.back() + (blocks_.first(b + 1) - blocks_.first(b)));
     }
-  const std::size_t candidateCount = candidates_.size();
-  lastProjected_ = offsets_.back();
+  const std::size_t candidateCount = sc.candidates.size();
+  lastProjected_ = sc.offsets.back();
   if (candidateCount == 0)
     return;
 
-  // The computed z-buffer covers the brush's pixels only; cells hold float depth bits, which
-  // order like the depths themselves for depths >= 0, so an atomic min on them keeps the nearest.
+  // Visibility per brush pixel (the pixels the brush's box covers).
   const int i0 = static_cast<int>(std::floor(box.x0)), j0 = static_cast<int>(std::floor(box.y0));
   const int i1 = std::min(view.width() - 1, static_cast<int>(std::floor(box.x1)));
   const int j1 = std::min(view.height() - 1, static_cast<int>(std::floor(box.y1)));
   const int zw = i1 - i0 + 1, zh = j1 - j0 + 1;
+  const std::size_t cells = std::size_t(zw) * std::size_t(zh);
+  constexpr float kFar = std::numeric_limits<float>::infinity();
   if (ownZ)
   {
-    const std::size_t cells = std::size_t(zw) * std::size_t(zh);
-    if (cells > zbufferCapacity_)
-    {
-      zbuffer_.reset(new std::atomic<std::uint32_t>[cells]);
-      zbufferCapacity_ = cells;
-    }
-    const std::uint32_t far = floatBits(std::numeric_limits<float>::infinity());
-    for (std::size_t c = 0; c < cells; ++c)
-      zbuffer_[c].store(far, std::memory_order_relaxed);
+    // Each thread splats into its own z-buffer (no atomics); the minimum of them is the frame's.
+    const std::uint64_t query = ++sc.query;
     const double half = 0.5 * splat;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidateCount, kBlockGrain),
       [&](const tbb::blocked_range<std::size_t>& r) {
+        Scratch::LocalDepth& local = sc.local.local();
+        if (local.query != query)
+        {
+          local.depth.assign(cells, kFar);
+          local.query = query;
+        }
+        float* z = local.depth.data();
         for (std::size_t k = r.begin(); k < r.end(); ++k)
         {
-          const std::size_t b = candidates_[k];
+          const std::size_t b = sc.candidates[k];
           for (std::uint32_t i = blocks_.first(b); i < blocks_.first(b + 1); ++i)
           {
             const float* q = xyz_ + 3 * std::size_t(blocks_.pointAt(i));
@@ -269,62 +308,75 @@ void BrushSelection::select(const ViewProjection& view, const Region& region,
             if (!p.drawn)
               continue;
             // Pixels whose centres fall inside the point's square.
-            const int a0 = std::max(i0, static_cast<int>(std::ceil(p.x - half - 0.5)));
-            const int a1 = std::min(i1, static_cast<int>(std::ceil(p.x + half - 0.5)) - 1);
-            const int c0 = std::max(j0, static_cast<int>(std::ceil(p.y - half - 0.5)));
-            const int c1 = std::min(j1, static_cast<int>(std::ceil(p.y + half - 0.5)) - 1);
-            if (a0 > a1 || c0 > c1)
-              continue;
-            const std::uint32_t bits = floatBits(static_cast<float>(p.depth));
+            const int a0 = std::max(i0, ceilToInt(p.x - half - 0.5));
+            const int a1 = std::min(i1, ceilToInt(p.x + half - 0.5) - 1);
+            const int c0 = std::max(j0, ceilToInt(p.y - half - 0.5));
+            const int c1 = std::min(j1, ceilToInt(p.y + half - 0.5) - 1);
+            const float d = static_cast<float>(p.depth);
             for (int row = c0; row <= c1; ++row)
+            {
+              float* line = z + std::size_t(row - j0) * std::size_t(zw);
               for (int col = a0; col <= a1; ++col)
-              {
-                std::atomic<std::uint32_t>& cell =
-                  zbuffer_[std::size_t(row - j0) * std::size_t(zw) + std::size_t(col - i0)];
-                std::uint32_t current = cell.load(std::memory_order_relaxed);
-                while (bits < current &&
-                  !cell.compare_exchange_weak(current, bits, std::memory_order_relaxed))
-                {
-                }
-              }
+                line[col - i0] = std::min(line[col - i0], d);
+            }
           }
         }
       });
+    sc.threshold.assign(cells, kFar);
+    for (Scratch::LocalDepth& local : sc.local)
+      if (local.query == query)
+        for (std::size_t c = 0; c < cells; ++c)
+          sc.threshold[c] = std::min(sc.threshold[c], local.depth[c]);
   }
-
-  const double footprintPerW = depth.tolerancePixels * view.pixelSizeAtUnitW();
-  const auto visible = [&](const WindowPoint& p, const float* q) {
-    const int col = static_cast<int>(p.x), row = static_cast<int>(p.y);
-    float surface;
-    if (ownZ)
-    {
-      if (col < i0 || col > i1 || row < j0 || row > j1)
-        return false;
-      surface = bitsFloat(
-        zbuffer_[std::size_t(row - j0) * std::size_t(zw) + std::size_t(col - i0)].load(
-          std::memory_order_relaxed));
-    }
-    else
-      surface = depth.depthBuffer[std::size_t(row) * std::size_t(view.width()) + std::size_t(col)];
-    if (p.depth <= surface)
-      return true;
-    // Behind the front surface: how far, in world units along this pixel's ray?
-    const double tolerance = depth.toleranceWorld + footprintPerW * p.w;
-    const auto s = view.unproject(p.x, p.y, surface);
-    const double dx = q[0] - s[0], dy = q[1] - s[1], dz = q[2] - s[2];
-    return dx * dx + dy * dy + dz * dz <= tolerance * tolerance;
-  };
+  else if (visibleOnly)
+  {
+    sc.threshold.resize(cells);
+    for (int row = j0; row <= j1; ++row)
+      std::copy_n(depth.depthBuffer + std::size_t(row) * std::size_t(view.width()) + i0, zw,
+        sc.threshold.data() + std::size_t(row - j0) * std::size_t(zw));
+  }
+  if (visibleOnly)
+  {
+    // Surface depth -> the window depth `tolerance` further along the pixel's ray. Background
+    // (nothing drawn, depth 1 or more) hides nothing.
+    const double perW = depth.tolerancePixels * view.pixelSizeAtUnitW();
+    const auto& m = view.matrix();
+    for (int row = j0; row <= j1; ++row)
+      for (int col = i0; col <= i1; ++col)
+      {
+        float& t = sc.threshold[std::size_t(row - j0) * std::size_t(zw) + std::size_t(col - i0)];
+        if (!(t < 1.0f))
+        {
+          t = kFar;
+          continue;
+        }
+        const double x = col + 0.5, y = row + 0.5;
+        const auto s = view.unproject(x, y, t);
+        const auto e = view.unproject(x, y, 0.0);
+        double dir[3] = { s[0] - e[0], s[1] - e[1], s[2] - e[2] };
+        const double length = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+        const double w = m[3] * s[0] + m[7] * s[1] + m[11] * s[2] + m[15];
+        const double tolerance = depth.toleranceWorld + perW * std::max(w, 0.0);
+        const double k = length > 0 ? tolerance / length : 0.0;
+        const double px = s[0] + k * dir[0], py = s[1] + k * dir[1], pz = s[2] + k * dir[2];
+        const double cz = m[2] * px + m[6] * py + m[10] * pz + m[14];
+        const double cw = m[3] * px + m[7] * py + m[11] * pz + m[15];
+        const float deeper = cw > 0 ? static_cast<float>((cz / cw + 1.0) * 0.5) : kFar;
+        t = std::max(deeper, t);
+      }
+  }
 
   // Each candidate block writes its hits at its own offset of one scratch run, then the runs are
   // packed in block order: deterministic output without locks.
-  selected_.resize(offsets_.back());
-  counts_.resize(candidateCount);
+  sc.selected.resize(sc.offsets.back());
+  sc.counts.resize(candidateCount);
+  const float* threshold = sc.threshold.data();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidateCount, kBlockGrain),
     [&](const tbb::blocked_range<std::size_t>& r) {
       for (std::size_t k = r.begin(); k < r.end(); ++k)
       {
-        const std::size_t b = candidates_[k];
-        std::uint32_t* write = selected_.data() + offsets_[k];
+        const std::size_t b = sc.candidates[k];
+        std::uint32_t* write = sc.selected.data() + sc.offsets[k];
         std::uint32_t n = 0;
         for (std::uint32_t i = blocks_.first(b); i < blocks_.first(b + 1); ++i)
         {
@@ -333,19 +385,25 @@ void BrushSelection::select(const ViewProjection& view, const Region& region,
           const WindowPoint p = view.project(q[0], q[1], q[2]);
           if (!p.drawn || !region.contains(p.x, p.y))
             continue;
-          if (visibleOnly && !visible(p, q))
-            continue;
+          if (visibleOnly)
+          {
+            const int col = static_cast<int>(p.x) - i0, row = static_cast<int>(p.y) - j0;
+            if (col < 0 || col >= zw || row < 0 || row >= zh ||
+              !(static_cast<float>(p.depth) <= threshold[std::size_t(row) * zw + col]))
+              continue;
+          }
           write[n++] = point;
         }
-        counts_[k] = n;
+        sc.counts[k] = n;
       }
     });
   std::size_t total = 0;
-  for (std::uint32_t n : counts_)
+  for (std::uint32_t n : sc.counts)
     total += n;
   out.reserve(total);
   for (std::size_t k = 0; k < candidateCount; ++k)
-    out.insert(out.end(), selected_.data() + offsets_[k], selected_.data() + offsets_[k] + counts_[k]);
+    out.insert(out.end(), sc.selected.data() + sc.offsets[k],
+      sc.selected.data() + sc.offsets[k] + sc.counts[k]);
 }
 
 void BrushSelection::selectCircle(const ViewProjection& view, double x, double y, double radius,
@@ -370,7 +428,7 @@ std::vector<std::uint32_t> BrushSelection::selectCircle(
 void BrushSelection::selectPolygon(const ViewProjection& view, const WindowPolygon& polygon,
   const BrushDepth& depth, std::vector<std::uint32_t>& out)
 {
-  select(view, PolygonRegion(polygon), depth, out);
+  select(view, PolygonRegion(polygon, view.height()), depth, out);
 }
 
 std::vector<std::uint32_t> BrushSelection::selectPolygon(
@@ -410,10 +468,10 @@ std::optional<PickedPoint> BrushSelection::superpointUnder(const ViewProjection&
   double y, int level, const BrushDepth& depth, double pickRadius)
 {
   checkLevel(level);
-  selectCircle(view, x, y, pickRadius, depth, pickScratch_);
+  selectCircle(view, x, y, pickRadius, depth, scratch_->pick);
   std::optional<PickedPoint> best;
   double bestDistance = 0;
-  for (std::uint32_t point : pickScratch_)
+  for (std::uint32_t point : scratch_->pick)
   {
     const float* q = xyz_ + 3 * std::size_t(point);
     const WindowPoint p = view.project(q[0], q[1], q[2]);

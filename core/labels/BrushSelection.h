@@ -7,7 +7,8 @@
 // else from a point-splat z-buffer computed here over the points near the brush. A point counts
 // as visible when it lies within a tolerance behind the front-most surface at its pixel; the
 // tolerance is measured in world units along the pixel's ray (so it means the same near and far,
-// under perspective and orthographic cameras alike).
+// under perspective and orthographic cameras alike) and turned once per brush pixel into a
+// window-depth threshold, so that the test per point is one comparison.
 //
 // Work per query: the boxes of PointBlocks are projected, and only the points of blocks reaching
 // the brush are; in parallel (TBB) with buffers kept between queries (no per-point allocation).
@@ -20,7 +21,6 @@
 #include "core/labels/ViewProjection.h"
 
 #include <array>
-#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -108,15 +108,9 @@ private:
   std::size_t pointCount_;
   const SuperpointIndex* index_;
   PointBlocks blocks_;
-  // Buffers kept between queries.
-  std::vector<std::uint8_t> reached_;
-  std::vector<std::uint32_t> candidates_;
-  std::vector<std::size_t> offsets_;
-  std::vector<std::uint32_t> counts_;
-  Array<std::uint32_t> selected_;
-  std::unique_ptr<std::atomic<std::uint32_t>[]> zbuffer_;
-  std::size_t zbufferCapacity_ = 0;
-  std::vector<std::uint32_t> pickScratch_;
+  // Buffers kept between queries (BrushSelection.cpp).
+  struct Scratch;
+  std::unique_ptr<Scratch> scratch_;
   std::size_t lastProjected_ = 0;
 };
 

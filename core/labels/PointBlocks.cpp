@@ -73,6 +73,20 @@ PointBlocks::PointBlocks(const float* xyz, std::size_t pointCount, const Superpo
       }
     },
     64);
+
+  const std::size_t groups = (blocks + kGroupSize - 1) / kGroupSize;
+  groupBoxes_.resize(6 * groups);
+  for (std::size_t g = 0; g < groups; ++g)
+  {
+    float* group = groupBoxes_.data() + 6 * g;
+    std::copy_n(box(g * kGroupSize), 6, group);
+    for (std::size_t b = g * kGroupSize + 1; b < std::min(blocks, (g + 1) * kGroupSize); ++b)
+      for (int a = 0; a < 3; ++a)
+      {
+        group[a] = std::min(group[a], box(b)[a]);
+        group[a + 3] = std::max(group[a + 3], box(b)[a + 3]);
+      }
+  }
 }
 
 } // namespace trestle

@@ -38,11 +38,18 @@ public:
   /// Box of block b: min x, y, z then max x, y, z.
   const float* box(std::size_t block) const noexcept { return boxes_.data() + 6 * block; }
 
+  /// Groups of kGroupSize consecutive blocks (neighbours in the ordering, so close in space) with
+  /// the union of their boxes: a query tests the groups first and only their blocks after.
+  static constexpr std::size_t kGroupSize = 32;
+  std::size_t groupCount() const noexcept { return groupBoxes_.size() / 6; }
+  const float* groupBox(std::size_t group) const noexcept { return groupBoxes_.data() + 6 * group; }
+
 private:
   std::size_t pointCount_ = 0;
   const std::uint32_t* order_ = nullptr; ///< null = identity
   std::vector<std::uint32_t> first_;
   std::vector<float> boxes_;
+  std::vector<float> groupBoxes_;
 };
 
 } // namespace trestle

@@ -8,6 +8,7 @@ add_executable(trestle-bench
   BenchClouds.cpp LoadBench.cpp SaveBench.cpp
   InferBench.cpp
   PartitionBench.cpp
+  BrushBench.cpp
   SimBench.cpp)
 target_link_libraries(trestle-bench PRIVATE trestle::core trestle::compile_options CLI11::CLI11)
 set_target_properties(trestle-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -218,6 +218,9 @@ TEST(BrushSelection, ConcaveLassoSelectsExactlyThePointsInside)
   ASSERT_GT(expectedChevron.size(), 500u);
   EXPECT_EQ(asSet(brush.selectPolygon(view, chevron, seeThrough())), expectedChevron);
   EXPECT_TRUE(brush.selectPolygon(view, { { 1, 1 }, { 5, 5 } }, seeThrough()).empty());
+  // A lasso dragged far beyond the window still selects everything inside it, cheaply.
+  const WindowPolygon huge{ { -1e9, -1e9 }, { 1e9, -1e9 }, { 0, 1e9 } };
+  EXPECT_EQ(brush.selectPolygon(view, huge, seeThrough()).size(), points.size());
 }
 
 TEST(BrushSelection, ExpandsToWholeSuperpointsAndPicksTheOneUnderTheCursor)
