@@ -206,6 +206,8 @@ struct BrushSelection::Scratch
   std::vector<std::size_t> offsets;
   std::vector<std::uint32_t> counts;
   Array<std::uint32_t> selected;
+  Array<std::uint32_t> hitCell; ///< computed z-buffer: the pixel of each kept point
+  Array<float> hitDepth; ///< and its depth
   /// Per brush pixel: the surface depth, then the deepest visible window depth.
   std::vector<float> threshold;
   /// Per-thread z-buffers of the splat pass; `query` says whether this query has reset it.
@@ -246,9 +248,12 @@ void BrushSelection::select(const ViewProjection& view, const Region& region,
     return;
   const bool visibleOnly = depth.mode == DepthMode::Visible;
   const bool ownZ = visibleOnly && depth.depthBuffer == nullptr;
-  const double splat = std::max(1.0, depth.splatSize);
+  // Whole pixels, as GL draws point sprites.
+  const int splat = std::max(1, static_cast<int>(std::lround(depth.splatSize)));
   // Points outside the brush can hide points inside it through their splats.
   const double margin = ownZ ? 0.5 * splat + 1.0 : 0.0;
+  // Each candidate block writes its hits at its own offset of the scratch runs, then the runs are
+  // packed in block order: deterministic output without locks.
   const WindowBox cull{ box.x0 - margin, box.y0 - margin, box.x1 + margin, box.y1 + margin };
 
   const std::size_t blockCount = blocks_.blockCount();
@@ -287,8 +292,14 @@ void BrushSelection::select(const ViewProjection& view, const Region& region,
   if (ownZ)
   {
     // Each thread splats into its own z-buffer (no atomics); the minimum of them is the frame's.
+    // The points inside the brush are kept with their pixel and depth on the way, so that after
+    // the z-buffer is complete they are only compared, not projected again.
     const std::uint64_t query = ++sc.query;
     const double half = 0.5 * splat;
+    sc.selected.resize(sc.offsets.back());
+    sc.hitCell.resize(sc.offsets.back());
+    sc.hitDepth.resize(sc.offsets.back());
+    sc.counts.resize(candidateCount);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidateCount, kBlockGrain),
       [&](const tbb::blocked_range<std::size_t>& r) {
         Scratch::LocalDepth& local = sc.local.local();
@@ -301,17 +312,21 @@ void BrushSelection::select(const ViewProjection& view, const Region& region,
         for (std::size_t k = r.begin(); k < r.end(); ++k)
         {
           const std::size_t b = sc.candidates[k];
+          std::uint32_t* write = sc.selected.data() + sc.offsets[k];
+          std::uint32_t* cellOut = sc.hitCell.data() + sc.offsets[k];
+          float* depthOut = sc.hitDepth.data() + sc.offsets[k];
+          std::uint32_t n = 0;
           for (std::uint32_t i = blocks_.first(b); i < blocks_.first(b + 1); ++i)
           {
-            const float* q = xyz_ + 3 * std::size_t(blocks_.pointAt(i));
+            const std::uint32_t point = blocks_.pointAt(i);
+            const float* q = xyz_ + 3 * std::size_t(point);
             const WindowPoint p = view.project(q[0], q[1], q[2]);
             if (!p.drawn)
               continue;
-            // Pixels whose centres fall inside the point's square.
-            const int a0 = std::max(i0, ceilToInt(p.x - half - 0.5));
-            const int a1 = std::min(i1, ceilToInt(p.x + half - 0.5) - 1);
-            const int c0 = std::max(j0, ceilToInt(p.y - half - 0.5));
-            const int c1 = std::min(j1, ceilToInt(p.y + half - 0.5) - 1);
+            // Pixels whose centres fall inside the point's square: `splat` of them each way.
+            const int ax = ceilToInt(p.x - half - 0.5), ay = ceilToInt(p.y - half - 0.5);
+            const int a0 = std::max(i0, ax), a1 = std::min(i1, ax + splat - 1);
+            const int c0 = std::max(j0, ay), c1 = std::min(j1, ay + splat - 1);
             const float d = static_cast<float>(p.depth);
             for (int row = c0; row <= c1; ++row)
             {
@@ -319,7 +334,17 @@ void BrushSelection::select(const ViewProjection& view, const Region& region,
               for (int col = a0; col <= a1; ++col)
                 line[col - i0] = std::min(line[col - i0], d);
             }
+            if (!region.contains(p.x, p.y))
+              continue;
+            const int col = static_cast<int>(p.x) - i0, row = static_cast<int>(p.y) - j0;
+            if (col < 0 || col >= zw || row < 0 || row >= zh)
+              continue;
+            write[n] = point;
+            cellOut[n] = static_cast<std::uint32_t>(row * zw + col);
+            depthOut[n] = d;
+            ++n;
           }
+          sc.counts[k] = n;
         }
       });
     sc.threshold.assign(cells, kFar);
@@ -366,37 +391,56 @@ void BrushSelection::select(const ViewProjection& view, const Region& region,
       }
   }
 
-  // Each candidate block writes its hits at its own offset of one scratch run, then the runs are
-  // packed in block order: deterministic output without locks.
-  sc.selected.resize(sc.offsets.back());
-  sc.counts.resize(candidateCount);
   const float* threshold = sc.threshold.data();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidateCount, kBlockGrain),
-    [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t k = r.begin(); k < r.end(); ++k)
-      {
-        const std::size_t b = sc.candidates[k];
-        std::uint32_t* write = sc.selected.data() + sc.offsets[k];
-        std::uint32_t n = 0;
-        for (std::uint32_t i = blocks_.first(b); i < blocks_.first(b + 1); ++i)
+  if (ownZ)
+  {
+    // Keep the kept points that are visible.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidateCount, kBlockGrain),
+      [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t k = r.begin(); k < r.end(); ++k)
         {
-          const std::uint32_t point = blocks_.pointAt(i);
-          const float* q = xyz_ + 3 * std::size_t(point);
-          const WindowPoint p = view.project(q[0], q[1], q[2]);
-          if (!p.drawn || !region.contains(p.x, p.y))
-            continue;
-          if (visibleOnly)
-          {
-            const int col = static_cast<int>(p.x) - i0, row = static_cast<int>(p.y) - j0;
-            if (col < 0 || col >= zw || row < 0 || row >= zh ||
-              !(static_cast<float>(p.depth) <= threshold[std::size_t(row) * zw + col]))
-              continue;
-          }
-          write[n++] = point;
+          std::uint32_t* points = sc.selected.data() + sc.offsets[k];
+          const std::uint32_t* cell = sc.hitCell.data() + sc.offsets[k];
+          const float* d = sc.hitDepth.data() + sc.offsets[k];
+          std::uint32_t n = 0;
+          for (std::uint32_t j = 0; j < sc.counts[k]; ++j)
+            if (d[j] <= threshold[cell[j]])
+              points[n++] = points[j];
+          sc.counts[k] = n;
         }
-        sc.counts[k] = n;
-      }
-    });
+      });
+  }
+  else
+  {
+    sc.selected.resize(sc.offsets.back());
+    sc.counts.resize(candidateCount);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidateCount, kBlockGrain),
+      [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t k = r.begin(); k < r.end(); ++k)
+        {
+          const std::size_t b = sc.candidates[k];
+          std::uint32_t* write = sc.selected.data() + sc.offsets[k];
+          std::uint32_t n = 0;
+          for (std::uint32_t i = blocks_.first(b); i < blocks_.first(b + 1); ++i)
+          {
+            const std::uint32_t point = blocks_.pointAt(i);
+            const float* q = xyz_ + 3 * std::size_t(point);
+            const WindowPoint p = view.project(q[0], q[1], q[2]);
+            if (!p.drawn || !region.contains(p.x, p.y))
+              continue;
+            if (visibleOnly)
+            {
+              const int col = static_cast<int>(p.x) - i0, row = static_cast<int>(p.y) - j0;
+              if (col < 0 || col >= zw || row < 0 || row >= zh ||
+                !(static_cast<float>(p.depth) <= threshold[std::size_t(row) * zw + col]))
+                continue;
+            }
+            write[n++] = point;
+          }
+          sc.counts[k] = n;
+        }
+      });
+  }
   std::size_t total = 0;
   for (std::uint32_t n : sc.counts)
     total += n;

@@ -45,7 +45,8 @@ struct BrushDepth
   /// most toleranceWorld + tolerancePixels * (its pixel footprint) behind it, in world units.
   double toleranceWorld = 0.05;
   double tolerancePixels = 1.5;
-  /// Side in pixels of the squares points are drawn as (the computed z-buffer only).
+  /// Side in pixels of the squares points are drawn as, rounded to whole pixels (the computed
+  /// z-buffer only).
   double splatSize = 2.0;
 };
 
