@@ -6,7 +6,9 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(trestle_compile_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow
     -Wnon-virtual-dtor -Wno-unused-parameter)
   if(TRESTLE_STRICT)
-    target_compile_options(trestle_compile_options INTERFACE -Werror)
+    # GCC 12's -Wmaybe-uninitialized fires inside third-party templates (OpenMesh properties)
+    # instantiated in our files; keep it a warning.
+    target_compile_options(trestle_compile_options INTERFACE -Werror -Wno-error=maybe-uninitialized)
   endif()
   if(TRESTLE_SANITIZE)
     string(REPLACE ";" "," _san "${TRESTLE_SANITIZE}")
