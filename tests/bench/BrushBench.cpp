@@ -271,10 +271,27 @@ public:
       if (selected.empty())
         ++failures;
     };
+    // How well the depth test separates the layers: deck points it keeps out of those inside the
+    // brush (1 = none lost at this viewing angle) and ground points it lets through.
+    const auto deckPoints = [&](const std::vector<std::uint32_t>& chosen) {
+      std::size_t n = 0;
+      for (std::uint32_t p : chosen)
+        n += cloud.xyz()[3 * std::size_t(p) + 2] > 4.0f;
+      return n;
+    };
     measureCircle("depth_buffer", withBuffer);
     const std::size_t visibleCount = selected.size();
+    const std::size_t visibleDeck = deckPoints(selected);
     measureCircle("computed_zbuffer", computed);
+    const std::size_t computedDeck = deckPoints(selected);
+    const std::size_t computedCount = selected.size();
     measureCircle("see_through", seeThrough);
+    const double deckInside = double(std::max<std::size_t>(1, deckPoints(selected)));
+    report("brush.circle_depth_buffer.deck_kept", double(visibleDeck) / deckInside, "");
+    report("brush.circle_depth_buffer.ground_kept", double(visibleCount - visibleDeck), "points");
+    report("brush.circle_computed_zbuffer.deck_kept", double(computedDeck) / deckInside, "");
+    report("brush.circle_computed_zbuffer.ground_kept", double(computedCount - computedDeck),
+      "points");
     report("brush.circle.projected", double(brush->lastProjectedPoints()), "points");
     if (selected.size() <= visibleCount) // the deck must hide some ground
       ++failures;
