@@ -286,3 +286,47 @@ TEST(BrushSelection, ExpandsToWholeSuperpointsAndPicksTheOneUnderTheCursor)
   EXPECT_FALSE(brush.superpointUnder(view, 500, 500, 1, BrushDepth{}).has_value());
   EXPECT_THROW(brush.expandToLevel(hit, 3), std::out_of_range);
 }
+
+TEST(BrushSelection, CullingNeverDropsAPointUnderAnObliquePerspective)
+{
+  // Two layers (z = 0 and z = 5) of a jittered 200 x 100 grid, level 1 = 10 x 10 tiles per layer,
+  // seen at an angle with the camera close enough that some tiles straddle the eye's plane.
+  const int w = 200, h = 100;
+  auto points = jitteredGrid(w, h, 9);
+  const std::size_t layer = points.size();
+  for (std::size_t i = 0; i < layer; ++i)
+    points.push_back({ points[i][0], points[i][1], 5.0f });
+  const PointCloud cloud = cloudOf(points);
+  Partition partition;
+  partition.voxels.count = static_cast<std::uint32_t>(points.size());
+  partition.voxels.pointToVoxel.resize(points.size());
+  PartitionLevel l1;
+  l1.count = 2 * (w / 10) * (h / 10);
+  l1.parent.resize(points.size());
+  for (std::uint32_t i = 0; i < points.size(); ++i)
+  {
+    const std::uint32_t cell = i % layer, x = cell % w, y = cell / w;
+    partition.voxels.pointToVoxel[i] = i;
+    l1.parent[i] = (i >= layer ? l1.count / 2 : 0) + (y / 10) * (w / 10) + x / 10;
+  }
+  partition.levels = { l1 };
+  const SuperpointIndex index(partition);
+  BrushSelection brush(cloud, &index);
+  const ViewProjection view(
+    multiply(perspective(60, 1.6, 0.5, 500), lookAt({ 100, 30, 12 }, { 100, 60, 0 })), 1280, 800);
+  for (const auto& [x, y, r] : std::vector<std::array<double, 3>>{
+         { 640, 400, 40 }, { 100, 200, 80 }, { 1200, 50, 60 }, { 640, 790, 300 } })
+  {
+    std::set<std::uint32_t> expected;
+    for (std::uint32_t i = 0; i < points.size(); ++i)
+    {
+      const WindowPoint p = view.project(points[i][0], points[i][1], points[i][2]);
+      if (p.drawn && (p.x - x) * (p.x - x) + (p.y - y) * (p.y - y) <= r * r)
+        expected.insert(i);
+    }
+    const auto seen = brush.selectCircle(view, x, y, r, seeThrough());
+    EXPECT_EQ(seen.size(), expected.size());
+    EXPECT_EQ(asSet(seen), expected) << "brush at " << x << ", " << y;
+    EXPECT_FALSE(expected.empty()) << "brush at " << x << ", " << y;
+  }
+}

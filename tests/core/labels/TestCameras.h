@@ -55,6 +55,34 @@ inline Matrix translate(double x, double y, double z)
   return m;
 }
 
+/// gluLookAt with z up.
+inline Matrix lookAt(const std::array<double, 3>& eye, const std::array<double, 3>& at)
+{
+  const auto normalise = [](std::array<double, 3> v) {
+    const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    return std::array<double, 3>{ v[0] / l, v[1] / l, v[2] / l };
+  };
+  const auto cross = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return std::array<double, 3>{ a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+      a[0] * b[1] - a[1] * b[0] };
+  };
+  const auto f = normalise({ at[0] - eye[0], at[1] - eye[1], at[2] - eye[2] });
+  const auto s = normalise(cross(f, { 0, 0, 1 }));
+  const auto u = cross(s, f);
+  Matrix m{};
+  for (int c = 0; c < 3; ++c)
+  {
+    m[c * 4 + 0] = s[c];
+    m[c * 4 + 1] = u[c];
+    m[c * 4 + 2] = -f[c];
+  }
+  m[12] = -(s[0] * eye[0] + s[1] * eye[1] + s[2] * eye[2]);
+  m[13] = -(u[0] * eye[0] + u[1] * eye[1] + u[2] * eye[2]);
+  m[14] = f[0] * eye[0] + f[1] * eye[1] + f[2] * eye[2];
+  m[15] = 1;
+  return m;
+}
+
 /// Camera at (0, 0, distance) looking down -z, 90 degrees vertical field of view.
 inline Matrix lookDownZ(double distance, double aspect, double zNear = 1, double zFar = 100)
 {
