@@ -6,7 +6,6 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
-
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -67,8 +66,10 @@ public:
   PolygonRegion(const WindowPolygon& polygon, int viewportHeight)
     : vertices_(polygon)
   {
-    box_ = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
-      std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest() };
+    box_ = { std::numeric_limits<double>::max(),
+             std::numeric_limits<double>::max(),
+             std::numeric_limits<double>::lowest(),
+             std::numeric_limits<double>::lowest() };
     for (const auto& v : vertices_)
     {
       if (!std::isfinite(v[0]) || !std::isfinite(v[1]))
@@ -94,7 +95,8 @@ public:
     const std::size_t rows = static_cast<std::size_t>(rowMax - rowMin_) + 1;
     rowFirst_.assign(rows + 1, 0);
     // Edges wholly above or below the viewport rows get an empty range (r0 > r1).
-    const auto rowsOf = [&](std::size_t e, std::size_t& r0, std::size_t& r1) {
+    const auto rowsOf = [&](std::size_t e, std::size_t& r0, std::size_t& r1)
+    {
       const auto& a = vertices_[e];
       const auto& b = vertices_[(e + 1) % vertices_.size()];
       const double lo = std::max(rowMin_, std::floor(std::min(a[1], b[1])));
@@ -207,7 +209,7 @@ struct BrushSelection::Scratch
   std::vector<std::uint32_t> counts;
   Array<std::uint32_t> selected;
   Array<std::uint32_t> hitCell; ///< computed z-buffer: the pixel of each kept point
-  Array<float> hitDepth; ///< and its depth
+  Array<float> hitDepth;        ///< and its depth
   /// Per brush pixel: the surface depth, then the deepest visible window depth.
   std::vector<float> threshold;
   /// Per-thread z-buffers of the splat pass; `query` says whether this query has reset it.
@@ -232,9 +234,11 @@ BrushSelection::BrushSelection(const PointCloud& cloud, const SuperpointIndex* i
 
 BrushSelection::~BrushSelection() = default;
 
-template <class Region>
-void BrushSelection::select(const ViewProjection& view, const Region& region,
-  const BrushDepth& depth, std::vector<std::uint32_t>& out)
+template<class Region>
+void BrushSelection::select(const ViewProjection& view,
+                            const Region& region,
+                            const BrushDepth& depth,
+                            std::vector<std::uint32_t>& out)
 {
   Scratch& sc = *scratch_;
   out.clear();
@@ -259,16 +263,18 @@ void BrushSelection::select(const ViewProjection& view, const Region& region,
   const std::size_t blockCount = blocks_.blockCount();
   sc.reached.resize(blockCount);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks_.groupCount(), 16),
-    [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t g = r.begin(); g < r.end(); ++g)
-      {
-        const std::size_t first = g * PointBlocks::kGroupSize;
-        const std::size_t last = std::min(blockCount, first + PointBlocks::kGroupSize);
-        const bool groupMisses = boxMisses(view, blocks_.groupBox(g), cull);
-        for (std::size_t b = first; b < last; ++b)
-          sc.reached[b] = !groupMisses && !boxMisses(view, blocks_.box(b), cull);
-      }
-    });
+                    [&](const tbb::blocked_range<std::size_t>& r)
+                    {
+                      for (std::size_t g = r.begin(); g < r.end(); ++g)
+                      {
+                        const std::size_t first = g * PointBlocks::kGroupSize;
+                        const std::size_t last =
+                          std::min(blockCount, first + PointBlocks::kGroupSize);
+                        const bool groupMisses = boxMisses(view, blocks_.groupBox(g), cull);
+                        for (std::size_t b = first; b < last; ++b)
+                          sc.reached[b] = !groupMisses && !boxMisses(view, blocks_.box(b), cull);
+                      }
+                    });
   sc.candidates.clear();
   sc.offsets.assign(1, 0);
   for (std::size_t b = 0; b < blockCount; ++b)
@@ -301,52 +307,56 @@ void BrushSelection::select(const ViewProjection& view, const Region& region,
     sc.hitDepth.resize(sc.offsets.back());
     sc.counts.resize(candidateCount);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidateCount, kBlockGrain),
-      [&](const tbb::blocked_range<std::size_t>& r) {
-        Scratch::LocalDepth& local = sc.local.local();
-        if (local.query != query)
-        {
-          local.depth.assign(cells, kFar);
-          local.query = query;
-        }
-        float* z = local.depth.data();
-        for (std::size_t k = r.begin(); k < r.end(); ++k)
-        {
-          const std::size_t b = sc.candidates[k];
-          std::uint32_t* write = sc.selected.data() + sc.offsets[k];
-          std::uint32_t* cellOut = sc.hitCell.data() + sc.offsets[k];
-          float* depthOut = sc.hitDepth.data() + sc.offsets[k];
-          std::uint32_t n = 0;
-          for (std::uint32_t i = blocks_.first(b); i < blocks_.first(b + 1); ++i)
-          {
-            const std::uint32_t point = blocks_.pointAt(i);
-            const float* q = xyz_ + 3 * std::size_t(point);
-            const WindowPoint p = view.project(q[0], q[1], q[2]);
-            if (!p.drawn)
-              continue;
-            // Pixels whose centres fall inside the point's square: `splat` of them each way.
-            const int ax = ceilToInt(p.x - half - 0.5), ay = ceilToInt(p.y - half - 0.5);
-            const int a0 = std::max(i0, ax), a1 = std::min(i1, ax + splat - 1);
-            const int c0 = std::max(j0, ay), c1 = std::min(j1, ay + splat - 1);
-            const float d = static_cast<float>(p.depth);
-            for (int row = c0; row <= c1; ++row)
-            {
-              float* line = z + std::size_t(row - j0) * std::size_t(zw);
-              for (int col = a0; col <= a1; ++col)
-                line[col - i0] = std::min(line[col - i0], d);
-            }
-            if (!region.contains(p.x, p.y))
-              continue;
-            const int col = static_cast<int>(p.x) - i0, row = static_cast<int>(p.y) - j0;
-            if (col < 0 || col >= zw || row < 0 || row >= zh)
-              continue;
-            write[n] = point;
-            cellOut[n] = static_cast<std::uint32_t>(row * zw + col);
-            depthOut[n] = d;
-            ++n;
-          }
-          sc.counts[k] = n;
-        }
-      });
+                      [&](const tbb::blocked_range<std::size_t>& r)
+                      {
+                        Scratch::LocalDepth& local = sc.local.local();
+                        if (local.query != query)
+                        {
+                          local.depth.assign(cells, kFar);
+                          local.query = query;
+                        }
+                        float* z = local.depth.data();
+                        for (std::size_t k = r.begin(); k < r.end(); ++k)
+                        {
+                          const std::size_t b = sc.candidates[k];
+                          std::uint32_t* write = sc.selected.data() + sc.offsets[k];
+                          std::uint32_t* cellOut = sc.hitCell.data() + sc.offsets[k];
+                          float* depthOut = sc.hitDepth.data() + sc.offsets[k];
+                          std::uint32_t n = 0;
+                          for (std::uint32_t i = blocks_.first(b); i < blocks_.first(b + 1); ++i)
+                          {
+                            const std::uint32_t point = blocks_.pointAt(i);
+                            const float* q = xyz_ + 3 * std::size_t(point);
+                            const WindowPoint p = view.project(q[0], q[1], q[2]);
+                            if (!p.drawn)
+                              continue;
+                            // Pixels whose centres fall inside the point's square: `splat` of them
+                            // each way.
+                            const int ax = ceilToInt(p.x - half - 0.5),
+                                      ay = ceilToInt(p.y - half - 0.5);
+                            const int a0 = std::max(i0, ax), a1 = std::min(i1, ax + splat - 1);
+                            const int c0 = std::max(j0, ay), c1 = std::min(j1, ay + splat - 1);
+                            const float d = static_cast<float>(p.depth);
+                            for (int row = c0; row <= c1; ++row)
+                            {
+                              float* line = z + std::size_t(row - j0) * std::size_t(zw);
+                              for (int col = a0; col <= a1; ++col)
+                                line[col - i0] = std::min(line[col - i0], d);
+                            }
+                            if (!region.contains(p.x, p.y))
+                              continue;
+                            const int col = static_cast<int>(p.x) - i0,
+                                      row = static_cast<int>(p.y) - j0;
+                            if (col < 0 || col >= zw || row < 0 || row >= zh)
+                              continue;
+                            write[n] = point;
+                            cellOut[n] = static_cast<std::uint32_t>(row * zw + col);
+                            depthOut[n] = d;
+                            ++n;
+                          }
+                          sc.counts[k] = n;
+                        }
+                      });
     sc.threshold.assign(cells, kFar);
     for (Scratch::LocalDepth& local : sc.local)
       if (local.query == query)
@@ -357,8 +367,9 @@ void BrushSelection::select(const ViewProjection& view, const Region& region,
   {
     sc.threshold.resize(cells);
     for (int row = j0; row <= j1; ++row)
-      std::copy_n(depth.depthBuffer + std::size_t(row) * std::size_t(view.width()) + i0, zw,
-        sc.threshold.data() + std::size_t(row - j0) * std::size_t(zw));
+      std::copy_n(depth.depthBuffer + std::size_t(row) * std::size_t(view.width()) + i0,
+                  zw,
+                  sc.threshold.data() + std::size_t(row - j0) * std::size_t(zw));
   }
   if (visibleOnly)
   {
@@ -396,26 +407,29 @@ void BrushSelection::select(const ViewProjection& view, const Region& region,
   {
     // Keep the kept points that are visible.
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidateCount, kBlockGrain),
-      [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t k = r.begin(); k < r.end(); ++k)
-        {
-          std::uint32_t* points = sc.selected.data() + sc.offsets[k];
-          const std::uint32_t* cell = sc.hitCell.data() + sc.offsets[k];
-          const float* d = sc.hitDepth.data() + sc.offsets[k];
-          std::uint32_t n = 0;
-          for (std::uint32_t j = 0; j < sc.counts[k]; ++j)
-            if (d[j] <= threshold[cell[j]])
-              points[n++] = points[j];
-          sc.counts[k] = n;
-        }
-      });
+                      [&](const tbb::blocked_range<std::size_t>& r)
+                      {
+                        for (std::size_t k = r.begin(); k < r.end(); ++k)
+                        {
+                          std::uint32_t* points = sc.selected.data() + sc.offsets[k];
+                          const std::uint32_t* cell = sc.hitCell.data() + sc.offsets[k];
+                          const float* d = sc.hitDepth.data() + sc.offsets[k];
+                          std::uint32_t n = 0;
+                          for (std::uint32_t j = 0; j < sc.counts[k]; ++j)
+                            if (d[j] <= threshold[cell[j]])
+                              points[n++] = points[j];
+                          sc.counts[k] = n;
+                        }
+                      });
   }
   else
   {
     sc.selected.resize(sc.offsets.back());
     sc.counts.resize(candidateCount);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidateCount, kBlockGrain),
-      [&](const tbb::blocked_range<std::size_t>& r) {
+    tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, candidateCount, kBlockGrain),
+      [&](const tbb::blocked_range<std::size_t>& r)
+      {
         for (std::size_t k = r.begin(); k < r.end(); ++k)
         {
           const std::size_t b = sc.candidates[k];
@@ -432,7 +446,7 @@ void BrushSelection::select(const ViewProjection& view, const Region& region,
             {
               const int col = static_cast<int>(p.x) - i0, row = static_cast<int>(p.y) - j0;
               if (col < 0 || col >= zw || row < 0 || row >= zh ||
-                !(static_cast<float>(p.depth) <= threshold[std::size_t(row) * zw + col]))
+                  !(static_cast<float>(p.depth) <= threshold[std::size_t(row) * zw + col]))
                 continue;
             }
             write[n++] = point;
@@ -446,12 +460,17 @@ void BrushSelection::select(const ViewProjection& view, const Region& region,
     total += n;
   out.reserve(total);
   for (std::size_t k = 0; k < candidateCount; ++k)
-    out.insert(out.end(), sc.selected.data() + sc.offsets[k],
-      sc.selected.data() + sc.offsets[k] + sc.counts[k]);
+    out.insert(out.end(),
+               sc.selected.data() + sc.offsets[k],
+               sc.selected.data() + sc.offsets[k] + sc.counts[k]);
 }
 
-void BrushSelection::selectCircle(const ViewProjection& view, double x, double y, double radius,
-  const BrushDepth& depth, std::vector<std::uint32_t>& out)
+void BrushSelection::selectCircle(const ViewProjection& view,
+                                  double x,
+                                  double y,
+                                  double radius,
+                                  const BrushDepth& depth,
+                                  std::vector<std::uint32_t>& out)
 {
   if (!(radius >= 0) || !std::isfinite(x) || !std::isfinite(y))
   {
@@ -461,22 +480,28 @@ void BrushSelection::selectCircle(const ViewProjection& view, double x, double y
   select(view, CircleRegion(x, y, radius), depth, out);
 }
 
-std::vector<std::uint32_t> BrushSelection::selectCircle(
-  const ViewProjection& view, double x, double y, double radius, const BrushDepth& depth)
+std::vector<std::uint32_t> BrushSelection::selectCircle(const ViewProjection& view,
+                                                        double x,
+                                                        double y,
+                                                        double radius,
+                                                        const BrushDepth& depth)
 {
   std::vector<std::uint32_t> out;
   selectCircle(view, x, y, radius, depth, out);
   return out;
 }
 
-void BrushSelection::selectPolygon(const ViewProjection& view, const WindowPolygon& polygon,
-  const BrushDepth& depth, std::vector<std::uint32_t>& out)
+void BrushSelection::selectPolygon(const ViewProjection& view,
+                                   const WindowPolygon& polygon,
+                                   const BrushDepth& depth,
+                                   std::vector<std::uint32_t>& out)
 {
   select(view, PolygonRegion(polygon, view.height()), depth, out);
 }
 
-std::vector<std::uint32_t> BrushSelection::selectPolygon(
-  const ViewProjection& view, const WindowPolygon& polygon, const BrushDepth& depth)
+std::vector<std::uint32_t> BrushSelection::selectPolygon(const ViewProjection& view,
+                                                         const WindowPolygon& polygon,
+                                                         const BrushDepth& depth)
 {
   std::vector<std::uint32_t> out;
   selectPolygon(view, polygon, depth, out);
@@ -488,11 +513,12 @@ void BrushSelection::checkLevel(int level) const
   const int levels = index_ ? index_->levelCount() : 0;
   if (level < 0 || level > levels)
     throw std::out_of_range("brush level " + std::to_string(level) + " outside 0.." +
-      std::to_string(levels) + (index_ ? "" : " (no partition)"));
+                            std::to_string(levels) + (index_ ? "" : " (no partition)"));
 }
 
-std::vector<std::uint32_t> BrushSelection::expandToLevel(
-  const std::vector<std::uint32_t>& points, int level, SuperpointPick pick) const
+std::vector<std::uint32_t> BrushSelection::expandToLevel(const std::vector<std::uint32_t>& points,
+                                                         int level,
+                                                         SuperpointPick pick) const
 {
   checkLevel(level);
   if (level == 0)
@@ -502,14 +528,18 @@ std::vector<std::uint32_t> BrushSelection::expandToLevel(
     unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
     if (!unique.empty() && unique.back() >= pointCount_)
       throw std::out_of_range("point " + std::to_string(unique.back()) + " of " +
-        std::to_string(pointCount_));
+                              std::to_string(pointCount_));
     return unique;
   }
   return index_->expand(level, index_->superpointsHit(points, level, pick));
 }
 
-std::optional<PickedPoint> BrushSelection::superpointUnder(const ViewProjection& view, double x,
-  double y, int level, const BrushDepth& depth, double pickRadius)
+std::optional<PickedPoint> BrushSelection::superpointUnder(const ViewProjection& view,
+                                                           double x,
+                                                           double y,
+                                                           int level,
+                                                           const BrushDepth& depth,
+                                                           double pickRadius)
 {
   checkLevel(level);
   selectCircle(view, x, y, pickRadius, depth, scratch_->pick);

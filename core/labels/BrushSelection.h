@@ -31,7 +31,7 @@ namespace trestle
 
 enum class DepthMode
 {
-  Visible, ///< only points visible at their pixel (the default)
+  Visible,   ///< only points visible at their pixel (the default)
   SeeThrough ///< every point inside the brush, however deep
 };
 
@@ -72,27 +72,42 @@ public:
   /// Raw points whose projection lies within `radius` window pixels of (x, y) (window
   /// coordinates, see ViewProjection), drawn (inside the clip volume) and, in Visible mode,
   /// visible. `out` is replaced; ordered as the blocks, no duplicates.
-  void selectCircle(const ViewProjection& view, double x, double y, double radius,
-    const BrushDepth& depth, std::vector<std::uint32_t>& out);
-  std::vector<std::uint32_t> selectCircle(
-    const ViewProjection& view, double x, double y, double radius, const BrushDepth& depth);
+  void selectCircle(const ViewProjection& view,
+                    double x,
+                    double y,
+                    double radius,
+                    const BrushDepth& depth,
+                    std::vector<std::uint32_t>& out);
+  std::vector<std::uint32_t> selectCircle(const ViewProjection& view,
+                                          double x,
+                                          double y,
+                                          double radius,
+                                          const BrushDepth& depth);
 
   /// Raw points whose projection lies inside `polygon` (same rules as selectCircle).
-  void selectPolygon(const ViewProjection& view, const WindowPolygon& polygon,
-    const BrushDepth& depth, std::vector<std::uint32_t>& out);
-  std::vector<std::uint32_t> selectPolygon(
-    const ViewProjection& view, const WindowPolygon& polygon, const BrushDepth& depth);
+  void selectPolygon(const ViewProjection& view,
+                     const WindowPolygon& polygon,
+                     const BrushDepth& depth,
+                     std::vector<std::uint32_t>& out);
+  std::vector<std::uint32_t> selectPolygon(const ViewProjection& view,
+                                           const WindowPolygon& polygon,
+                                           const BrushDepth& depth);
 
   /// All raw points of the superpoints at `level` that `points` touch (chosen by `pick`); level 0:
   /// the points themselves. Sorted within each superpoint, no duplicates.
-  std::vector<std::uint32_t> expandToLevel(const std::vector<std::uint32_t>& points, int level,
-    SuperpointPick pick = SuperpointPick::AnyHit) const;
+  std::vector<std::uint32_t> expandToLevel(const std::vector<std::uint32_t>& points,
+                                           int level,
+                                           SuperpointPick pick = SuperpointPick::AnyHit) const;
 
   /// The drawn (and in Visible mode visible) point nearest to window (x, y) within `pickRadius`
   /// pixels, the front-most among equally near ones, with its superpoint at `level`: what the
   /// hover highlight shows. Empty when no point is there.
-  std::optional<PickedPoint> superpointUnder(const ViewProjection& view, double x, double y,
-    int level, const BrushDepth& depth, double pickRadius = 3.0);
+  std::optional<PickedPoint> superpointUnder(const ViewProjection& view,
+                                             double x,
+                                             double y,
+                                             int level,
+                                             const BrushDepth& depth,
+                                             double pickRadius = 3.0);
 
   const PointBlocks& blocks() const noexcept { return blocks_; }
   const SuperpointIndex* index() const noexcept { return index_; }
@@ -100,9 +115,11 @@ public:
   std::size_t lastProjectedPoints() const noexcept { return lastProjected_; }
 
 private:
-  template <class Region>
-  void select(const ViewProjection& view, const Region& region, const BrushDepth& depth,
-    std::vector<std::uint32_t>& out);
+  template<class Region>
+  void select(const ViewProjection& view,
+              const Region& region,
+              const BrushDepth& depth,
+              std::vector<std::uint32_t>& out);
   void checkLevel(int level) const;
 
   const float* xyz_;

@@ -9,8 +9,9 @@
 namespace trestle
 {
 
-BrushStroke::BrushStroke(const SuperpointIndex* index, std::size_t pointCount,
-  BrushSettings settings)
+BrushStroke::BrushStroke(const SuperpointIndex* index,
+                         std::size_t pointCount,
+                         BrushSettings settings)
   : index_(index)
   , pointCount_(pointCount)
   , settings_(settings)
@@ -19,10 +20,10 @@ BrushStroke::BrushStroke(const SuperpointIndex* index, std::size_t pointCount,
   const int levels = index ? index->levelCount() : 0;
   if (settings.level < 0 || settings.level > levels)
     throw std::out_of_range("brush level " + std::to_string(settings.level) + " outside 0.." +
-      std::to_string(levels) + (index ? "" : " (no partition)"));
+                            std::to_string(levels) + (index ? "" : " (no partition)"));
   if (index && index->pointCount() != pointCount)
     throw std::invalid_argument("superpoint index covers " + std::to_string(index->pointCount()) +
-      " points, the cloud has " + std::to_string(pointCount));
+                                " points, the cloud has " + std::to_string(pointCount));
   if (settings.level > 0)
   {
     hitCount_.assign(index->superpointCount(settings.level), 0);
@@ -36,7 +37,7 @@ const std::vector<std::uint32_t>& BrushStroke::add(const std::vector<std::uint32
   for (std::uint32_t p : selected)
     if (p >= pointCount_)
       throw std::out_of_range("brush selected point " + std::to_string(p) + " of " +
-        std::to_string(pointCount_));
+                              std::to_string(pointCount_));
   // Points under the brush for the first time this stroke (a dab overlaps the previous one).
   fresh_.clear();
   for (std::uint32_t p : selected)
@@ -58,7 +59,8 @@ const std::vector<std::uint32_t>& BrushStroke::add(const std::vector<std::uint32
   const int level = settings_.level;
   parallelForBlocks(
     fresh_.size(),
-    [&](std::size_t b, std::size_t e) {
+    [&](std::size_t b, std::size_t e)
+    {
       for (std::size_t i = b; i < e; ++i)
         fresh_[i] = index_->superpointOf(fresh_[i], level);
     },

@@ -19,8 +19,8 @@ namespace trestle
 
 struct BrushSettings
 {
-  std::uint8_t classId = kUnlabelled; ///< class painted (kUnlabelled erases)
-  int level = 1; ///< 0 = raw points, l >= 1 = whole superpoints of level l
+  std::uint8_t classId = kUnlabelled;   ///< class painted (kUnlabelled erases)
+  int level = 1;                        ///< 0 = raw points, l >= 1 = whole superpoints of level l
   std::optional<std::uint8_t> onlyFrom; ///< repaint only points of this class
   SuperpointPick pick = SuperpointPick::AnyHit;
 };
@@ -54,9 +54,9 @@ private:
   const SuperpointIndex* index_;
   std::size_t pointCount_;
   BrushSettings settings_;
-  std::vector<std::uint64_t> hitBits_; ///< raw points already under the brush this stroke
+  std::vector<std::uint64_t> hitBits_;  ///< raw points already under the brush this stroke
   std::vector<std::uint32_t> hitCount_; ///< per superpoint: its raw points under the brush
-  std::vector<std::uint8_t> isChosen_; ///< per superpoint
+  std::vector<std::uint8_t> isChosen_;  ///< per superpoint
   std::vector<std::uint32_t> chosen_; ///< superpoints (level >= 1) or points (level 0), join order
   // Scratch kept between dabs.
   std::vector<std::uint32_t> fresh_;

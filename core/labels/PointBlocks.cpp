@@ -11,15 +11,17 @@
 namespace trestle
 {
 
-PointBlocks::PointBlocks(const float* xyz, std::size_t pointCount, const SuperpointIndex* index,
-  std::uint32_t maxBlockSize)
+PointBlocks::PointBlocks(const float* xyz,
+                         std::size_t pointCount,
+                         const SuperpointIndex* index,
+                         std::uint32_t maxBlockSize)
   : pointCount_(pointCount)
 {
   if (maxBlockSize == 0)
     throw std::invalid_argument("point blocks need room for at least one point");
   if (index && index->pointCount() != pointCount)
     throw std::invalid_argument("superpoint index covers " + std::to_string(index->pointCount()) +
-      " points, the cloud has " + std::to_string(pointCount));
+                                " points, the cloud has " + std::to_string(pointCount));
   first_.push_back(0);
   if (index && index->levelCount() > 0)
   {
@@ -49,11 +51,13 @@ PointBlocks::PointBlocks(const float* xyz, std::size_t pointCount, const Superpo
   boxes_.resize(6 * blocks);
   parallelForBlocks(
     blocks,
-    [&](std::size_t b0, std::size_t b1) {
+    [&](std::size_t b0, std::size_t b1)
+    {
       for (std::size_t b = b0; b < b1; ++b)
       {
-        float lo[3] = { std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
-          std::numeric_limits<float>::max() };
+        float lo[3] = { std::numeric_limits<float>::max(),
+                        std::numeric_limits<float>::max(),
+                        std::numeric_limits<float>::max() };
         float hi[3] = { -lo[0], -lo[1], -lo[2] };
         for (std::uint32_t i = first_[b]; i < first_[b + 1]; ++i)
         {

@@ -23,8 +23,10 @@ public:
   PointBlocks() = default;
   /// `xyz` holds 3 floats per point (local coordinates); `index` may be null. Blocks hold at most
   /// `maxBlockSize` points. O(points), parallel.
-  PointBlocks(const float* xyz, std::size_t pointCount, const SuperpointIndex* index,
-    std::uint32_t maxBlockSize = 1024);
+  PointBlocks(const float* xyz,
+              std::size_t pointCount,
+              const SuperpointIndex* index,
+              std::uint32_t maxBlockSize = 1024);
 
   std::size_t blockCount() const noexcept { return first_.empty() ? 0 : first_.size() - 1; }
   std::size_t pointCount() const noexcept { return pointCount_; }

@@ -9,7 +9,6 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
-
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -22,13 +21,15 @@ namespace
 bool allBelow(const std::vector<std::uint32_t>& ids, std::uint32_t limit)
 {
   std::atomic<bool> ok{ true };
-  parallelForBlocks(ids.size(), [&](std::size_t b, std::size_t e) {
-    std::uint32_t worst = 0;
-    for (std::size_t i = b; i < e; ++i)
-      worst = std::max(worst, ids[i]);
-    if (e > b && worst >= limit)
-      ok = false;
-  });
+  parallelForBlocks(ids.size(),
+                    [&](std::size_t b, std::size_t e)
+                    {
+                      std::uint32_t worst = 0;
+                      for (std::size_t i = b; i < e; ++i)
+                        worst = std::max(worst, ids[i]);
+                      if (e > b && worst >= limit)
+                        ok = false;
+                    });
   return ok;
 }
 
@@ -40,10 +41,10 @@ SuperpointIndex::SuperpointIndex(const Partition& partition)
   pointCount_ = voxels.pointToVoxel.size();
   if (pointCount_ >= std::numeric_limits<std::uint32_t>::max())
     throw Error("partition has " + std::to_string(pointCount_) +
-      " points; the superpoint index holds at most 2^32 - 1");
+                " points; the superpoint index holds at most 2^32 - 1");
   if (partition.cloudPointCount != 0 && partition.cloudPointCount != pointCount_)
-    throw Error("partition maps " + std::to_string(pointCount_) + " points to voxels but was made for " +
-      std::to_string(partition.cloudPointCount));
+    throw Error("partition maps " + std::to_string(pointCount_) +
+                " points to voxels but was made for " + std::to_string(partition.cloudPointCount));
   const std::size_t levels = partition.levels.size();
   if (levels == 0)
     return; // only level 0 (raw points): nothing to invert
@@ -55,11 +56,11 @@ SuperpointIndex::SuperpointIndex(const Partition& partition)
     const PartitionLevel& level = partition.levels[l];
     if (level.parent.size() != below)
       throw Error("partition level " + std::to_string(l + 1) + " has " +
-        std::to_string(level.parent.size()) + " parents for " + std::to_string(below) +
-        " elements below it");
+                  std::to_string(level.parent.size()) + " parents for " + std::to_string(below) +
+                  " elements below it");
     if (!allBelow(level.parent, level.count))
       throw Error("partition level " + std::to_string(l + 1) + " names a superpoint beyond its " +
-        std::to_string(level.count));
+                  std::to_string(level.count));
     below = level.count;
   }
   pointToVoxel_ = voxels.pointToVoxel.data();
@@ -73,26 +74,32 @@ SuperpointIndex::SuperpointIndex(const Partition& partition)
   // histograms together stay within the point count.
   const std::uint32_t count1 = partition.levels[0].count;
   const std::size_t threads = static_cast<std::size_t>(tbb::this_task_arena::max_concurrency());
-  std::size_t blocks = std::min<std::size_t>(4 * threads, std::max<std::size_t>(1, pointCount_ >> 18));
-  blocks = std::max<std::size_t>(1, std::min(blocks, pointCount_ / std::max<std::uint32_t>(1, count1)));
+  std::size_t blocks =
+    std::min<std::size_t>(4 * threads, std::max<std::size_t>(1, pointCount_ >> 18));
+  blocks =
+    std::max<std::size_t>(1, std::min(blocks, pointCount_ / std::max<std::uint32_t>(1, count1)));
   const std::size_t blockSize = (pointCount_ + blocks - 1) / std::max<std::size_t>(1, blocks);
   std::vector<std::uint32_t> histogram(blocks * count1, 0);
   std::atomic<bool> voxelsOk{ true };
   const std::uint32_t voxelCount = voxels.count;
-  tbb::parallel_for(std::size_t{ 0 }, blocks, [&](std::size_t b) {
-    std::uint32_t* h = histogram.data() + b * count1;
-    const std::size_t first = b * blockSize, last = std::min(pointCount_, first + blockSize);
-    std::uint32_t worst = 0;
-    for (std::size_t p = first; p < last; ++p)
-    {
-      const std::uint32_t v = pointToVoxel_[p];
-      worst = std::max(worst, v);
-      if (v < voxelCount)
-        ++h[voxelParent_[v]];
-    }
-    if (last > first && worst >= voxelCount)
-      voxelsOk = false;
-  });
+  tbb::parallel_for(std::size_t{ 0 },
+                    blocks,
+                    [&](std::size_t b)
+                    {
+                      std::uint32_t* h = histogram.data() + b * count1;
+                      const std::size_t first = b * blockSize,
+                                        last = std::min(pointCount_, first + blockSize);
+                      std::uint32_t worst = 0;
+                      for (std::size_t p = first; p < last; ++p)
+                      {
+                        const std::uint32_t v = pointToVoxel_[p];
+                        worst = std::max(worst, v);
+                        if (v < voxelCount)
+                          ++h[voxelParent_[v]];
+                      }
+                      if (last > first && worst >= voxelCount)
+                        voxelsOk = false;
+                    });
   if (!voxelsOk)
     throw Error("partition maps a point to a voxel beyond its " + std::to_string(voxelCount));
 
@@ -133,23 +140,31 @@ SuperpointIndex::SuperpointIndex(const Partition& partition)
   }
 
   // Pass 2: each block scatters its points behind the earlier blocks' points of each superpoint.
-  tbb::parallel_for(std::size_t{ 0 }, std::size_t{ count1 }, [&](std::size_t s) {
-    std::uint32_t position = begin_[0][s];
-    for (std::size_t b = 0; b < blocks; ++b)
-    {
-      std::uint32_t& h = histogram[b * count1 + s];
-      const std::uint32_t n = h;
-      h = position;
-      position += n;
-    }
-  });
+  tbb::parallel_for(std::size_t{ 0 },
+                    std::size_t{ count1 },
+                    [&](std::size_t s)
+                    {
+                      std::uint32_t position = begin_[0][s];
+                      for (std::size_t b = 0; b < blocks; ++b)
+                      {
+                        std::uint32_t& h = histogram[b * count1 + s];
+                        const std::uint32_t n = h;
+                        h = position;
+                        position += n;
+                      }
+                    });
   order_ = Array<std::uint32_t>(pointCount_);
-  tbb::parallel_for(std::size_t{ 0 }, blocks, [&](std::size_t b) {
-    std::uint32_t* cursor = histogram.data() + b * count1;
-    const std::size_t first = b * blockSize, last = std::min(pointCount_, first + blockSize);
-    for (std::size_t p = first; p < last; ++p)
-      order_[cursor[voxelParent_[pointToVoxel_[p]]]++] = static_cast<std::uint32_t>(p);
-  });
+  tbb::parallel_for(std::size_t{ 0 },
+                    blocks,
+                    [&](std::size_t b)
+                    {
+                      std::uint32_t* cursor = histogram.data() + b * count1;
+                      const std::size_t first = b * blockSize,
+                                        last = std::min(pointCount_, first + blockSize);
+                      for (std::size_t p = first; p < last; ++p)
+                        order_[cursor[voxelParent_[pointToVoxel_[p]]]++] =
+                          static_cast<std::uint32_t>(p);
+                    });
 }
 
 std::uint32_t SuperpointIndex::superpointCount(int level) const
@@ -163,11 +178,12 @@ void SuperpointIndex::checkLevel(int level) const
 {
   if (level < 0 || level > levelCount())
     throw std::out_of_range("brush level " + std::to_string(level) + " outside 0.." +
-      std::to_string(levelCount()));
+                            std::to_string(levelCount()));
 }
 
-void SuperpointIndex::expand(int level, const std::vector<std::uint32_t>& superpoints,
-  std::vector<std::uint32_t>& out) const
+void SuperpointIndex::expand(int level,
+                             const std::vector<std::uint32_t>& superpoints,
+                             std::vector<std::uint32_t>& out) const
 {
   checkLevel(level);
   const std::uint32_t count = superpointCount(level);
@@ -176,7 +192,7 @@ void SuperpointIndex::expand(int level, const std::vector<std::uint32_t>& superp
   unique.erase(std::unique(unique.begin(), unique.end()), unique.end());
   if (!unique.empty() && unique.back() >= count)
     throw std::out_of_range("superpoint " + std::to_string(unique.back()) + " at level " +
-      std::to_string(level) + " of " + std::to_string(count));
+                            std::to_string(level) + " of " + std::to_string(count));
   if (level == 0)
   {
     out = std::move(unique);
@@ -187,7 +203,8 @@ void SuperpointIndex::expand(int level, const std::vector<std::uint32_t>& superp
   for (std::size_t i = 0; i < unique.size(); ++i)
     offset[i + 1] = offset[i] + sizeOf(level, unique[i]);
   out.resize(offset.back());
-  const auto copy = [&](std::size_t i) {
+  const auto copy = [&](std::size_t i)
+  {
     const PointSpan run = pointsOf(level, unique[i]);
     if (run.count)
       std::memcpy(out.data() + offset[i], run.first, run.count * sizeof(std::uint32_t));
@@ -200,15 +217,17 @@ void SuperpointIndex::expand(int level, const std::vector<std::uint32_t>& superp
 }
 
 std::vector<std::uint32_t> SuperpointIndex::expand(
-  int level, const std::vector<std::uint32_t>& superpoints) const
+  int level,
+  const std::vector<std::uint32_t>& superpoints) const
 {
   std::vector<std::uint32_t> out;
   expand(level, superpoints, out);
   return out;
 }
 
-std::vector<std::uint32_t> SuperpointIndex::superpointsHit(
-  const std::vector<std::uint32_t>& points, int level, SuperpointPick pick) const
+std::vector<std::uint32_t> SuperpointIndex::superpointsHit(const std::vector<std::uint32_t>& points,
+                                                           int level,
+                                                           SuperpointPick pick) const
 {
   checkLevel(level);
   for (std::uint32_t p : points)

@@ -12,12 +12,12 @@
 // 4 bytes per raw point for all levels together plus two uint32 per superpoint. Expanding a
 // superpoint is a memcpy of its run.
 
+#include "core/partition/Partition.h"
+#include "core/util/Array.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <vector>
-
-#include "core/partition/Partition.h"
-#include "core/util/Array.h"
 
 namespace trestle
 {
@@ -36,7 +36,7 @@ struct PointSpan
 /// How touched superpoints are chosen from the raw points a brush hit.
 enum class SuperpointPick
 {
-  AnyHit, ///< every superpoint with at least one hit point
+  AnyHit,  ///< every superpoint with at least one hit point
   Majority ///< only superpoints with more than half of their raw points hit
 };
 
@@ -81,14 +81,16 @@ public:
   /// All raw points of `superpoints` at `level` (duplicates ignored; level 0: the points
   /// themselves, sorted and unique) into `out`, which is replaced. Parallel for big results.
   /// Throws std::out_of_range for a bad level or superpoint id.
-  void expand(int level, const std::vector<std::uint32_t>& superpoints,
-    std::vector<std::uint32_t>& out) const;
+  void expand(int level,
+              const std::vector<std::uint32_t>& superpoints,
+              std::vector<std::uint32_t>& out) const;
   std::vector<std::uint32_t> expand(int level, const std::vector<std::uint32_t>& superpoints) const;
 
   /// Superpoints at `level` touched by raw `points` (no duplicates expected among them), ascending.
   /// At level 0 the points themselves, sorted and unique.
-  std::vector<std::uint32_t> superpointsHit(const std::vector<std::uint32_t>& points, int level,
-    SuperpointPick pick = SuperpointPick::AnyHit) const;
+  std::vector<std::uint32_t> superpointsHit(const std::vector<std::uint32_t>& points,
+                                            int level,
+                                            SuperpointPick pick = SuperpointPick::AnyHit) const;
 
   /// The shared ordering (empty when the partition has no levels).
   const Array<std::uint32_t>& ordering() const noexcept { return order_; }
@@ -106,10 +108,10 @@ private:
   std::size_t pointCount_ = 0;
   const std::uint32_t* pointToVoxel_ = nullptr;
   const std::uint32_t* voxelParent_ = nullptr; ///< levels[0].parent
-  std::vector<const std::uint32_t*> parents_; ///< parents_[l] = levels[l].parent (l >= 1 used)
+  std::vector<const std::uint32_t*> parents_;  ///< parents_[l] = levels[l].parent (l >= 1 used)
   Array<std::uint32_t> order_;
   std::vector<std::vector<std::uint32_t>> begin_; ///< per level - 1: first position per superpoint
-  std::vector<std::vector<std::uint32_t>> size_; ///< per level - 1: raw points per superpoint
+  std::vector<std::vector<std::uint32_t>> size_;  ///< per level - 1: raw points per superpoint
 };
 
 } // namespace trestle

@@ -64,14 +64,14 @@ ViewProjection::ViewProjection(const std::array<double, 16>& columnMajor, int wi
 {
   if (width <= 0 || height <= 0)
     throw std::invalid_argument("brush viewport " + std::to_string(width) + " x " +
-      std::to_string(height) + " has no pixels");
+                                std::to_string(height) + " has no pixels");
   if (!invert(m_, inverse_))
     throw std::invalid_argument("brush view-projection matrix is singular");
   const double cx = halfWidth_, cy = halfHeight_;
   const auto a = unproject(cx, cy, 0.5), b = unproject(cx + 1, cy, 0.5);
   const double w = project(a[0], a[1], a[2]).w;
-  const double d = std::sqrt(
-    (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+  const double d = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                             (a[2] - b[2]) * (a[2] - b[2]));
   pixelSizeAtUnitW_ = w > 0 ? d / w : d;
 }
 

@@ -8,9 +8,9 @@
 //   m[c * 4 + r] = vm->GetElement(r, c) (VTK stores row-major), with the cloud's origin folded in
 //   when the actors draw local coordinates shifted by it.
 // - window coordinates are continuous pixels: x to the right from the left edge, y upwards from
-//   the bottom edge; pixel (i, j) covers [i, i + 1) x [j, j + 1) and its centre is (i + .5, j + .5).
-//   A Qt widget position (px, py), origin top-left, is topLeftPixelCentre(px, py) (device pixels:
-//   multiply by devicePixelRatio first).
+//   the bottom edge; pixel (i, j) covers [i, i + 1) x [j, j + 1) and its centre is (i + .5, j +
+//   .5). A Qt widget position (px, py), origin top-left, is topLeftPixelCentre(px, py) (device
+//   pixels: multiply by devicePixelRatio first).
 // - depth is the window depth in [0, 1] (glDepthRange 0..1), as glReadPixels(GL_DEPTH_COMPONENT)
 //   and vtkRenderWindow::GetZbufferData give it, rows from the bottom.
 

@@ -11,7 +11,6 @@
 
 #include "BenchCommand.h"
 #include "BenchUtil.h"
-
 #include "core/labels/BrushSelection.h"
 #include "core/labels/BrushStroke.h"
 #include "core/labels/LabelHistory.h"
@@ -30,7 +29,7 @@ namespace trestle::bench
 namespace
 {
 
-constexpr std::uint32_t kVoxelsAcross = 625; // 31.25 m of 5 cm voxels
+constexpr std::uint32_t kVoxelsAcross = 625;                 // 31.25 m of 5 cm voxels
 constexpr std::uint32_t kTile1 = 14, kTile2 = 6, kTile3 = 5; // children per side at each level
 constexpr int kWidth = 1280, kHeight = 800;
 
@@ -62,7 +61,8 @@ std::uint32_t ceilDiv(std::uint32_t a, std::uint32_t b)
 Scene makeScene(std::size_t points)
 {
   Scene s;
-  s.along = std::max<std::uint32_t>(kTile1, static_cast<std::uint32_t>(points / (4 * kVoxelsAcross)));
+  s.along =
+    std::max<std::uint32_t>(kTile1, static_cast<std::uint32_t>(points / (4 * kVoxelsAcross)));
   const std::uint32_t perLayer = s.along * kVoxelsAcross, voxels = 2 * perLayer;
   const std::size_t n = 2 * std::size_t(voxels);
   s.n1x = ceilDiv(s.along, kTile1);
@@ -80,36 +80,41 @@ Scene makeScene(std::size_t points)
   p.voxels.count = voxels;
   p.voxels.pointToVoxel.resize(n);
   float* xyz = s.cloud.xyz();
-  parallelForBlocks(n, [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i)
-    {
-      const std::uint32_t v = static_cast<std::uint32_t>(i % voxels);
-      const std::uint32_t layer = v / perLayer, ix = (v % perLayer) / kVoxelsAcross,
-                          iy = v % kVoxelsAcross;
-      const std::uint32_t h = mix(i);
-      const float x = 0.05f * (ix + (h & 0xffff) / 65536.0f);
-      const float y = 0.05f * (iy + (h >> 16) / 65536.0f);
-      xyz[3 * i] = x;
-      xyz[3 * i + 1] = y;
-      xyz[3 * i + 2] = layer ? 8.0f : 0.5f * std::sin(x / 10.0f);
-      labels[i] = layer ? 2 : 0;
-      p.voxels.pointToVoxel[i] = v;
-    }
-  });
+  parallelForBlocks(n,
+                    [&](std::size_t b, std::size_t e)
+                    {
+                      for (std::size_t i = b; i < e; ++i)
+                      {
+                        const std::uint32_t v = static_cast<std::uint32_t>(i % voxels);
+                        const std::uint32_t layer = v / perLayer,
+                                            ix = (v % perLayer) / kVoxelsAcross,
+                                            iy = v % kVoxelsAcross;
+                        const std::uint32_t h = mix(i);
+                        const float x = 0.05f * (ix + (h & 0xffff) / 65536.0f);
+                        const float y = 0.05f * (iy + (h >> 16) / 65536.0f);
+                        xyz[3 * i] = x;
+                        xyz[3 * i + 1] = y;
+                        xyz[3 * i + 2] = layer ? 8.0f : 0.5f * std::sin(x / 10.0f);
+                        labels[i] = layer ? 2 : 0;
+                        p.voxels.pointToVoxel[i] = v;
+                      }
+                    });
   PartitionLevel l1, l2, l3;
   l1.count = 2 * s.n1x * s.n1y;
   l2.count = 2 * s.n2x * s.n2y;
   l3.count = 2 * s.n3x * s.n3y;
   l1.parent.resize(voxels);
-  parallelForBlocks(voxels, [&](std::size_t b, std::size_t e) {
-    for (std::size_t v = b; v < e; ++v)
-    {
-      const std::uint32_t layer = std::uint32_t(v) / perLayer,
-                          ix = (std::uint32_t(v) % perLayer) / kVoxelsAcross,
-                          iy = std::uint32_t(v) % kVoxelsAcross;
-      l1.parent[v] = (layer * s.n1x + ix / kTile1) * s.n1y + iy / kTile1;
-    }
-  });
+  parallelForBlocks(voxels,
+                    [&](std::size_t b, std::size_t e)
+                    {
+                      for (std::size_t v = b; v < e; ++v)
+                      {
+                        const std::uint32_t layer = std::uint32_t(v) / perLayer,
+                                            ix = (std::uint32_t(v) % perLayer) / kVoxelsAcross,
+                                            iy = std::uint32_t(v) % kVoxelsAcross;
+                        l1.parent[v] = (layer * s.n1x + ix / kTile1) * s.n1y + iy / kTile1;
+                      }
+                    });
   l2.parent.resize(l1.count);
   for (std::uint32_t t = 0; t < l1.count; ++t)
   {
@@ -127,20 +132,25 @@ Scene makeScene(std::size_t points)
 }
 
 /// OpenGL lookAt * perspective, column-major.
-std::array<double, 16> camera(const std::array<double, 3>& eye, const std::array<double, 3>& at,
-  double fovyDegrees, double zNear, double zFar)
+std::array<double, 16> camera(const std::array<double, 3>& eye,
+                              const std::array<double, 3>& at,
+                              double fovyDegrees,
+                              double zNear,
+                              double zFar)
 {
-  const auto normalise = [](std::array<double, 3> v) {
+  const auto normalise = [](std::array<double, 3> v)
+  {
     const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     return std::array<double, 3>{ v[0] / l, v[1] / l, v[2] / l };
   };
-  const auto cross = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
-    return std::array<double, 3>{ a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-      a[0] * b[1] - a[1] * b[0] };
+  const auto cross = [](const std::array<double, 3>& a, const std::array<double, 3>& b)
+  {
+    return std::array<double, 3>{ a[1] * b[2] - a[2] * b[1],
+                                  a[2] * b[0] - a[0] * b[2],
+                                  a[0] * b[1] - a[1] * b[0] };
   };
-  const auto dot = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-  };
+  const auto dot = [](const std::array<double, 3>& a, const std::array<double, 3>& b)
+  { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
   const auto f = normalise({ at[0] - eye[0], at[1] - eye[1], at[2] - eye[2] });
   const auto side = normalise(cross(f, { 0, 0, 1 }));
   const auto up = cross(side, f);
@@ -180,29 +190,32 @@ std::vector<float> renderDepth(const PointCloud& cloud, const ViewProjection& vi
   std::memcpy(&oneBits, &one, 4);
   for (std::size_t c = 0; c < std::size_t(kWidth) * kHeight; ++c)
     cells[c].store(oneBits, std::memory_order_relaxed);
-  parallelForBlocks(cloud.size(), [&](std::size_t b, std::size_t e) {
-    for (std::size_t i = b; i < e; ++i)
+  parallelForBlocks(
+    cloud.size(),
+    [&](std::size_t b, std::size_t e)
     {
-      const float* q = cloud.xyz() + 3 * i;
-      const WindowPoint p = view.project(q[0], q[1], q[2]);
-      if (!p.drawn)
-        continue;
-      const float d = static_cast<float>(p.depth);
-      std::uint32_t bits;
-      std::memcpy(&bits, &d, 4);
-      for (int row = int(std::ceil(p.y - 1.5)); row <= int(std::ceil(p.y + 0.5)) - 1; ++row)
-        for (int col = int(std::ceil(p.x - 1.5)); col <= int(std::ceil(p.x + 0.5)) - 1; ++col)
-        {
-          if (row < 0 || col < 0 || row >= kHeight || col >= kWidth)
-            continue;
-          auto& cell = cells[std::size_t(row) * kWidth + col];
-          std::uint32_t cur = cell.load(std::memory_order_relaxed);
-          while (bits < cur && !cell.compare_exchange_weak(cur, bits, std::memory_order_relaxed))
+      for (std::size_t i = b; i < e; ++i)
+      {
+        const float* q = cloud.xyz() + 3 * i;
+        const WindowPoint p = view.project(q[0], q[1], q[2]);
+        if (!p.drawn)
+          continue;
+        const float d = static_cast<float>(p.depth);
+        std::uint32_t bits;
+        std::memcpy(&bits, &d, 4);
+        for (int row = int(std::ceil(p.y - 1.5)); row <= int(std::ceil(p.y + 0.5)) - 1; ++row)
+          for (int col = int(std::ceil(p.x - 1.5)); col <= int(std::ceil(p.x + 0.5)) - 1; ++col)
           {
+            if (row < 0 || col < 0 || row >= kHeight || col >= kWidth)
+              continue;
+            auto& cell = cells[std::size_t(row) * kWidth + col];
+            std::uint32_t cur = cell.load(std::memory_order_relaxed);
+            while (bits < cur && !cell.compare_exchange_weak(cur, bits, std::memory_order_relaxed))
+            {
+            }
           }
-        }
-    }
-  });
+      }
+    });
   std::vector<float> depth(std::size_t(kWidth) * kHeight);
   for (std::size_t c = 0; c < depth.size(); ++c)
   {
@@ -231,27 +244,39 @@ public:
     report("brush.points", double(cloud.size()), "points");
     for (int l = 0; l < 3; ++l)
       report("brush.level" + std::to_string(l + 1) + ".superpoints",
-        scene.partition.levels[l].count, "superpoints");
+             scene.partition.levels[l].count,
+             "superpoints");
 
     std::unique_ptr<SuperpointIndex> index;
-    report("brush.index_build", 1e3 * medianSeconds(repeats, [&] {
-      index.reset();
-      index = std::make_unique<SuperpointIndex>(scene.partition);
-    }), "ms");
-    report("brush.index_bytes_per_point", double(index->memoryBytes()) / double(cloud.size()),
-      "B");
+    report("brush.index_build",
+           1e3 * medianSeconds(repeats,
+                               [&]
+                               {
+                                 index.reset();
+                                 index = std::make_unique<SuperpointIndex>(scene.partition);
+                               }),
+           "ms");
+    report("brush.index_bytes_per_point", double(index->memoryBytes()) / double(cloud.size()), "B");
     std::unique_ptr<BrushSelection> brush;
-    report("brush.blocks_build", 1e3 * medianSeconds(repeats, [&] {
-      brush.reset();
-      brush = std::make_unique<BrushSelection>(cloud, index.get());
-    }), "ms");
+    report("brush.blocks_build",
+           1e3 * medianSeconds(repeats,
+                               [&]
+                               {
+                                 brush.reset();
+                                 brush = std::make_unique<BrushSelection>(cloud, index.get());
+                               }),
+           "ms");
     report("brush.blocks", double(brush->blocks().blockCount()), "blocks");
 
     // The whole bridge in view from above and to the side; the brush at the viewport centre.
     const double length = 0.05 * scene.along, width = 0.05 * kVoxelsAcross;
     const ViewProjection view(camera({ 0.5 * length, 0.5 * width - 0.6 * length, 0.75 * length },
-                                { 0.5 * length, 0.5 * width, 4 }, 30, 1, 4 * length),
-      kWidth, kHeight);
+                                     { 0.5 * length, 0.5 * width, 4 },
+                                     30,
+                                     1,
+                                     4 * length),
+                              kWidth,
+                              kHeight);
     const std::vector<float> depthBuffer = renderDepth(cloud, view);
     const double cx = 0.5 * kWidth, cy = 0.5 * kHeight;
 
@@ -262,10 +287,10 @@ public:
     seeThrough.mode = DepthMode::SeeThrough;
     std::vector<std::uint32_t> selected;
     int failures = 0;
-    const auto measureCircle = [&](const std::string& name, const BrushDepth& depth) {
-      const double seconds = medianSeconds(repeats, [&] {
-        brush->selectCircle(view, cx, cy, radius_, depth, selected);
-      });
+    const auto measureCircle = [&](const std::string& name, const BrushDepth& depth)
+    {
+      const double seconds = medianSeconds(
+        repeats, [&] { brush->selectCircle(view, cx, cy, radius_, depth, selected); });
       report("brush.circle_" + name, 1e3 * seconds, "ms");
       report("brush.circle_" + name + ".selected", double(selected.size()), "points");
       if (selected.empty())
@@ -273,7 +298,8 @@ public:
     };
     // How well the depth test separates the layers: deck points it keeps out of those inside the
     // brush (1 = none lost at this viewing angle) and ground points it lets through.
-    const auto deckPoints = [&](const std::vector<std::uint32_t>& chosen) {
+    const auto deckPoints = [&](const std::vector<std::uint32_t>& chosen)
+    {
       std::size_t n = 0;
       for (std::uint32_t p : chosen)
         n += cloud.xyz()[3 * std::size_t(p) + 2] > 4.0f;
@@ -290,22 +316,28 @@ public:
     report("brush.circle_depth_buffer.deck_kept", double(visibleDeck) / deckInside, "");
     report("brush.circle_depth_buffer.ground_kept", double(visibleCount - visibleDeck), "points");
     report("brush.circle_computed_zbuffer.deck_kept", double(computedDeck) / deckInside, "");
-    report("brush.circle_computed_zbuffer.ground_kept", double(computedCount - computedDeck),
-      "points");
+    report(
+      "brush.circle_computed_zbuffer.ground_kept", double(computedCount - computedDeck), "points");
     report("brush.circle.projected", double(brush->lastProjectedPoints()), "points");
     if (selected.size() <= visibleCount) // the deck must hide some ground
       ++failures;
-    report("brush.hover_pick", 1e3 * medianSeconds(repeats, [&] {
-      brush->superpointUnder(view, cx, cy, 1, withBuffer);
-    }), "ms");
+    report("brush.hover_pick",
+           1e3 *
+             medianSeconds(repeats, [&] { brush->superpointUnder(view, cx, cy, 1, withBuffer); }),
+           "ms");
 
     // One dab through a level-1 stroke: selection (depth buffer) + growing to superpoints.
     std::size_t joined = 0;
-    report("brush.dab_level1", 1e3 * medianSeconds(repeats, [&] {
-      BrushStroke stroke(index.get(), cloud.size(), BrushSettings{ 3, 1, {}, {} });
-      brush->selectCircle(view, cx, cy, radius_, withBuffer, selected);
-      joined = stroke.add(selected).size();
-    }), "ms");
+    report("brush.dab_level1",
+           1e3 * medianSeconds(
+                   repeats,
+                   [&]
+                   {
+                     BrushStroke stroke(index.get(), cloud.size(), BrushSettings{ 3, 1, {}, {} });
+                     brush->selectCircle(view, cx, cy, radius_, withBuffer, selected);
+                     joined = stroke.add(selected).size();
+                   }),
+           "ms");
     report("brush.dab_level1.points", double(joined), "points");
 
     // A 100-superpoint stroke at level 1: a 10 x 10 block of deck tiles near the middle.
@@ -315,9 +347,9 @@ public:
       for (std::uint32_t j = 0; j < 10; ++j)
         tiles.push_back((1 * scene.n1x + tx0 + i) * scene.n1y + ty0 + j);
     std::vector<std::uint32_t> strokePoints;
-    report("brush.expand_100_level1", 1e3 * medianSeconds(repeats, [&] {
-      index->expand(1, tiles, strokePoints);
-    }), "ms");
+    report("brush.expand_100_level1",
+           1e3 * medianSeconds(repeats, [&] { index->expand(1, tiles, strokePoints); }),
+           "ms");
     report("brush.expand_100_level1.points", double(strokePoints.size()), "points");
 
     PointCloud& labelled = scene.cloud;
@@ -346,7 +378,10 @@ private:
 
 } // namespace
 
-TRESTLE_REGISTER_BENCH(BrushBench, "brush", 60,
+TRESTLE_REGISTER_BENCH(
+  BrushBench,
+  "brush",
+  60,
   "SuperpointIndex build, circle selection, expansion and paint/undo on a 20 M-point cloud");
 
 } // namespace trestle::bench

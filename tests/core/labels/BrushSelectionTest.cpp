@@ -2,10 +2,9 @@
 
 #include "TestCameras.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <random>
 #include <set>
 
@@ -91,8 +90,8 @@ TEST(ViewProjection, KnownPointLandsOnTheRightPixel)
   EXPECT_NEAR(back[1], 5.0125, 1e-9);
   EXPECT_NEAR(back[2], 0, 1e-9);
 
-  EXPECT_FALSE(view.project(0, 0, 20).drawn); // behind the camera
-  EXPECT_FALSE(view.project(0, 0, -95).drawn); // beyond the far plane (z_eye -105)
+  EXPECT_FALSE(view.project(0, 0, 20).drawn);   // behind the camera
+  EXPECT_FALSE(view.project(0, 0, -95).drawn);  // beyond the far plane (z_eye -105)
   EXPECT_FALSE(view.project(16.5, 0, 0).drawn); // right of the viewport
   EXPECT_TRUE(view.project(15.5, 0, 0).drawn);
   // One pixel is 2.5 cm at w = 10.
@@ -128,7 +127,7 @@ TEST(BrushSelection, CircleSelectsExactlyThePointsInside)
 
 TEST(BrushSelection, HiddenPointIsPaintedOnlyWhenSeeingThrough)
 {
-  const std::array<float, 3> hidden{ 0.1f, 0.1f, -1.0f }; // 1 m behind the plane
+  const std::array<float, 3> hidden{ 0.1f, 0.1f, -1.0f };       // 1 m behind the plane
   const std::array<float, 3> justBehind{ -0.3f, 0.2f, -0.03f }; // within the 5 cm tolerance
   const auto points = planeAnd({ hidden, justBehind });
   const std::uint32_t hiddenId = static_cast<std::uint32_t>(points.size() - 2);
@@ -158,7 +157,8 @@ TEST(BrushSelection, HiddenPointIsPaintedOnlyWhenSeeingThrough)
 
   // 3 cm behind the surface is within the tolerance; with none it is hidden.
   const WindowPoint near = view.project(justBehind[0], justBehind[1], justBehind[2]);
-  EXPECT_EQ(asSet(brush.selectCircle(view, near.x, near.y, 4, BrushDepth{})).count(justBehindId), 1u);
+  EXPECT_EQ(asSet(brush.selectCircle(view, near.x, near.y, 4, BrushDepth{})).count(justBehindId),
+            1u);
   BrushDepth strict;
   strict.toleranceWorld = 0.001;
   strict.tolerancePixels = 0;
@@ -186,32 +186,30 @@ TEST(BrushSelection, ConcaveLassoSelectsExactlyThePointsInside)
   const ViewProjection view(ortho(0, w, 0, h, -10, 10), w, h);
 
   // A U: two uprights and a base; the notch between the uprights is outside.
-  const WindowPolygon u{ { 10, 10 }, { 50, 10 }, { 50, 50 }, { 40, 50 }, { 40, 20 }, { 20, 20 },
-    { 20, 50 }, { 10, 50 } };
-  const auto inRect = [](const std::array<float, 3>& p, double x0, double y0, double x1, double y1) {
-    return p[0] > x0 && p[0] < x1 && p[1] > y0 && p[1] < y1;
-  };
+  const WindowPolygon u{ { 10, 10 }, { 50, 10 }, { 50, 50 }, { 40, 50 },
+                         { 40, 20 }, { 20, 20 }, { 20, 50 }, { 10, 50 } };
+  const auto inRect = [](const std::array<float, 3>& p, double x0, double y0, double x1, double y1)
+  { return p[0] > x0 && p[0] < x1 && p[1] > y0 && p[1] < y1; };
   std::set<std::uint32_t> expectedU;
   for (std::uint32_t i = 0; i < points.size(); ++i)
     if (inRect(points[i], 10, 10, 20, 50) || inRect(points[i], 10, 10, 50, 20) ||
-      inRect(points[i], 40, 10, 50, 50))
+        inRect(points[i], 40, 10, 50, 50))
       expectedU.insert(i);
   EXPECT_EQ(asSet(brush.selectPolygon(view, u, seeThrough())), expectedU);
 
   // A chevron with slanted edges: the triangle (60,10) (110,40) (60,70) minus (60,10) (80,40)
   // (60,70), checked with half-plane tests.
   const WindowPolygon chevron{ { 60, 10 }, { 110, 40 }, { 60, 70 }, { 80, 40 } };
-  const auto left = [](double ax, double ay, double bx, double by, double px, double py) {
-    return (bx - ax) * (py - ay) - (by - ay) * (px - ax);
-  };
+  const auto left = [](double ax, double ay, double bx, double by, double px, double py)
+  { return (bx - ax) * (py - ay) - (by - ay) * (px - ax); };
   std::set<std::uint32_t> expectedChevron;
   for (std::uint32_t i = 0; i < points.size(); ++i)
   {
     const double x = points[i][0], y = points[i][1];
     const bool inOuter = left(60, 10, 110, 40, x, y) > 0 && left(110, 40, 60, 70, x, y) > 0 &&
-      left(60, 70, 60, 10, x, y) > 0;
+                         left(60, 70, 60, 10, x, y) > 0;
     const bool inNotch = left(60, 10, 80, 40, x, y) > 0 && left(80, 40, 60, 70, x, y) > 0 &&
-      left(60, 70, 60, 10, x, y) > 0;
+                         left(60, 70, 60, 10, x, y) > 0;
     if (inOuter && !inNotch)
       expectedChevron.insert(i);
   }
@@ -268,8 +266,11 @@ TEST(BrushSelection, ExpandsToWholeSuperpointsAndPicksTheOneUnderTheCursor)
     EXPECT_TRUE((p % w) / 50 == 2 && (p / w) / 50 == 0);
   // Majority: 28 of 100 points hit is not enough.
   EXPECT_TRUE(brush.expandToLevel(hit, 1, SuperpointPick::Majority).empty());
-  EXPECT_EQ(brush.expandToLevel(brush.selectCircle(view, 105, 45, 7, seeThrough()), 1,
-              SuperpointPick::Majority).size(), 100u);
+  EXPECT_EQ(brush
+              .expandToLevel(
+                brush.selectCircle(view, 105, 45, 7, seeThrough()), 1, SuperpointPick::Majority)
+              .size(),
+            100u);
 
   const auto picked = brush.superpointUnder(view, 37.5, 62.5, 1, BrushDepth{});
   ASSERT_TRUE(picked.has_value());

@@ -1,10 +1,9 @@
-#include "core/labels/BrushSelection.h"
 #include "core/labels/BrushStroke.h"
 
 #include "TestCameras.h"
+#include "core/labels/BrushSelection.h"
 
 #include <gtest/gtest.h>
-
 #include <random>
 #include <set>
 
@@ -66,8 +65,8 @@ TEST(BrushStroke, OneStrokeIsOneEditAndUndoRestoresLabelsExactly)
   const auto original = scene.labels;
   const SuperpointIndex index(scene.partition);
   BrushSelection brush(scene.cloud, &index);
-  const ViewProjection view(ortho(0, GridScene::w, 0, GridScene::h, -1, 1), GridScene::w,
-    GridScene::h);
+  const ViewProjection view(
+    ortho(0, GridScene::w, 0, GridScene::h, -1, 1), GridScene::w, GridScene::h);
   LabelHistory history(scene.labels.data(), scene.labels.size());
 
   BrushSettings settings;
@@ -110,8 +109,8 @@ TEST(BrushStroke, OnlyFromAndMajorityShapeWhatIsPainted)
   const auto original = scene.labels;
   const SuperpointIndex index(scene.partition);
   BrushSelection brush(scene.cloud, &index);
-  const ViewProjection view(ortho(0, GridScene::w, 0, GridScene::h, -1, 1), GridScene::w,
-    GridScene::h);
+  const ViewProjection view(
+    ortho(0, GridScene::w, 0, GridScene::h, -1, 1), GridScene::w, GridScene::h);
   LabelHistory history(scene.labels.data(), scene.labels.size());
 
   // Majority over the whole stroke: tile 0 (x 0..10, y 0..10, 100 points) joins once more than
@@ -122,7 +121,7 @@ TEST(BrushStroke, OnlyFromAndMajorityShapeWhatIsPainted)
   settings.pick = SuperpointPick::Majority;
   settings.onlyFrom = std::uint8_t{ 1 };
   BrushStroke stroke(&index, scene.cloud.size(), settings);
-  const WindowPolygon left{ { 0, 0 }, { 3, 0 }, { 3, 10 }, { 0, 10 } }; // columns 0..2
+  const WindowPolygon left{ { 0, 0 }, { 3, 0 }, { 3, 10 }, { 0, 10 } };    // columns 0..2
   const WindowPolygon right{ { 8, 0 }, { 10, 0 }, { 10, 10 }, { 8, 10 } }; // columns 8..9
   EXPECT_TRUE(stroke.add(brush.selectPolygon(view, left, seeThrough())).empty());
   EXPECT_TRUE(stroke.add(brush.selectPolygon(view, left, seeThrough())).empty()); // same points

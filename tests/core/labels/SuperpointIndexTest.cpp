@@ -1,9 +1,9 @@
 #include "core/labels/SuperpointIndex.h"
+
 #include "core/util/Error.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
+#include <gtest/gtest.h>
 #include <random>
 #include <set>
 
@@ -54,8 +54,10 @@ std::set<std::uint32_t> asSet(const std::vector<std::uint32_t>& v)
 }
 
 /// A random hierarchy of `points` points over `voxels` voxels and the given level sizes.
-Partition randomPartition(std::size_t points, std::uint32_t voxels,
-  const std::vector<std::uint32_t>& counts, unsigned seed)
+Partition randomPartition(std::size_t points,
+                          std::uint32_t voxels,
+                          const std::vector<std::uint32_t>& counts,
+                          unsigned seed)
 {
   std::mt19937 rng(seed);
   Partition p;
@@ -97,7 +99,8 @@ TEST(SuperpointIndex, ExpandsEveryLevelToExactlyTheRawPointsOfTheSuperpoints)
   // Level-1 superpoint 2 holds voxels 0 and 3 = points 0, 9, 4, 5.
   EXPECT_EQ(asSet(index.expand(1, { 2 })), (std::set<std::uint32_t>{ 0, 4, 5, 9 }));
   // Several superpoints at once, duplicates ignored; level 0 is the points themselves.
-  EXPECT_EQ(asSet(index.expand(1, { 0, 2, 0 })), (std::set<std::uint32_t>{ 0, 1, 2, 4, 5, 6, 9, 11 }));
+  EXPECT_EQ(asSet(index.expand(1, { 0, 2, 0 })),
+            (std::set<std::uint32_t>{ 0, 1, 2, 4, 5, 6, 9, 11 }));
   EXPECT_EQ(index.expand(1, { 0, 2, 0 }).size(), 8u);
   EXPECT_EQ(index.expand(0, { 7, 3, 7 }), (std::vector<std::uint32_t>{ 3, 7 }));
   EXPECT_EQ(asSet(index.expand(2, { 0, 1 })).size(), 12u);
@@ -159,10 +162,10 @@ TEST(SuperpointIndex, MajorityPicksOnlySuperpointsMoreThanHalfHit)
   const SuperpointIndex index(p);
   // Level-1 superpoint 2 = {0, 4, 5, 9}; superpoint 0 = {1, 2, 6, 11}.
   EXPECT_EQ(index.superpointsHit({ 0, 4, 1 }, 1, SuperpointPick::AnyHit),
-    (std::vector<std::uint32_t>{ 0, 2 }));
+            (std::vector<std::uint32_t>{ 0, 2 }));
   EXPECT_TRUE(index.superpointsHit({ 0, 4, 1 }, 1, SuperpointPick::Majority).empty());
   EXPECT_EQ(index.superpointsHit({ 0, 4, 5, 1 }, 1, SuperpointPick::Majority),
-    (std::vector<std::uint32_t>{ 2 }));
+            (std::vector<std::uint32_t>{ 2 }));
 }
 
 TEST(SuperpointIndex, RefusesInconsistentPartitionsAndBadQueries)

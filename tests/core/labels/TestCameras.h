@@ -58,13 +58,16 @@ inline Matrix translate(double x, double y, double z)
 /// gluLookAt with z up.
 inline Matrix lookAt(const std::array<double, 3>& eye, const std::array<double, 3>& at)
 {
-  const auto normalise = [](std::array<double, 3> v) {
+  const auto normalise = [](std::array<double, 3> v)
+  {
     const double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     return std::array<double, 3>{ v[0] / l, v[1] / l, v[2] / l };
   };
-  const auto cross = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
-    return std::array<double, 3>{ a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-      a[0] * b[1] - a[1] * b[0] };
+  const auto cross = [](const std::array<double, 3>& a, const std::array<double, 3>& b)
+  {
+    return std::array<double, 3>{ a[1] * b[2] - a[2] * b[1],
+                                  a[2] * b[0] - a[0] * b[2],
+                                  a[0] * b[1] - a[1] * b[0] };
   };
   const auto f = normalise({ at[0] - eye[0], at[1] - eye[1], at[2] - eye[2] });
   const auto s = normalise(cross(f, { 0, 0, 1 }));
