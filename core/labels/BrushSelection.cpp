@@ -365,11 +365,17 @@ void BrushSelection::select(const ViewProjection& view,
   }
   else if (visibleOnly)
   {
-    sc.threshold.resize(cells);
-    for (int row = j0; row <= j1; ++row)
-      std::copy_n(depth.depthBuffer + std::size_t(row) * std::size_t(view.width()) + i0,
-                  zw,
-                  sc.threshold.data() + std::size_t(row - j0) * std::size_t(zw));
+    // The buffer may be a window of the frame read around the brush; pixels it lacks count as
+    // empty (nothing hides a point there).
+    const bool whole = depth.depthWidth <= 0 || depth.depthHeight <= 0;
+    const int bx = whole ? 0 : depth.depthX, by = whole ? 0 : depth.depthY;
+    const int bw = whole ? view.width() : depth.depthWidth;
+    const int bh = whole ? view.height() : depth.depthHeight;
+    sc.threshold.assign(cells, kFar);
+    for (int row = std::max(j0, by); row <= std::min(j1, by + bh - 1); ++row)
+      for (int col = std::max(i0, bx); col <= std::min(i1, bx + bw - 1); ++col)
+        sc.threshold[std::size_t(row - j0) * std::size_t(zw) + std::size_t(col - i0)] =
+          depth.depthBuffer[std::size_t(row - by) * std::size_t(bw) + std::size_t(col - bx)];
   }
   if (visibleOnly)
   {

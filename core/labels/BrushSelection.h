@@ -41,6 +41,10 @@ struct BrushDepth
   /// Window depths of the frame on screen, width x height floats, row 0 at the bottom (as
   /// glReadPixels gives them); null: splat the points near the brush into a z-buffer here.
   const float* depthBuffer = nullptr;
+  /// With depthWidth and depthHeight > 0, depthBuffer holds only that rectangle of the frame
+  /// (lower-left pixel depthX, depthY; rows from the bottom), e.g. read around the brush alone;
+  /// brush pixels outside it count as empty.
+  int depthX = 0, depthY = 0, depthWidth = 0, depthHeight = 0;
   /// A point behind the front-most surface at its pixel still counts as visible when it is at
   /// most toleranceWorld + tolerancePixels * (its pixel footprint) behind it, in world units.
   double toleranceWorld = 0.05;

@@ -151,6 +151,19 @@ TEST(BrushSelection, HiddenPointIsPaintedOnlyWhenSeeingThrough)
   const auto buffered = asSet(brush.selectCircle(view, at.x, at.y, 30, fromBuffer));
   EXPECT_EQ(buffered.count(hiddenId), 0u);
   EXPECT_EQ(buffered.size(), computed.size());
+  // Only the rectangle around the brush read back, as a GUI would: the same selection.
+  const int bx = static_cast<int>(at.x) - 40, by = static_cast<int>(at.y) - 40;
+  std::vector<float> window(81 * 81, planeDepth);
+  BrushDepth fromWindow;
+  fromWindow.depthBuffer = window.data();
+  fromWindow.depthX = bx;
+  fromWindow.depthY = by;
+  fromWindow.depthWidth = fromWindow.depthHeight = 81;
+  EXPECT_EQ(asSet(brush.selectCircle(view, at.x, at.y, 30, fromWindow)), buffered);
+  // A window that misses the brush hides nothing.
+  fromWindow.depthX = 0;
+  fromWindow.depthY = 0;
+  EXPECT_EQ(asSet(brush.selectCircle(view, at.x, at.y, 30, fromWindow)).count(hiddenId), 1u);
   // An empty frame (far plane everywhere) hides nothing.
   std::fill(buffer.begin(), buffer.end(), 1.0f);
   EXPECT_EQ(asSet(brush.selectCircle(view, at.x, at.y, 30, fromBuffer)).count(hiddenId), 1u);
