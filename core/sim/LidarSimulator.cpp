@@ -273,7 +273,7 @@ LidarResult simulateLidarAlong(const RayCaster& caster, FlightPath path, const L
           rays.dy[b] = static_cast<float>(w[1]);
           rays.dz[b] = static_cast<float>(w[2]);
         }
-        caster.cast16(rays, hits);
+        caster.cast16(rays, hits, t); // moving vehicles where they are at t
         FastRandom noise(streamSeed(noiseSeed, firing));
         for (int b = 0; b < s.beams; ++b)
         {

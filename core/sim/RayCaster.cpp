@@ -4,18 +4,65 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
 namespace trestle::sim
 {
+namespace
+{
+/// One moving vehicle's own BVH and its bounds at t = 0 (for a cheap slab test per ray).
+struct MoverScene
+{
+  RTCScene scene = nullptr;
+  std::uint32_t firstFace = 0;
+  float lo[3] = { 0, 0, 0 }, hi[3] = { 0, 0, 0 };
+};
+
+/// A committed scene of one triangle geometry: `faceCount` faces, `index(f, k)` their vertices
+/// (already inside [0, vertexCount)).
+template <typename IndexOf>
+RTCScene buildScene(RTCDevice device, const float* vertexXyz, std::size_t vertexCount,
+  std::size_t faceCount, IndexOf index)
+{
+  RTCScene scene = rtcNewScene(device);
+  // Robust: no rays slipping through shared edges of adjacent triangles.
+  rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX,
+    0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), vertexCount));
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX,
+    0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), faceCount));
+  if (!vertices || !indices)
+  {
+    rtcReleaseGeometry(geometry);
+    rtcReleaseScene(scene);
+    throw Error("Embree could not allocate the mesh buffers (out of memory?)");
+  }
+  std::memcpy(vertices, vertexXyz, 3 * vertexCount * sizeof(float));
+  for (std::size_t f = 0; f < faceCount; ++f)
+    for (int k = 0; k < 3; ++k)
+      indices[3 * f + std::size_t(k)] = index(f, k);
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(scene, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(scene);
+  return scene;
+}
+} // namespace
 
 struct RayCaster::Internals
 {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
+  std::vector<MoverScene> movers;
   ~Internals()
   {
+    for (MoverScene& m : movers)
+      if (m.scene)
+        rtcReleaseScene(m.scene);
     if (scene)
       rtcReleaseScene(scene);
     if (device)
@@ -26,43 +73,56 @@ struct RayCaster::Internals
 RayCaster::RayCaster(const LabelledMesh& mesh)
   : d_(std::make_unique<Internals>())
   , mesh_(mesh)
+  , moving_(movingVehiclesOf(mesh))
 {
   if (mesh.empty())
     throw Error("cannot ray cast a mesh without faces");
+  const std::size_t nv = mesh.vertexCount(), nf = mesh.faceCount();
+  const std::vector<std::uint32_t>& tri = mesh.triangles();
+  for (std::size_t i = 0; i < 3 * nf; ++i)
+    if (tri[i] >= nv)
+      throw Error("the mesh has a face with a vertex index past its vertices");
   d_->device = rtcNewDevice(nullptr);
   if (!d_->device)
     throw Error("Embree could not create a device (error " +
       std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))) + ")");
-  d_->scene = rtcNewScene(d_->device);
-  // Robust: no rays slipping through shared edges of adjacent triangles.
-  rtcSetSceneFlags(d_->scene, RTC_SCENE_FLAG_ROBUST);
-  rtcSetSceneBuildQuality(d_->scene, RTC_BUILD_QUALITY_HIGH);
-  RTCGeometry geometry = rtcNewGeometry(d_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  const std::size_t nv = mesh.vertexCount(), nf = mesh.faceCount();
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX,
-    0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), nv));
-  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX,
-    0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), nf));
-  if (!vertices || !indices)
+
+  // Moving faces stay in the static geometry as degenerate triangles (never hit), so that a
+  // static hit's primitive id is still the mesh's face index.
+  std::vector<std::uint8_t> moves(moving_.empty() ? 0 : nf, 0);
+  for (const MovingVehicle& v : moving_)
+    std::fill(moves.begin() + v.firstFace, moves.begin() + v.firstFace + v.faceCount, 1);
+  d_->scene = buildScene(d_->device, mesh.positions().data(), nv, nf, [&](std::size_t f, int k) {
+    return moves.empty() || !moves[f] ? tri[3 * f + std::size_t(k)] : tri[3 * f];
+  });
+
+  for (const MovingVehicle& v : moving_)
   {
-    rtcReleaseGeometry(geometry);
-    throw Error("Embree could not allocate the mesh buffers (out of memory?)");
-  }
-  std::memcpy(vertices, mesh.positions().data(), 3 * nv * sizeof(float));
-  for (std::size_t i = 0; i < 3 * nf; ++i)
-  {
-    const std::uint32_t v = mesh.triangles()[i];
-    if (v >= nv)
+    MoverScene m;
+    m.firstFace = v.firstFace;
+    std::uint32_t vMin = ~0u, vMax = 0;
+    for (std::size_t i = 3 * std::size_t(v.firstFace); i < 3 * (std::size_t(v.firstFace) + v.faceCount); ++i)
     {
-      rtcReleaseGeometry(geometry);
-      throw Error("the mesh has a face with a vertex index past its vertices");
+      vMin = std::min(vMin, tri[i]);
+      vMax = std::max(vMax, tri[i]);
     }
-    indices[i] = v;
+    const float* xyz = mesh.positions().data() + 3 * std::size_t(vMin);
+    for (int k = 0; k < 3; ++k)
+    {
+      m.lo[k] = xyz[k];
+      m.hi[k] = xyz[k];
+    }
+    for (std::size_t i = 3 * std::size_t(v.firstFace); i < 3 * (std::size_t(v.firstFace) + v.faceCount); ++i)
+      for (int k = 0; k < 3; ++k)
+      {
+        const float c = mesh.positions()[3 * std::size_t(tri[i]) + std::size_t(k)];
+        m.lo[k] = std::min(m.lo[k], c);
+        m.hi[k] = std::max(m.hi[k], c);
+      }
+    m.scene = buildScene(d_->device, xyz, std::size_t(vMax - vMin) + 1, v.faceCount,
+      [&](std::size_t f, int k) { return tri[3 * (v.firstFace + f) + std::size_t(k)] - vMin; });
+    d_->movers.push_back(m);
   }
-  rtcCommitGeometry(geometry);
-  rtcAttachGeometry(d_->scene, geometry);
-  rtcReleaseGeometry(geometry);
-  rtcCommitScene(d_->scene);
   if (rtcGetDeviceError(d_->device) != RTC_ERROR_NONE)
     throw Error("Embree failed to build the scene (mesh too large for memory?)");
 }
@@ -73,36 +133,42 @@ RayHit RayCaster::cast(const float o[3], const float dir[3], float maxDistance, 
 {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  RTCRayHit rh{};
-  rh.ray.org_x = o[0];
-  rh.ray.org_y = o[1];
-  rh.ray.org_z = o[2];
-  rh.ray.dir_x = dir[0];
-  rh.ray.dir_y = dir[1];
-  rh.ray.dir_z = dir[2];
-  rh.ray.tnear = minDistance;
-  rh.ray.tfar = maxDistance;
-  rh.ray.mask = 0xffffffffu;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(d_->scene, &context, &rh);
   RayHit out;
-  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
-    return out;
-  out.hit = true;
-  out.distance = rh.ray.tfar;
-  out.face = rh.hit.primID;
-  const float len = std::sqrt(rh.hit.Ng_x * rh.hit.Ng_x + rh.hit.Ng_y * rh.hit.Ng_y + rh.hit.Ng_z * rh.hit.Ng_z);
-  if (len > 0)
+  // The static scene, then every moving vehicle where it stands at t = 0, each cast only as far
+  // as the nearest hit so far.
+  for (std::size_t s = 0; s <= d_->movers.size(); ++s)
   {
-    out.normal[0] = rh.hit.Ng_x / len;
-    out.normal[1] = rh.hit.Ng_y / len;
-    out.normal[2] = rh.hit.Ng_z / len;
+    RTCRayHit rh{};
+    rh.ray.org_x = o[0];
+    rh.ray.org_y = o[1];
+    rh.ray.org_z = o[2];
+    rh.ray.dir_x = dir[0];
+    rh.ray.dir_y = dir[1];
+    rh.ray.dir_z = dir[2];
+    rh.ray.tnear = minDistance;
+    rh.ray.tfar = out.hit ? out.distance : maxDistance;
+    rh.ray.mask = 0xffffffffu;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(s == 0 ? d_->scene : d_->movers[s - 1].scene, &context, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+      continue;
+    out.hit = true;
+    out.distance = rh.ray.tfar;
+    out.face = rh.hit.primID + (s == 0 ? 0 : d_->movers[s - 1].firstFace);
+    const float len = std::sqrt(rh.hit.Ng_x * rh.hit.Ng_x + rh.hit.Ng_y * rh.hit.Ng_y + rh.hit.Ng_z * rh.hit.Ng_z);
+    out.normal[0] = out.normal[1] = out.normal[2] = 0;
+    if (len > 0)
+    {
+      out.normal[0] = rh.hit.Ng_x / len;
+      out.normal[1] = rh.hit.Ng_y / len;
+      out.normal[2] = rh.hit.Ng_z / len;
+    }
   }
   return out;
 }
 
-void RayCaster::cast16(const RayPacket16& rays, HitPacket16& hits) const
+void RayCaster::cast16(const RayPacket16& rays, HitPacket16& hits, double time) const
 {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
@@ -134,6 +200,77 @@ void RayCaster::cast16(const RayPacket16& rays, HitPacket16& hits) const
     hits.nx[i] = rh.hit.Ng_x[i];
     hits.ny[i] = rh.hit.Ng_y[i];
     hits.nz[i] = rh.hit.Ng_z[i];
+  }
+
+  for (std::size_t m = 0; m < d_->movers.size(); ++m)
+  {
+    const MoverScene& mover = d_->movers[m];
+    const auto shift = moving_[m].offset(time);
+    const float sx = static_cast<float>(shift[0]), sy = static_cast<float>(shift[1]);
+    // Slab test against the vehicle's box first: most firings see no vehicle at all, and then
+    // the second Embree call is skipped.
+    alignas(64) int valid[16];
+    bool any = false;
+    for (int i = 0; i < 16; ++i)
+    {
+      valid[i] = 0;
+      if (!rays.valid[i])
+        continue;
+      const float o[3] = { rays.ox[i] - sx, rays.oy[i] - sy, rays.oz[i] };
+      const float d[3] = { rays.dx[i], rays.dy[i], rays.dz[i] };
+      float t0 = rays.tnear[i], t1 = hits.distance[i];
+      for (int k = 0; k < 3 && t0 <= t1; ++k)
+      {
+        if (std::fabs(d[k]) < 1e-12f)
+        {
+          if (o[k] < mover.lo[k] || o[k] > mover.hi[k])
+            t1 = -1;
+          continue;
+        }
+        const float inv = 1.0f / d[k];
+        float a = (mover.lo[k] - o[k]) * inv, b = (mover.hi[k] - o[k]) * inv;
+        if (a > b)
+          std::swap(a, b);
+        t0 = std::max(t0, a);
+        t1 = std::min(t1, b);
+      }
+      if (t0 <= t1)
+      {
+        valid[i] = -1;
+        any = true;
+      }
+    }
+    if (!any)
+      continue;
+    alignas(64) RTCRayHit16 mh;
+    for (int i = 0; i < 16; ++i)
+    {
+      mh.ray.org_x[i] = rays.ox[i] - sx;
+      mh.ray.org_y[i] = rays.oy[i] - sy;
+      mh.ray.org_z[i] = rays.oz[i];
+      mh.ray.dir_x[i] = rays.dx[i];
+      mh.ray.dir_y[i] = rays.dy[i];
+      mh.ray.dir_z[i] = rays.dz[i];
+      mh.ray.tnear[i] = rays.tnear[i];
+      mh.ray.tfar[i] = hits.distance[i];
+      mh.ray.time[i] = 0;
+      mh.ray.mask[i] = 0xffffffffu;
+      mh.ray.id[i] = static_cast<unsigned>(i);
+      mh.ray.flags[i] = 0;
+      mh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+      mh.hit.primID[i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, mover.scene, &context, &mh);
+    for (int i = 0; i < 16; ++i)
+    {
+      if (!valid[i] || mh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID)
+        continue;
+      hits.face[i] = mover.firstFace + mh.hit.primID[i];
+      hits.distance[i] = mh.ray.tfar[i];
+      hits.nx[i] = mh.hit.Ng_x[i];
+      hits.ny[i] = mh.hit.Ng_y[i];
+      hits.nz[i] = mh.hit.Ng_z[i];
+    }
   }
 }
 

@@ -2,11 +2,18 @@
 // Closest-hit ray casting against a LabelledMesh with Embree 3: single rays for planning and
 // tests, packets of 16 for the LiDAR simulator (one VLP-16 firing is exactly 16 beams). Every
 // face occludes, whatever its class. Thread-safe after construction.
+//
+// Moving vehicles listed in the mesh (MovingVehicle.h) are not part of the static BVH: each has
+// a small BVH of its own, and a cast at time t intersects it with the ray shifted by the
+// vehicle's offset at t; the nearest hit over static and moving geometry wins. Casts without a
+// time see the vehicles where the mesh has them (t = 0).
 
 #include "core/mesh/LabelledMesh.h"
+#include "core/sim/MovingVehicle.h"
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 namespace trestle::sim
 {
@@ -49,7 +56,11 @@ public:
 
   RayHit cast(const float origin[3], const float direction[3], float maxDistance,
     float minDistance = 0) const;
-  void cast16(const RayPacket16& rays, HitPacket16& hits) const;
+  void cast16(const RayPacket16& rays, HitPacket16& hits) const { cast16(rays, hits, 0.0); }
+  /// The packet cast at `time` seconds: moving vehicles are where they have driven to by then.
+  void cast16(const RayPacket16& rays, HitPacket16& hits, double time) const;
+
+  const std::vector<MovingVehicle>& movingVehicles() const noexcept { return moving_; }
 
   const LabelledMesh& mesh() const noexcept { return mesh_; }
 
@@ -57,6 +68,7 @@ private:
   struct Internals;
   std::unique_ptr<Internals> d_;
   const LabelledMesh& mesh_;
+  std::vector<MovingVehicle> moving_;
 };
 
 } // namespace trestle::sim

@@ -1,9 +1,10 @@
 // Everything around the bridge, labelled background: terrain with embankments and a road or a
 // river under the bridge, barriers continuing past the bridge ends, streetlamps standing on the
-// parapets, vehicles, trees and buildings.
+// parapets, parked and moving vehicles (MovingVehicle.h), trees and buildings.
 
 #include "core/sim/BridgeGenerator.h"
 #include "core/sim/MeshBuilder.h"
+#include "core/sim/MovingVehicle.h"
 #include "core/sim/Random.h"
 
 #include <algorithm>
@@ -190,9 +191,33 @@ void addSceneBackground(const BridgeParameters& p, LabelledMesh& mesh)
   }
 
   SceneRandom r(streamSeed(p.seed, 202));
+  // Which vehicles drive, and how fast, comes from a stream of its own: the draws of `r` (and
+  // so every seed's mesh) stay what they were before vehicles moved.
+  SceneRandom traffic(streamSeed(p.seed, 303));
+  std::vector<MovingVehicle> moving;
+  // A vehicle drives with probability `share` along x or y at 8-20 m/s in the heading `sign`,
+  // over the whole road within the scene (wrapping at its end). In the mesh it stands where it
+  // is at t = 0.
+  auto drive = [&](std::uint32_t firstFace, double share, bool alongY, double sign, double start,
+                 double laneHalfLength) {
+    const bool drives = traffic.chance(share);
+    const double speed = traffic.uniform(8.0, 20.0);
+    if (!drives)
+      return;
+    MovingVehicle v;
+    v.firstFace = firstFace;
+    v.faceCount = static_cast<std::uint32_t>(mesh.faceCount()) - firstFace;
+    v.alongY = alongY;
+    v.velocity = sign * speed;
+    v.start = start;
+    v.laneMin = -laneHalfLength;
+    v.laneMax = laneHalfLength;
+    moving.push_back(v);
+  };
   // ---- vehicles: on the deck, on the approaches, on (or parked beside) the road below --------
   for (int v = 0; v < p.vehicles; ++v)
   {
+    const auto firstFace = static_cast<std::uint32_t>(mesh.faceCount());
     const double where = r.uniform();
     if (where < 0.4)
     {
@@ -200,6 +225,7 @@ void addSceneBackground(const BridgeParameters& p, LabelledMesh& mesh)
       const double x = r.uniform(-halfL + 3, halfL - 3);
       const double z = p.deckTopZ() + p.crossFall * (halfW - std::fabs(lane));
       addVehicle(b, x, lane, z, lane > 0 ? 0 : kPi, r);
+      drive(firstFace, 0.6, false, lane > 0 ? 1 : -1, x, extX - 3);
     }
     else if (where < 0.7 || p.crossing == Crossing::River)
     {
@@ -207,6 +233,7 @@ void addSceneBackground(const BridgeParameters& p, LabelledMesh& mesh)
       const double x = sgn * r.uniform(deckEnd + 4, deckEnd + 45);
       const double lane = (r.chance(0.5) ? 1 : -1) * r.uniform(0.15, 0.3) * p.width;
       addVehicle(b, x, lane, height(x, lane) - 0.02, lane > 0 ? 0 : kPi, r);
+      drive(firstFace, 0.6, false, lane > 0 ? 1 : -1, x, extX - 3);
     }
     else
     {
@@ -215,8 +242,12 @@ void addSceneBackground(const BridgeParameters& p, LabelledMesh& mesh)
       const double x = xc + (r.chance(0.5) ? off : -off);
       const double y = r.uniform(-extY + 10, extY - 10);
       addVehicle(b, x, y, 0.0, 0.5 * kPi, r);
+      // Right-hand traffic in the lanes; the ones beside the road stay parked.
+      drive(firstFace, parked ? 0.0 : 1.0, true, x > xc ? 1 : -1, y, extY - 3);
     }
   }
+  if (!moving.empty())
+    mesh.comments.emplace_back(kMovingVehiclesComment, encodeMovingVehicles(moving));
 
   // ---- trees ---------------------------------------------------------------------------------
   auto blocked = [&](double x, double y, double margin) {
