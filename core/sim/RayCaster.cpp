@@ -17,7 +17,8 @@ struct MoverScene
 {
   RTCScene scene = nullptr;
   std::uint32_t firstFace = 0;
-  float lo[3] = { 0, 0, 0 }, hi[3] = { 0, 0, 0 };
+  float centre[3] = { 0, 0, 0 }; ///< of its bounding sphere at t = 0
+  float radius = 0;
 };
 
 /// A committed scene of one triangle geometry: `faceCount` faces, `index(f, k)` their vertices
@@ -107,18 +108,23 @@ RayCaster::RayCaster(const LabelledMesh& mesh)
       vMax = std::max(vMax, tri[i]);
     }
     const float* xyz = mesh.positions().data() + 3 * std::size_t(vMin);
-    for (int k = 0; k < 3; ++k)
-    {
-      m.lo[k] = xyz[k];
-      m.hi[k] = xyz[k];
-    }
+    float lo[3] = { xyz[0], xyz[1], xyz[2] }, hi[3] = { xyz[0], xyz[1], xyz[2] };
     for (std::size_t i = 3 * std::size_t(v.firstFace); i < 3 * (std::size_t(v.firstFace) + v.faceCount); ++i)
       for (int k = 0; k < 3; ++k)
       {
         const float c = mesh.positions()[3 * std::size_t(tri[i]) + std::size_t(k)];
-        m.lo[k] = std::min(m.lo[k], c);
-        m.hi[k] = std::max(m.hi[k], c);
+        lo[k] = std::min(lo[k], c);
+        hi[k] = std::max(hi[k], c);
       }
+    // The sphere around the bounding box, a little larger so that float rounding never culls
+    // a ray that grazes a corner.
+    float r2 = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      m.centre[k] = 0.5f * (lo[k] + hi[k]);
+      r2 += 0.25f * (hi[k] - lo[k]) * (hi[k] - lo[k]);
+    }
+    m.radius = std::sqrt(r2) + 0.01f;
     m.scene = buildScene(d_->device, xyz, std::size_t(vMax - vMin) + 1, v.faceCount,
       [&](std::size_t f, int k) { return tri[3 * (v.firstFace + f) + std::size_t(k)] - vMin; });
     d_->movers.push_back(m);
@@ -207,38 +213,23 @@ void RayCaster::cast16(const RayPacket16& rays, HitPacket16& hits, double time) 
     const MoverScene& mover = d_->movers[m];
     const auto shift = moving_[m].offset(time);
     const float sx = static_cast<float>(shift[0]), sy = static_cast<float>(shift[1]);
-    // Slab test against the vehicle's box first: most firings see no vehicle at all, and then
-    // the second Embree call is skipped.
+    // A bounding-sphere test first (no division, no branch): most firings see no vehicle at
+    // all, and then the second Embree call is skipped.
+    const float cx = mover.centre[0] + sx, cy = mover.centre[1] + sy, cz = mover.centre[2];
+    const float r = mover.radius;
     alignas(64) int valid[16];
     bool any = false;
     for (int i = 0; i < 16; ++i)
     {
-      valid[i] = 0;
-      if (!rays.valid[i])
-        continue;
-      const float o[3] = { rays.ox[i] - sx, rays.oy[i] - sy, rays.oz[i] };
-      const float d[3] = { rays.dx[i], rays.dy[i], rays.dz[i] };
-      float t0 = rays.tnear[i], t1 = hits.distance[i];
-      for (int k = 0; k < 3 && t0 <= t1; ++k)
-      {
-        if (std::fabs(d[k]) < 1e-12f)
-        {
-          if (o[k] < mover.lo[k] || o[k] > mover.hi[k])
-            t1 = -1;
-          continue;
-        }
-        const float inv = 1.0f / d[k];
-        float a = (mover.lo[k] - o[k]) * inv, b = (mover.hi[k] - o[k]) * inv;
-        if (a > b)
-          std::swap(a, b);
-        t0 = std::max(t0, a);
-        t1 = std::min(t1, b);
-      }
-      if (t0 <= t1)
-      {
-        valid[i] = -1;
-        any = true;
-      }
+      const float ox = cx - rays.ox[i], oy = cy - rays.oy[i], oz = cz - rays.oz[i];
+      const float d2 = rays.dx[i] * rays.dx[i] + rays.dy[i] * rays.dy[i] + rays.dz[i] * rays.dz[i];
+      const float along = ox * rays.dx[i] + oy * rays.dy[i] + oz * rays.dz[i];
+      const float perp2 = (ox * ox + oy * oy + oz * oz) * d2 - along * along;
+      const float reach = r * std::sqrt(d2);
+      const bool near = rays.valid[i] && perp2 <= r * r * d2 &&
+        along + reach >= rays.tnear[i] * d2 && along - reach <= hits.distance[i] * d2;
+      valid[i] = near ? -1 : 0;
+      any |= near;
     }
     if (!any)
       continue;
