@@ -101,15 +101,17 @@ RayCaster::RayCaster(const LabelledMesh& mesh)
   {
     MoverScene m;
     m.firstFace = v.firstFace;
+    const std::size_t begin = 3 * std::size_t(v.firstFace);
+    const std::size_t end = begin + 3 * std::size_t(v.faceCount);
     std::uint32_t vMin = ~0u, vMax = 0;
-    for (std::size_t i = 3 * std::size_t(v.firstFace); i < 3 * (std::size_t(v.firstFace) + v.faceCount); ++i)
+    for (std::size_t i = begin; i < end; ++i)
     {
       vMin = std::min(vMin, tri[i]);
       vMax = std::max(vMax, tri[i]);
     }
     const float* xyz = mesh.positions().data() + 3 * std::size_t(vMin);
     float lo[3] = { xyz[0], xyz[1], xyz[2] }, hi[3] = { xyz[0], xyz[1], xyz[2] };
-    for (std::size_t i = 3 * std::size_t(v.firstFace); i < 3 * (std::size_t(v.firstFace) + v.faceCount); ++i)
+    for (std::size_t i = begin; i < end; ++i)
       for (int k = 0; k < 3; ++k)
       {
         const float c = mesh.positions()[3 * std::size_t(tri[i]) + std::size_t(k)];
@@ -135,7 +137,8 @@ RayCaster::RayCaster(const LabelledMesh& mesh)
 
 RayCaster::~RayCaster() = default;
 
-RayHit RayCaster::cast(const float o[3], const float dir[3], float maxDistance, float minDistance) const
+RayHit RayCaster::cast(const float o[3], const float dir[3], float maxDistance,
+  float minDistance) const
 {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
@@ -162,7 +165,8 @@ RayHit RayCaster::cast(const float o[3], const float dir[3], float maxDistance, 
     out.hit = true;
     out.distance = rh.ray.tfar;
     out.face = rh.hit.primID + (s == 0 ? 0 : d_->movers[s - 1].firstFace);
-    const float len = std::sqrt(rh.hit.Ng_x * rh.hit.Ng_x + rh.hit.Ng_y * rh.hit.Ng_y + rh.hit.Ng_z * rh.hit.Ng_z);
+    const float len =
+      std::sqrt(rh.hit.Ng_x * rh.hit.Ng_x + rh.hit.Ng_y * rh.hit.Ng_y + rh.hit.Ng_z * rh.hit.Ng_z);
     out.normal[0] = out.normal[1] = out.normal[2] = 0;
     if (len > 0)
     {
