@@ -212,11 +212,32 @@ void RayCaster::cast16(const RayPacket16& rays, HitPacket16& hits, double time) 
     hits.nz[i] = rh.hit.Ng_z[i];
   }
 
+  if (d_->movers.empty())
+    return;
+  // A LiDAR firing is a fan from one origin: then a vehicle farther away than every static hit
+  // cannot be seen, whatever the directions.
+  bool oneOrigin = true;
+  float farthest = 0;
+  for (int i = 0; i < 16; ++i)
+  {
+    oneOrigin &= rays.ox[i] == rays.ox[0] && rays.oy[i] == rays.oy[0] && rays.oz[i] == rays.oz[0];
+    const float d2 = rays.dx[i] * rays.dx[i] + rays.dy[i] * rays.dy[i] + rays.dz[i] * rays.dz[i];
+    if (rays.valid[i])
+      farthest = std::max(farthest, hits.distance[i] * std::sqrt(d2));
+  }
   for (std::size_t m = 0; m < d_->movers.size(); ++m)
   {
     const MoverScene& mover = d_->movers[m];
     const auto shift = moving_[m].offset(time);
     const float sx = static_cast<float>(shift[0]), sy = static_cast<float>(shift[1]);
+    if (oneOrigin)
+    {
+      const float ex = mover.centre[0] + sx - rays.ox[0], ey = mover.centre[1] + sy - rays.oy[0],
+                  ez = mover.centre[2] - rays.oz[0];
+      const float reach = farthest + mover.radius;
+      if (ex * ex + ey * ey + ez * ez > reach * reach)
+        continue;
+    }
     // A bounding-sphere test first (no division, no branch): most firings see no vehicle at
     // all, and then the second Embree call is skipped.
     const float cx = mover.centre[0] + sx, cy = mover.centre[1] + sy, cz = mover.centre[2];
