@@ -5,6 +5,7 @@
 #include "core/util/Error.h"
 #include "core/util/Progress.h"
 
+#include <cctype>
 #include <charconv>
 #include <cstring>
 #include <fstream>
@@ -105,7 +106,25 @@ LabelledMesh readObjMesh(const std::filesystem::path& file, const MeshReadOption
     if (!lineEnd)
       lineEnd = end;
     const char* q = skipSpace(p, lineEnd);
-    if (q + 1 < lineEnd && q[0] == 'v' && (q[1] == ' ' || q[1] == '\t'))
+    if (q < lineEnd && q[0] == '#')
+    {
+      // "# key: value" lines with a plain key are the provenance the writer keeps
+      // (mesh.comments: seed, moving_vehicles ...); other comments are ignored.
+      const char* k = skipSpace(q + 1, lineEnd);
+      const char* colon = k;
+      while (colon < lineEnd && (std::islower(static_cast<unsigned char>(*colon)) ||
+                                  std::isdigit(static_cast<unsigned char>(*colon)) || *colon == '_'))
+        ++colon;
+      if (colon > k && colon + 1 < lineEnd && colon[0] == ':' && colon[1] == ' ')
+      {
+        const char* v = colon + 2;
+        const char* vEnd = lineEnd;
+        while (vEnd > v && (vEnd[-1] == '\r' || vEnd[-1] == ' '))
+          --vEnd;
+        mesh.comments.emplace_back(std::string(k, colon), std::string(v, vEnd));
+      }
+    }
+    else if (q + 1 < lineEnd && q[0] == 'v' && (q[1] == ' ' || q[1] == '\t'))
     {
       float xyz[3];
       q += 2;

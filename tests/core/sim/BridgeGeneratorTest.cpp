@@ -93,7 +93,9 @@ TEST(BridgeGenerator, SceneHasEveryClassAndThePapersTwoErrorSources)
       EXPECT_GT(area[c], 10.0) << "seed " << seed << " class " << c;
     EXPECT_GT(area[0], area[2]) << "background dominates";
     if (p.lampSpacing > 0)
+    {
       EXPECT_GT(lampFaces, 0u) << "seed " << seed;
+    }
     EXPECT_GT(barrierPastEnds, 0u) << "seed " << seed;
     const auto inspect = s.mesh.inspect();
     EXPECT_EQ(inspect.degenerateFaces, 0u) << "seed " << seed;

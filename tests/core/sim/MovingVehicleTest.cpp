@@ -3,6 +3,7 @@
 
 #include "SimTestScenes.h"
 
+#include "core/mesh/MeshIO.h"
 #include "core/sim/BridgeGenerator.h"
 #include "core/sim/MeshBuilder.h"
 #include "core/sim/MovingVehicle.h"
@@ -12,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 using namespace trestle;
 using namespace trestle::sim;
@@ -208,4 +210,23 @@ TEST(MovingVehicle, UavPointsOnAMovingVehicleAreBackgroundAndFollowIt)
   }
   EXPECT_GT(onMovers, 200u);
   EXPECT_EQ(notBackground, 0u);
+}
+
+TEST(MovingVehicle, ListSurvivesTheObjExportThatTrestleCliSceneWrites)
+{
+  // `trestle-cli scene --out scene.obj` then `simulate scene.obj` must still drive them.
+  const BridgeScene s = generateBridgeScene(3);
+  const auto vehicles = movingVehiclesOf(s.mesh);
+  ASSERT_FALSE(vehicles.empty());
+  const auto dir = std::filesystem::temp_directory_path() /
+    ("trestle-moving-obj-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  std::filesystem::create_directories(dir);
+  writeMesh(s.mesh, dir / "scene.obj");
+  const LabelledMesh back = readMesh(dir / "scene.obj");
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(back.faceCount(), s.mesh.faceCount());
+  EXPECT_EQ(encodeMovingVehicles(movingVehiclesOf(back)), encodeMovingVehicles(vehicles));
+  for (const MovingVehicle& v : movingVehiclesOf(back))
+    for (std::uint32_t f = v.firstFace; f < v.firstFace + v.faceCount; ++f)
+      ASSERT_EQ(back.faceClass()[f], kBackground);
 }
