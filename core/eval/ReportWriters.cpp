@@ -1,5 +1,6 @@
 #include "core/eval/ReportWriters.h"
 
+#include "core/util/AtomicFile.h"
 #include "core/util/Error.h"
 
 #include <algorithm>
@@ -30,30 +31,7 @@ void writeReport(const EvaluationReport& report, const std::filesystem::path& fi
   const std::string text = format == ReportFormat::Json ? reportToJson(report)
     : format == ReportFormat::Csv                       ? reportToCsv(report)
                                                         : reportToHtml(report);
-  std::filesystem::path tmp = file;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw FileError(file, "cannot be created");
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.flush();
-    if (!out)
-    {
-      out.close();
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw FileError(file, "could not be written completely (disk full?)");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec)
-  {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    throw FileError(file, "cannot be replaced: " + ec.message());
-  }
+  writeFileAtomically(file, text);
 }
 
 } // namespace trestle

@@ -2,6 +2,7 @@
 
 #include "core/cloud/ClassSchema.h"
 #include "core/mesh/MeshIO.h"
+#include "core/util/AtomicFile.h"
 #include "core/util/Error.h"
 #include "core/util/Progress.h"
 
@@ -246,28 +247,6 @@ void appendFloat(std::string& out, float v)
   out.append(buf, r.ptr);
 }
 
-void writeTextAtomically(const std::filesystem::path& file, const std::string& text)
-{
-  auto tmp = file;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw FileError(file, "cannot be opened for writing");
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.flush();
-    if (!out)
-    {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw FileError(file, "could not be written completely (disk full?)");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec)
-    throw FileError(file, "could not be renamed into place: " + ec.message());
-}
 } // namespace
 
 void writeObjMesh(const LabelledMesh& mesh, const std::filesystem::path& file)
@@ -333,9 +312,9 @@ void writeObjMesh(const LabelledMesh& mesh, const std::filesystem::path& file)
       << ' ' << r << "\n";
     materials += s.str();
   }
-  writeTextAtomically(file, out);
-  writeTextAtomically(mtl, materials);
-  writeTextAtomically(classMappingPathFor(file), mapping.toText());
+  writeFileAtomically(file, out);
+  writeFileAtomically(mtl, materials);
+  writeFileAtomically(classMappingPathFor(file), mapping.toText());
 }
 
 } // namespace trestle

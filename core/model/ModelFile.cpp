@@ -5,6 +5,7 @@
 #include "core/model/SuperpointTransformer.h"
 
 #include "core/model/detail/ModelImpl.h"
+#include "core/util/AtomicFile.h"
 #include "core/util/Error.h"
 
 #include <nlohmann/json.hpp>
@@ -155,26 +156,7 @@ void SuperpointTransformer::save(const std::filesystem::path& file) const
   bytes += headerText;
   bytes += payload;
 
-  std::filesystem::path tmp = file;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw FileError(file, "cannot be created");
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out)
-    {
-      out.close();
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw FileError(file, "could not be written completely (disk full?)");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec)
-    throw FileError(file, "cannot be replaced: " + ec.message());
+  writeFileAtomically(file, bytes);
 }
 
 SuperpointTransformer SuperpointTransformer::load(const std::filesystem::path& file,

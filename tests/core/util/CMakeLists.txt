@@ -1,4 +1,4 @@
 trestle_add_gtest(util_tests
-  SOURCES HashTest.cpp ProgressTest.cpp
+  SOURCES HashTest.cpp ProgressTest.cpp AtomicFileTest.cpp
   LIBS trestle::core_util
   LABELS core)
