@@ -184,6 +184,16 @@ std::uint64_t readListCount(BinaryCursor& cursor, ScalarType type)
   });
 }
 
+/// Skips one list property's values (faces' vertex_indices and the like).
+template <bool Swap>
+void skipList(BinaryCursor& cursor, const PlyProperty& p)
+{
+  const std::uint64_t count = readListCount<Swap>(cursor, p.countType);
+  if (count > std::numeric_limits<std::uint64_t>::max() / scalarSize(p.type))
+    cursor.truncated();
+  cursor.skip(count * scalarSize(p.type));
+}
+
 /// Walks `count` records of an element that has list properties.
 template <bool Swap>
 void skipRecordsWithLists(BinaryCursor& cursor, const PlyElement& element, std::uint64_t count)
@@ -196,11 +206,7 @@ void skipRecordsWithLists(BinaryCursor& cursor, const PlyElement& element, std::
         cursor.skip(scalarSize(p.type));
         continue;
       }
-      const std::uint64_t n = readListCount<Swap>(cursor, p.countType);
-      const std::uint64_t item = scalarSize(p.type);
-      if (n > std::numeric_limits<std::uint64_t>::max() / item)
-        cursor.truncated();
-      cursor.skip(n * item);
+      skipList<Swap>(cursor, p);
     }
 }
 
@@ -338,10 +344,7 @@ std::uint64_t readBinaryVertices(ByteSource& source, std::uint64_t offset, const
         const PlyProperty& p = props[i];
         if (p.isList)
         {
-          const std::uint64_t count = readListCount<Swap>(cursor, p.countType);
-          if (count > std::numeric_limits<std::uint64_t>::max() / scalarSize(p.type))
-            cursor.truncated();
-          cursor.skip(count * scalarSize(p.type));
+          skipList<Swap>(cursor, p);
           continue;
         }
         const char* at = cursor.take(scalarSize(p.type));
@@ -448,10 +451,7 @@ std::array<double, 3> firstBinaryVertex(ByteSource& source, std::uint64_t offset
       const PlyProperty& p = vertex.properties[i];
       if (p.isList)
       {
-        const std::uint64_t count = readListCount<Swap>(cursor, p.countType);
-        if (count > std::numeric_limits<std::uint64_t>::max() / scalarSize(p.type))
-          cursor.truncated();
-        cursor.skip(count * scalarSize(p.type));
+        skipList<Swap>(cursor, p);
         continue;
       }
       const char* at = cursor.take(scalarSize(p.type));

@@ -3,7 +3,7 @@
 #include "core/cloud/PointCloud.h"
 #include "core/geometry/VoxelFeatures.h"
 #include "core/geometry/VoxelGrid.h"
-#include "core/partition/Checksum.h"
+#include "core/util/Hash.h"
 #include "core/partition/CutPursuit.h"
 #include "core/util/Error.h"
 #include "core/util/Parallel.h"
@@ -218,12 +218,12 @@ void validatePartitionParameters(const PartitionParameters& p)
 
 std::string cloudPositionChecksum(const PointCloud& cloud)
 {
-  Checksum sum;
-  sum.add(cloud.origin().data(), sizeof(double) * 3);
+  StreamHasher sum;
+  sum.update(cloud.origin().data(), sizeof(double) * 3);
   if (cloud.size())
-    sum.add(cloud.xyz(), cloud.size() * 3 * sizeof(float));
+    sum.update(cloud.xyz(), cloud.size() * 3 * sizeof(float));
   char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(sum.value()));
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(sum.digest()));
   return text;
 }
 

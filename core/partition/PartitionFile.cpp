@@ -1,6 +1,6 @@
 #include "core/partition/PartitionFile.h"
 
-#include "core/partition/Checksum.h"
+#include "core/util/Hash.h"
 #include "core/util/Error.h"
 #include "core/util/Progress.h"
 
@@ -34,9 +34,9 @@ static_assert(sizeof(Header) == kHeaderSize, "header layout");
 
 std::uint64_t headerChecksum(const Header& h)
 {
-  Checksum c;
-  c.add(&h, 32);
-  return c.value();
+  StreamHasher c;
+  c.update(&h, 32);
+  return c.digest();
 }
 
 class PayloadWriter
@@ -58,7 +58,7 @@ public:
       const std::size_t len = std::min(kSlice, n - done);
       out_.write(p + done, std::streamsize(len));
     }
-    sum_.add(data, n);
+    sum_.update(data, n);
     size_ += n;
   }
   template <class T>
@@ -80,12 +80,12 @@ public:
     bytes(s.data(), s.size());
   }
   std::uint64_t size() const { return size_; }
-  std::uint64_t checksum() const { return sum_.value(); }
+  std::uint64_t checksum() const { return sum_.digest(); }
 
 private:
   std::ofstream& out_;
   Progress* progress_;
-  Checksum sum_;
+  StreamHasher sum_;
   std::uint64_t size_ = 0;
 };
 
@@ -106,7 +106,7 @@ public:
     in_.read(static_cast<char*>(data), std::streamsize(n));
     if (!in_)
       throw FileError(file_, "is truncated");
-    sum_.add(data, n);
+    sum_.update(data, n);
     remaining_ -= n;
     throwIfCancelled(progress_);
   }
@@ -137,14 +137,14 @@ public:
     return s;
   }
   std::uint64_t remaining() const { return remaining_; }
-  std::uint64_t checksum() const { return sum_.value(); }
+  std::uint64_t checksum() const { return sum_.digest(); }
 
 private:
   std::ifstream& in_;
   const std::filesystem::path& file_;
   std::uint64_t remaining_;
   Progress* progress_;
-  Checksum sum_;
+  StreamHasher sum_;
 };
 
 template <class T>
