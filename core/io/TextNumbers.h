@@ -73,9 +73,11 @@ bool parseNumber(const char*& p, const char* end, T& out) noexcept
     }
     double d = 0;
     auto r = std::from_chars(s, end, d);
-    if (r.ec != std::errc() || d != std::floor(d) ||
-      d < static_cast<double>(std::numeric_limits<T>::lowest()) ||
-      d > static_cast<double>(std::numeric_limits<T>::max()))
+    // Bounds as exact powers of two: double(max) of a 64-bit type rounds up to 2^64 (or 2^63),
+    // which would let an out-of-range value through to an undefined conversion.
+    const double limit = std::ldexp(1.0, std::numeric_limits<T>::digits);
+    const double lowest = std::is_signed_v<T> ? -limit : 0.0;
+    if (r.ec != std::errc() || d != std::floor(d) || d < lowest || d >= limit)
       return false;
     out = static_cast<T>(d);
     p = r.ptr;
