@@ -28,12 +28,20 @@ public:
     app.add_option("--voxel", voxel_, "Voxel size, metres")->check(CLI::PositiveNumber);
     app.add_option("--knn", params_.knn, "Neighbours for the PCA")->check(CLI::Range(1, 1000));
     app.add_option("--ground-radius", params_.ground.openingRadius,
-      "Objects narrower than twice this (metres) are not ground");
+      "Terrain ground: objects narrower than twice this (metres) are not ground");
+    app.add_option("--ground", ground_,
+         "Ground under the elevation: terrain (follows rolling ground) or ransac (one RANSAC "
+         "plane through the lowest points of an XY grid, as SPT)")
+      ->check(CLI::IsMember({ "terrain", "ransac" }))
+      ->capture_default_str();
+    app.add_option("--ground-threshold", params_.ground.ransacThreshold,
+      "RANSAC ground: inlier distance, metres")->check(CLI::PositiveNumber);
     app.add_flag("--quiet,-q", quiet_, "No progress output");
   }
 
   int run() override
   {
+    params_.ground.method = *parseGroundMethod(ground_);
     TerminalProgress progress(quiet_);
     ProgressSpan readPart(&progress, 0.0, 0.3), voxelPart(&progress, 0.3, 0.4),
       featurePart(&progress, 0.4, 0.8), writePart(&progress, 0.8, 1.0);
@@ -71,8 +79,23 @@ public:
 
 private:
   std::string in_, out_;
-  double voxel_ = 0.05;
-  VoxelFeatureParameters params_;
+  double voxel_ = PartitionParameters{}.voxelSize;
+  /// The partition's defaults, so that these features are the ones the partition computes.
+  VoxelFeatureParameters params_ = featureDefaults();
+  std::string ground_ = groundMethodName(PartitionParameters{}.groundMethod);
+
+  static VoxelFeatureParameters featureDefaults()
+  {
+    const PartitionParameters p;
+    VoxelFeatureParameters f;
+    f.knn = p.knn;
+    f.adjacencyK = p.adjacencyK;
+    f.ground.cellSize = p.groundCellSize;
+    f.ground.openingRadius = p.groundOpeningRadius;
+    f.ground.method = p.groundMethod;
+    f.ground.ransacThreshold = p.groundRansacThreshold;
+    return f;
+  }
   bool quiet_ = false;
 };
 

@@ -33,6 +33,12 @@ int printPartitionInfo(const std::string& file, bool quiet)
   std::printf("cloud digest %s\n", p.cloudChecksum.c_str());
   std::printf("voxels:      %u (%.3g m), knn %d, adjacency k %d\n", p.voxels.count,
     p.voxels.voxelSize, p.parameters.knn, p.parameters.adjacencyK);
+  if (p.parameters.groundMethod == GroundMethod::Ransac)
+    std::printf("ground:      ransac plane (threshold %.3g m, cells %.3g m)\n",
+      p.parameters.groundRansacThreshold, p.parameters.groundCellSize);
+  else
+    std::printf("ground:      terrain (cells %.3g m, opening radius %.3g m)\n",
+      p.parameters.groundCellSize, p.parameters.groundOpeningRadius);
   const bool labels = !p.voxels.labelHistogram.empty();
   std::printf("%-6s %10s %9s %9s %9s %9s %8s %8s %12s %5s\n", "level", "count", "min pts",
     "median", "mean", "max pts", "purity", "oracle", "energy", "iter");
@@ -77,6 +83,13 @@ public:
     app.add_option("--min-size", params_.minSizes, "Minimum superpoint size per level, voxels")
       ->delimiter(',');
     app.add_option("--elevation-scale", params_.elevationScale, "Weight of the elevation (per metre)");
+    app.add_option("--ground", ground_,
+         "Ground under the elevation feature: terrain (follows rolling ground) or ransac (one "
+         "RANSAC plane through the lowest points of an XY grid, as SPT)")
+      ->check(CLI::IsMember({ "terrain", "ransac" }))
+      ->capture_default_str();
+    app.add_option("--ground-threshold", params_.groundRansacThreshold,
+      "RANSAC ground: inlier distance, metres")->check(CLI::PositiveNumber);
     app.add_option("--max-iterations", params_.maxIterations, "Cut-pursuit iterations per level")
       ->check(CLI::Range(1, 1000));
     app.add_option("--threads", params_.threads, "Threads (0 = all cores)")->check(CLI::Range(0, 1024));
@@ -85,6 +98,7 @@ public:
 
   int run() override
   {
+    params_.groundMethod = *parseGroundMethod(ground_);
     validatePartitionParameters(params_);
     TerminalProgress progress(quiet_);
     ProgressSpan readPart(&progress, 0.0, 0.15), computePart(&progress, 0.15, 0.9),
@@ -130,6 +144,7 @@ public:
 private:
   std::string in_, out_, cloudOut_;
   PartitionParameters params_;
+  std::string ground_ = groundMethodName(PartitionParameters{}.groundMethod);
   bool quiet_ = false;
 };
 

@@ -1,4 +1,4 @@
 trestle_core_module(geometry
-  SOURCES VoxelGrid.cpp VoxelFeatures.cpp GroundModel.cpp AdjacencyGraph.h
+  SOURCES VoxelGrid.cpp VoxelFeatures.cpp GroundModel.cpp RansacGroundPlane.cpp AdjacencyGraph.h
   DEPENDS cloud util
-  LIBS Eigen3::Eigen nanoflann::nanoflann)
+  LIBS Eigen3::Eigen nanoflann::nanoflann ${PCL_LIBRARIES})

@@ -67,14 +67,32 @@ GroundModel::GroundModel(const float* xyz, std::size_t count, const GroundParame
   nx_ = std::min(kMaxCells, int((double(maxX) - minX) / cell_) + 1);
   ny_ = std::min(kMaxCells, int((double(maxY) - minY) / cell_) + 1);
   height_.assign(std::size_t(nx_) * ny_, kEmpty);
+  method_ = p.method;
+  std::vector<std::size_t> lowestPoint(method_ == GroundMethod::Ransac ? height_.size() : 0);
   for (std::size_t i = 0; i < count; ++i)
   {
     const int ix = std::clamp(int((xyz[3 * i] - x0_) / cell_), 0, nx_ - 1);
     const int iy = std::clamp(int((xyz[3 * i + 1] - y0_) / cell_), 0, ny_ - 1);
-    float& h = height_[std::size_t(iy) * nx_ + ix];
+    const std::size_t c = std::size_t(iy) * nx_ + ix;
+    float& h = height_[c];
     const float z = xyz[3 * i + 2];
     if (std::isnan(h) || z < h)
+    {
       h = z;
+      if (!lowestPoint.empty())
+        lowestPoint[c] = i;
+    }
+  }
+
+  if (method_ == GroundMethod::Ransac)
+  {
+    std::vector<float> candidates;
+    for (std::size_t c = 0; c < height_.size(); ++c)
+      if (!std::isnan(height_[c]))
+        candidates.insert(candidates.end(), xyz + 3 * lowestPoint[c], xyz + 3 * lowestPoint[c] + 3);
+    plane_ = fitRansacGroundPlane(candidates.data(), candidates.size() / 3, p.ransacThreshold);
+    height_.assign(1, 0.f);
+    return;
   }
 
   // Opening: what survives is ground that is at least a window wide.
@@ -130,6 +148,8 @@ float GroundModel::cellValue(int ix, int iy) const noexcept
 
 float GroundModel::heightAt(float x, float y) const noexcept
 {
+  if (method_ == GroundMethod::Ransac)
+    return plane_.heightAt(x, y);
   // Cell values stand at cell centres.
   const double fx = (x - x0_) / cell_ - 0.5, fy = (y - y0_) / cell_ - 0.5;
   const int ix = int(std::floor(fx)), iy = int(std::floor(fy));

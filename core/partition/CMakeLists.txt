@@ -1,5 +1,5 @@
 trestle_core_module(partition
   SOURCES BinaryGraphCut.cpp CutPursuit.cpp HierarchicalPartition.cpp PartitionFile.cpp
-    PartitionQuality.cpp
+    PartitionQuality.cpp PartitionParametersJson.cpp
   DEPENDS geometry cloud util
-  LIBS Boost::graph)
+  LIBS Boost::graph nlohmann_json::nlohmann_json)

@@ -214,6 +214,10 @@ void validatePartitionParameters(const PartitionParameters& p)
     throw Error("threads must be >= 0 (0 = all cores)");
   if (!(p.elevationScale >= 0) || !(p.groundCellSize > 0) || !(p.groundOpeningRadius >= 0))
     throw Error("elevation scale, ground cell size and opening radius must be positive");
+  if (p.groundMethod != GroundMethod::Terrain && p.groundMethod != GroundMethod::Ransac)
+    throw Error("unknown ground method (terrain or ransac)");
+  if (!(p.groundRansacThreshold > 0) || !std::isfinite(p.groundRansacThreshold))
+    throw Error("the RANSAC ground threshold must be a positive number of metres");
 }
 
 std::string cloudPositionChecksum(const PointCloud& cloud)
@@ -262,6 +266,8 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
     fp.adjacencyK = parameters.adjacencyK;
     fp.ground.cellSize = parameters.groundCellSize;
     fp.ground.openingRadius = parameters.groundOpeningRadius;
+    fp.ground.method = parameters.groundMethod;
+    fp.ground.ransacThreshold = parameters.groundRansacThreshold;
     ProgressSpan s = span(0.1, 0.4);
     computeVoxelFeatures(partition.voxels, fp, &graph, &s);
   }

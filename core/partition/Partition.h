@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -96,6 +97,31 @@ struct PartitionLevel
   std::vector<std::uint32_t> voxelCount;
 };
 
+/// How the elevation feature's ground is modelled (core/geometry/GroundModel.h).
+enum class GroundMethod : std::int32_t
+{
+  /// A height field through the lowest points of an XY grid, opened morphologically: follows
+  /// rolling terrain.
+  Terrain = 0,
+  /// One plane fitted with RANSAC (PCL sample consensus) to the lowest point of every XY cell,
+  /// as the paper and the reference SPT do.
+  Ransac = 1
+};
+
+inline const char* groundMethodName(GroundMethod method)
+{
+  return method == GroundMethod::Ransac ? "ransac" : "terrain";
+}
+
+inline std::optional<GroundMethod> parseGroundMethod(const std::string& name)
+{
+  if (name == "terrain")
+    return GroundMethod::Terrain;
+  if (name == "ransac")
+    return GroundMethod::Ransac;
+  return std::nullopt;
+}
+
 struct PartitionParameters
 {
   double voxelSize = 0.05;
@@ -112,6 +138,9 @@ struct PartitionParameters
   double elevationScale = 0.1;
   double groundCellSize = 1.0; ///< metres, XY cell of the ground model's lowest-point grid
   double groundOpeningRadius = 12.0; ///< metres, objects narrower than twice this are not ground
+  GroundMethod groundMethod = GroundMethod::Terrain;
+  /// metres; RANSAC ground: a cell's lowest point within this of the plane is an inlier
+  double groundRansacThreshold = 0.5;
 };
 
 /// The whole hierarchy of one cloud.

@@ -154,7 +154,7 @@ void writeDoubles(PayloadWriter& w, const std::vector<T>& v)
   w.array(d);
 }
 
-void writePayload(PayloadWriter& w, const Partition& p)
+void writePayload(PayloadWriter& w, const Partition& p, std::uint32_t version)
 {
   const PartitionParameters& q = p.parameters;
   w.value(q.voxelSize);
@@ -168,6 +168,11 @@ void writePayload(PayloadWriter& w, const Partition& p)
   w.value(q.elevationScale);
   w.value(q.groundCellSize);
   w.value(q.groundOpeningRadius);
+  if (version >= 2)
+  {
+    w.value(std::int32_t(q.groundMethod));
+    w.value(q.groundRansacThreshold);
+  }
   w.value(p.cloudPointCount);
   w.text(p.cloudChecksum);
   const VoxelSet& v = p.voxels;
@@ -199,7 +204,8 @@ void writePayload(PayloadWriter& w, const Partition& p)
   }
 }
 
-void readPayload(PayloadReader& r, Partition& p, const std::filesystem::path& file)
+void readPayload(PayloadReader& r, Partition& p, const std::filesystem::path& file,
+  std::uint32_t version)
 {
   PartitionParameters& q = p.parameters;
   q.voxelSize = r.value<double>();
@@ -215,6 +221,15 @@ void readPayload(PayloadReader& r, Partition& p, const std::filesystem::path& fi
   q.elevationScale = r.value<double>();
   q.groundCellSize = r.value<double>();
   q.groundOpeningRadius = r.value<double>();
+  q.groundMethod = GroundMethod::Terrain;
+  if (version >= 2)
+  {
+    const auto method = r.value<std::int32_t>();
+    if (method != std::int32_t(GroundMethod::Terrain) && method != std::int32_t(GroundMethod::Ransac))
+      throw FileError(file, "is corrupted: unknown ground method " + std::to_string(method));
+    q.groundMethod = GroundMethod(method);
+    q.groundRansacThreshold = r.value<double>();
+  }
   p.cloudPointCount = r.value<std::uint64_t>();
   p.cloudChecksum = r.text();
   VoxelSet& v = p.voxels;
@@ -283,8 +298,14 @@ void checkConsistent(const Partition& p, const std::filesystem::path& file)
 
 } // namespace
 
-void writePartition(const Partition& partition, const std::filesystem::path& file, Progress* progress)
+void writePartition(const Partition& partition, const std::filesystem::path& file, Progress* progress,
+  std::uint32_t formatVersion)
 {
+  if (formatVersion < 1 || formatVersion > kPartitionFileVersion)
+    throw Error("partition format version " + std::to_string(formatVersion) +
+      " cannot be written (1 to " + std::to_string(kPartitionFileVersion) + ")");
+  if (formatVersion < 2 && partition.parameters.groundMethod != GroundMethod::Terrain)
+    throw Error("partition format version 1 cannot record a RANSAC ground");
   std::filesystem::path temp = file;
   temp += ".tmp-" + std::to_string(::getpid());
   try
@@ -296,9 +317,9 @@ void writePartition(const Partition& partition, const std::filesystem::path& fil
       Header h{};
       out.write(reinterpret_cast<const char*>(&h), sizeof h);
       PayloadWriter w(out, progress);
-      writePayload(w, partition);
+      writePayload(w, partition, formatVersion);
       std::memcpy(h.magic, kMagic, 8);
-      h.version = kPartitionFileVersion;
+      h.version = formatVersion;
       h.headerSize = kHeaderSize;
       h.payloadSize = w.size();
       h.payloadChecksum = w.checksum();
@@ -364,7 +385,7 @@ Partition readPartition(const std::filesystem::path& file, Progress* progress)
     throw FileError(file, "has unexpected bytes after the partition");
   Partition p;
   PayloadReader r(in, file, h.payloadSize, progress);
-  readPayload(r, p, file);
+  readPayload(r, p, file, h.version);
   if (r.remaining() != 0)
     throw FileError(file, "is corrupted: the payload is longer than its contents");
   if (r.checksum() != h.payloadChecksum)

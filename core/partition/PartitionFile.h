@@ -13,11 +13,15 @@ namespace trestle
 
 class Progress;
 
-inline constexpr std::uint32_t kPartitionFileVersion = 1;
+/// 2: adds the ground method and RANSAC threshold after the ground opening radius (version 1
+/// files are still read; their ground was always the terrain model).
+inline constexpr std::uint32_t kPartitionFileVersion = 2;
 
-/// Writes atomically; throws FileError (or Cancelled, leaving no file behind).
+/// Writes atomically; throws FileError (or Cancelled, leaving no file behind). `formatVersion`
+/// 1 writes the previous format for older readers; it cannot record a RANSAC ground, so such a
+/// partition is refused with Error (nothing written).
 void writePartition(const Partition& partition, const std::filesystem::path& file,
-  Progress* progress = nullptr);
+  Progress* progress = nullptr, std::uint32_t formatVersion = kPartitionFileVersion);
 
 /// Reads and verifies a partition file. Throws FileError for a file that is not a partition,
 /// truncated, corrupted (checksum or inconsistent indices) or from a newer format version.

@@ -42,10 +42,13 @@ public:
     app.add_option("--min-size", params_.minSizes, "Minimum superpoint size per level, voxels")->delimiter(',');
     app.add_option("--elevation-scale", params_.elevationScale, "Elevation scale in the signal");
     app.add_option("--density", density_, "Points per square metre of the generated bridges");
+    app.add_option("--ground", ground_, "Ground method: terrain or ransac")
+      ->check(CLI::IsMember({ "terrain", "ransac" }));
   }
 
   int run(const BenchContext& context) override
   {
+    params_.groundMethod = *parseGroundMethod(ground_);
     if (!input_.empty())
     {
       PointCloud cloud = readCloud(input_);
@@ -124,6 +127,7 @@ private:
   int threads_ = 0;
   double density_ = 800;
   PartitionParameters params_;
+  std::string ground_ = groundMethodName(PartitionParameters{}.groundMethod);
   int failures_ = 0;
 };
 

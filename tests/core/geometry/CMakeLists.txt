@@ -1,4 +1,4 @@
 trestle_add_gtest(geometry_tests
-  SOURCES VoxelGridTest.cpp VoxelFeaturesTest.cpp
+  SOURCES VoxelGridTest.cpp VoxelFeaturesTest.cpp RansacGroundTest.cpp
   LIBS trestle::core_geometry
   LABELS core)

@@ -80,6 +80,36 @@ TEST_F(PartitionFileTest, RoundTripKeepsEverything)
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
 
+TEST_F(PartitionFileTest, RecordsTheGroundMethodAndReadsVersionOneAsTerrain)
+{
+  Partition ransac = partition_;
+  ransac.parameters.groundMethod = GroundMethod::Ransac;
+  ransac.parameters.groundRansacThreshold = 0.25;
+  const fs::path file = dir_ / "r.tpart";
+  writePartition(ransac, file);
+  const Partition back = readPartition(file);
+  EXPECT_EQ(back.parameters.groundMethod, GroundMethod::Ransac);
+  EXPECT_EQ(back.parameters.groundRansacThreshold, 0.25);
+
+  // A version-1 file (written before the ground method existed) reads as terrain ground.
+  ASSERT_EQ(partition_.parameters.groundMethod, GroundMethod::Terrain);
+  Partition terrain = partition_;
+  terrain.parameters.groundRansacThreshold = 0.25; // not in version 1: back to the default
+  const fs::path old = dir_ / "v1.tpart";
+  writePartition(terrain, old, nullptr, 1);
+  EXPECT_LT(fs::file_size(old), fs::file_size(file));
+  const Partition v1 = readPartition(old);
+  EXPECT_EQ(v1.parameters.groundMethod, GroundMethod::Terrain);
+  EXPECT_EQ(v1.parameters.groundRansacThreshold, PartitionParameters{}.groundRansacThreshold);
+  EXPECT_EQ(v1.levels.back().parent, partition_.levels.back().parent);
+  EXPECT_EQ(v1.voxels.features, partition_.voxels.features);
+
+  // Version 1 cannot say "RANSAC": refused, nothing written.
+  EXPECT_THROW(writePartition(ransac, dir_ / "bad.tpart", nullptr, 1), Error);
+  EXPECT_FALSE(fs::exists(dir_ / "bad.tpart"));
+  EXPECT_THROW(writePartition(ransac, dir_ / "bad.tpart", nullptr, kPartitionFileVersion + 1), Error);
+}
+
 TEST_F(PartitionFileTest, RefusesTruncatedCorruptedNewerAndForeignFiles)
 {
   const fs::path file = dir_ / "a.tpart";

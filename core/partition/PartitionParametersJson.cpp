@@ -1,0 +1,56 @@
+#include "core/partition/PartitionParametersJson.h"
+
+#include "core/util/Error.h"
+
+#include <nlohmann/json.hpp>
+
+namespace trestle
+{
+
+std::string writePartitionParametersJson(const PartitionParameters& p)
+{
+  const nlohmann::json j{ { "voxel_size", p.voxelSize }, { "knn", p.knn },
+    { "adjacency_k", p.adjacencyK }, { "lambdas", p.lambdas },
+    { "spatial_weights", p.spatialWeights }, { "min_sizes", p.minSizes },
+    { "max_iterations", p.maxIterations }, { "threads", p.threads },
+    { "elevation_scale", p.elevationScale }, { "ground_cell_size", p.groundCellSize },
+    { "ground_opening_radius", p.groundOpeningRadius },
+    { "ground_method", groundMethodName(p.groundMethod) },
+    { "ground_ransac_threshold", p.groundRansacThreshold } };
+  return j.dump();
+}
+
+PartitionParameters readPartitionParametersJson(const std::string& text)
+{
+  PartitionParameters p;
+  try
+  {
+    const nlohmann::json j = nlohmann::json::parse(text.empty() ? std::string("{}") : text);
+    if (!j.is_object())
+      throw Error("partition parameters must be a JSON object");
+    p.voxelSize = j.value("voxel_size", p.voxelSize);
+    p.knn = j.value("knn", p.knn);
+    p.adjacencyK = j.value("adjacency_k", p.adjacencyK);
+    p.lambdas = j.value("lambdas", p.lambdas);
+    p.spatialWeights = j.value("spatial_weights", p.spatialWeights);
+    p.minSizes = j.value("min_sizes", p.minSizes);
+    p.maxIterations = j.value("max_iterations", p.maxIterations);
+    p.threads = j.value("threads", p.threads);
+    p.elevationScale = j.value("elevation_scale", p.elevationScale);
+    p.groundCellSize = j.value("ground_cell_size", p.groundCellSize);
+    p.groundOpeningRadius = j.value("ground_opening_radius", p.groundOpeningRadius);
+    const std::string method = j.value("ground_method", std::string("terrain"));
+    const auto parsed = parseGroundMethod(method);
+    if (!parsed)
+      throw Error("unknown ground method '" + method + "' in the partition parameters");
+    p.groundMethod = *parsed;
+    p.groundRansacThreshold = j.value("ground_ransac_threshold", p.groundRansacThreshold);
+  }
+  catch (const nlohmann::json::exception& e)
+  {
+    throw Error(std::string("partition parameters are unreadable: ") + e.what());
+  }
+  return p;
+}
+
+} // namespace trestle

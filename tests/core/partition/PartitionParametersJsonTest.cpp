@@ -1,0 +1,53 @@
+#include "core/partition/PartitionParametersJson.h"
+#include "core/util/Error.h"
+
+#include <gtest/gtest.h>
+
+using namespace trestle;
+
+TEST(PartitionParametersJson, EveryFieldSurvivesARoundTrip)
+{
+  PartitionParameters p;
+  p.voxelSize = 0.07;
+  p.knn = 17;
+  p.adjacencyK = 6;
+  p.lambdas = { 0.2, 0.5 };
+  p.spatialWeights = { 0.1, 0.02 };
+  p.minSizes = { 5, 50 };
+  p.maxIterations = 9;
+  p.threads = 2;
+  p.elevationScale = 0.3;
+  p.groundCellSize = 2.5;
+  p.groundOpeningRadius = 7;
+  p.groundMethod = GroundMethod::Ransac;
+  p.groundRansacThreshold = 0.2;
+  const PartitionParameters q = readPartitionParametersJson(writePartitionParametersJson(p));
+  EXPECT_EQ(q.voxelSize, p.voxelSize);
+  EXPECT_EQ(q.knn, p.knn);
+  EXPECT_EQ(q.adjacencyK, p.adjacencyK);
+  EXPECT_EQ(q.lambdas, p.lambdas);
+  EXPECT_EQ(q.spatialWeights, p.spatialWeights);
+  EXPECT_EQ(q.minSizes, p.minSizes);
+  EXPECT_EQ(q.maxIterations, p.maxIterations);
+  EXPECT_EQ(q.threads, p.threads);
+  EXPECT_EQ(q.elevationScale, p.elevationScale);
+  EXPECT_EQ(q.groundCellSize, p.groundCellSize);
+  EXPECT_EQ(q.groundOpeningRadius, p.groundOpeningRadius);
+  EXPECT_EQ(q.groundMethod, GroundMethod::Ransac);
+  EXPECT_EQ(q.groundRansacThreshold, p.groundRansacThreshold);
+  EXPECT_NE(writePartitionParametersJson(p).find("\"ground_method\":\"ransac\""), std::string::npos);
+}
+
+TEST(PartitionParametersJson, TextsFromBeforeTheGroundMethodReadAsTerrain)
+{
+  const PartitionParameters q =
+    readPartitionParametersJson(R"({"voxel_size":0.1,"ground_opening_radius":9})");
+  EXPECT_EQ(q.voxelSize, 0.1);
+  EXPECT_EQ(q.groundOpeningRadius, 9);
+  EXPECT_EQ(q.groundMethod, GroundMethod::Terrain);
+  EXPECT_EQ(readPartitionParametersJson("").knn, PartitionParameters{}.knn);
+  EXPECT_THROW(readPartitionParametersJson(R"({"ground_method":"plane"})"), Error);
+  EXPECT_THROW(readPartitionParametersJson(R"({"knn":"many"})"), Error);
+  EXPECT_THROW(readPartitionParametersJson("[1,2]"), Error);
+  EXPECT_THROW(readPartitionParametersJson("{"), Error);
+}
