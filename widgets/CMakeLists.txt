@@ -1,6 +1,8 @@
 # trestle::widgets — Qt5 + VTK: views, tools, panels, job runner.
 set(CMAKE_AUTOMOC ON)
 add_library(trestle_widgets STATIC
+  BrushOverlay.cpp
+  BrushTool.cpp
   BudgetSample.cpp
   CloudLoader.cpp
   CloudView.cpp

@@ -2,6 +2,8 @@
 
 #include "core/cloud/ClassSchema.h"
 #include "core/cloud/PointCloud.h"
+#include "core/labels/SuperpointIndex.h"
+#include "core/partition/Partition.h"
 #include "widgets/BudgetSample.h"
 #include "widgets/PointCloudMapper.h"
 #include "widgets/PointColorizer.h"
@@ -18,13 +20,16 @@
 #include <vtkEDLShading.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLRenderer.h>
 #include <vtkRenderStepsPass.h>
 #include <vtkRenderWindowInteractor.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace trestle::widgets
 {
@@ -61,6 +66,61 @@ struct CloudView::Internals
   std::bitset<256> hidden;
   std::size_t budget = kDefaultPointBudget;
   bool eyeDome = true;
+  const Partition* partition = nullptr;
+  const SuperpointIndex* index = nullptr;
+  int superpointLevel = 1;
+
+  /// Class modes are drawn from the label buffer by the shader; the others from RGBA.
+  static PointCloudMapper::ColorSource sourceFor(ColorMode mode)
+  {
+    switch (mode)
+    {
+      case ColorMode::Class:
+        return PointCloudMapper::ColorSource::Label;
+      case ColorMode::Prediction:
+        return PointCloudMapper::ColorSource::Prediction;
+      case ColorMode::Error:
+        return PointCloudMapper::ColorSource::Error;
+      default:
+        return PointCloudMapper::ColorSource::Rgba;
+    }
+  }
+
+  void uploadPalette()
+  {
+    std::uint8_t rgba[4 * 256];
+    for (int id = 0; id < 256; ++id)
+    {
+      const auto color = colorizer ? colorizer->classColor(static_cast<std::uint8_t>(id))
+                                   : std::array<std::uint8_t, 3>{ 150, 150, 150 };
+      std::copy(color.begin(), color.end(), rgba + 4 * id);
+      rgba[4 * id + 3] = hidden[static_cast<std::size_t>(id)] ? 0 : 255;
+    }
+    mapper->SetPalette(rgba);
+  }
+
+  /// The cloud's labels (255 without a class column) into the mapper's label buffer.
+  void copyAllLabels()
+  {
+    std::uint8_t* shown = mapper->GetLabels();
+    if (cloud && cloud->hasLabels())
+      std::copy(cloud->labels(), cloud->labels() + cloud->size(), shown);
+    else if (cloud)
+      std::fill(shown, shown + cloud->size(), kUnlabelled);
+    mapper->MarkAllLabelsModified();
+  }
+
+  /// Fills the RGBA buffer for the current mode when it needs one.
+  void applyMode()
+  {
+    const auto source = sourceFor(mode);
+    mapper->SetColorSource(source);
+    if (source == PointCloudMapper::ColorSource::Rgba && colorizer)
+    {
+      colorizer->colorizeAll(mapper->GetColors());
+      mapper->MarkAllColorsModified();
+    }
+  }
 };
 
 void CloudView::installSurfaceFormat()
@@ -127,12 +187,17 @@ void CloudView::setCloud(std::shared_ptr<PointCloud> cloud)
     local[2 * a] = world.min[a] - c.origin()[a];
     local[2 * a + 1] = world.max[a] - c.origin()[a];
   }
+  d_->partition = nullptr;
+  d_->index = nullptr;
   d_->colorizer = std::make_unique<PointColorizer>(c, d_->schema);
   d_->colorizer->setHiddenClasses(d_->hidden);
   d_->mode = d_->colorizer->defaultMode();
   d_->colorizer->setMode(d_->mode);
   d_->mapper->SetPoints(c.xyz(), c.size(), local);
-  d_->colorizer->colorizeAll(d_->mapper->GetColors());
+  d_->mapper->SetPrediction(c.hasPrediction() ? c.prediction() : nullptr);
+  d_->copyAllLabels();
+  d_->uploadPalette();
+  d_->applyMode();
   d_->mapper->SetSubset(sampleForBudget(c.size(), d_->budget));
   d_->mapper->SetDrawSubset(false);
   setStandardView(StandardView::Iso);
@@ -145,6 +210,8 @@ void CloudView::clearCloud()
   d_->mapper->ClearPoints();
   d_->colorizer.reset();
   d_->cloud.reset();
+  d_->partition = nullptr;
+  d_->index = nullptr;
   d_->window->Render();
 }
 
@@ -165,6 +232,8 @@ void CloudView::setSchema(const ClassSchema& schema)
   {
     d_->colorizer = std::make_unique<PointColorizer>(*d_->cloud, d_->schema);
     d_->colorizer->setHiddenClasses(d_->hidden);
+    d_->colorizer->setPartition(d_->partition, d_->index);
+    d_->colorizer->setSuperpointLevel(d_->superpointLevel);
     d_->colorizer->setMode(d_->mode);
     updateAllColors();
   }
@@ -186,7 +255,8 @@ void CloudView::setColorMode(ColorMode mode)
     return;
   d_->mode = mode;
   d_->colorizer->setMode(mode);
-  updateAllColors();
+  d_->applyMode();
+  d_->window->Render();
   Q_EMIT colorModeChanged(mode);
 }
 
@@ -194,8 +264,13 @@ void CloudView::updateColors(const std::uint32_t* indices, std::size_t count)
 {
   if (!d_->colorizer)
     return;
-  d_->colorizer->colorizePoints(d_->mapper->GetColors(), indices, count);
-  d_->mapper->MarkColorsModified(indices, count);
+  const std::size_t n = d_->cloud->size();
+  std::uint8_t* shown = d_->mapper->GetLabels();
+  const std::uint8_t* labels = d_->cloud->hasLabels() ? d_->cloud->labels() : nullptr;
+  for (std::size_t k = 0; k < count; ++k)
+    if (indices[k] < n)
+      shown[indices[k]] = labels ? labels[indices[k]] : kUnlabelled;
+  d_->mapper->MarkLabelsModified(indices, count);
   d_->window->Render();
 }
 
@@ -203,9 +278,176 @@ void CloudView::updateAllColors()
 {
   if (!d_->colorizer)
     return;
-  d_->colorizer->colorizeAll(d_->mapper->GetColors());
-  d_->mapper->MarkAllColorsModified();
+  // The cloud may have gained a class or prediction column since it was set.
+  d_->mapper->SetPrediction(d_->cloud->hasPrediction() ? d_->cloud->prediction() : nullptr);
+  d_->copyAllLabels();
+  d_->uploadPalette();
+  d_->applyMode();
   d_->window->Render();
+}
+
+void CloudView::previewLabels(const std::uint32_t* indices, std::size_t count,
+  std::uint8_t classId)
+{
+  if (!d_->colorizer)
+    return;
+  const std::size_t n = d_->cloud->size();
+  std::uint8_t* shown = d_->mapper->GetLabels();
+  for (std::size_t k = 0; k < count; ++k)
+    if (indices[k] < n)
+      shown[indices[k]] = classId;
+  d_->mapper->MarkLabelsModified(indices, count);
+  d_->window->Render();
+}
+
+std::uint8_t CloudView::displayedLabel(std::uint32_t point) const
+{
+  if (!d_->cloud || point >= d_->cloud->size())
+    return kUnlabelled;
+  return d_->mapper->GetLabels()[point];
+}
+
+std::array<std::uint8_t, 3> CloudView::classColor(std::uint8_t classId) const
+{
+  if (d_->colorizer)
+    return d_->colorizer->classColor(classId);
+  const ClassInfo* info = d_->schema.find(classId);
+  return info ? info->color : std::array<std::uint8_t, 3>{ 150, 150, 150 };
+}
+
+const ClassSchema& CloudView::schema() const
+{
+  return d_->schema;
+}
+
+void CloudView::setPartition(const Partition* partition, const SuperpointIndex* index)
+{
+  d_->partition = partition;
+  d_->index = index;
+  if (d_->index)
+    d_->superpointLevel = std::clamp(d_->superpointLevel, 1, std::max(1, index->levelCount()));
+  if (!d_->colorizer)
+    return;
+  d_->colorizer->setPartition(partition, index);
+  d_->colorizer->setSuperpointLevel(d_->superpointLevel);
+  if (!isColorModeAvailable(d_->mode))
+  {
+    d_->mode = d_->colorizer->defaultMode();
+    d_->colorizer->setMode(d_->mode);
+    Q_EMIT colorModeChanged(d_->mode);
+  }
+  d_->applyMode();
+  d_->window->Render();
+}
+
+void CloudView::setSuperpointLevel(int level)
+{
+  const int levels = d_->index ? d_->index->levelCount() : 1;
+  level = std::clamp(level, 1, std::max(1, levels));
+  if (level == d_->superpointLevel)
+    return;
+  d_->superpointLevel = level;
+  if (!d_->colorizer)
+    return;
+  d_->colorizer->setSuperpointLevel(level);
+  if (d_->mode == ColorMode::Superpoints)
+  {
+    d_->applyMode();
+    d_->window->Render();
+  }
+}
+
+int CloudView::superpointLevel() const
+{
+  return d_->superpointLevel;
+}
+
+void CloudView::flyTo(const std::uint32_t* indices, std::size_t count)
+{
+  if (!d_->cloud || count == 0)
+    return;
+  const float* xyz = d_->cloud->xyz();
+  const std::size_t n = d_->cloud->size();
+  double lo[3] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+    std::numeric_limits<double>::max() };
+  double hi[3] = { -lo[0], -lo[1], -lo[2] };
+  std::size_t used = 0;
+  for (std::size_t k = 0; k < count; ++k)
+  {
+    if (indices[k] >= n)
+      continue;
+    ++used;
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::min(lo[a], double(xyz[3 * std::size_t(indices[k]) + a]));
+      hi[a] = std::max(hi[a], double(xyz[3 * std::size_t(indices[k]) + a]));
+    }
+  }
+  if (used == 0)
+    return;
+  // A small target still gets some context around it.
+  const double extent =
+    std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1.0 });
+  vtkCamera* camera = d_->renderer->GetActiveCamera();
+  double direction[3];
+  camera->GetDirectionOfProjection(direction);
+  const double focal[3] = { (lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2 };
+  const double angle = camera->GetViewAngle() * 3.14159265358979 / 180.0;
+  const double distance = 1.5 * extent / (2 * std::tan(angle / 2));
+  camera->SetFocalPoint(focal);
+  camera->SetPosition(focal[0] - direction[0] * distance, focal[1] - direction[1] * distance,
+    focal[2] - direction[2] * distance);
+  if (camera->GetParallelProjection())
+    camera->SetParallelScale(0.75 * extent);
+  d_->renderer->ResetCameraClippingRange();
+  drawFullCloud();
+}
+
+bool CloudView::flyToSuperpoint(int level, std::uint32_t superpoint)
+{
+  if (!d_->index || level < 1 || level > d_->index->levelCount() ||
+    superpoint >= d_->index->superpointCount(level))
+    return false;
+  const PointSpan span = d_->index->pointsOf(level, superpoint);
+  flyTo(span.first, span.count);
+  return true;
+}
+
+ViewProjection CloudView::viewProjection() const
+{
+  const int* size = d_->window->GetSize();
+  const int width = std::max(1, size[0]), height = std::max(1, size[1]);
+  vtkCamera* camera = d_->renderer->GetActiveCamera();
+  vtkMatrix4x4* vm = camera->GetCompositeProjectionTransformMatrix(
+    d_->renderer->GetTiledAspectRatio(), -1, 1);
+  std::array<double, 16> m{};
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      m[static_cast<std::size_t>(c * 4 + r)] = vm->GetElement(r, c);
+  return ViewProjection(m, width, height);
+}
+
+double CloudView::devicePixelRatio() const
+{
+  return d_->vtkWidget->devicePixelRatioF();
+}
+
+std::vector<float> CloudView::readDepth(int x, int y, int width, int height)
+{
+  const int* size = d_->window->GetSize();
+  const int x0 = std::max(0, x), y0 = std::max(0, y);
+  const int x1 = std::min(size[0], x + width), y1 = std::min(size[1], y + height);
+  if (x1 <= x0 || y1 <= y0 || d_->mapper->GetFrameCount() == 0)
+    return {};
+  std::vector<float> depth(static_cast<std::size_t>(x1 - x0) * static_cast<std::size_t>(y1 - y0));
+  d_->window->MakeCurrent();
+  d_->window->GetZbufferData(x0, y0, x1 - 1, y1 - 1, depth.data());
+  return depth;
+}
+
+void CloudView::redraw()
+{
+  drawFullCloud();
 }
 
 void CloudView::setHiddenClasses(const std::bitset<256>& hidden)
@@ -214,7 +456,8 @@ void CloudView::setHiddenClasses(const std::bitset<256>& hidden)
   if (d_->colorizer)
   {
     d_->colorizer->setHiddenClasses(hidden);
-    updateAllColors();
+    d_->uploadPalette();
+    d_->window->Render();
   }
 }
 

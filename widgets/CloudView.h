@@ -3,10 +3,13 @@
 // (the point budget) while the camera moves and the whole cloud once it rests, coloured by RGB,
 // intensity, elevation, class or prediction, with optional eye-dome lighting.
 //
-// Colours live in one RGBA buffer that can be recomputed for any list of points (updateColors)
-// and is uploaded block by block: the brush changes labels in the cloud and calls updateColors
-// for the points it touched. VTK stays behind the pimpl; GUI thread only.
+// Colours: class, prediction and error modes and hiding come from a per-point class id that the
+// shader looks up in a palette, so a brush stroke uploads one byte per changed point (the brush
+// changes labels in the cloud and calls updateColors for the points it touched); the other modes
+// fill an RGBA buffer on the CPU once per mode change. VTK stays behind the pimpl; GUI thread
+// only.
 
+#include "core/labels/ViewProjection.h"
 #include "widgets/ColorMode.h"
 
 #include <QImage>
@@ -17,11 +20,14 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 namespace trestle
 {
 class PointCloud;
 class ClassSchema;
+struct Partition;
+class SuperpointIndex;
 } // namespace trestle
 
 namespace trestle::widgets
@@ -62,9 +68,41 @@ public:
   /// Ignored when the mode is not available for the cloud shown.
   void setColorMode(ColorMode mode);
 
-  /// Recolours the listed points from the cloud's current columns (after their labels changed).
+  /// Recolours the listed points from the cloud's current columns (after their labels changed)
+  /// and draws the frame.
   void updateColors(const std::uint32_t* indices, std::size_t count);
   void updateAllColors();
+  /// Shows `classId` for the listed points without changing the cloud (a stroke in progress);
+  /// updateColors for the same points shows the cloud's labels again. Draws the frame.
+  void previewLabels(const std::uint32_t* indices, std::size_t count, std::uint8_t classId);
+  /// The class shown for a point (the cloud's, or a preview's).
+  std::uint8_t displayedLabel(std::uint32_t point) const;
+  /// Colour of a class in the class modes (the schema's; unlabelled grey).
+  std::array<std::uint8_t, 3> classColor(std::uint8_t classId) const;
+  const ClassSchema& schema() const;
+
+  /// The hierarchy of the cloud shown, for the superpoint and feature colour modes and
+  /// flyToSuperpoint; both must outlive their use here (null, null to drop). The index must be
+  /// built over that partition.
+  void setPartition(const Partition* partition, const SuperpointIndex* index);
+  /// Level whose superpoints ColorMode::Superpoints shows (1..L).
+  void setSuperpointLevel(int level);
+  int superpointLevel() const;
+
+  /// Frames the listed points (their bounding box, keeping the camera direction).
+  void flyTo(const std::uint32_t* indices, std::size_t count);
+  /// Frames one superpoint at `level` >= 1 (needs setPartition); false when unknown.
+  bool flyToSuperpoint(int level, std::uint32_t superpoint);
+
+  /// The camera as the brush sees it: local xyz -> window coordinates in device pixels.
+  ViewProjection viewProjection() const;
+  /// Device pixels per widget pixel.
+  double devicePixelRatio() const;
+  /// Window depths of a rectangle of the last frame (device pixels, lower-left pixel (x, y), rows
+  /// from the bottom, as glReadPixels gives them), clamped to the window; empty without a frame.
+  std::vector<float> readDepth(int x, int y, int width, int height);
+  /// Draws the frame now (whole cloud).
+  void redraw();
 
   /// Hides points by class id (hide/solo); bit i set = class i hidden.
   void setHiddenClasses(const std::bitset<256>& hidden);

@@ -17,6 +17,22 @@ std::string colorModeKey(ColorMode mode)
       return "class";
     case ColorMode::Prediction:
       return "prediction";
+    case ColorMode::Error:
+      return "error";
+    case ColorMode::Confidence:
+      return "confidence";
+    case ColorMode::Superpoints:
+      return "superpoints";
+    case ColorMode::HeightAboveGround:
+      return "height";
+    case ColorMode::Linearity:
+      return "linearity";
+    case ColorMode::Planarity:
+      return "planarity";
+    case ColorMode::Scattering:
+      return "scattering";
+    case ColorMode::Verticality:
+      return "verticality";
   }
   return "elevation";
 }

@@ -23,16 +23,30 @@ namespace trestle::widgets
 {
 namespace
 {
-// Hidden points (alpha 0) are moved outside the clip volume so they cost no fragments.
+// Hidden points (their class's palette alpha is 0) are moved outside the clip volume so they cost
+// no fragments. Class ids arrive as unnormalised bytes (floats 0..255 in the shader).
 const char* const kVertexShader = R"(//VTK::System::Dec
 in vec3 vertexMC;
 in vec4 pointColor;
+in float pointLabel;
+in float pointPrediction;
 uniform mat4 MCDCMatrix;
+uniform vec4 palette[256];
+uniform int colorSource;
 out vec4 vertexColor;
 void main()
 {
-  vertexColor = pointColor;
-  gl_Position = pointColor.a > 0.0 ? MCDCMatrix * vec4(vertexMC, 1.0) : vec4(2.0, 2.0, 2.0, 1.0);
+  vec4 labelColor = palette[int(pointLabel + 0.5)];
+  vec3 color = pointColor.rgb;
+  if (colorSource == 1)
+    color = labelColor.rgb;
+  else if (colorSource == 2)
+    color = palette[int(pointPrediction + 0.5)].rgb;
+  else if (colorSource == 3)
+    color = (pointLabel < 254.5 && abs(pointLabel - pointPrediction) > 0.5)
+      ? vec3(0.93, 0.16, 0.12) : vec3(0.45, 0.47, 0.5);
+  vertexColor = vec4(color, 1.0);
+  gl_Position = labelColor.a > 0.5 ? MCDCMatrix * vec4(vertexMC, 1.0) : vec4(2.0, 2.0, 2.0, 1.0);
 }
 )";
 
@@ -71,6 +85,12 @@ void PointCloudMapper::SetPoints(const float* xyz, std::size_t count, const doub
   std::copy(bounds, bounds + 6, this->Bounds);
   this->Colors = trestle::Array<std::uint8_t>(4 * count, 255);
   this->DirtyBlocks.assign((count + kBlockPoints - 1) / kBlockPoints, 0);
+  this->Labels = trestle::Array<std::uint8_t>(count, 255);
+  this->DirtyLabelBlocks.assign((count + kLabelBlockPoints - 1) / kLabelBlockPoints, 0);
+  this->AnyLabelDirty = false;
+  this->LabelsAllocated = false;
+  this->Prediction.clear();
+  this->PredictionUploaded = false;
   this->Subset.clear();
   this->DrawSubset = false;
   this->PositionsUploaded = false;
@@ -86,6 +106,10 @@ void PointCloudMapper::ClearPoints()
   this->Count = 0;
   this->Colors.clear();
   this->DirtyBlocks.clear();
+  this->Labels.clear();
+  this->DirtyLabelBlocks.clear();
+  this->Prediction.clear();
+  this->LabelsAllocated = this->PredictionUploaded = false;
   this->Subset.clear();
   this->Subset.shrink_to_fit();
   vtkMath::UninitializeBounds(this->Bounds);
@@ -94,6 +118,9 @@ void PointCloudMapper::ClearPoints()
   this->PositionBuffer->ReleaseGraphicsResources();
   this->ColorBuffer->ReleaseGraphicsResources();
   this->SubsetBuffer->ReleaseGraphicsResources();
+  this->LabelBuffer->ReleaseGraphicsResources();
+  this->PredictionBuffer->ReleaseGraphicsResources();
+  this->BoundProgram = nullptr;
   this->Modified();
 }
 
@@ -121,6 +148,55 @@ void PointCloudMapper::MarkAllColorsModified()
 {
   std::fill(this->DirtyBlocks.begin(), this->DirtyBlocks.end(), 1);
   this->AnyDirty = this->Count > 0;
+  this->Modified();
+}
+
+void PointCloudMapper::SetColorSource(ColorSource source)
+{
+  if (this->Source == source)
+    return;
+  this->Source = source;
+  this->Modified();
+}
+
+void PointCloudMapper::MarkLabelsModified(const std::uint32_t* indices, std::size_t count)
+{
+  for (std::size_t i = 0; i < count; ++i)
+    if (indices[i] < this->Count)
+      this->DirtyLabelBlocks[indices[i] / kLabelBlockPoints] = 1;
+  this->AnyLabelDirty = this->AnyLabelDirty || count > 0;
+  this->Modified();
+}
+
+void PointCloudMapper::MarkAllLabelsModified()
+{
+  std::fill(this->DirtyLabelBlocks.begin(), this->DirtyLabelBlocks.end(), 1);
+  this->AnyLabelDirty = this->Count > 0;
+  this->Modified();
+}
+
+void PointCloudMapper::SetPrediction(const std::uint8_t* prediction)
+{
+  if (prediction && this->Count > 0)
+  {
+    this->Prediction = trestle::Array<std::uint8_t>(this->Count);
+    std::memcpy(this->Prediction.data(), prediction, this->Count);
+  }
+  else
+  {
+    this->Prediction.clear();
+    this->PredictionBuffer->ReleaseGraphicsResources();
+  }
+  this->PredictionUploaded = false;
+  this->BoundProgram = nullptr;
+  this->Modified();
+}
+
+void PointCloudMapper::SetPalette(const std::uint8_t* rgbaPerClass)
+{
+  for (int id = 0; id < 256; ++id)
+    for (int c = 0; c < 4; ++c)
+      this->Palette[id][c] = rgbaPerClass[4 * id + c] / 255.0f;
   this->Modified();
 }
 
@@ -194,11 +270,58 @@ void PointCloudMapper::UploadBuffers()
     this->ColorBuffer->Release();
     this->AnyDirty = false;
   }
+  this->UploadLabels();
   if (!this->SubsetUploaded && !this->Subset.empty())
   {
     this->SubsetBuffer->Upload(this->Subset.data(), this->Subset.size(),
       vtkOpenGLBufferObject::ElementArrayBuffer);
     this->SubsetUploaded = true;
+  }
+}
+
+void PointCloudMapper::UploadLabels()
+{
+  if (!this->LabelsAllocated)
+  {
+    this->LabelBuffer->Upload(this->Labels.data(), this->Labels.size(),
+      vtkOpenGLBufferObject::ArrayBuffer);
+    this->LabelsAllocated = true;
+    this->BoundProgram = nullptr;
+    this->LastUploadBytes += this->Labels.size();
+    std::fill(this->DirtyLabelBlocks.begin(), this->DirtyLabelBlocks.end(), 0);
+    this->AnyLabelDirty = false;
+  }
+  else if (this->AnyLabelDirty)
+  {
+    this->LabelBuffer->Bind();
+    const std::size_t blocks = this->DirtyLabelBlocks.size();
+    for (std::size_t b = 0; b < blocks;)
+    {
+      if (!this->DirtyLabelBlocks[b])
+      {
+        ++b;
+        continue;
+      }
+      std::size_t end = b;
+      while (end < blocks && this->DirtyLabelBlocks[end])
+        this->DirtyLabelBlocks[end++] = 0;
+      const std::size_t first = b * kLabelBlockPoints;
+      const std::size_t last = std::min(this->Count, end * kLabelBlockPoints);
+      glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first),
+        static_cast<GLsizeiptr>(last - first), this->Labels.data() + first);
+      this->LastUploadBytes += last - first;
+      b = end;
+    }
+    this->LabelBuffer->Release();
+    this->AnyLabelDirty = false;
+  }
+  if (!this->PredictionUploaded && !this->Prediction.empty())
+  {
+    this->PredictionBuffer->Upload(this->Prediction.data(), this->Prediction.size(),
+      vtkOpenGLBufferObject::ArrayBuffer);
+    this->PredictionUploaded = true;
+    this->BoundProgram = nullptr;
+    this->LastUploadBytes += this->Prediction.size();
   }
 }
 
@@ -215,7 +338,14 @@ void PointCloudMapper::BindAttributes(vtkShaderProgram* program)
     "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT, 3, false);
   const bool colors = this->VertexArray->AddAttributeArray(program, this->ColorBuffer,
     "pointColor", 0, 4, VTK_UNSIGNED_CHAR, 4, true);
-  if (!positions || !colors)
+  const bool labels = this->VertexArray->AddAttributeArray(program, this->LabelBuffer,
+    "pointLabel", 0, 1, VTK_UNSIGNED_CHAR, 1, false);
+  if (!this->Prediction.empty())
+    this->VertexArray->AddAttributeArray(program, this->PredictionBuffer, "pointPrediction", 0, 1,
+      VTK_UNSIGNED_CHAR, 1, false);
+  else
+    this->VertexArray->RemoveAttributeArray("pointPrediction");
+  if (!positions || !colors || !labels)
     vtkErrorMacro("cannot attach the point buffers to the shader");
   this->BoundProgram = program;
 }
@@ -246,6 +376,12 @@ void PointCloudMapper::Render(vtkRenderer* renderer, vtkActor* actor)
   vtkMatrix4x4* worldToDevice = nullptr;
   camera->GetKeyMatrices(renderer, worldToView, normals, viewToDevice, worldToDevice);
   program->SetUniformMatrix("MCDCMatrix", worldToDevice);
+  program->SetUniform4fv("palette", 256, this->Palette);
+  ColorSource source = this->Source;
+  if ((source == ColorSource::Prediction || source == ColorSource::Error) &&
+    this->Prediction.empty())
+    source = ColorSource::Label;
+  program->SetUniformi("colorSource", static_cast<int>(source));
   window->GetState()->vtkglPointSize(this->PointSize);
 
   const bool subset = this->DrawSubset && !this->Subset.empty() && this->SubsetUploaded;
@@ -272,9 +408,12 @@ void PointCloudMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->PositionBuffer->ReleaseGraphicsResources();
   this->ColorBuffer->ReleaseGraphicsResources();
   this->SubsetBuffer->ReleaseGraphicsResources();
+  this->LabelBuffer->ReleaseGraphicsResources();
+  this->PredictionBuffer->ReleaseGraphicsResources();
   this->VertexArray->ReleaseGraphicsResources();
   this->BoundProgram = nullptr;
   this->PositionsUploaded = this->ColorsAllocated = this->SubsetUploaded = false;
+  this->LabelsAllocated = this->PredictionUploaded = false;
   vtkMapper::ReleaseGraphicsResources(window);
 }
 

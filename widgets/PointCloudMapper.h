@@ -1,8 +1,13 @@
 #pragma once
 // A VTK mapper that draws a point cloud straight from Trestle's interleaved float xyz buffer,
-// with one RGBA colour per point that can be rewritten in place for any subset of points
-// (brush strokes) and uploaded block by block, and a "budget" mode that draws only a
+// with one RGBA colour per point (modes computed on the CPU: RGB, intensity, ramps), one class id
+// per point (uint8) looked up in a 256-entry palette in the vertex shader (class, prediction and
+// error modes, and hide/solo of classes in every mode), and a "budget" mode that draws only a
 // precomputed subset of point indices while the camera moves.
+//
+// Why class ids on the GPU: a brush stroke changes the labels of scattered points; with colours
+// only, every block holding one of them had to go up as RGBA (55 ms for a stroke at 20 M points).
+// Now a stroke rewrites one byte per changed point and uploads small blocks of the label buffer.
 //
 // Why not vtkPolyDataMapper: it needs a vertex cell array (8-16 bytes per point on top of the
 // positions) and rebuilds its index buffer and every vertex buffer whenever one array changes,
@@ -50,6 +55,30 @@ public:
   void MarkColorsModified(const std::uint32_t* indices, std::size_t count);
   void MarkAllColorsModified();
 
+  /// What colours the points (the shader's choice per frame).
+  enum class ColorSource
+  {
+    Rgba,       ///< the RGBA buffer
+    Label,      ///< palette[label]
+    Prediction, ///< palette[prediction]
+    Error       ///< error colour where a labelled point's prediction differs, dim grey elsewhere
+  };
+  void SetColorSource(ColorSource source);
+  ColorSource GetColorSource() const { return this->Source; }
+
+  /// Class id per point (GetPointCount() bytes, 255 after SetPoints): drives the label palette
+  /// modes and hiding. After writing, call MarkLabelsModified for what changed.
+  std::uint8_t* GetLabels() { return this->Labels.data(); }
+  void MarkLabelsModified(const std::uint32_t* indices, std::size_t count);
+  void MarkAllLabelsModified();
+  /// Copies a prediction per point (GetPointCount() bytes) for the prediction and error modes;
+  /// null drops it.
+  void SetPrediction(const std::uint8_t* prediction);
+  bool HasPrediction() const { return !this->Prediction.empty(); }
+
+  /// RGB per class id and whether the class is drawn (alpha 0 = hidden): 4 * 256 bytes.
+  void SetPalette(const std::uint8_t* rgbaPerClass);
+
   /// Point indices drawn in budget mode (sorted ascending for memory locality).
   void SetSubset(std::vector<std::uint32_t> indices);
   std::size_t GetSubsetSize() const { return this->Subset.size(); }
@@ -65,7 +94,7 @@ public:
   std::chrono::steady_clock::time_point GetLastDrawIssued() const { return this->LastDrawIssued; }
   /// Frames drawn since the mapper was made (tests check that one event draws one frame).
   std::uint64_t GetFrameCount() const { return this->FrameCount; }
-  /// Bytes of colour data uploaded by the last frame (0 when nothing changed).
+  /// Bytes of colour and label data uploaded by the last frame (0 when nothing changed).
   std::size_t GetLastUploadBytes() const { return this->LastUploadBytes; }
 
   double* GetBounds() override;
@@ -83,6 +112,7 @@ private:
   void operator=(const PointCloudMapper&) = delete;
 
   void UploadBuffers();
+  void UploadLabels();
   void BindAttributes(vtkShaderProgram* program);
 
   // Colour uploads are tracked in blocks of points: a stroke touches few blocks, and contiguous
@@ -94,6 +124,17 @@ private:
   trestle::Array<std::uint8_t> Colors;
   std::vector<std::uint8_t> DirtyBlocks;
   bool AnyDirty = false;
+  // Labels go up in blocks of 4 KiB: a stroke's scattered points touch little else.
+  static constexpr std::size_t kLabelBlockPoints = 1 << 12;
+  trestle::Array<std::uint8_t> Labels;
+  std::vector<std::uint8_t> DirtyLabelBlocks;
+  bool AnyLabelDirty = false;
+  bool LabelsAllocated = false;
+  trestle::Array<std::uint8_t> Prediction;
+  bool PredictionUploaded = false;
+  ColorSource Source = ColorSource::Rgba;
+  float Palette[256][4] = {};
+
   std::vector<std::uint32_t> Subset;
   bool DrawSubset = false;
   float PointSize = 2.0f;
@@ -104,6 +145,8 @@ private:
   vtkNew<vtkOpenGLBufferObject> PositionBuffer;
   vtkNew<vtkOpenGLBufferObject> ColorBuffer;
   vtkNew<vtkOpenGLBufferObject> SubsetBuffer;
+  vtkNew<vtkOpenGLBufferObject> LabelBuffer;
+  vtkNew<vtkOpenGLBufferObject> PredictionBuffer;
   vtkNew<vtkOpenGLVertexArrayObject> VertexArray;
   vtkShaderProgram* BoundProgram = nullptr;
 

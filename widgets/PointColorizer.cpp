@@ -1,5 +1,7 @@
 #include "widgets/PointColorizer.h"
 
+#include "core/labels/SuperpointIndex.h"
+#include "core/partition/Partition.h"
 #include "core/util/Parallel.h"
 
 #include <algorithm>
@@ -118,6 +120,14 @@ PointColorizer::PointColorizer(const PointCloud& cloud, const ClassSchema& schem
   if (intensity_)
     intensityRange_ = percentileRange(
       cloud.size(), [&](std::size_t i) { return intensity_->get(i); }, 0.01, 0.99);
+  confidence_ = findColumnNamed(cloud, { "confidence", "scalar_confidence" });
+  featureColumns_ = { findColumnNamed(cloud, { "height_above_ground", "height" }),
+    findColumnNamed(cloud, { "linearity" }), findColumnNamed(cloud, { "planarity" }),
+    findColumnNamed(cloud, { "scattering", "sphericity" }),
+    findColumnNamed(cloud, { "verticality" }) };
+  if (featureColumns_[0])
+    heightRange_ = percentileRange(
+      cloud.size(), [&](std::size_t i) { return featureColumns_[0]->get(i); }, 0.005, 0.995);
   const float* xyz = cloud.xyz();
   elevationRange_ = percentileRange(
     cloud.size(), [&](std::size_t i) { return static_cast<double>(xyz[3 * i + 2]); }, 0.005, 0.995);
@@ -131,10 +141,96 @@ PointColorizer::PointColorizer(const PointCloud& cloud, const ClassSchema& schem
   mode_ = defaultMode();
 }
 
+void PointColorizer::setPartition(const Partition* partition, const SuperpointIndex* index)
+{
+  partition_ = partition && partition->cloudPointCount == cloud_.size() ? partition : nullptr;
+  index_ = index && index->pointCount() == cloud_.size() ? index : nullptr;
+  if (!featureColumns_[0] && partition_ && voxelFeature(ColorMode::HeightAboveGround) >= 0)
+  {
+    const auto& voxels = partition_->voxels;
+    const int f = static_cast<int>(VoxelFeature::Elevation);
+    heightRange_ = percentileRange(
+      cloud_.size(),
+      [&](std::size_t i) {
+        return double(voxels.features[std::size_t(voxels.pointToVoxel[i]) * kVoxelFeatureCount + f]);
+      },
+      0.005, 0.995);
+  }
+}
+
+std::array<std::uint8_t, 3> PointColorizer::superpointColor(std::uint32_t id) noexcept
+{
+  // Golden-ratio hue steps with two alternating brightness levels, from a hashed id so that
+  // adjacent superpoints (often consecutive ids) differ.
+  std::uint32_t h = id * 0x9E3779B1u;
+  h ^= h >> 15;
+  const double hue = (h & 0xffff) / 65536.0 * 6.0;
+  const double value = (h >> 16) & 1 ? 0.95 : 0.7;
+  const double saturation = (h >> 17) & 1 ? 0.75 : 0.55;
+  const int sector = static_cast<int>(hue) % 6;
+  const double f = hue - std::floor(hue);
+  const double p = value * (1 - saturation), q = value * (1 - saturation * f),
+               t = value * (1 - saturation * (1 - f));
+  double r = value, g = t, b = p;
+  switch (sector)
+  {
+    case 1: r = q, g = value, b = p; break;
+    case 2: r = p, g = value, b = t; break;
+    case 3: r = p, g = q, b = value; break;
+    case 4: r = t, g = p, b = value; break;
+    case 5: r = value, g = p, b = q; break;
+    default: break;
+  }
+  return { static_cast<std::uint8_t>(r * 255), static_cast<std::uint8_t>(g * 255),
+    static_cast<std::uint8_t>(b * 255) };
+}
+
+const Column* PointColorizer::featureColumn(ColorMode mode) const
+{
+  switch (mode)
+  {
+    case ColorMode::HeightAboveGround: return featureColumns_[0];
+    case ColorMode::Linearity: return featureColumns_[1];
+    case ColorMode::Planarity: return featureColumns_[2];
+    case ColorMode::Scattering: return featureColumns_[3];
+    case ColorMode::Verticality: return featureColumns_[4];
+    default: return nullptr;
+  }
+}
+
+int PointColorizer::voxelFeature(ColorMode mode) const
+{
+  if (!partition_ || partition_->voxels.features.size() !=
+      std::size_t(partition_->voxels.count) * kVoxelFeatureCount ||
+    partition_->voxels.pointToVoxel.size() != cloud_.size())
+    return -1;
+  switch (mode)
+  {
+    case ColorMode::HeightAboveGround: return static_cast<int>(VoxelFeature::Elevation);
+    case ColorMode::Linearity: return static_cast<int>(VoxelFeature::Linearity);
+    case ColorMode::Planarity: return static_cast<int>(VoxelFeature::Planarity);
+    case ColorMode::Scattering: return static_cast<int>(VoxelFeature::Scattering);
+    case ColorMode::Verticality: return static_cast<int>(VoxelFeature::Verticality);
+    default: return -1;
+  }
+}
+
 bool PointColorizer::isAvailable(ColorMode mode) const
 {
   switch (mode)
   {
+    case ColorMode::Error:
+      return cloud_.hasLabels() && cloud_.hasPrediction();
+    case ColorMode::Confidence:
+      return confidence_ != nullptr;
+    case ColorMode::Superpoints:
+      return index_ != nullptr && index_->levelCount() > 0;
+    case ColorMode::HeightAboveGround:
+    case ColorMode::Linearity:
+    case ColorMode::Planarity:
+    case ColorMode::Scattering:
+    case ColorMode::Verticality:
+      return featureColumn(mode) != nullptr || voxelFeature(mode) >= 0;
     case ColorMode::Rgb:
       return rgb_[0] != nullptr;
     case ColorMode::Intensity:
@@ -206,6 +302,85 @@ void PointColorizer::colorize(std::uint8_t* rgba, std::size_t count, PointAt poi
         rgba[4 * i] = color[0];
         rgba[4 * i + 1] = color[1];
         rgba[4 * i + 2] = color[2];
+      }
+      break;
+    }
+    case ColorMode::Error:
+    {
+      const std::uint8_t* labels = cloud_.labels();
+      const std::uint8_t* predicted = cloud_.prediction();
+      for (std::size_t k = 0; k < count; ++k)
+      {
+        const std::size_t i = pointAt(k);
+        const bool wrong = labels[i] != kUnlabelled && labels[i] != predicted[i];
+        rgba[4 * i] = wrong ? 237 : 115;
+        rgba[4 * i + 1] = wrong ? 41 : 120;
+        rgba[4 * i + 2] = wrong ? 31 : 128;
+      }
+      break;
+    }
+    case ColorMode::Confidence:
+    {
+      // Red (unsure) through yellow to green (sure), over [0, 1].
+      confidence_->visit([&](const auto* values) {
+        for (std::size_t k = 0; k < count; ++k)
+        {
+          const std::size_t i = pointAt(k);
+          double v = static_cast<double>(values[i]);
+          v = v < 0 ? 0 : (v > 1 ? 1 : (v == v ? v : 0));
+          rgba[4 * i] = static_cast<std::uint8_t>(v < 0.5 ? 230 : 230 * (1 - v) * 2);
+          rgba[4 * i + 1] = static_cast<std::uint8_t>(v < 0.5 ? 60 + 340 * v : 230);
+          rgba[4 * i + 2] = 40;
+        }
+      });
+      break;
+    }
+    case ColorMode::Superpoints:
+    {
+      const int level = std::clamp(superpointLevel_, 1, index_->levelCount());
+      for (std::size_t k = 0; k < count; ++k)
+      {
+        const std::size_t i = pointAt(k);
+        const auto color = superpointColor(index_->superpointOf(static_cast<std::uint32_t>(i), level));
+        rgba[4 * i] = color[0];
+        rgba[4 * i + 1] = color[1];
+        rgba[4 * i + 2] = color[2];
+      }
+      break;
+    }
+    case ColorMode::HeightAboveGround:
+    case ColorMode::Linearity:
+    case ColorMode::Planarity:
+    case ColorMode::Scattering:
+    case ColorMode::Verticality:
+    {
+      static const auto ramp = elevationRamp();
+      const bool height = mode == ColorMode::HeightAboveGround;
+      const double lo = height ? heightRange_.first : 0.0;
+      const double inv = 255.0 / (height ? heightRange_.second - heightRange_.first : 1.0);
+      auto put = [&](std::size_t i, double v) {
+        const auto& color = ramp[rampIndex(v, lo, inv)];
+        rgba[4 * i] = color[0];
+        rgba[4 * i + 1] = color[1];
+        rgba[4 * i + 2] = color[2];
+      };
+      if (const Column* column = featureColumn(mode))
+        column->visit([&](const auto* values) {
+          for (std::size_t k = 0; k < count; ++k)
+          {
+            const std::size_t i = pointAt(k);
+            put(i, static_cast<double>(values[i]));
+          }
+        });
+      else
+      {
+        const int f = voxelFeature(mode);
+        const auto& voxels = partition_->voxels;
+        for (std::size_t k = 0; k < count; ++k)
+        {
+          const std::size_t i = pointAt(k);
+          put(i, voxels.features[std::size_t(voxels.pointToVoxel[i]) * kVoxelFeatureCount + f]);
+        }
       }
       break;
     }

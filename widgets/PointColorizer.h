@@ -14,6 +14,12 @@
 #include <cstddef>
 #include <cstdint>
 
+namespace trestle
+{
+struct Partition;
+class SuperpointIndex;
+} // namespace trestle
+
 namespace trestle::widgets
 {
 
@@ -30,6 +36,12 @@ public:
   ColorMode defaultMode() const;
 
   void setMode(ColorMode mode) { mode_ = mode; }
+  /// The hierarchy for the superpoint and feature modes (both outlive the colorizer; null = none).
+  void setPartition(const Partition* partition, const SuperpointIndex* index);
+  /// Level (1..L) the superpoint mode shows.
+  void setSuperpointLevel(int level) { superpointLevel_ = level; }
+  /// A distinct colour per superpoint id (neighbouring ids far apart in hue).
+  static std::array<std::uint8_t, 3> superpointColor(std::uint32_t id) noexcept;
   ColorMode mode() const noexcept { return mode_; }
   /// Classes (by id) whose points are not drawn, in every mode.
   void setHiddenClasses(const std::bitset<256>& hidden) { hidden_ = hidden; }
@@ -52,7 +64,18 @@ private:
   template <class PointAt>
   void colorize(std::uint8_t* rgba, std::size_t count, PointAt pointAt) const;
 
+  /// Value of a feature mode for point i: a point column of the feature's name, else the voxel
+  /// feature of the partition; null when neither exists.
+  const Column* featureColumn(ColorMode mode) const;
+  int voxelFeature(ColorMode mode) const;
+
   const PointCloud& cloud_;
+  const Partition* partition_ = nullptr;
+  const SuperpointIndex* index_ = nullptr;
+  int superpointLevel_ = 1;
+  const Column* confidence_ = nullptr;
+  std::array<const Column*, 5> featureColumns_{}; ///< height, linearity .. verticality
+  std::pair<double, double> heightRange_{ 0, 1 };
   ColorMode mode_ = ColorMode::Elevation;
   std::bitset<256> hidden_;
   std::array<std::array<std::uint8_t, 3>, 256> palette_{};

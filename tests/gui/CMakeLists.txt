@@ -1,17 +1,32 @@
 # GUI tests: the real MainWindow on an X display (the test command runs ctest under xvfb-run).
 # Tests are listed at test time (PRE_TEST), which needs no display; without one they skip.
 add_executable(gui_tests
+  AnnotationSessionTest.cpp
   GuiTestMain.cpp
   ImageCompare.cpp
   MainWindowTest.cpp)
 target_link_libraries(gui_tests PRIVATE trestle::gui trestle::core Qt5::Test GTest::gtest
-  trestle::compile_options)
+  SQLite::SQLite3 trestle::compile_options)
 target_include_directories(gui_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/gui)
 target_compile_definitions(gui_tests PRIVATE
   TRESTLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TRESTLE_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(gui_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS gui TIMEOUT 300)
+
+# Widget tools on a real CloudView (no main window): the brush.
+add_executable(widget_gui_tests
+  GuiTestMain.cpp
+  ImageCompare.cpp
+  BrushToolTest.cpp)
+target_link_libraries(widget_gui_tests PRIVATE trestle::widgets trestle::core Qt5::Test GTest::gtest
+  trestle::compile_options)
+target_include_directories(widget_gui_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/gui)
+target_compile_definitions(widget_gui_tests PRIVATE
+  TRESTLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TRESTLE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+gtest_discover_tests(widget_gui_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+  TEST_PREFIX "widget_gui." PROPERTIES LABELS gui TIMEOUT 300)
 
 # Widget logic without a window: colours, budget samples.
 trestle_add_gtest(widgets_tests

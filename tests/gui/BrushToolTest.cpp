@@ -1,0 +1,340 @@
+// The brush on a real CloudView under X (Xvfb): synthesized mouse and key input on the render
+// widget paints whole superpoints, depth-aware or see-through, lasso, the only-class filter,
+// Escape, undo/redo, a locked tool, and a screenshot of a painted cloud against its baseline.
+//
+// The scene: two 10 x 10 m layers of points on a 0.1 m grid, a "deck" at z = 1 above a "ground"
+// at z = 0, seen from straight above, so the deck hides the ground. Every point is its own voxel;
+// level 1 = 1 m tiles per layer, level 2 = 2 x 2 tiles.
+
+#include "ImageCompare.h"
+
+#include "core/cloud/PointCloud.h"
+#include "core/labels/LabelHistory.h"
+#include "core/labels/SuperpointIndex.h"
+#include "core/partition/Partition.h"
+#include "widgets/BrushTool.h"
+#include "widgets/CloudView.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QMouseEvent>
+#include <QSignalSpy>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <memory>
+#include <set>
+
+namespace trestle
+{
+namespace
+{
+using widgets::BrushTool;
+using widgets::CloudView;
+
+constexpr int kSide = 100;                    // points per side and layer
+constexpr std::size_t kLayer = kSide * kSide; // points per layer
+constexpr std::uint8_t kDeckClass = 2, kGroundClass = 0;
+constexpr std::uint32_t kTileCentre = 55 * kSide + 55; // deck point (5.55, 5.55), tile (5, 5)
+
+struct Scene
+{
+  std::shared_ptr<PointCloud> cloud = std::make_shared<PointCloud>();
+  Partition partition;
+  std::unique_ptr<SuperpointIndex> index;
+  std::unique_ptr<LabelHistory> history;
+};
+
+std::unique_ptr<Scene> makeScene()
+{
+  auto s = std::make_unique<Scene>();
+  PointCloud& c = *s->cloud;
+  c.resize(2 * kLayer);
+  c.ensureLabels();
+  Partition& p = s->partition;
+  p.cloudPointCount = c.size();
+  p.voxels.count = static_cast<std::uint32_t>(c.size());
+  p.voxels.pointToVoxel.resize(c.size());
+  PartitionLevel l1, l2;
+  l1.count = 2 * 100;
+  l2.count = 2 * 25;
+  l1.parent.resize(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i)
+  {
+    const std::uint32_t layer = i < kLayer ? 1 : 0; // the first half is the deck
+    const std::uint32_t ix = (i % kLayer) / kSide, iy = i % kSide;
+    c.xyz()[3 * i] = 0.1f * ix + 0.05f;
+    c.xyz()[3 * i + 1] = 0.1f * iy + 0.05f;
+    c.xyz()[3 * i + 2] = layer ? 1.0f : 0.0f;
+    c.labels()[i] = layer ? kDeckClass : kGroundClass;
+    p.voxels.pointToVoxel[i] = static_cast<std::uint32_t>(i);
+    l1.parent[i] = (1 - layer) * 100 + (ix / 10) * 10 + iy / 10;
+  }
+  l2.parent.resize(l1.count);
+  for (std::uint32_t t = 0; t < l1.count; ++t)
+  {
+    const std::uint32_t layer = t / 100, tx = (t % 100) / 10, ty = t % 10;
+    l2.parent[t] = layer * 25 + (tx / 2) * 5 + ty / 2;
+  }
+  p.levels = { std::move(l1), std::move(l2) };
+  s->index = std::make_unique<SuperpointIndex>(p);
+  s->history = std::make_unique<LabelHistory>(c.labels(), c.size());
+  return s;
+}
+
+bool isDeck(std::uint32_t point)
+{
+  return point < kLayer;
+}
+
+class BrushToolTest : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    if (!qApp)
+      GTEST_SKIP() << "no X display (run under xvfb-run)";
+    scene = makeScene();
+    original.assign(scene->cloud->labels(), scene->cloud->labels() + scene->cloud->size());
+    view = std::make_unique<CloudView>();
+    view->resize(400, 400);
+    view->setEyeDomeLighting(false);
+    view->setPointSize(6); // the deck closes: no ground point shows between its points
+    view->setCloud(scene->cloud);
+    view->setStandardView(widgets::StandardView::Top);
+    view->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(view.get()));
+    view->redraw();
+    QApplication::processEvents();
+    tool = std::make_unique<BrushTool>(view.get());
+    tool->setTarget(scene->history.get(), scene->index.get());
+    tool->setEnabled(true);
+    tool->setClass(3);
+    tool->setLevel(1);
+    tool->setRadius(4);
+  }
+
+  void TearDown() override
+  {
+    tool.reset();
+    view.reset();
+  }
+
+  /// Widget position of a local point.
+  QPoint at(double x, double y, double z) const
+  {
+    const ViewProjection vp = view->viewProjection();
+    const WindowPoint w = vp.project(x, y, z);
+    const double dpr = view->devicePixelRatio();
+    return QPoint(static_cast<int>(w.x / dpr), static_cast<int>((vp.height() - w.y) / dpr));
+  }
+
+  void mouse(QEvent::Type type, QPoint position, Qt::MouseButtons buttons,
+    Qt::MouseButton button = Qt::LeftButton, Qt::KeyboardModifiers modifiers = Qt::NoModifier)
+  {
+    QWidget* target = view->renderWidget();
+    QMouseEvent event(type, position, target->mapToGlobal(position), button, buttons, modifiers);
+    QApplication::sendEvent(target, &event);
+  }
+
+  void drag(const std::vector<QPoint>& path)
+  {
+    mouse(QEvent::MouseButtonPress, path.front(), Qt::LeftButton);
+    for (std::size_t k = 1; k < path.size(); ++k)
+      mouse(QEvent::MouseMove, path[k], Qt::LeftButton, Qt::NoButton);
+    mouse(QEvent::MouseButtonRelease, path.back(), Qt::NoButton);
+  }
+
+  std::vector<std::uint32_t> changedPoints() const
+  {
+    std::vector<std::uint32_t> changed;
+    for (std::uint32_t i = 0; i < scene->cloud->size(); ++i)
+      if (scene->cloud->labels()[i] != original[i])
+        changed.push_back(i);
+    return changed;
+  }
+
+  /// Level-1 superpoints of `points`, and whether each is painted whole.
+  std::set<std::uint32_t> superpointsOf(const std::vector<std::uint32_t>& points) const
+  {
+    std::set<std::uint32_t> ids;
+    for (std::uint32_t p : points)
+      ids.insert(scene->index->superpointOf(p, 1));
+    return ids;
+  }
+
+  void expectWholeSuperpoints(const std::vector<std::uint32_t>& changed, std::uint8_t classId)
+  {
+    for (std::uint32_t s : superpointsOf(changed))
+      for (std::uint32_t p : scene->index->pointsOf(1, s))
+        EXPECT_EQ(scene->cloud->labels()[p], classId) << "superpoint " << s << " point " << p;
+  }
+
+  std::unique_ptr<Scene> scene;
+  std::vector<std::uint8_t> original;
+  std::unique_ptr<CloudView> view;
+  std::unique_ptr<BrushTool> tool;
+};
+
+TEST_F(BrushToolTest, StrokePaintsWholeVisibleSuperpointsOnly)
+{
+  QSignalSpy committed(tool.get(), &BrushTool::strokeCommitted);
+  // Inside the deck tile (5, 5): x, y in [5, 6) m, away from its edges.
+  drag({ at(5.3, 5.5, 1), at(5.5, 5.5, 1), at(5.7, 5.5, 1) });
+  ASSERT_EQ(committed.count(), 1);
+  const auto changed = changedPoints();
+  ASSERT_EQ(changed.size(), 100u) << "one whole 1 m tile of 100 points";
+  for (std::uint32_t p : changed)
+    EXPECT_TRUE(isDeck(p)) << "the hidden ground under the deck stays as it was";
+  expectWholeSuperpoints(changed, 3);
+  EXPECT_EQ(*superpointsOf(changed).begin(), scene->index->superpointOf(kTileCentre, 1));
+  const auto edit = committed.front().front().value<LabelEdit>();
+  EXPECT_EQ(edit.points, changed);
+  EXPECT_EQ(edit.level, 1);
+  // What the screen shows is what the cloud holds.
+  for (std::uint32_t p : changed)
+    EXPECT_EQ(view->displayedLabel(p), 3);
+}
+
+TEST_F(BrushToolTest, SeeThroughPaintsTheHiddenLayerToo)
+{
+  tool->setSeeThrough(true);
+  drag({ at(5.5, 5.5, 1) });
+  const auto changed = changedPoints();
+  ASSERT_EQ(changed.size(), 200u) << "the deck tile and the ground tile under it";
+  std::size_t ground = 0;
+  for (std::uint32_t p : changed)
+    ground += isDeck(p) ? 0 : 1;
+  EXPECT_EQ(ground, 100u);
+  expectWholeSuperpoints(changed, 3);
+}
+
+TEST_F(BrushToolTest, UndoAndRedoRestoreExactly)
+{
+  QSignalSpy labelsChanged(tool.get(), &BrushTool::labelsChanged);
+  drag({ at(2.5, 2.5, 1), at(4.5, 2.5, 1) });
+  const std::vector<std::uint8_t> painted(scene->cloud->labels(),
+    scene->cloud->labels() + scene->cloud->size());
+  ASSERT_GE(changedPoints().size(), 300u) << "a drag across three tiles";
+  tool->undoAction()->trigger();
+  EXPECT_TRUE(changedPoints().empty());
+  for (std::uint32_t i = 0; i < scene->cloud->size(); ++i)
+    ASSERT_EQ(view->displayedLabel(i), original[i]);
+  tool->redoAction()->trigger();
+  EXPECT_TRUE(std::equal(painted.begin(), painted.end(), scene->cloud->labels()));
+  for (std::uint32_t i = 0; i < scene->cloud->size(); ++i)
+    ASSERT_EQ(view->displayedLabel(i), painted[i]);
+  EXPECT_EQ(labelsChanged.count(), 3);
+}
+
+TEST_F(BrushToolTest, OnlyClassFilterLeavesOtherClassesAlone)
+{
+  // Half the deck tile is parapet (3), half background (0); paint superstructure (2) over
+  // background only.
+  for (std::uint32_t p : scene->index->pointsOf(1, scene->index->superpointOf(kTileCentre, 1)))
+    scene->cloud->labels()[p] = p % 2 ? 3 : 0;
+  original.assign(scene->cloud->labels(), scene->cloud->labels() + scene->cloud->size());
+  view->updateAllColors();
+  tool->setClass(2);
+  tool->setOnlyFrom(std::uint8_t{ 0 });
+  drag({ at(5.5, 5.5, 1) });
+  const auto changed = changedPoints();
+  ASSERT_EQ(changed.size(), 50u);
+  for (std::uint32_t p : changed)
+  {
+    EXPECT_EQ(original[p], 0);
+    EXPECT_EQ(scene->cloud->labels()[p], 2);
+  }
+}
+
+TEST_F(BrushToolTest, LassoFillsTheOutline)
+{
+  tool->setLassoMode(true);
+  // A square around tiles x in [2, 4), y in [6, 8): 4 deck tiles, whole.
+  drag({ at(2.2, 6.2, 1), at(3.8, 6.2, 1), at(3.8, 7.8, 1), at(2.2, 7.8, 1) });
+  const auto changed = changedPoints();
+  EXPECT_EQ(changed.size(), 400u);
+  EXPECT_EQ(superpointsOf(changed).size(), 4u);
+  for (std::uint32_t p : changed)
+    EXPECT_TRUE(isDeck(p));
+  expectWholeSuperpoints(changed, 3);
+}
+
+TEST_F(BrushToolTest, EscapeDropsTheStroke)
+{
+  mouse(QEvent::MouseButtonPress, at(5.5, 5.5, 1), Qt::LeftButton);
+  mouse(QEvent::MouseMove, at(6.5, 5.5, 1), Qt::LeftButton, Qt::NoButton);
+  EXPECT_TRUE(tool->status().stroking);
+  EXPECT_EQ(view->displayedLabel(kTileCentre), 3) << "the stroke shows while it is drawn";
+  QTest::keyClick(view->renderWidget(), Qt::Key_Escape);
+  mouse(QEvent::MouseButtonRelease, at(6.5, 5.5, 1), Qt::NoButton);
+  EXPECT_TRUE(changedPoints().empty());
+  EXPECT_FALSE(scene->history->canUndo());
+  EXPECT_EQ(view->displayedLabel(kTileCentre), kDeckClass);
+}
+
+TEST_F(BrushToolTest, LockedToolRefusesWithAMessage)
+{
+  QSignalSpy refused(tool.get(), &BrushTool::strokeRefused);
+  tool->setLocked(true, QStringLiteral("Partition is running"));
+  drag({ at(5.5, 5.5, 1), at(6.5, 5.5, 1) });
+  ASSERT_EQ(refused.count(), 1);
+  EXPECT_EQ(refused.front().front().toString(), QStringLiteral("Partition is running"));
+  EXPECT_TRUE(changedPoints().empty());
+  tool->setLocked(false);
+  drag({ at(5.5, 5.5, 1) });
+  EXPECT_EQ(changedPoints().size(), 100u);
+}
+
+TEST_F(BrushToolTest, KeysSwitchClassLevelAndRadius)
+{
+  QWidget* w = view->renderWidget();
+  for (QAction* a : tool->actions())
+  {
+    EXPECT_FALSE(a->text().isEmpty());
+    EXPECT_FALSE(a->shortcut().isEmpty()) << a->text().toStdString();
+    EXPECT_FALSE(a->toolTip().isEmpty()) << a->text().toStdString();
+    w->addAction(a);
+  }
+  view->activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(view.get()));
+  w->setFocus();
+  QTest::keyClick(w, Qt::Key_2);
+  EXPECT_EQ(tool->status().classId, 1);
+  QTest::keyClick(w, Qt::Key_0);
+  EXPECT_EQ(tool->status().classId, kUnlabelled);
+  QTest::keyClick(w, Qt::Key_2, Qt::AltModifier);
+  EXPECT_EQ(tool->status().level, 2);
+  QTest::keyClick(w, Qt::Key_3, Qt::AltModifier);
+  EXPECT_EQ(tool->status().level, 2) << "the partition has two levels";
+  const double r = tool->status().radius;
+  QTest::keyClick(w, Qt::Key_BracketRight);
+  EXPECT_GT(tool->status().radius, r);
+  QTest::keyClick(w, Qt::Key_B);
+  EXPECT_FALSE(tool->isEnabled());
+}
+
+TEST_F(BrushToolTest, HoverReportsTheSuperpointUnderTheCursor)
+{
+  mouse(QEvent::MouseMove, at(7.5, 3.5, 1), Qt::NoButton, Qt::NoButton);
+  const auto status = tool->status();
+  ASSERT_TRUE(status.hoveredSuperpoint.has_value());
+  EXPECT_EQ(*status.hoveredSuperpoint, scene->index->superpointOf(75 * kSide + 35, 1));
+  EXPECT_EQ(status.hoveredSize, 100u);
+}
+
+TEST_F(BrushToolTest, PaintedCloudMatchesItsScreenshot)
+{
+  tool->setRadius(12);
+  drag({ at(1.5, 1.5, 1), at(8.5, 8.5, 1) });
+  tool->setClass(1);
+  tool->setLevel(2);
+  drag({ at(8.5, 1.5, 1) });
+  ASSERT_FALSE(changedPoints().empty());
+  EXPECT_TRUE(testing::matchesBaseline(view->renderImage(), QStringLiteral("brush-painted")));
+}
+
+} // namespace
+} // namespace trestle
