@@ -565,24 +565,25 @@ bool BrushTool::finishStroke()
   {
     const BrushDepth depth = d_->brushDepth(*d_->strokeView);
     d_->selection->selectPolygon(*d_->strokeView, d_->polygon, depth, d_->selected);
+    const std::size_t before = d_->preview.size();
     appendPreview(d_->stroke->add(d_->selected), d_->selectionCloud->labels());
+    if (d_->preview.size() > before)
+      d_->view->previewLabels(d_->preview.data() + before, d_->preview.size() - before,
+        d_->classId);
   }
+  // The preview holds exactly the points the commit changes (same filter), already on screen
+  // in the new class: committing needs no new frame.
   const LabelEdit* edit = d_->stroke->commit(*d_->history);
   d_->stroke.reset();
   d_->strokeView.reset();
   d_->polygon.clear();
   d_->overlay->setLassoPath({});
-  std::vector<std::uint32_t> preview = std::move(d_->preview);
   d_->preview.clear();
   if (edit)
   {
-    // The preview showed these already; the lasso's points are new on screen.
-    d_->view->updateColors(edit->points.data(), edit->points.size());
     Q_EMIT strokeCommitted(*edit);
     Q_EMIT labelsChanged();
   }
-  else if (!preview.empty())
-    d_->view->updateColors(preview.data(), preview.size());
   Q_EMIT stateChanged();
   return edit != nullptr;
 }

@@ -11,6 +11,9 @@
 
 #include "BenchCommand.h"
 #include "BenchUtil.h"
+#ifdef TRESTLE_BENCH_GUI
+#include "BrushViewBench.h"
+#endif
 #include "core/labels/BrushSelection.h"
 #include "core/labels/BrushStroke.h"
 #include "core/labels/LabelHistory.h"
@@ -232,6 +235,7 @@ public:
   {
     app.add_option("--points", points_, "Points of the generated cloud (default 2e7; quick 1e6)");
     app.add_option("--radius", radius_, "Brush radius, pixels");
+    app.add_flag("--no-edl", noEyeDome_, "End-to-end figures without eye-dome lighting");
   }
 
   int run(const BenchContext& context) override
@@ -368,12 +372,24 @@ public:
     for (std::uint32_t p : strokePoints)
       if (labelled.labels()[p] != 2)
         ++failures;
+#ifdef TRESTLE_BENCH_GUI
+    // End to end through the BrushTool on a CloudView (GUI builds, X display).
+    brush.reset();
+    BrushViewOptions viewOptions;
+    viewOptions.radius = radius_;
+    viewOptions.eyeDome = !noEyeDome_;
+    viewOptions.dabs = context.quick ? 10 : 30;
+    viewOptions.undos = context.quick ? 3 : 7;
+    failures += runBrushViewBench(context, std::make_shared<PointCloud>(std::move(scene.cloud)),
+      scene.partition, *index, tiles, viewOptions);
+#endif
     return failures;
   }
 
 private:
   double points_ = 0;
   double radius_ = 40;
+  bool noEyeDome_ = false;
 };
 
 } // namespace

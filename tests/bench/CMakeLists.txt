@@ -14,8 +14,9 @@ target_link_libraries(trestle-bench PRIVATE trestle::core trestle::compile_optio
 set_target_properties(trestle-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 # render draws through the real CloudView, so it exists only in GUI builds.
 if(TRESTLE_BUILD_GUI)
-  target_sources(trestle-bench PRIVATE RenderBench.cpp)
+  target_sources(trestle-bench PRIVATE RenderBench.cpp BrushViewBench.cpp)
   target_link_libraries(trestle-bench PRIVATE trestle::widgets)
+  target_compile_definitions(trestle-bench PRIVATE TRESTLE_BENCH_GUI=1)
 endif()
 # The load benchmark measures peak memory in this small process (only the I/O library linked).
 add_executable(trestle-load-probe LoadProbe.cpp)
