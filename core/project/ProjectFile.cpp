@@ -53,6 +53,7 @@ public:
       return false;
     throw Error(std::string("project file: ") + sqlite3_errmsg(db_));
   }
+  sqlite3_stmt* handle() const { return stmt_; }
   std::int64_t integer(int col) const { return sqlite3_column_int64(stmt_, col); }
   std::string text(int col) const
   {
@@ -337,6 +338,30 @@ void ProjectFile::recordApplied(const LabelEdit& edit)
       .bindBlob(5, points.data(), points.size())
       .bindBlob(6, previous.data(), previous.size());
     s.step();
+  });
+}
+
+void ProjectFile::writeHistory(const std::vector<LabelEdit>& edits, std::size_t applied)
+{
+  transaction(impl_->db, [&] {
+    exec(impl_->db, "DELETE FROM edits");
+    Statement s(impl_->db, "INSERT INTO edits(id, new_class, level, applied, point_count, points, "
+                           "previous) VALUES(?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+    for (std::size_t i = 0; i < edits.size(); ++i)
+    {
+      const LabelEdit& edit = edits[i];
+      const auto points = encodePointIndices(edit.points);
+      const auto previous = encodeClassRuns(edit.previous);
+      sqlite3_reset(s.handle());
+      s.bind(1, static_cast<std::int64_t>(edit.id))
+        .bind(2, edit.newClass)
+        .bind(3, edit.level)
+        .bind(4, i < applied ? 1 : 0)
+        .bind(5, static_cast<std::int64_t>(edit.points.size()))
+        .bindBlob(6, points.data(), points.size())
+        .bindBlob(7, previous.data(), previous.size());
+      s.step();
+    }
   });
 }
 

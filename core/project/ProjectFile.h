@@ -72,6 +72,9 @@ public:
   void recordRedone(std::uint64_t id);
   /// All journaled edits in id order, and how many of them are applied.
   std::pair<std::vector<LabelEdit>, std::size_t> loadHistory() const;
+  /// Replaces the whole journal with `edits`, the first `applied` of them applied, in one
+  /// transaction (Save As of a session that already has a history).
+  void writeHistory(const std::vector<LabelEdit>& edits, std::size_t applied);
   /// Writes every event of `history` to this file as it happens.
   void attach(LabelHistory& history);
 
