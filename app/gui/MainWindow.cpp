@@ -1,6 +1,11 @@
 #include "MainWindow.h"
 
+#include "AnnotationDocument.h"
+#include "JobProgressWidget.h"
+#include "JobRunner.h"
+#include "ProjectController.h"
 #include "RecentFiles.h"
+#include "ReviewPanel.h"
 
 #include "core/cloud/PointCloud.h"
 #include "widgets/CloudView.h"
@@ -65,10 +70,15 @@ MainWindow::MainWindow(QWidget* parent)
   : QMainWindow(parent)
   , view_(new widgets::CloudView(this))
   , loader_(new widgets::CloudLoader(this))
+  , document_(new AnnotationDocument(this))
+  , jobs_(new JobRunner(this))
+  , project_(new ProjectController(document_, this))
 {
+  setObjectName("mainWindow");
   setWindowTitle(tr("Trestle"));
   setCentralWidget(view_);
   setAcceptDrops(true);
+  view_->setSchema(document_->schema());
 
   QSettings settings;
   view_->setPointBudget(settings.value("view/pointBudget",
@@ -76,14 +86,30 @@ MainWindow::MainWindow(QWidget* parent)
   view_->setPointSize(settings.value("view/pointSize", 2.0).toDouble());
   view_->setEyeDomeLighting(settings.value("view/eyeDomeLighting", true).toBool());
 
+  review_ = new ReviewPanel(document_, this);
+  addDockWidget(Qt::RightDockWidgetArea, review_);
+  createBrush();
+
   createFileMenu();
+  createEditMenu();
   createViewMenu();
+  createAnnotateMenu();
+  createJobsMenu();
+  createReviewMenu();
   createHelpMenu();
 
   fileLabel_ = new QLabel(this);
   countLabel_ = new QLabel(this);
+  brushLabel_ = new QLabel(this);
+  brushLabel_->setObjectName("brushStatus");
+  hoverLabel_ = new QLabel(this);
+  hoverLabel_->setObjectName("hoverStatus");
   modeLabel_ = new QLabel(this);
+  jobProgress_ = new JobProgressWidget(jobs_, this);
   statusBar()->addWidget(fileLabel_, 1);
+  statusBar()->addPermanentWidget(jobProgress_);
+  statusBar()->addPermanentWidget(hoverLabel_);
+  statusBar()->addPermanentWidget(brushLabel_);
   statusBar()->addPermanentWidget(countLabel_);
   statusBar()->addPermanentWidget(modeLabel_);
 
@@ -95,37 +121,145 @@ MainWindow::MainWindow(QWidget* parent)
     updateColorActions();
     updateStatus();
   });
+  connect(jobs_, &JobRunner::started, this, &MainWindow::onJobStarted);
+  connect(jobs_, &JobRunner::succeeded, this, [this](const QString& title) {
+    jobSucceeded_ = true;
+    statusBar()->showMessage(tr("%1 finished").arg(title), 5000);
+  });
+  connect(jobs_, &JobRunner::failed, this, [this](const QString& title, const QString& message) {
+    showError("jobErrorDialog", title, tr("%1 failed.").arg(title), message);
+  });
+  connect(jobs_, &JobRunner::cancelled, this, [this](const QString& title) {
+    statusBar()->showMessage(tr("%1 cancelled").arg(title), 5000);
+  });
+  connect(jobs_, &JobRunner::finished, this, &MainWindow::onJobEnded);
+
+  connect(document_, &AnnotationDocument::labelsEdited, this,
+    [this](LabelHistory::Event, const LabelEdit& edit) {
+      if (!brush_)
+        view_->updateColors(edit.points.data(), edit.points.size());
+      updateActions();
+    });
+  connect(document_, &AnnotationDocument::historyRestored, this, [this] {
+    view_->updateAllColors();
+    updateActions();
+  });
+  connect(document_, &AnnotationDocument::predictionChanged, this, [this] {
+    if (view_->hasCloud())
+      view_->updateAllColors();
+    updateColorActions();
+    updateActions();
+  });
+  connect(document_, &AnnotationDocument::partitionChanged, this, &MainWindow::updateActions);
+  connect(document_, &AnnotationDocument::editRefused, this, [this](const QString& reason) {
+    statusBar()->showMessage(tr("Not painted: %1").arg(reason), 5000);
+  });
+  connect(project_, &ProjectController::projectChanged, this, &MainWindow::updateTitle);
+  connect(project_, &ProjectController::modifiedChanged, this, &MainWindow::updateTitle);
+  connect(project_, &ProjectController::journalFailed, this, [this](const QString& message) {
+    showError("journalErrorDialog", tr("Project not updated"), message, QString());
+  });
+  connect(review_, &ReviewPanel::superpointRequested, this, [this](std::uint32_t superpoint) {
+    statusBar()->showMessage(tr("Superpoint %1 (level 1), confidence %2")
+                               .arg(superpoint)
+                               .arg(document_->superpointConfidence().at(superpoint), 0, 'f', 2),
+      8000);
+  });
   updateColorActions();
+  updateActions();
   updateStatus();
   restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
 }
 
 MainWindow::~MainWindow() = default;
 
-void MainWindow::createFileMenu()
+QAction* MainWindow::action(const QString& objectName) const
 {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  QAction* open = file->addAction(tr("&Open..."), this, &MainWindow::showOpenDialog);
-  open->setShortcut(QKeySequence::Open);
-  open->setStatusTip(tr("Open a point cloud (PLY, LAS, PCD, XYZ/TXT/CSV)"));
-  QMenu* recentMenu = file->addMenu(tr("Open &Recent"));
-  recent_ = new RecentFiles(recentMenu, this);
-  connect(recent_, &RecentFiles::openRequested, this, &MainWindow::openFile);
-  file->addSeparator();
-  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-  quit->setShortcut(QKeySequence::Quit);
+  return findChild<QAction*>(objectName);
 }
 
-QAction* MainWindow::addViewAction(QMenu* menu, const QString& text, const QKeySequence& key,
-  const QString& tip)
+QAction* MainWindow::addAction(QMenu* menu, const QString& name, const QString& text,
+  const QKeySequence& key, const QString& tip)
 {
   QAction* action = menu->addAction(text);
+  action->setObjectName(name);
   action->setShortcut(key);
   action->setToolTip(tip);
   action->setStatusTip(tip);
   // Shortcuts work while the 3D view has the focus.
   action->setShortcutContext(Qt::WindowShortcut);
   return action;
+}
+
+void MainWindow::createFileMenu()
+{
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  connect(addAction(file, "actionOpen", tr("&Open..."), QKeySequence::Open,
+            tr("Open a point cloud (PLY, LAS, PCD, XYZ/TXT/CSV) or a Trestle project")),
+    &QAction::triggered, this, &MainWindow::showOpenDialog);
+  QMenu* recentMenu = file->addMenu(tr("Open &Recent"));
+  recent_ = new RecentFiles(recentMenu, this);
+  connect(recent_, &RecentFiles::openRequested, this, &MainWindow::openFile);
+  file->addSeparator();
+  connect(addAction(file, "actionOpenProject", tr("Open &Project..."),
+            QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O),
+            tr("Open a Trestle project (.trestle): cloud, partition, labels, prediction, history")),
+    &QAction::triggered, this, &MainWindow::showOpenProjectDialog);
+  connect(addAction(file, "actionSaveProject", tr("&Save Project"), QKeySequence::Save,
+            tr("Save the session as a project; from then on every stroke is on disk at once")),
+    &QAction::triggered, this, &MainWindow::saveProject);
+  connect(addAction(file, "actionSaveProjectAs", tr("Save Project &As..."),
+            QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S),
+            tr("Save the session as a new project file")),
+    &QAction::triggered, this, &MainWindow::showSaveProjectAsDialog);
+  QMenu* exportMenu = file->addMenu(tr("&Export"));
+  struct Entry
+  {
+    const char* name;
+    QString text;
+    QKeySequence key;
+    QString tip;
+    ExportKind kind;
+  };
+  const Entry entries[] = {
+    { "actionExportSptPly", tr("Labelled &PLY (x y z intensity class)..."),
+      QKeySequence(Qt::CTRL | Qt::Key_E),
+      tr("Binary PLY with x y z intensity class, as the SPT tooling reads it"), ExportKind::SptPly },
+    { "actionExportCloudComparePly", tr("Labelled PLY for &CloudCompare..."),
+      QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_E),
+      tr("Binary PLY with scalar_intensity and scalar_class, which CloudCompare imports as "
+         "scalar fields"),
+      ExportKind::CloudComparePly },
+    { "actionExportLas", tr("&LAS with classification..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
+      tr("LAS whose classification holds the schema's LAS codes"), ExportKind::Las },
+    { "actionExportLabelList", tr("Label &list..."), QKeySequence(),
+      tr("A text file with one class id per line, in point order"), ExportKind::LabelList },
+    { "actionExportReport", tr("&IoU report..."), QKeySequence(Qt::CTRL | Qt::Key_I),
+      tr("Confusion matrix and per-class IoU of the prediction against the labels "
+         "(HTML, JSON or CSV)"),
+      ExportKind::Report },
+  };
+  for (const Entry& entry : entries)
+  {
+    const ExportKind kind = entry.kind;
+    connect(addAction(exportMenu, entry.name, entry.text, entry.key, entry.tip),
+      &QAction::triggered, this, [this, kind] { askExport(kind); });
+  }
+  file->addSeparator();
+  connect(addAction(file, "actionQuit", tr("&Quit"), QKeySequence::Quit, tr("Close Trestle")),
+    &QAction::triggered, this, &QWidget::close);
+}
+
+void MainWindow::createEditMenu()
+{
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  undoAction_ = addAction(edit, "actionUndo", tr("&Undo"), QKeySequence(Qt::CTRL | Qt::Key_Z),
+    tr("Undo the latest stroke"));
+  redoAction_ = addAction(edit, "actionRedo", tr("&Redo"),
+    QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), tr("Redo the stroke undone last"));
+  connect(undoAction_, &QAction::triggered, this, [this] { document_->undo(); });
+  connect(redoAction_, &QAction::triggered, this, [this] { document_->redo(); });
 }
 
 void MainWindow::createViewMenu()
@@ -136,16 +270,18 @@ void MainWindow::createViewMenu()
   int number = 1;
   for (ColorMode mode : widgets::kAllColorModes)
   {
-    QAction* action = addViewAction(colorMenu, colorModeTitle(mode),
-      QKeySequence(Qt::CTRL | (Qt::Key_0 + number++)),
+    QAction* action = addAction(colorMenu, QStringLiteral("actionColour%1").arg(number),
+      colorModeTitle(mode), QKeySequence(Qt::CTRL | (Qt::Key_0 + number)),
       tr("Colour points by %1").arg(plain(colorModeTitle(mode)).toLower()));
+    ++number;
     action->setCheckable(true);
     action->setData(static_cast<int>(mode));
     colorGroup_->addAction(action);
     connect(action, &QAction::triggered, this, [this, mode] { view_->setColorMode(mode); });
   }
 
-  eyeDomeAction_ = addViewAction(viewMenu, tr("&Eye-dome lighting"), Qt::Key_L,
+  // E, not L: L belongs to the brush's lasso.
+  eyeDomeAction_ = addAction(viewMenu, "actionEyeDome", tr("&Eye-dome lighting"), Qt::Key_E,
     tr("Shade points by depth differences so edges and surfaces read without normals"));
   eyeDomeAction_->setCheckable(true);
   eyeDomeAction_->setChecked(view_->eyeDomeLighting());
@@ -154,51 +290,94 @@ void MainWindow::createViewMenu()
     QSettings().setValue("view/eyeDomeLighting", on);
   });
 
-  QAction* larger = addViewAction(viewMenu, tr("&Larger points"), Qt::Key_Plus,
+  QAction* larger = addAction(viewMenu, "actionLargerPoints", tr("&Larger points"), Qt::Key_Plus,
     tr("Draw points one pixel larger"));
   larger->setShortcuts({ QKeySequence(Qt::Key_Plus), QKeySequence(Qt::Key_Equal) });
   connect(larger, &QAction::triggered, this, [this] {
     view_->setPointSize(view_->pointSize() + 1);
     QSettings().setValue("view/pointSize", view_->pointSize());
   });
-  QAction* smaller = addViewAction(viewMenu, tr("&Smaller points"), Qt::Key_Minus,
-    tr("Draw points one pixel smaller"));
+  QAction* smaller = addAction(viewMenu, "actionSmallerPoints", tr("&Smaller points"),
+    Qt::Key_Minus, tr("Draw points one pixel smaller"));
   connect(smaller, &QAction::triggered, this, [this] {
     view_->setPointSize(view_->pointSize() - 1);
     QSettings().setValue("view/pointSize", view_->pointSize());
   });
-  QAction* budget = addViewAction(viewMenu, tr("Point &budget..."), QKeySequence(),
-    tr("How many points are drawn while the camera moves"));
-  connect(budget, &QAction::triggered, this, &MainWindow::choosePointBudget);
+  connect(addAction(viewMenu, "actionPointBudget", tr("Point &budget..."), QKeySequence(),
+            tr("How many points are drawn while the camera moves")),
+    &QAction::triggered, this, &MainWindow::choosePointBudget);
 
   viewMenu->addSeparator();
+  // Shift+letter: the plain letters T (see-through) and digits belong to the brush.
   struct ViewEntry
   {
+    const char* name;
     QString text;
-    Qt::Key key;
+    QKeySequence key;
     StandardView view;
   };
-  const ViewEntry views[] = { { tr("&Top"), Qt::Key_T, StandardView::Top },
-    { tr("&Front"), Qt::Key_F, StandardView::Front }, { tr("S&ide"), Qt::Key_S, StandardView::Side },
-    { tr("&Isometric"), Qt::Key_I, StandardView::Iso } };
+  const ViewEntry views[] = {
+    { "actionViewTop", tr("&Top"), QKeySequence(Qt::SHIFT | Qt::Key_T), StandardView::Top },
+    { "actionViewFront", tr("&Front"), QKeySequence(Qt::SHIFT | Qt::Key_F), StandardView::Front },
+    { "actionViewSide", tr("S&ide"), QKeySequence(Qt::SHIFT | Qt::Key_S), StandardView::Side },
+    { "actionViewIso", tr("&Isometric"), QKeySequence(Qt::SHIFT | Qt::Key_I), StandardView::Iso }
+  };
   for (const ViewEntry& entry : views)
   {
-    QAction* action = addViewAction(viewMenu, entry.text, entry.key,
+    QAction* action = addAction(viewMenu, entry.name, entry.text, entry.key,
       tr("Look at the whole cloud from the %1").arg(plain(entry.text).toLower()));
     const StandardView standard = entry.view;
     connect(action, &QAction::triggered, this, [this, standard] { view_->setStandardView(standard); });
   }
-  QAction* reset = addViewAction(viewMenu, tr("&Reset view"), Qt::Key_R,
-    tr("Frame the whole cloud, keeping the direction of view"));
-  connect(reset, &QAction::triggered, this, [this] { view_->resetView(); });
+  connect(addAction(viewMenu, "actionResetView", tr("&Reset view"), Qt::Key_R,
+            tr("Frame the whole cloud, keeping the direction of view")),
+    &QAction::triggered, this, [this] { view_->resetView(); });
+  viewMenu->addSeparator();
+  QAction* reviewToggle = review_->toggleViewAction();
+  reviewToggle->setObjectName("actionShowReview");
+  reviewToggle->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+  reviewToggle->setToolTip(tr("Show or hide the review panel"));
+  reviewToggle->setStatusTip(reviewToggle->toolTip());
+  viewMenu->addAction(reviewToggle);
+}
+
+void MainWindow::createJobsMenu()
+{
+  QMenu* jobsMenu = menuBar()->addMenu(tr("&Jobs"));
+  connect(addAction(jobsMenu, "actionPartition", tr("&Partition"), Qt::Key_F5,
+            tr("Cut the cloud into the superpoint hierarchy the brush and the model work on")),
+    &QAction::triggered, this, &MainWindow::runPartition);
+  connect(addAction(jobsMenu, "actionPredict", tr("P&redict"), Qt::Key_F6,
+            tr("Run the bridge model on the superpoints (needs a partition and a model file)")),
+    &QAction::triggered, this, &MainWindow::runPredict);
+  connect(addAction(jobsMenu, "actionTrain", tr("&Fine-tune and predict"), Qt::Key_F7,
+            tr("Train the model further on the current labels, then predict again")),
+    &QAction::triggered, this, &MainWindow::runTrain);
+  jobsMenu->addSeparator();
+  connect(addAction(jobsMenu, "actionCancelJob", tr("&Cancel job"),
+            QKeySequence(Qt::SHIFT | Qt::Key_Escape), tr("Stop the running job")),
+    &QAction::triggered, jobs_, &JobRunner::cancel);
+}
+
+void MainWindow::createReviewMenu()
+{
+  QMenu* reviewMenu = menuBar()->addMenu(tr("&Review"));
+  QAction* next = addAction(reviewMenu, "actionNextUncertain", tr("&Next most uncertain"),
+    Qt::Key_N, tr("Fly to the least confident superpoint not yet reviewed"));
+  connect(next, &QAction::triggered, this, &MainWindow::nextUncertain);
+  review_->setNextAction(next);
 }
 
 void MainWindow::createHelpMenu()
 {
   QMenu* help = menuBar()->addMenu(tr("&Help"));
-  QAction* keys = help->addAction(tr("&Keyboard shortcuts"), this, &MainWindow::showKeyboardShortcuts);
-  keys->setShortcut(QKeySequence::HelpContents);
-  help->addAction(tr("&About Trestle"), this, [this] {
+  QAction* keys = addAction(help, "actionKeyboardShortcuts", tr("&Keyboard shortcuts"),
+    QKeySequence::HelpContents, tr("List every key and mouse gesture"));
+  keys->setShortcuts({ QKeySequence::HelpContents, QKeySequence(Qt::Key_Question) });
+  connect(keys, &QAction::triggered, this, &MainWindow::showKeyboardShortcuts);
+  QAction* about = help->addAction(tr("&About Trestle"));
+  about->setToolTip(tr("Version and purpose of Trestle"));
+  connect(about, &QAction::triggered, this, [this] {
     QMessageBox::about(this, tr("About Trestle"),
       tr("<b>Trestle %1</b><p>Annotation and review of bridge point clouds with superpoints.</p>")
         .arg(QApplication::applicationVersion()));
@@ -240,9 +419,10 @@ void MainWindow::showKeyboardShortcuts()
   for (QAction* top : menuBar()->actions())
     if (top->menu())
       walk(top->menu(), plain(top->text()) + " > ");
-  addRow(tr("Left drag"), tr("Rotate the camera"));
+  addRow(tr("Left drag"), tr("Rotate the camera (paint while the brush is on)"));
   addRow(tr("Middle drag / Shift+left drag"), tr("Pan"));
   addRow(tr("Wheel / right drag"), tr("Zoom"));
+  addRow(tr("Ctrl+wheel"), tr("Brush radius"));
   addRow(tr("Ctrl+left drag"), tr("Roll"));
   table->resizeColumnsToContents();
   table->horizontalHeader()->setStretchLastSection(true);
@@ -251,28 +431,42 @@ void MainWindow::showKeyboardShortcuts()
   auto* layout = new QVBoxLayout(dialog);
   layout->addWidget(table);
   layout->addWidget(buttons);
-  dialog->resize(520, 480);
+  dialog->resize(560, 560);
   dialog->open();
+}
+
+QString MainWindow::lastFolder() const
+{
+  return QSettings().value("openDirectory").toString();
+}
+
+void MainWindow::rememberFolder(const QString& file)
+{
+  QSettings().setValue("openDirectory", QFileInfo(file).absolutePath());
 }
 
 void MainWindow::showOpenDialog()
 {
-  QSettings settings;
-  const QString file = QFileDialog::getOpenFileName(this, tr("Open point cloud"),
-    settings.value("openDirectory").toString(),
-    tr("Point clouds (*.ply *.las *.pcd *.xyz *.txt *.csv *.asc *.pts);;PLY (*.ply);;LAS (*.las);;"
-       "PCD (*.pcd);;ASCII (*.xyz *.txt *.csv *.asc *.pts);;All files (*)"));
+  const QString file = QFileDialog::getOpenFileName(this, tr("Open point cloud"), lastFolder(),
+    tr("Point clouds and projects (*.ply *.las *.pcd *.xyz *.txt *.csv *.asc *.pts *.trestle);;"
+       "PLY (*.ply);;LAS (*.las);;PCD (*.pcd);;ASCII (*.xyz *.txt *.csv *.asc *.pts);;"
+       "Trestle projects (*.trestle);;All files (*)"));
   if (file.isEmpty())
     return;
-  settings.setValue("openDirectory", QFileInfo(file).absolutePath());
+  rememberFolder(file);
   openFile(file);
 }
 
 void MainWindow::openFile(const QString& file)
 {
-  if (loader_->isRunning())
+  if (QFileInfo(file).suffix().compare(ProjectController::kSuffix, Qt::CaseInsensitive) == 0)
   {
-    statusBar()->showMessage(tr("Still loading %1").arg(loader_->source()), 4000);
+    openProject(file);
+    return;
+  }
+  if (loader_->isRunning() || jobs_->isRunning())
+  {
+    statusBar()->showMessage(tr("Busy: wait for the running job or load to end"), 4000);
     return;
   }
   beginLoad(file);
@@ -281,7 +475,7 @@ void MainWindow::openFile(const QString& file)
 
 void MainWindow::openJob(const QString& source, widgets::CloudLoader::Job job)
 {
-  if (loader_->isRunning())
+  if (loader_->isRunning() || jobs_->isRunning())
     return;
   beginLoad(source);
   loader_->startJob(source, std::move(job));
@@ -314,29 +508,43 @@ void MainWindow::onProgress(int permille, const QString& stage)
 void MainWindow::onLoaded(const QString& source, std::shared_ptr<trestle::PointCloud> cloud)
 {
   endLoad();
-  source_ = source;
-  view_->setCloud(std::move(cloud));
+  project_->close();
+  document_->setCloud(std::move(cloud), source);
+  showDocumentCloud();
   if (QFileInfo::exists(source))
     recent_->add(source);
-  setWindowTitle(tr("%1 - Trestle").arg(QFileInfo(source).fileName()));
   const double seconds = (QDateTime::currentMSecsSinceEpoch() - loadStartedMs_) / 1000.0;
   statusBar()->showMessage(tr("Loaded in %1 s").arg(seconds, 0, 'f', 2), 5000);
-  updateColorActions();
-  updateStatus();
   Q_EMIT loadFinished();
+}
+
+void MainWindow::showDocumentCloud()
+{
+  source_ = document_->source();
+  view_->setCloud(document_->cloud());
+  updateTitle();
+  updateColorActions();
+  updateActions();
+  updateStatus();
 }
 
 void MainWindow::onFailed(const QString& source, const QString& message)
 {
   endLoad();
   // Non-blocking, so the window stays responsive and tests can find and close the dialog.
-  auto* box = new QMessageBox(QMessageBox::Critical, tr("Cannot open point cloud"),
-    tr("Could not open %1.").arg(QFileInfo(source).fileName()), QMessageBox::Ok, this);
-  box->setObjectName("loadErrorDialog");
-  box->setInformativeText(message);
+  showError("loadErrorDialog", tr("Cannot open point cloud"),
+    tr("Could not open %1.").arg(QFileInfo(source).fileName()), message);
+  Q_EMIT loadFinished();
+}
+
+void MainWindow::showError(const QString& objectName, const QString& title, const QString& text,
+  const QString& details)
+{
+  auto* box = new QMessageBox(QMessageBox::Critical, title, text, QMessageBox::Ok, this);
+  box->setObjectName(objectName);
+  box->setInformativeText(details);
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();
-  Q_EMIT loadFinished();
 }
 
 void MainWindow::onCancelled(const QString& source)
@@ -364,6 +572,15 @@ void MainWindow::updateColorActions()
     action->setEnabled(view_->isColorModeAvailable(mode));
     action->setChecked(view_->hasCloud() && view_->colorMode() == mode);
   }
+}
+
+void MainWindow::updateTitle()
+{
+  QString name = QFileInfo(source_).fileName();
+  if (project_->hasProject())
+    name = QFileInfo(project_->projectPath()).fileName();
+  setWindowTitle(name.isEmpty() ? tr("Trestle") : tr("%1[*] - Trestle").arg(name));
+  setWindowModified(project_->isModified());
 }
 
 void MainWindow::updateStatus()
@@ -411,8 +628,25 @@ void MainWindow::dropEvent(QDropEvent* event)
 
 void MainWindow::closeEvent(QCloseEvent* event)
 {
-  QSettings().setValue("window/geometry", saveGeometry());
+  const LabelHistory* history = document_->history();
+  if (history && history->appliedCount() > 0 && !project_->hasProject())
+  {
+    const auto answer = QMessageBox::question(this, tr("Unsaved labels"),
+      tr("%n stroke(s) are not in a project. Save them before closing?", nullptr,
+        static_cast<int>(history->appliedCount())),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !saveProject()))
+    {
+      event->ignore();
+      return;
+    }
+  }
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
   loader_->cancel();
+  jobs_->cancel();
+  jobs_->waitForWorker();
   QMainWindow::closeEvent(event);
 }
 

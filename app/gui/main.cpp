@@ -1,8 +1,9 @@
-// trestle: the desktop application. `trestle FILE` opens a cloud; `trestle --screenshot OUT.png
-// FILE` renders one to a PNG and exits.
+// trestle: the desktop application. `trestle FILE` opens a cloud or a .trestle project;
+// `trestle --screenshot OUT.png FILE` renders a cloud to a PNG and exits.
 
 #include "MainWindow.h"
 #include "Screenshot.h"
+#include "StrokeScript.h"
 
 #include "widgets/CloudView.h"
 
@@ -57,12 +58,13 @@ int main(int argc, char** argv)
   QCommandLineParser parser;
   parser.setApplicationDescription(QCoreApplication::translate("main",
     "Trestle - annotation and review of bridge point clouds.\n"
-    "Opens FILE (PLY, LAS, PCD, XYZ/TXT/CSV) when given. Mouse: left drag rotates, middle drag "
+    "Opens FILE (PLY, LAS, PCD, XYZ/TXT/CSV, or a .trestle project) when given. Mouse: left drag rotates, middle drag "
     "pans, wheel zooms; Help > Keyboard shortcuts lists the keys.\n\n"
     "Example: trestle --screenshot bridge.png --size 1280x800 --color class bridge.ply"));
   parser.addHelpOption();
   parser.addVersionOption();
-  parser.addPositionalArgument("FILE", QCoreApplication::translate("main", "Point cloud to open."),
+  parser.addPositionalArgument("FILE",
+    QCoreApplication::translate("main", "Point cloud or .trestle project to open."),
     "[FILE]");
   QCommandLineOption screenshot("screenshot",
     QCoreApplication::translate("main", "Render FILE (whole cloud) to the PNG OUT and exit."), "OUT");
@@ -83,7 +85,24 @@ int main(int argc, char** argv)
   QCommandLineOption pointSize("point-size",
     QCoreApplication::translate("main", "Screenshot point size in pixels (default 2)."), "PIXELS",
     "2");
-  parser.addOptions({ screenshot, size, color, view, edl, pointSize });
+  QCommandLineOption model("model",
+    QCoreApplication::translate("main",
+      "Model file for Jobs > Predict and Fine-tune (default: the shipped models/bridge-spt.tmodel, "
+      "or $TRESTLE_MODEL)."),
+    "FILE");
+  // Test hooks: the crash test drives strokes into a project and kills the process.
+  QCommandLineOption testStrokes("test-strokes",
+    QCoreApplication::translate("main",
+      "Testing: once the project FILE is open, paint N strokes through the label history and "
+      "print \"committed ID POINTS MS\" after each is journaled."),
+    "N");
+  QCommandLineOption testInterval("test-stroke-interval",
+    QCoreApplication::translate("main", "Testing: milliseconds between --test-strokes (default 50)."),
+    "MS", "50");
+  testStrokes.setFlags(QCommandLineOption::HiddenFromHelp);
+  testInterval.setFlags(QCommandLineOption::HiddenFromHelp);
+  parser.addOptions({ screenshot, size, color, view, edl, pointSize, model, testStrokes,
+    testInterval });
   parser.process(app);
   const QStringList files = parser.positionalArguments();
 
@@ -131,7 +150,22 @@ int main(int argc, char** argv)
     return 2;
   }
 
+  if (parser.isSet(model))
+    qputenv("TRESTLE_MODEL", parser.value(model).toLocal8Bit());
   trestle::gui::MainWindow window;
+  if (parser.isSet(testStrokes))
+  {
+    bool ok = false;
+    const int strokes = parser.value(testStrokes).toInt(&ok);
+    bool intervalOk = false;
+    const int interval = parser.value(testInterval).toInt(&intervalOk);
+    if (!ok || strokes < 1 || !intervalOk || interval < 0 || files.size() != 1)
+    {
+      std::fprintf(stderr, "trestle: --test-strokes wants a count >= 1 and a project FILE\n");
+      return 2;
+    }
+    new trestle::gui::StrokeScript(&window, strokes, interval);
+  }
   window.resize(1280, 860);
   window.show();
   if (!files.isEmpty())

@@ -1,11 +1,12 @@
 # GUI tests: the real MainWindow on an X display (the test command runs ctest under xvfb-run).
 # Tests are listed at test time (PRE_TEST), which needs no display; without one they skip.
 add_executable(gui_tests
+  AnnotationSessionTest.cpp
   GuiTestMain.cpp
   ImageCompare.cpp
   MainWindowTest.cpp)
 target_link_libraries(gui_tests PRIVATE trestle::gui trestle::core Qt5::Test GTest::gtest
-  trestle::compile_options)
+  SQLite::SQLite3 trestle::compile_options)
 target_include_directories(gui_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/gui)
 target_compile_definitions(gui_tests PRIVATE
   TRESTLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

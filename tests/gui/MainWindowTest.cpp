@@ -137,11 +137,11 @@ TEST_F(MainWindowTest, PlyFileOpensWithCountInStatusBarAndInRecentFiles)
   // Elevation from the top, chosen with the keyboard as a user would.
   QTest::keyClick(window_.get(), Qt::Key_3, Qt::ControlModifier);
   EXPECT_EQ(window_->cloudView()->colorMode(), ColorMode::Elevation);
-  QTest::keyClick(window_.get(), Qt::Key_T);
+  QTest::keyClick(window_.get(), Qt::Key_T, Qt::ShiftModifier);
   EXPECT_TRUE(testing::matchesBaseline(window_->cloudView()->renderImage(), "bridge-elevation-top"));
 
   // The whole window (menus, status bar, view) for people to look at; not compared, as fonts vary.
-  QTest::keyClick(window_.get(), Qt::Key_I);
+  QTest::keyClick(window_.get(), Qt::Key_I, Qt::ShiftModifier);
   QTest::keyClick(window_.get(), Qt::Key_4, Qt::ControlModifier);
   window_->cloudView()->setMinimumSize(0, 0);
   window_->cloudView()->setMaximumSize(QWIDGETSIZE_MAX, QWIDGETSIZE_MAX);
@@ -178,14 +178,15 @@ TEST_F(MainWindowTest, StandardViewKeysPointTheCamera)
   auto near = [](std::array<double, 3> d, double x, double y, double z) {
     return std::abs(d[0] - x) < 1e-6 && std::abs(d[1] - y) < 1e-6 && std::abs(d[2] - z) < 1e-6;
   };
-  QTest::keyClick(window_.get(), Qt::Key_T);
+  // Shift+letter: the plain letters belong to the brush (T see-through, L lasso).
+  QTest::keyClick(window_.get(), Qt::Key_T, Qt::ShiftModifier);
   EXPECT_TRUE(near(window_->cloudView()->viewDirection(), 0, 0, -1));
-  QTest::keyClick(window_.get(), Qt::Key_F);
+  QTest::keyClick(window_.get(), Qt::Key_F, Qt::ShiftModifier);
   EXPECT_TRUE(near(window_->cloudView()->viewDirection(), 0, 1, 0));
-  QTest::keyClick(window_.get(), Qt::Key_S);
+  QTest::keyClick(window_.get(), Qt::Key_S, Qt::ShiftModifier);
   EXPECT_TRUE(near(window_->cloudView()->viewDirection(), -1, 0, 0));
-  QTest::keyClick(window_.get(), Qt::Key_L);
-  EXPECT_FALSE(window_->cloudView()->eyeDomeLighting()) << "L toggles eye-dome lighting";
+  QTest::keyClick(window_.get(), Qt::Key_E);
+  EXPECT_FALSE(window_->cloudView()->eyeDomeLighting()) << "E toggles eye-dome lighting";
 }
 
 TEST_F(MainWindowTest, MouseDragDrawsTheBudgetThenTheWholeCloudAtRest)
@@ -313,7 +314,12 @@ TEST_F(MainWindowTest, HelpListsTheKeyboardShortcutsOfTheMenus)
   const QString all = rows.join('\n');
   EXPECT_TRUE(all.contains("Ctrl+O = File > Open...")) << all.toStdString();
   EXPECT_TRUE(all.contains("Ctrl+4 = View > Colour by > Class")) << all.toStdString();
-  EXPECT_TRUE(all.contains("T = View > Top")) << all.toStdString();
+  EXPECT_TRUE(all.contains("Shift+T = View > Top")) << all.toStdString();
+  EXPECT_TRUE(all.contains("Ctrl+Z = Edit > Undo")) << all.toStdString();
+  EXPECT_TRUE(all.contains("Ctrl+Shift+Z = Edit > Redo")) << all.toStdString();
+  EXPECT_TRUE(all.contains("F5 = Jobs > Partition")) << all.toStdString();
+  EXPECT_TRUE(all.contains("N = Review > Next most uncertain")) << all.toStdString();
+  EXPECT_TRUE(all.contains("Ctrl+S = File > Save Project")) << all.toStdString();
   dialog->close();
 }
 

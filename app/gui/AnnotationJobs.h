@@ -1,0 +1,32 @@
+#pragma once
+// The long operations of an annotation session as JobRunner work: partition the cloud, predict
+// with the model, fine-tune the model on the current labels and predict again. Each captures
+// what it reads when it is created (on the GUI thread) and installs its result into the document
+// on the GUI thread; the document is locked while one runs, so the worker reads labels and
+// positions nobody is changing.
+
+#include "JobRunner.h"
+
+#include <QString>
+
+#include <optional>
+
+namespace trestle::gui
+{
+
+class AnnotationDocument;
+
+/// The shipped (or configured) model file: $TRESTLE_MODEL, then models/bridge-spt.tmodel, then
+/// any models/*.tmodel in the data folders (core/util DataPaths). Nullopt when there is none.
+std::optional<QString> findModelFile();
+
+/// Threads a job may use: all cores but one, so the GUI thread always has a core.
+int jobThreadCount();
+
+JobRunner::Work makePartitionJob(AnnotationDocument& document, const std::optional<QString>& model);
+JobRunner::Work makePredictJob(AnnotationDocument& document, const QString& model);
+/// Fine-tunes (the session's tuned model, or a fresh copy of `model`) for `epochs` on the current
+/// labels, then predicts with it.
+JobRunner::Work makeTrainJob(AnnotationDocument& document, const QString& model, int epochs);
+
+} // namespace trestle::gui

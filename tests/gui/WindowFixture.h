@@ -1,0 +1,105 @@
+#pragma once
+// The fixture of the app-level GUI tests: a real MainWindow on the X display with a fixed-size
+// view, helpers to load synthetic bridges through the window's own loading path, to wait for
+// jobs, and to close the non-blocking dialogs a test left open.
+
+#include "SyntheticBridge.h"
+
+#include "AnnotationDocument.h"
+#include "JobRunner.h"
+#include "MainWindow.h"
+#include "core/io/CloudIO.h"
+#include "core/util/Progress.h"
+#include "widgets/CloudView.h"
+
+#include <QApplication>
+#include <QMessageBox>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+namespace trestle::testing
+{
+
+class WindowFixture : public ::testing::Test
+{
+protected:
+  static constexpr int kJobTimeoutMs = 240000;
+
+  void SetUp() override
+  {
+    if (!qApp)
+      GTEST_SKIP() << "no X display (run the GUI tests under xvfb-run)";
+    ASSERT_TRUE(dir_.isValid());
+    window_ = std::make_unique<gui::MainWindow>();
+    window_->cloudView()->setFixedSize(640, 400);
+    window_->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+    QApplication::setActiveWindow(window_.get());
+  }
+
+  void TearDown() override
+  {
+    for (QWidget* w : QApplication::topLevelWidgets())
+      if (auto* box = qobject_cast<QMessageBox*>(w))
+        box->close();
+    window_.reset();
+  }
+
+  gui::AnnotationDocument* document() const { return window_->document(); }
+
+  QString writeSyntheticPly(const QString& name, std::size_t points, std::uint64_t seed = 5)
+  {
+    const QString path = dir_.filePath(name);
+    writeCloud(makeSyntheticBridge(points, seed), path.toStdString());
+    return path;
+  }
+
+  bool openAndWait(const QString& file)
+  {
+    bool ended = false;
+    auto connection = QObject::connect(window_.get(), &gui::MainWindow::loadFinished,
+      [&] { ended = true; });
+    window_->openFile(file);
+    const bool inTime = QTest::qWaitFor([&] { return ended; }, kJobTimeoutMs);
+    QObject::disconnect(connection);
+    return inTime && window_->cloudView()->hasCloud() && window_->currentSource() == file;
+  }
+
+  /// Waits for the running job; true when it succeeded.
+  bool waitForJob()
+  {
+    bool ended = false;
+    bool succeeded = false;
+    auto connection = QObject::connect(window_.get(), &gui::MainWindow::jobFinished,
+      [&](const QString&, bool ok) {
+        ended = true;
+        succeeded = ok;
+      });
+    if (!window_->jobs()->isRunning())
+    {
+      QObject::disconnect(connection);
+      return false;
+    }
+    const bool inTime = QTest::qWaitFor([&] { return ended; }, kJobTimeoutMs);
+    QObject::disconnect(connection);
+    return inTime && succeeded;
+  }
+
+  QMessageBox* dialog(const char* objectName) const
+  {
+    for (QWidget* w : QApplication::topLevelWidgets())
+      if (auto* box = qobject_cast<QMessageBox*>(w); box && box->objectName() == objectName &&
+          box->isVisible())
+        return box;
+    return window_->findChild<QMessageBox*>(QString::fromLatin1(objectName));
+  }
+
+  QTemporaryDir dir_;
+  std::unique_ptr<gui::MainWindow> window_;
+};
+
+} // namespace trestle::testing
