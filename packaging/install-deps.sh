@@ -19,10 +19,17 @@ packages=(
   clang-14 libclang-rt-14-dev
   # headless GUI tests and screenshots
   xvfb xauth mesa-utils libgl1-mesa-dri fonts-dejavu-core
+  # Korean interface: CJK glyphs, Qt's own Korean strings (dialog buttons); the packaging test
+  # validates the desktop entry and the AppStream metainfo
+  fonts-noto-cjk qttranslations5-l10n desktop-file-utils appstream
 )
 
 # `--bench` adds the reference tools the benchmarks compare against.
 if [ "${1:-}" = "--bench" ]; then packages+=(cloudcompare hyperfine time); fi
+# `--manual` adds what packaging/take-manual-screenshots.sh drives the window with; `--deb` what
+# packaging/test-deb-install.sh builds a clean Debian root with.
+if [ "${1:-}" = "--manual" ]; then packages+=(xdotool imagemagick pngquant); fi
+if [ "${1:-}" = "--deb" ]; then packages+=(debootstrap); fi
 
 missing=()
 for p in "${packages[@]}"; do

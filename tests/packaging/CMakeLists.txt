@@ -1,0 +1,12 @@
+# Packaging and translations: the Korean catalogue, the language choice, Preferences, and the
+# install tree the .deb is made from. (packaging/test-deb-install.sh installs the real .deb into a
+# clean Debian 12 root; it needs debootstrap and a network mirror, so it is not part of ctest.)
+get_target_property(_lupdate Qt5::lupdate IMPORTED_LOCATION)
+trestle_add_gtest(translation_tests
+  SOURCES TranslationCatalogTest.cpp TranslationFileTest.cpp
+  LIBS trestle::translations Qt5::Core
+  LABELS packaging)
+target_compile_definitions(translation_tests PRIVATE TRESTLE_LUPDATE="${_lupdate}")
+if(TARGET translations)
+  add_dependencies(translation_tests translations)
+endif()
