@@ -16,6 +16,7 @@
 #include <QWheelEvent>
 
 #include <algorithm>
+#include <bitset>
 #include <cmath>
 #include <stdexcept>
 
@@ -102,6 +103,17 @@ struct BrushTool::Internals
 
   /// Reads the frame's depth once per frame; a frame whose depth holds nothing (a render path
   /// that keeps depth elsewhere) leaves the computed z-buffer to decide visibility.
+  /// Drops points of hidden classes (what the view does not draw is never painted).
+  void dropHidden(std::vector<std::uint32_t>& points) const
+  {
+    const std::bitset<256> hidden = view->hiddenClasses();
+    if (hidden.none())
+      return;
+    points.erase(std::remove_if(points.begin(), points.end(),
+                   [&](std::uint32_t p) { return hidden[selectionCloud->labels()[p]]; }),
+      points.end());
+  }
+
   void refreshDepth(const ViewProjection& projection)
   {
     if (depthFrame == view->frameCount() && !depth.empty())
@@ -393,6 +405,7 @@ BrushStatus BrushTool::status() const
   s.hoveredSuperpoint = d_->hovered;
   s.hoveredSize = d_->hoveredSize;
   s.strokePoints = d_->stroke ? d_->preview.size() : 0;
+  s.frameDepth = d_->depthUsable && !d_->seeThrough;
   return s;
 }
 
@@ -540,6 +553,7 @@ void BrushTool::dabAt(const QPointF& position)
     const QPointF at = d_->lastDab + delta * (double(s) / steps);
     const auto w = d_->toWindow(at, projection);
     d_->selection->selectCircle(projection, w[0], w[1], radius, depth, d_->selected);
+    d_->dropHidden(d_->selected);
     appendPreview(d_->stroke->add(d_->selected), labels);
   }
   d_->lastDab = position;
@@ -551,9 +565,12 @@ void BrushTool::dabAt(const QPointF& position)
 
 void BrushTool::appendPreview(const std::vector<std::uint32_t>& joined, const std::uint8_t* labels)
 {
-  // Preview exactly what the commit will change: the filter and unchanged points left out.
+  // Preview exactly what the commit will change: the filter, hidden classes (whole superpoints
+  // may hold some) and unchanged points left out.
+  const std::bitset<256> hidden = d_->view->hiddenClasses();
   for (std::uint32_t p : joined)
-    if (labels[p] != d_->classId && (!d_->onlyFrom || labels[p] == *d_->onlyFrom))
+    if (labels[p] != d_->classId && (!d_->onlyFrom || labels[p] == *d_->onlyFrom) &&
+      !hidden[labels[p]])
       d_->preview.push_back(p);
 }
 
@@ -565,6 +582,7 @@ bool BrushTool::finishStroke()
   {
     const BrushDepth depth = d_->brushDepth(*d_->strokeView);
     d_->selection->selectPolygon(*d_->strokeView, d_->polygon, depth, d_->selected);
+    d_->dropHidden(d_->selected);
     const std::size_t before = d_->preview.size();
     appendPreview(d_->stroke->add(d_->selected), d_->selectionCloud->labels());
     if (d_->preview.size() > before)
@@ -573,7 +591,18 @@ bool BrushTool::finishStroke()
   }
   // The preview holds exactly the points the commit changes (same filter), already on screen
   // in the new class: committing needs no new frame.
-  const LabelEdit* edit = d_->stroke->commit(*d_->history);
+  const BrushSettings& settings = d_->stroke->settings();
+  std::vector<std::uint32_t> points = d_->stroke->points();
+  const std::bitset<256> hidden = d_->view->hiddenClasses();
+  if (hidden.any())
+  {
+    const std::uint8_t* labels = d_->selectionCloud->labels();
+    points.erase(std::remove_if(points.begin(), points.end(),
+                   [&](std::uint32_t p) { return hidden[labels[p]]; }),
+      points.end());
+  }
+  const LabelEdit* edit =
+    d_->history->paint(std::move(points), settings.classId, settings.level, settings.onlyFrom);
   d_->stroke.reset();
   d_->strokeView.reset();
   d_->polygon.clear();
@@ -600,7 +629,7 @@ void BrushTool::updateHover(const QPointF& position)
   const auto picked = d_->selection->superpointUnder(projection, w[0], w[1], d_->level,
     d_->brushDepth(projection), 3.0 * d_->dpr());
   std::optional<std::uint32_t> hovered;
-  if (picked)
+  if (picked && !d_->view->hiddenClasses()[d_->selectionCloud->labels()[picked->point]])
     hovered = picked->superpoint;
   if (hovered == d_->hovered)
     return;
@@ -623,7 +652,7 @@ void BrushTool::updateHover(const QPointF& position)
         dots.push_back(QPointF(wp.x / r, (projection.height() - wp.y) / r));
     }
   }
-  else if (picked)
+  else if (hovered)
     dots.push_back(position);
   d_->overlay->setHighlight(dots);
   Q_EMIT stateChanged();

@@ -10,6 +10,8 @@
 // The cloud shown by the view must have a class column (PointCloud::ensureLabels) and the
 // history must edit exactly that column.
 //
+// Points of hidden classes (CloudView::setHiddenClasses) are never painted, see-through or not.
+//
 // Interaction (brush on): left-drag paints (circle mode) or draws an outline that is filled on
 // release (lasso mode); Escape during a stroke drops it; Ctrl+wheel changes the radius. Other
 // buttons, plain wheel and everything while the brush is off go to the camera as before.
@@ -70,6 +72,9 @@ struct BrushStatus
   std::optional<std::uint32_t> hoveredSuperpoint;
   std::uint32_t hoveredSize = 0; ///< its raw points
   std::size_t strokePoints = 0;  ///< raw points the stroke in progress paints so far
+  /// Visibility came from the frame's depth buffer (true) or from a z-buffer computed over the
+  /// points near the brush (false: no usable depth was read) at the last stroke or hover.
+  bool frameDepth = false;
 };
 
 class BrushTool : public QObject

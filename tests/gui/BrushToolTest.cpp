@@ -25,6 +25,7 @@
 
 #include <cstdlib>
 #include <memory>
+#include <bitset>
 #include <set>
 
 namespace trestle
@@ -193,9 +194,42 @@ TEST_F(BrushToolTest, StrokePaintsWholeVisibleSuperpointsOnly)
   const auto edit = committed.front().front().value<LabelEdit>();
   EXPECT_EQ(edit.points, changed);
   EXPECT_EQ(edit.level, 1);
+  EXPECT_TRUE(tool->status().frameDepth) << "visibility came from the frame's depth buffer";
   // What the screen shows is what the cloud holds.
   for (std::uint32_t p : changed)
     EXPECT_EQ(view->displayedLabel(p), 3);
+}
+
+TEST_F(BrushToolTest, DepthComesFromTheFrameWithEyeDomeLightingToo)
+{
+  view->setEyeDomeLighting(true);
+  view->redraw();
+  drag({ at(5.5, 5.5, 1) });
+  EXPECT_TRUE(tool->status().frameDepth) << "the depth buffer of the EDL frame was read";
+  const auto changed = changedPoints();
+  ASSERT_EQ(changed.size(), 100u);
+  for (std::uint32_t p : changed)
+    EXPECT_TRUE(isDeck(p));
+}
+
+TEST_F(BrushToolTest, HiddenClassesAreNeverPainted)
+{
+  std::bitset<256> hidden;
+  hidden[kDeckClass] = true;
+  view->setHiddenClasses(hidden);
+  // With the deck hidden the ground shows, and the brush paints the ground only.
+  drag({ at(5.5, 5.5, 1) });
+  auto changed = changedPoints();
+  ASSERT_EQ(changed.size(), 100u);
+  for (std::uint32_t p : changed)
+    EXPECT_FALSE(isDeck(p));
+  // See-through too leaves the hidden deck alone.
+  tool->setSeeThrough(true);
+  drag({ at(2.5, 2.5, 1) });
+  changed = changedPoints();
+  EXPECT_EQ(changed.size(), 200u);
+  for (std::uint32_t p : changed)
+    EXPECT_FALSE(isDeck(p));
 }
 
 TEST_F(BrushToolTest, SeeThroughPaintsTheHiddenLayerToo)
