@@ -7,6 +7,7 @@ add_library(trestle_widgets STATIC
   CloudLoader.cpp
   CloudView.cpp
   ColorMode.cpp
+  ColorModeText.cpp
   PointCloudMapper.cpp
   PointColorizer.cpp)
 add_library(trestle::widgets ALIAS trestle_widgets)

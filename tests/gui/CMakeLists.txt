@@ -30,7 +30,7 @@ gtest_discover_tests(widget_gui_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 
 
 # Widget logic without a window: colours, budget samples.
 trestle_add_gtest(widgets_tests
-  SOURCES PointColorizerTest.cpp BudgetSampleTest.cpp
+  SOURCES PointColorizerTest.cpp BudgetSampleTest.cpp ColorModesTest.cpp
   LIBS trestle::widgets
   LABELS widgets)
 
