@@ -345,6 +345,9 @@ void BrushTool::setLevel(int level)
   if (level != d_->level)
     cancelStroke();
   d_->level = level;
+  // The superpoint colour mode shows the superpoints the brush paints.
+  if (level >= 1)
+    d_->view->setSuperpointLevel(level);
   for (QAction* a : d_->levelActions)
     if (a->data().toInt() == level)
       a->setChecked(true);

@@ -4,6 +4,7 @@ add_library(trestle_widgets STATIC
   BrushOverlay.cpp
   BrushTool.cpp
   BudgetSample.cpp
+  ClassVisibilityActions.cpp
   CloudLoader.cpp
   CloudView.cpp
   ColorMode.cpp

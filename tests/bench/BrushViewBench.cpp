@@ -116,6 +116,7 @@ int runBrushViewBench(const BenchContext& context, std::shared_ptr<PointCloud> c
 
     // One stroke: press (reads the depth buffer once), then dabs along a line.
     std::vector<double> eventToDraw, frameMs;
+    std::size_t fewestDrawn = cloud->size();
     auto timedEvent = [&](QEvent::Type type, QPointF at, Qt::MouseButtons buttons) {
       const std::uint64_t frames = view.frameCount();
       const auto t0 = Clock::now();
@@ -123,6 +124,7 @@ int runBrushViewBench(const BenchContext& context, std::shared_ptr<PointCloud> c
       if (view.frameCount() == frames)
         return -1.0;
       const double latency = ms(view.lastDrawIssued() - t0);
+      fewestDrawn = std::min(fewestDrawn, view.lastDrawnPointCount());
       const auto issued = view.lastDrawIssued();
       view.finishDrawing();
       frameMs.push_back(ms(Clock::now() - issued));
@@ -143,8 +145,8 @@ int runBrushViewBench(const BenchContext& context, std::shared_ptr<PointCloud> c
     view.finishDrawing();
     const std::size_t strokePoints =
       history.canUndo() ? history.edits()[history.appliedCount() - 1].points.size() : 0;
-    if (strokePoints == 0 || eventToDraw.empty())
-      ++failures;
+    if (strokePoints == 0 || eventToDraw.empty() || fewestDrawn != cloud->size())
+      ++failures; // every brush frame draws the whole cloud, not the budget
 
     // Undo of a 100-superpoint level-1 stroke, through the tool (labels, colours, draw).
     const std::vector<std::uint32_t> points = index.expand(1, tiles100);
@@ -189,6 +191,7 @@ int runBrushViewBench(const BenchContext& context, std::shared_ptr<PointCloud> c
     report("brush.view.dab_event_to_draw.p95", percentile(eventToDraw, 0.95), "ms");
     report("brush.view.dab_event_to_draw.max", percentile(eventToDraw, 1.0), "ms");
     report("brush.view.dabs", double(eventToDraw.size()), "events");
+    report("brush.view.dab_frame_points", double(fewestDrawn), "points");
     report("brush.view.stroke_release_commit", releaseMs, "ms");
     report("brush.view.stroke_points", double(strokePoints), "points");
     report("brush.view.undo_100_level1_event_to_draw.median", median(undoMs), "ms");

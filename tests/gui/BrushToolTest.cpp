@@ -2,11 +2,10 @@
 // widget paints whole superpoints, depth-aware or see-through, lasso, the only-class filter,
 // Escape, undo/redo, a locked tool, and a screenshot of a painted cloud against its baseline.
 //
-// The scene: two 10 x 10 m layers of points on a 0.1 m grid, a "deck" at z = 1 above a "ground"
-// at z = 0, seen from straight above, so the deck hides the ground. Every point is its own voxel;
-// level 1 = 1 m tiles per layer, level 2 = 2 x 2 tiles.
+// The scene (LayeredScene.h) is seen from straight above, so the deck hides the ground.
 
 #include "ImageCompare.h"
+#include "LayeredScene.h"
 
 #include "core/cloud/PointCloud.h"
 #include "core/labels/LabelHistory.h"
@@ -35,60 +34,14 @@ namespace
 using widgets::BrushTool;
 using widgets::CloudView;
 
-constexpr int kSide = 100;                    // points per side and layer
-constexpr std::size_t kLayer = kSide * kSide; // points per layer
-constexpr std::uint8_t kDeckClass = 2, kGroundClass = 0;
-constexpr std::uint32_t kTileCentre = 55 * kSide + 55; // deck point (5.55, 5.55), tile (5, 5)
-
-struct Scene
-{
-  std::shared_ptr<PointCloud> cloud = std::make_shared<PointCloud>();
-  Partition partition;
-  std::unique_ptr<SuperpointIndex> index;
-  std::unique_ptr<LabelHistory> history;
-};
-
-std::unique_ptr<Scene> makeScene()
-{
-  auto s = std::make_unique<Scene>();
-  PointCloud& c = *s->cloud;
-  c.resize(2 * kLayer);
-  c.ensureLabels();
-  Partition& p = s->partition;
-  p.cloudPointCount = c.size();
-  p.voxels.count = static_cast<std::uint32_t>(c.size());
-  p.voxels.pointToVoxel.resize(c.size());
-  PartitionLevel l1, l2;
-  l1.count = 2 * 100;
-  l2.count = 2 * 25;
-  l1.parent.resize(c.size());
-  for (std::size_t i = 0; i < c.size(); ++i)
-  {
-    const std::uint32_t layer = i < kLayer ? 1 : 0; // the first half is the deck
-    const std::uint32_t ix = (i % kLayer) / kSide, iy = i % kSide;
-    c.xyz()[3 * i] = 0.1f * ix + 0.05f;
-    c.xyz()[3 * i + 1] = 0.1f * iy + 0.05f;
-    c.xyz()[3 * i + 2] = layer ? 1.0f : 0.0f;
-    c.labels()[i] = layer ? kDeckClass : kGroundClass;
-    p.voxels.pointToVoxel[i] = static_cast<std::uint32_t>(i);
-    l1.parent[i] = (1 - layer) * 100 + (ix / 10) * 10 + iy / 10;
-  }
-  l2.parent.resize(l1.count);
-  for (std::uint32_t t = 0; t < l1.count; ++t)
-  {
-    const std::uint32_t layer = t / 100, tx = (t % 100) / 10, ty = t % 10;
-    l2.parent[t] = layer * 25 + (tx / 2) * 5 + ty / 2;
-  }
-  p.levels = { std::move(l1), std::move(l2) };
-  s->index = std::make_unique<SuperpointIndex>(p);
-  s->history = std::make_unique<LabelHistory>(c.labels(), c.size());
-  return s;
-}
-
-bool isDeck(std::uint32_t point)
-{
-  return point < kLayer;
-}
+using testing::isDeck;
+using testing::kDeckClass;
+using testing::kGroundClass;
+using testing::kLayer;
+using testing::kSide;
+using testing::kTileCentre;
+using testing::LayeredScene;
+using testing::makeLayeredScene;
 
 class BrushToolTest : public ::testing::Test
 {
@@ -97,7 +50,7 @@ protected:
   {
     if (!qApp)
       GTEST_SKIP() << "no X display (run under xvfb-run)";
-    scene = makeScene();
+    scene = makeLayeredScene();
     original.assign(scene->cloud->labels(), scene->cloud->labels() + scene->cloud->size());
     view = std::make_unique<CloudView>();
     view->resize(400, 400);
@@ -173,7 +126,7 @@ protected:
         EXPECT_EQ(scene->cloud->labels()[p], classId) << "superpoint " << s << " point " << p;
   }
 
-  std::unique_ptr<Scene> scene;
+  std::unique_ptr<LayeredScene> scene;
   std::vector<std::uint8_t> original;
   std::unique_ptr<CloudView> view;
   std::unique_ptr<BrushTool> tool;

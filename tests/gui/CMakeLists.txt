@@ -14,11 +14,12 @@ target_compile_definitions(gui_tests PRIVATE
 gtest_discover_tests(gui_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS gui TIMEOUT 300)
 
-# Widget tools on a real CloudView (no main window): the brush.
+# Widget tools on a real CloudView (no main window): the brush, view modes and actions.
 add_executable(widget_gui_tests
   GuiTestMain.cpp
   ImageCompare.cpp
-  BrushToolTest.cpp)
+  BrushToolTest.cpp
+  CloudViewTest.cpp)
 target_link_libraries(widget_gui_tests PRIVATE trestle::widgets trestle::core Qt5::Test GTest::gtest
   trestle::compile_options)
 target_include_directories(widget_gui_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/gui)
