@@ -3,3 +3,7 @@ trestle_add_gtest(partition_tests
     PartitionParametersJsonTest.cpp
   LIBS trestle::core_partition
   LABELS core)
+trestle_add_gtest(oracle_tests
+  SOURCES OracleAnnotatorTest.cpp
+  LIBS trestle::core_eval trestle::core_partition
+  LABELS core)
