@@ -19,6 +19,7 @@
 #include <QMouseEvent>
 #include <QSignalSpy>
 #include <QTest>
+#include <QWheelEvent>
 
 #include <gtest/gtest.h>
 
@@ -301,6 +302,45 @@ TEST_F(BrushToolTest, KeysSwitchClassLevelAndRadius)
   EXPECT_GT(tool->status().radius, r);
   QTest::keyClick(w, Qt::Key_B);
   EXPECT_FALSE(tool->isEnabled());
+}
+
+TEST_F(BrushToolTest, CtrlWheelSetsTheRadiusAndThePlainWheelStillZooms)
+{
+  QWidget* target = view->renderWidget();
+  const QPoint centre = at(5, 5, 1);
+  auto wheel = [&](int delta, Qt::KeyboardModifiers modifiers) {
+    QWheelEvent event(QPointF(centre), QPointF(target->mapToGlobal(centre)), QPoint(),
+      QPoint(0, delta), Qt::NoButton, modifiers, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(target, &event);
+  };
+  const double r = tool->status().radius;
+  wheel(120, Qt::ControlModifier);
+  EXPECT_GT(tool->status().radius, r);
+  wheel(-240, Qt::ControlModifier);
+  EXPECT_LT(tool->status().radius, r);
+  const ViewProjection before = view->viewProjection();
+  const double radius = tool->status().radius;
+  wheel(120, Qt::NoModifier);
+  EXPECT_EQ(tool->status().radius, radius);
+  EXPECT_NE(view->viewProjection().matrix(), before.matrix()) << "the camera zoomed";
+}
+
+TEST_F(BrushToolTest, OtherButtonsAndTheBrushOffMoveTheCamera)
+{
+  const auto before = view->viewProjection().matrix();
+  const QPoint a = at(3, 3, 1), b = at(7, 6, 1);
+  // Right drag (VTK's zoom) with the brush on.
+  mouse(QEvent::MouseButtonPress, a, Qt::RightButton, Qt::RightButton);
+  mouse(QEvent::MouseMove, b, Qt::RightButton, Qt::NoButton);
+  mouse(QEvent::MouseButtonRelease, b, Qt::NoButton, Qt::RightButton);
+  EXPECT_NE(view->viewProjection().matrix(), before);
+  EXPECT_TRUE(changedPoints().empty());
+  // Left drag with the brush off rotates instead of painting.
+  tool->setEnabled(false);
+  const auto rotatedFrom = view->viewProjection().matrix();
+  drag({ a, b });
+  EXPECT_NE(view->viewProjection().matrix(), rotatedFrom);
+  EXPECT_TRUE(changedPoints().empty());
 }
 
 TEST_F(BrushToolTest, HoverReportsTheSuperpointUnderTheCursor)
