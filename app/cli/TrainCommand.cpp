@@ -39,9 +39,13 @@ public:
     app.add_option("--weight-decay", options_.weightDecay, "AdamW weight decay");
     app.add_option("--mu", options_.mu, "Weight of the level-2 loss of Eq. 4");
     app.add_option("--seed", options_.seed, "Seed of weights, augmentation and sampling");
-    app.add_option("--max-voxels", options_.maxVoxelsPerSuperpoint,
-      "Voxels sampled per level-1 superpoint for the point MLP");
-    app.add_flag("--no-augment", noAugment_, "No rotation, scaling or jitter");
+    app.add_option("--max-voxels", config_.voxelsPerSuperpoint,
+      "Voxels per level-1 superpoint for the point MLP, in training and prediction (new models)");
+    app.add_flag("--no-augment", noAugment_, "No rotation, scaling, jitter or intensity dropout");
+    app.add_option("--intensity-dropout", options_.intensityDropout,
+      "Probability that a cloud's intensity is hidden for a step")
+      ->check(CLI::Range(0.0, 1.0));
+    app.add_flag("--no-balance", noBalance_, "No class weights (rare classes weigh as much)");
     app.add_option("--dim", config_.dim, "Width of the transformer stages");
     app.add_option("--heads", config_.heads, "Attention heads");
     app.add_option("--threads", threads_, "LibTorch threads (0 = all cores)");
@@ -54,6 +58,7 @@ public:
   int run() override
   {
     options_.augment = !noAugment_;
+    options_.balanceClasses = !noBalance_;
     setModelThreadCount(threads_);
     const ClassSchema& schema = ClassSchema::bridge4();
     const std::vector<std::string> trainFiles = expandCloudList(train_);
@@ -123,7 +128,10 @@ public:
         { "epochs", options_.epochs }, { "epochs_done", stats.epoch },
         { "learning_rate", options_.learningRate }, { "mu", options_.mu },
         { "seed", options_.seed }, { "augment", options_.augment },
-        { "max_voxels_per_superpoint", options_.maxVoxelsPerSuperpoint },
+        { "voxels_per_superpoint", model.config().voxelsPerSuperpoint },
+        { "intensity_dropout", options_.augment ? options_.intensityDropout : 0.0 },
+        { "class_weights", trainer.classWeights() },
+        { "weight_decay", options_.weightDecay },
         { "init", init_ }, { "training_seconds", seconds } };
       const bool improved = valSet.empty() || (miou && *miou > best);
       if (improved)
@@ -156,6 +164,7 @@ private:
   std::string init_, out_;
   bool resume_ = false;
   bool noAugment_ = false;
+  bool noBalance_ = false;
   bool quiet_ = false;
   int threads_ = 0;
   TrainingOptions options_;

@@ -46,6 +46,10 @@ struct ModelConfig
   int level2Blocks = 2; ///< Trans_enc^2
   int decoderBlocks = 1; ///< Trans_dec^1
   double elevationScale = 10.0; ///< metres of elevation that map to 1.0
+  /// Voxels per level-1 superpoint that reach the point MLP, in training (random) and in
+  /// prediction (evenly spread over the superpoint's voxels); 0 = all. Max-pooling over the
+  /// same number in both keeps the pooled features alike, and bounds the point stage's cost.
+  int voxelsPerSuperpoint = 32;
 };
 
 } // namespace trestle

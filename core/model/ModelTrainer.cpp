@@ -20,6 +20,8 @@ struct ModelTrainer::State
   std::unique_ptr<torch::optim::AdamW> optimizer;
   int epochsDone = 0;
   std::mt19937_64 rng;
+  std::vector<double> classWeights;
+  bool weightsChosen = false;
 
   State(SuperpointTransformer& m, const TrainingOptions& o)
     : model(m)
@@ -76,6 +78,56 @@ ModelTrainer::~ModelTrainer() = default;
 
 int ModelTrainer::epochsDone() const noexcept { return state_->epochsDone; }
 void ModelTrainer::setEpochsDone(int epochs) noexcept { state_->epochsDone = epochs; }
+const std::vector<double>& ModelTrainer::classWeights() const noexcept
+{
+  return state_->classWeights;
+}
+
+namespace
+{
+
+/// 1 / sqrt(share) per schema class over the labelled voxels of all clouds, scaled so that
+/// sum(share * weight) = 1; classes absent from the data get weight 1.
+std::vector<double> balancedClassWeights(const std::vector<const Partition*>& clouds,
+  const ClassSchema& schema)
+{
+  const std::size_t k = schema.size();
+  std::vector<double> count(k, 0.0);
+  for (const Partition* p : clouds)
+  {
+    const VoxelSet& v = p->voxels;
+    if (v.labelHistogram.empty())
+      continue;
+    const std::size_t stride = static_cast<std::size_t>(v.classCount) + 1;
+    for (std::size_t c = 0; c < k; ++c)
+    {
+      const int id = schema.classes()[c].id;
+      if (id >= v.classCount)
+        continue;
+      for (std::size_t i = 0; i < v.count; ++i)
+        count[c] += v.labelHistogram[i * stride + static_cast<std::size_t>(id)];
+    }
+  }
+  double total = 0;
+  for (double n : count)
+    total += n;
+  std::vector<double> weight(k, 1.0);
+  if (total <= 0)
+    return weight;
+  double mean = 0;
+  for (std::size_t c = 0; c < k; ++c)
+    if (count[c] > 0)
+    {
+      weight[c] = 1.0 / std::sqrt(count[c] / total);
+      mean += count[c] / total * weight[c];
+    }
+  for (std::size_t c = 0; c < k; ++c)
+    if (count[c] > 0)
+      weight[c] /= mean;
+  return weight;
+}
+
+} // namespace
 
 EpochStats ModelTrainer::trainEpoch(const std::vector<const Partition*>& clouds,
   Progress* progress)
@@ -86,6 +138,16 @@ EpochStats ModelTrainer::trainEpoch(const std::vector<const Partition*>& clouds,
   model::SptNetworkImpl& network = *impl.network;
   const int classCount = static_cast<int>(impl.schema.size());
   const torch::Device device = impl.device;
+
+  if (!st.weightsChosen)
+  {
+    st.classWeights = o.balanceClasses ? balancedClassWeights(clouds, impl.schema)
+                                       : std::vector<double>(impl.schema.size(), 1.0);
+    st.weightsChosen = true;
+  }
+  std::vector<float> weightValues(st.classWeights.begin(), st.classWeights.end());
+  const torch::Tensor classWeight =
+    torch::from_blob(weightValues.data(), { classCount }, torch::kFloat32).to(device);
 
   EpochStats stats;
   stats.epoch = ++st.epochsDone;
@@ -118,12 +180,13 @@ EpochStats ModelTrainer::trainEpoch(const std::vector<const Partition*>& clouds,
       aug.scale = 1.0 + o.maxScaleChange * (2.0 * unit(st.rng) - 1.0);
       aug.jitter = o.jitter;
       aug.seed = st.rng();
+      aug.dropIntensity = unit(st.rng) < o.intensityDropout;
     }
     const SceneFeatures scene =
       assembleScene(partition, impl.schema, impl.config.elevationScale, aug);
     if (scene.level1.labelHistogram.empty())
       throw Error("training needs labelled clouds; a partition has no label histograms");
-    sampleVoxels(scene, o.maxVoxelsPerSuperpoint, st.rng, voxels, offsets);
+    sampleVoxels(scene, impl.config.voxelsPerSuperpoint, st.rng, voxels, offsets);
     rows.resize(voxels.size() * kVoxelInputCount);
     assembleVoxelInputs(partition, scene, voxels.data(), voxels.size(), rows.data());
     const torch::Tensor inputs = torch::from_blob(rows.data(),
@@ -148,9 +211,10 @@ EpochStats ModelTrainer::trainEpoch(const std::vector<const Partition*>& clouds,
     const torch::Tensor majority = hist1.argmax(1);
     const torch::Tensor logp1 = torch::log_softmax(out.level1Logits, 1);
     const torch::Tensor ce1 = -logp1.gather(1, majority.unsqueeze(1)).squeeze(1);
-    const torch::Tensor loss1 = (size1 * ce1).sum() / total;
+    const torch::Tensor loss1 = (size1 * classWeight.index_select(0, majority) * ce1).sum() / total;
     const torch::Tensor distribution = hist2 / size2.clamp_min(1.0).unsqueeze(1);
-    const torch::Tensor ce2 = -(distribution * torch::log_softmax(out.level2Logits, 1)).sum(1);
+    const torch::Tensor ce2 =
+      -(distribution * classWeight.unsqueeze(0) * torch::log_softmax(out.level2Logits, 1)).sum(1);
     const torch::Tensor loss2 = (size2 * ce2).sum() / total;
     const torch::Tensor loss = loss1 + o.mu * loss2;
 

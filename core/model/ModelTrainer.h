@@ -3,7 +3,8 @@
 // cross-entropy on each superpoint's majority label weighted by its size, plus mu times the
 // level-2 cross-entropy against each superpoint's label distribution), AdamW with a cosine
 // learning-rate schedule, rotation about z, scaling and jitter, one cloud per step (batch 1, as
-// in the paper). Deterministic on the CPU: the same seed trains the same weights.
+// in the paper). The point MLP sees a random sample of the model's voxelsPerSuperpoint voxels of
+// every level-1 superpoint. Deterministic on the CPU: the same seed trains the same weights.
 
 #include <cstdint>
 #include <memory>
@@ -26,7 +27,11 @@ struct TrainingOptions
   bool augment = true;
   double maxScaleChange = 0.1; ///< scale drawn from [1 - x, 1 + x]
   double jitter = 0.01; ///< std-dev of noise on voxel inputs
-  int maxVoxelsPerSuperpoint = 32; ///< point-stage sampling per level-1 superpoint
+  /// Probability that a cloud's intensity input is zeroed for a step (augmentation).
+  double intensityDropout = 0.3;
+  /// Weights each class's terms of Eq. 4 by 1 / sqrt(its share of the labelled training points)
+  /// (normalised so the point-weighted mean weight is 1): rare parapets count for more.
+  bool balanceClasses = true;
   std::uint64_t seed = 0;
 };
 
@@ -52,6 +57,9 @@ public:
   int epochsDone() const noexcept;
   /// Continues a schedule (resume): the next epoch is `epochs + 1`.
   void setEpochsDone(int epochs) noexcept;
+  /// Class weights of the loss in schema order (all 1 until the first epoch, or without
+  /// balanceClasses).
+  const std::vector<double>& classWeights() const noexcept;
 
 private:
   struct State;

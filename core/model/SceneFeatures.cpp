@@ -310,6 +310,27 @@ SceneFeatures assembleScene(const Partition& partition, const ClassSchema& schem
   return scene;
 }
 
+std::vector<std::uint32_t> spreadVoxelSample(const SceneFeatures& scene, int cap)
+{
+  if (cap <= 0)
+    return scene.voxelOrder;
+  std::vector<std::uint32_t> out;
+  out.reserve(std::min(scene.voxelOrder.size(),
+    static_cast<std::size_t>(scene.level1.count) * static_cast<std::size_t>(cap)));
+  const auto k = static_cast<std::int64_t>(cap);
+  for (std::uint32_t s = 0; s < scene.level1.count; ++s)
+  {
+    const std::int64_t begin = scene.voxelOffsets[s];
+    const std::int64_t n = scene.voxelOffsets[s + 1] - begin;
+    if (n <= k)
+      out.insert(out.end(), scene.voxelOrder.begin() + begin, scene.voxelOrder.begin() + begin + n);
+    else
+      for (std::int64_t i = 0; i < k; ++i) // the middle of each of k equal runs
+        out.push_back(scene.voxelOrder[static_cast<std::size_t>(begin + (2 * i + 1) * n / (2 * k))]);
+  }
+  return out;
+}
+
 void assembleVoxelInputs(const Partition& partition, const SceneFeatures& scene,
   const std::uint32_t* voxelIds, std::size_t n, float* out)
 {
@@ -329,7 +350,7 @@ void assembleVoxelInputs(const Partition& partition, const SceneFeatures& scene,
     const float inv = 1.0f / scene.level1.radius[p];
     const float dx = (x[0] - centre[0]) * inv, dy = (x[1] - centre[1]) * inv;
     float* row = out + i * kVoxelInputCount;
-    row[0] = hasIntensity ? voxels.intensity[v] : 0.0f;
+    row[0] = hasIntensity && !aug.dropIntensity ? voxels.intensity[v] : 0.0f;
     row[1] = f[0];
     row[2] = f[1];
     row[3] = f[2];

@@ -29,6 +29,9 @@ struct Augmentation
   double scale = 1; ///< multiplies metric quantities (elevation, radii, distances)
   double jitter = 0; ///< std-dev of Gaussian noise added to voxel inputs
   std::uint64_t seed = 0; ///< seeds the jitter (a hash of seed and voxel id: order independent)
+  /// Intensity input set to 0, as for a cloud without intensity (clouds from other sensors, TLS
+  /// exports with xyz only): the model must not depend on it alone.
+  bool dropIntensity = false;
 };
 
 struct LevelInputs
@@ -75,6 +78,11 @@ void validatePartition(const Partition& partition);
 /// (bins past the partition's classCount are empty, bins of ids outside the schema ignored).
 SceneFeatures assembleScene(const Partition& partition, const ClassSchema& schema,
   double elevationScale, const Augmentation& augmentation = {});
+
+/// Up to `cap` voxels of every level-1 superpoint (all when it has fewer, or cap <= 0), spread
+/// evenly over its voxels in scene.voxelOrder; grouped by superpoint. Deterministic: prediction
+/// uses it where training draws a random sample of the same size.
+std::vector<std::uint32_t> spreadVoxelSample(const SceneFeatures& scene, int cap);
 
 /// Writes kVoxelInputCount floats per voxel for `n` voxels (ids into the partition's VoxelSet)
 /// to `out`. Cheap and streaming: callers assemble voxel rows chunk by chunk.

@@ -123,7 +123,8 @@ void layerNormRelu(float* rows, std::int64_t n, std::int64_t width, const float*
 } // namespace
 
 torch::Tensor pooledPointFeatures(SptNetworkImpl& network, const Partition& partition,
-  const SceneFeatures& scene, torch::Device device, Progress* progress)
+  const SceneFeatures& scene, const std::uint32_t* voxelIds, std::size_t voxelCount,
+  torch::Device device, Progress* progress)
 {
   torch::InferenceMode inference;
   const Mlp& mlp = network.pointMlp();
@@ -134,11 +135,11 @@ torch::Tensor pooledPointFeatures(SptNetworkImpl& network, const Partition& part
     std::vector<std::uint32_t> ids;
     std::vector<float> inputs;
     torch::Tensor pooled;
-    for (std::size_t begin = 0; begin < scene.voxelOrder.size(); begin += kChunk)
+    for (std::size_t begin = 0; begin < voxelCount; begin += kChunk)
     {
-      const std::size_t n = std::min(kChunk, scene.voxelOrder.size() - begin);
+      const std::size_t n = std::min(kChunk, voxelCount - begin);
       inputs.resize(n * kVoxelInputCount);
-      assembleVoxelInputs(partition, scene, scene.voxelOrder.data() + begin, n, inputs.data());
+      assembleVoxelInputs(partition, scene, voxelIds + begin, n, inputs.data());
       const torch::Tensor rows = torch::from_blob(inputs.data(),
         { static_cast<std::int64_t>(n), kVoxelInputCount }, torch::kFloat32).to(device);
       const torch::Tensor f = network.pointStage(rows);
@@ -146,7 +147,7 @@ torch::Tensor pooledPointFeatures(SptNetworkImpl& network, const Partition& part
         const_cast<std::uint32_t*>(partition.levels[0].parent.data()),
         { static_cast<std::int64_t>(partition.levels[0].parent.size()) }, torch::kInt32)
         .to(torch::kInt64).index_select(0, torch::from_blob(
-          const_cast<std::uint32_t*>(scene.voxelOrder.data() + begin),
+          const_cast<std::uint32_t*>(voxelIds + begin),
           { static_cast<std::int64_t>(n) }, torch::kInt32).to(torch::kInt64)).to(device);
       if (!pooled.defined())
         pooled = torch::zeros({ static_cast<std::int64_t>(scene.level1.count), f.size(1) },
@@ -161,7 +162,7 @@ torch::Tensor pooledPointFeatures(SptNetworkImpl& network, const Partition& part
   // addmm_out, LayerNorm + ReLU and the max-pool fused in parallel loops — on LibTorch's own
   // pool (OpenMP), not TBB: mixing the two makes OpenMP's idle workers spin against TBB's.
   constexpr std::int64_t kChunk = 4096; // 4096 x 64 floats = 1 MB: stays in L2
-  const std::size_t voxels = scene.voxelOrder.size();
+  const std::size_t voxels = voxelCount;
   const std::uint32_t* parent = partition.levels[0].parent.data();
   const auto& linears = mlp->linears();
   const auto& norms = mlp->norms();
@@ -184,7 +185,7 @@ torch::Tensor pooledPointFeatures(SptNetworkImpl& network, const Partition& part
   for (std::size_t begin = 0; begin < voxels; begin += kChunk)
   {
     const std::int64_t n = static_cast<std::int64_t>(std::min<std::size_t>(kChunk, voxels - begin));
-    const std::uint32_t* ids = scene.voxelOrder.data() + begin;
+    const std::uint32_t* ids = voxelIds + begin;
     float* in = buffers[0].data_ptr<float>();
     at::parallel_for(0, n, 2048,
       [&](std::int64_t b, std::int64_t e)
@@ -294,8 +295,10 @@ SuperpointPrediction SuperpointTransformer::predict(const Partition& partition,
   lap("assembly");
   model::SptNetworkImpl& network = *impl_->network;
   network.eval();
-  const torch::Tensor pooled =
-    model::pooledPointFeatures(network, partition, scene, impl_->device, progress);
+  const std::vector<std::uint32_t> sampled =
+    spreadVoxelSample(scene, impl_->config.voxelsPerSuperpoint);
+  const torch::Tensor pooled = model::pooledPointFeatures(network, partition, scene,
+    sampled.data(), sampled.size(), impl_->device, progress);
   lap("point stage");
   torch::InferenceMode inference;
   const model::SceneTensors tensors = model::toTensors(scene, impl_->device);

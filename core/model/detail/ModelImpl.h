@@ -31,10 +31,11 @@ void useAllCores();
 /// Uploads the level-1/2 inputs and graphs of an assembled scene.
 SceneTensors toTensors(const SceneFeatures& scene, torch::Device device);
 
-/// The point stage over every voxel, streamed in chunks (no gradient), max-pooled per level-1
-/// superpoint: [S1, pointDim].
+/// The point stage over the voxels `voxelIds` (grouped by superpoint or not), streamed in chunks
+/// (no gradient), max-pooled per level-1 superpoint: [S1, pointDim].
 torch::Tensor pooledPointFeatures(SptNetworkImpl& network, const Partition& partition,
-  const SceneFeatures& scene, torch::Device device, Progress* progress);
+  const SceneFeatures& scene, const std::uint32_t* voxelIds, std::size_t voxelCount,
+  torch::Device device, Progress* progress);
 
 } // namespace model
 } // namespace trestle

@@ -21,7 +21,8 @@ TEST(PointStage, ChunkedInferenceEqualsTheModulesUpToRounding)
   auto& network = *model.impl().network;
   const SceneFeatures features = assembleScene(scene.partition, ClassSchema::bridge4(), 10.0);
   const torch::Tensor fused =
-    model::pooledPointFeatures(network, scene.partition, features, torch::kCPU, nullptr);
+    model::pooledPointFeatures(network, scene.partition, features, features.voxelOrder.data(),
+      features.voxelOrder.size(), torch::kCPU, nullptr);
   std::vector<float> rows(features.voxelOrder.size() * kVoxelInputCount);
   assembleVoxelInputs(scene.partition, features, features.voxelOrder.data(),
     features.voxelOrder.size(), rows.data());
