@@ -13,23 +13,23 @@ endforeach()
 
 # Man pages from the binaries' own --help.
 set(_man_dir ${PROJECT_BINARY_DIR}/man)
-add_custom_command(OUTPUT ${_man_dir}/trestle-cli.1
+add_custom_command(OUTPUT ${_man_dir}/trestle-cli.1.gz
   COMMAND ${CMAKE_COMMAND} -E make_directory ${_man_dir}
   COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:trestle-cli> -DNAME=trestle-cli
     "-DSECTION_TITLE=Trestle manual" "-DDESCRIPTION=headless jobs on bridge point clouds"
     -DSUBCOMMANDS=ON -DOUT=${_man_dir}/trestle-cli.1 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/GenerateManPage.cmake
   DEPENDS trestle-cli ${CMAKE_CURRENT_SOURCE_DIR}/cmake/GenerateManPage.cmake
   COMMENT "Man page trestle-cli.1")
-set(_man_pages ${_man_dir}/trestle-cli.1)
+set(_man_pages ${_man_dir}/trestle-cli.1.gz)
 if(TRESTLE_BUILD_GUI)
-  add_custom_command(OUTPUT ${_man_dir}/trestle.1
+  add_custom_command(OUTPUT ${_man_dir}/trestle.1.gz
     COMMAND ${CMAKE_COMMAND} -E make_directory ${_man_dir}
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:trestle> -DNAME=trestle
       "-DSECTION_TITLE=Trestle manual" "-DDESCRIPTION=annotate and review bridge point clouds"
       -DOUT=${_man_dir}/trestle.1 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/GenerateManPage.cmake
     DEPENDS trestle ${CMAKE_CURRENT_SOURCE_DIR}/cmake/GenerateManPage.cmake
     COMMENT "Man page trestle.1")
-  list(APPEND _man_pages ${_man_dir}/trestle.1)
+  list(APPEND _man_pages ${_man_dir}/trestle.1.gz)
 endif()
 add_custom_target(man ALL DEPENDS ${_man_pages})
 install(FILES ${_man_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
@@ -49,6 +49,7 @@ set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://localhost/trestle")
 # through libblas.so.3's alternatives at run time, so it is named explicitly.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libopenblas0-pthread")
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fonts-noto-cjk")
+# Korean glyphs for the Korean interface; Qt's own Korean strings (standard buttons, file dialogs).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fonts-noto-cjk, qttranslations5-l10n")
 set(CPACK_STRIP_FILES ON)
 include(CPack)

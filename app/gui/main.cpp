@@ -2,9 +2,11 @@
 // `trestle --screenshot OUT.png FILE` renders a cloud to a PNG and exits.
 
 #include "MainWindow.h"
+#include "PreferencesDialog.h"
 #include "Screenshot.h"
 #include "StrokeScript.h"
 
+#include "translations/TranslationCatalog.h"
 #include "widgets/CloudView.h"
 
 #include <QApplication>
@@ -54,6 +56,8 @@ int main(int argc, char** argv)
   QCoreApplication::setApplicationName("trestle");
   QCoreApplication::setOrganizationName("Trestle");
   QCoreApplication::setApplicationVersion(TRESTLE_VERSION);
+  // Before any text is made (--help too): --lang, else Preferences, else the system locale.
+  trestle::TranslationCatalog::installForApplication(app);
 
   QCommandLineParser parser;
   parser.setApplicationDescription(QCoreApplication::translate("main",
@@ -101,6 +105,12 @@ int main(int argc, char** argv)
     "MS", "50");
   testStrokes.setFlags(QCommandLineOption::HiddenFromHelp);
   testInterval.setFlags(QCommandLineOption::HiddenFromHelp);
+  QCommandLineOption language("lang",
+    QCoreApplication::translate("main",
+      "Interface language, e.g. ko or en (default: Edit > Preferences, else the system "
+      "locale)."),
+    "CODE");
+  parser.addOption(language);
   parser.addOptions({ screenshot, size, color, view, edl, pointSize, model, testStrokes,
     testInterval });
   parser.process(app);
@@ -153,6 +163,7 @@ int main(int argc, char** argv)
   if (parser.isSet(model))
     qputenv("TRESTLE_MODEL", parser.value(model).toLocal8Bit());
   trestle::gui::MainWindow window;
+  trestle::gui::PreferencesDialog::addToMenu(window);
   if (parser.isSet(testStrokes))
   {
     bool ok = false;

@@ -3,6 +3,12 @@
 # Usage: cmake -DPROGRAM=path -DNAME=trestle-cli -DSECTION_TITLE=... -DDESCRIPTION=... -DOUT=file
 #        [-DSUBCOMMANDS=ON] -P GenerateManPage.cmake
 set(ENV{QT_QPA_PLATFORM} offscreen)
+# English pages whatever the builder's locale or saved Preferences language.
+set(ENV{LC_ALL} C.UTF-8)
+set(ENV{LANG} C.UTF-8)
+unset(ENV{LANGUAGE})
+get_filename_component(_scratch_config "${OUT}.config" ABSOLUTE)
+set(ENV{XDG_CONFIG_HOME} "${_scratch_config}")
 execute_process(COMMAND ${PROGRAM} --help OUTPUT_VARIABLE help RESULT_VARIABLE rc ERROR_QUIET TIMEOUT 60)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "${PROGRAM} --help failed (${rc})")
@@ -34,6 +40,17 @@ if(SUBCOMMANDS)
     string(APPEND page ".SS ${n}\n.nf\n${sub_roff}\n.fi\n")
   endforeach()
 endif()
+if(NAME STREQUAL "trestle")
+  string(APPEND page ".SH ENVIRONMENT\n.TP\nLANGUAGE, LC_ALL, LC_MESSAGES, LANG\n"
+    "choose the interface language when neither --lang nor Edit > Preferences does\n")
+endif()
 string(APPEND page ".SH FILES\n.TP\n/usr/share/trestle\nclass schemas, the shipped model, the demo bridge, translations\n")
 string(APPEND page ".SH SEE ALSO\ntrestle(1), trestle-cli(1)\n")
 file(WRITE ${OUT} "${page}")
+file(REMOVE_RECURSE "${_scratch_config}")
+# Debian wants man pages gzip-compressed, reproducibly (no name or time stamp in the header).
+find_program(GZIP gzip REQUIRED)
+execute_process(COMMAND ${GZIP} -9nf ${OUT} RESULT_VARIABLE gzip_rc)
+if(NOT gzip_rc EQUAL 0)
+  message(FATAL_ERROR "gzip ${OUT} failed (${gzip_rc})")
+endif()

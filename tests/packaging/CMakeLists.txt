@@ -10,3 +10,14 @@ target_compile_definitions(translation_tests PRIVATE TRESTLE_LUPDATE="${_lupdate
 if(TARGET translations)
   add_dependencies(translation_tests translations)
 endif()
+
+trestle_add_gtest(preferences_tests
+  SOURCES PreferencesDialogTest.cpp
+  LIBS trestle::gui trestle::translations Qt5::Test
+  LABELS packaging)
+
+# `cmake --install` into a scratch prefix: every file the package needs, valid desktop entry and
+# metainfo, icon sizes, man pages, and the installed binaries finding their data.
+add_test(NAME packaging.install_tree
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check-install-tree.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(packaging.install_tree PROPERTIES LABELS packaging TIMEOUT 300)
