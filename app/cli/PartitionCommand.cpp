@@ -88,6 +88,14 @@ public:
          "RANSAC plane through the lowest points of an XY grid, as SPT)")
       ->check(CLI::IsMember({ "terrain", "ransac" }))
       ->capture_default_str();
+    app.add_option("--crease-k", params_.creaseK,
+      "Edge weights drop where the normals of the voxel and its N nearest differ (< 2 = off)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+    app.add_option("--crease-floor", params_.creaseFloor,
+      "Edge weight factor between perpendicular surfaces")->check(CLI::Range(0.0, 1.0));
+    app.add_option("--fine-verticality", params_.fineVerticalityWeight,
+      "Weight of the small-neighbourhood verticality in the signal (0 = off)");
     app.add_option("--ground-threshold", params_.groundRansacThreshold,
       "RANSAC ground: inlier distance, metres")->check(CLI::PositiveNumber);
     app.add_option("--max-iterations", params_.maxIterations, "Cut-pursuit iterations per level")

@@ -81,10 +81,40 @@ void shapeFeatures(const float* xyz, const std::uint32_t* nbr, std::size_t found
   f[int(VoxelFeature::NormalZ)] = float(normal.z());
 }
 
+/// The normal of a small neighbourhood, quantised to int8 (x127); (0, 0, 127) when undefined.
+void quantisedNormal(const float* xyz, const std::uint32_t* nbr, std::size_t found, std::int8_t* out)
+{
+  out[0] = out[1] = 0;
+  out[2] = 127;
+  if (found < 3)
+    return;
+  double mean[3] = { 0, 0, 0 };
+  for (std::size_t j = 0; j < found; ++j)
+    for (int a = 0; a < 3; ++a)
+      mean[a] += xyz[3 * std::size_t(nbr[j]) + a];
+  for (double& m : mean)
+    m /= double(found);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::size_t j = 0; j < found; ++j)
+  {
+    const float* p = xyz + 3 * std::size_t(nbr[j]);
+    const Eigen::Vector3d d(p[0] - mean[0], p[1] - mean[1], p[2] - mean[2]);
+    cov.noalias() += d * d.transpose();
+  }
+  const double scale = cov.trace();
+  if (!(scale > 1e-14))
+    return;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+  solver.computeDirect(cov / scale);
+  const Eigen::Vector3d normal = solver.eigenvectors().col(0);
+  for (int a = 0; a < 3; ++a)
+    out[a] = static_cast<std::int8_t>(std::lround(std::clamp(normal[a], -1.0, 1.0) * 127));
+}
+
 } // namespace
 
 void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parameters,
-  AdjacencyGraph* graph, Progress* progress)
+  AdjacencyGraph* graph, Progress* progress, std::vector<float>* fineVerticality)
 {
   const std::size_t n = voxels.count;
   if (n == 0)
@@ -104,6 +134,11 @@ void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parame
 
   // The first adjK neighbours of each voxel (itself excluded), for the adjacency graph.
   std::vector<std::uint32_t> nearest(graph ? n * adjK : 0);
+  // Normals of small neighbourhoods (the voxel and its creaseK nearest), for the crease factor
+  // of the edge weights: near a contact they still belong to one surface, where the knn-PCA
+  // normals blend both.
+  const std::size_t fineK = std::min<std::size_t>(std::max(parameters.creaseK, 0), knn);
+  std::vector<std::int8_t> fineNormal((graph || fineVerticality) && fineK >= 2 ? 3 * n : 0);
   struct Scratch
   {
     std::vector<std::uint32_t> index;
@@ -132,6 +167,8 @@ void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parame
         std::iter_swap(self, s.index.begin());
         const std::size_t used = std::max<std::size_t>(found, 1);
         shapeFeatures(xyz, s.index.data(), std::min(used, knn + 1), &voxels.features[v * kVoxelFeatureCount]);
+        if (!fineNormal.empty())
+          quantisedNormal(xyz, s.index.data(), std::min(used, fineK + 1), &fineNormal[3 * v]);
         if (graph)
           for (std::size_t j = 0; j < adjK; ++j)
             nearest[v * adjK + j] = j + 1 < used ? s.index[j + 1] : s.index[used > 1 ? 1 : 0];
@@ -152,6 +189,17 @@ void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parame
           voxels.features[v * kVoxelFeatureCount + int(VoxelFeature::Elevation)] =
             xyz[3 * v + 2] - ground.heightAt(xyz[3 * v], xyz[3 * v + 1]);
       });
+  }
+  if (fineVerticality)
+  {
+    fineVerticality->assign(n, 0.f);
+    if (!fineNormal.empty())
+      parallelForBlocks(n,
+        [&](std::size_t b, std::size_t e)
+        {
+          for (std::size_t v = b; v < e; ++v)
+            (*fineVerticality)[v] = 1.f - float(std::abs(fineNormal[3 * v + 2])) / 127.f;
+        });
   }
   reportProgress(progress, 0.8);
   if (!graph)
@@ -246,12 +294,26 @@ void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parame
     std::plus<double>());
   graph->meanDistance = edges ? totalLength / double(edges) : 0.0;
   const double inv = graph->meanDistance > 0 ? 1.0 / graph->meanDistance : 0.0;
-  parallelForBlocks(edges,
+  const double floor = std::clamp(parameters.creaseFloor, 0.0, 1.0);
+  parallelForBlocks(n,
     [&](std::size_t b, std::size_t e)
     {
-      for (std::size_t k = b; k < e; ++k)
-        graph->weights[k] = float(1.0 / (1.0 + graph->weights[k] * inv));
-    });
+      for (std::size_t u = b; u < e; ++u)
+        for (std::uint64_t k = graph->offsets[u]; k < graph->offsets[u + 1]; ++k)
+        {
+          double w = 1.0 / (1.0 + graph->weights[k] * inv);
+          if (!fineNormal.empty())
+          {
+            const std::int8_t* a = &fineNormal[3 * u];
+            const std::int8_t* c = &fineNormal[3 * std::size_t(graph->targets[k])];
+            const double dot = std::abs(double(a[0]) * c[0] + double(a[1]) * c[1] + double(a[2]) * c[2]) /
+              (127.0 * 127.0);
+            w *= floor + (1 - floor) * std::min(1.0, dot) * std::min(1.0, dot);
+          }
+          graph->weights[k] = float(w);
+        }
+    },
+    1 << 12);
   reportProgress(progress, 1.0);
 }
 

@@ -28,12 +28,21 @@ struct VoxelFeatureParameters
 {
   int knn = 25; ///< neighbours for the PCA (clamped to the voxels available)
   int adjacencyK = 10; ///< neighbours joined in the adjacency graph
+  /// Crease factor of the edge weights: each weight 1 / (1 + d / mean d) is multiplied by
+  /// creaseFloor + (1 - creaseFloor) * (n_u . n_v)^2, with n the normals of the voxel and its
+  /// creaseK nearest voxels (a smaller neighbourhood than the knn of the features, so that it
+  /// stays on one surface next to a contact). creaseK < 2 turns it off.
+  int creaseK = 8;
+  double creaseFloor = 0.1;
   GroundParameters ground;
 };
 
 /// Fills voxels.features and, when `graph` is not null, the symmetric adjacency graph with edge
 /// weights 1 / (1 + d / mean d). Every vertex has at least one edge when there are >= 2 voxels.
+/// With `fineVerticality`, also 1 - |n_z| of the small-neighbourhood normal of every voxel (the
+/// creaseK neighbourhood; 0 everywhere when creaseK < 2).
 void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parameters,
-  AdjacencyGraph* graph, Progress* progress = nullptr);
+  AdjacencyGraph* graph, Progress* progress = nullptr,
+  std::vector<float>* fineVerticality = nullptr);
 
 } // namespace trestle

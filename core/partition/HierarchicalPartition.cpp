@@ -22,7 +22,7 @@ namespace trestle
 namespace
 {
 
-constexpr int kSignalDimension = 8;
+constexpr int kSignalDimension = 9;
 
 template <class T>
 T levelValue(const std::vector<T>& values, std::size_t level)
@@ -66,7 +66,8 @@ private:
 };
 
 /// Per-voxel raw signal: xyz relative to the centre, four shape features, elevation (metres).
-std::vector<float> voxelSignal(const VoxelSet& voxels, double centre[3])
+std::vector<float> voxelSignal(const VoxelSet& voxels, const std::vector<float>& fineVerticality,
+  double centre[3])
 {
   const std::size_t n = voxels.count;
   double sum[3] = { 0, 0, 0 };
@@ -90,6 +91,7 @@ std::vector<float> voxelSignal(const VoxelSet& voxels, double centre[3])
         s[5] = f[int(VoxelFeature::Scattering)];
         s[6] = f[int(VoxelFeature::Verticality)];
         s[7] = f[int(VoxelFeature::Elevation)];
+        s[8] = fineVerticality.empty() ? 0.f : fineVerticality[v];
       }
     });
   return signal;
@@ -97,7 +99,7 @@ std::vector<float> voxelSignal(const VoxelSet& voxels, double centre[3])
 
 /// The raw signal scaled for one level's cut pursuit.
 std::vector<float> scaledSignal(const std::vector<float>& raw, double spatialWeight,
-  double elevationScale)
+  double elevationScale, double fineWeight)
 {
   std::vector<float> out(raw.size());
   const std::size_t n = raw.size() / kSignalDimension;
@@ -113,6 +115,7 @@ std::vector<float> scaledSignal(const std::vector<float>& raw, double spatialWei
         for (int a = 3; a < 7; ++a)
           o[a] = r[a];
         o[7] = float(r[7] * elevationScale);
+        o[8] = float(r[8] * fineWeight);
       }
     });
   return out;
@@ -216,6 +219,10 @@ void validatePartitionParameters(const PartitionParameters& p)
     throw Error("elevation scale, ground cell size and opening radius must be positive");
   if (p.groundMethod != GroundMethod::Terrain && p.groundMethod != GroundMethod::Ransac)
     throw Error("unknown ground method (terrain or ransac)");
+  if (p.creaseK < 0 || p.creaseK > 1000 || !(p.creaseFloor >= 0 && p.creaseFloor <= 1))
+    throw Error("crease k must be between 0 and 1000 and the crease floor between 0 and 1");
+  if (!(p.fineVerticalityWeight >= 0) || !std::isfinite(p.fineVerticalityWeight))
+    throw Error("the fine verticality weight must be >= 0");
   if (!(p.groundRansacThreshold > 0) || !std::isfinite(p.groundRansacThreshold))
     throw Error("the RANSAC ground threshold must be a positive number of metres");
 }
@@ -260,22 +267,26 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
   if (progress)
     progress->setStage("Neighbours and features");
   AdjacencyGraph graph;
+  std::vector<float> fineVerticality;
   {
     VoxelFeatureParameters fp;
     fp.knn = parameters.knn;
     fp.adjacencyK = parameters.adjacencyK;
     fp.ground.cellSize = parameters.groundCellSize;
     fp.ground.openingRadius = parameters.groundOpeningRadius;
+    fp.creaseK = parameters.creaseK;
+    fp.creaseFloor = parameters.creaseFloor;
     fp.ground.method = parameters.groundMethod;
     fp.ground.ransacThreshold = parameters.groundRansacThreshold;
     ProgressSpan s = span(0.1, 0.4);
-    computeVoxelFeatures(partition.voxels, fp, &graph, &s);
+    computeVoxelFeatures(partition.voxels, fp, &graph, &s, &fineVerticality);
   }
   clock.lap("features and adjacency");
 
   const VoxelSet& voxels = partition.voxels;
   double centre[3];
-  std::vector<float> raw = voxelSignal(voxels, centre);
+  std::vector<float> raw = voxelSignal(voxels, fineVerticality, centre);
+  std::vector<float>().swap(fineVerticality);
   std::vector<float> weights; // empty at level 1: every voxel weighs 1
   std::vector<std::uint32_t> voxelToSp(voxels.count);
   for (std::uint32_t v = 0; v < voxels.count; ++v)
@@ -292,7 +303,7 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
     ProgressSpan s = span(begin, end);
 
     const std::vector<float> signal = scaledSignal(raw, levelValue(parameters.spatialWeights, l),
-      parameters.elevationScale);
+      parameters.elevationScale, parameters.fineVerticalityWeight);
     CutPursuitProblem problem;
     problem.vertexCount = graph.vertexCount;
     problem.dimension = kSignalDimension;

@@ -3,12 +3,19 @@
 // one l0 cut pursuit per level, each on the reduced graph of the level below.
 //
 // Cut-pursuit signal, per voxel (level 1) or per superpoint (levels >= 2, the voxel-count
-// weighted mean of its voxels' signal), 8 values:
+// weighted mean of its voxels' signal), 9 values:
 //   [ (x, y, z) - centre ] * spatialWeight[l],  linearity, planarity, scattering, verticality,
-//   elevation * elevationScale
+//   elevation * elevationScale,  fine verticality * fineVerticalityWeight
 // with vertex weights 1 per voxel (level 1) or the voxel count (levels >= 2), edge weights
-// 1 / (1 + d / mean d) on the voxel graph and their sums between superpoints above. Minimum
-// sizes are in voxels.
+// 1 / (1 + d / mean d) times the crease factor (VoxelFeatureParameters) on the voxel graph and
+// their sums between superpoints above. Minimum sizes are in voxels.
+//
+// The fine verticality and the crease factor come from normals of small neighbourhoods (the
+// voxel and its creaseK nearest): the knn-PCA features blend two surfaces within ~3 voxels of
+// a contact (a wall's foot and the floor look alike), the small-neighbourhood normals still
+// tell them apart. On the generated pieces scene they cut stray voxels at contacts by ~25 %;
+// on a 7.6 M-point simulated UAV bridge level-1 purity went 99.21 -> 99.32 % and oracle mIoU
+// 96.68 -> 96.94 % (voxels per superpoint 117 -> 107, CPU +3 %).
 
 #include "core/partition/Partition.h"
 

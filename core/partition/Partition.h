@@ -141,6 +141,13 @@ struct PartitionParameters
   GroundMethod groundMethod = GroundMethod::Terrain;
   /// metres; RANSAC ground: a cell's lowest point within this of the plane is an inlier
   double groundRansacThreshold = 0.5;
+  /// Crease factor of the voxel graph's edge weights (VoxelFeatureParameters): neighbours whose
+  /// small-neighbourhood normals differ are cheap to cut. creaseK < 2 = plain 1 / (1 + d / mean d).
+  int creaseK = 8;
+  double creaseFloor = 0.1;
+  /// Weight in the cut-pursuit signal of 1 - |n_z| of the same small-neighbourhood normals (a
+  /// verticality that does not blend a wall's foot with the floor it stands on). 0 = left out.
+  double fineVerticalityWeight = 1.0;
 };
 
 /// The whole hierarchy of one cloud.

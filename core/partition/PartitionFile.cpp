@@ -173,6 +173,12 @@ void writePayload(PayloadWriter& w, const Partition& p, std::uint32_t version)
     w.value(std::int32_t(q.groundMethod));
     w.value(q.groundRansacThreshold);
   }
+  if (version >= 3)
+  {
+    w.value(std::int32_t(q.creaseK));
+    w.value(q.creaseFloor);
+    w.value(q.fineVerticalityWeight);
+  }
   w.value(p.cloudPointCount);
   w.text(p.cloudChecksum);
   const VoxelSet& v = p.voxels;
@@ -229,6 +235,14 @@ void readPayload(PayloadReader& r, Partition& p, const std::filesystem::path& fi
       throw FileError(file, "is corrupted: unknown ground method " + std::to_string(method));
     q.groundMethod = GroundMethod(method);
     q.groundRansacThreshold = r.value<double>();
+  }
+  q.creaseK = 0;
+  q.fineVerticalityWeight = 0;
+  if (version >= 3)
+  {
+    q.creaseK = r.value<std::int32_t>();
+    q.creaseFloor = r.value<double>();
+    q.fineVerticalityWeight = r.value<double>();
   }
   p.cloudPointCount = r.value<std::uint64_t>();
   p.cloudChecksum = r.text();
@@ -306,6 +320,9 @@ void writePartition(const Partition& partition, const std::filesystem::path& fil
       " cannot be written (1 to " + std::to_string(kPartitionFileVersion) + ")");
   if (formatVersion < 2 && partition.parameters.groundMethod != GroundMethod::Terrain)
     throw Error("partition format version 1 cannot record a RANSAC ground");
+  if (formatVersion < 3 && partition.parameters.creaseK >= 2)
+    throw Error("partition format versions before 3 cannot record crease-weighted edges or the "
+                "fine verticality");
   std::filesystem::path temp = file;
   temp += ".tmp-" + std::to_string(::getpid());
   try

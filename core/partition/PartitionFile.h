@@ -13,13 +13,16 @@ namespace trestle
 
 class Progress;
 
-/// 2: adds the ground method and RANSAC threshold after the ground opening radius (version 1
-/// files are still read; their ground was always the terrain model).
-inline constexpr std::uint32_t kPartitionFileVersion = 2;
+/// 2: adds the ground method and RANSAC threshold after the ground opening radius; 3: adds the
+/// edge crease k and floor and the fine verticality weight after them. Older files are still
+/// read: version 1 had the terrain ground, versions 1 and 2 plain distance edge weights and no
+/// fine verticality (crease k 0, weight 0).
+inline constexpr std::uint32_t kPartitionFileVersion = 3;
 
-/// Writes atomically; throws FileError (or Cancelled, leaving no file behind). `formatVersion`
-/// 1 writes the previous format for older readers; it cannot record a RANSAC ground, so such a
-/// partition is refused with Error (nothing written).
+/// Writes atomically; throws FileError (or Cancelled, leaving no file behind). An older
+/// `formatVersion` writes that format for older readers; a partition it cannot describe (a RANSAC
+/// ground in version 1, crease-weighted edges before version 3) is refused with Error and
+/// nothing is written.
 void writePartition(const Partition& partition, const std::filesystem::path& file,
   Progress* progress = nullptr, std::uint32_t formatVersion = kPartitionFileVersion);
 

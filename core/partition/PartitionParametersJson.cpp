@@ -16,7 +16,8 @@ std::string writePartitionParametersJson(const PartitionParameters& p)
     { "elevation_scale", p.elevationScale }, { "ground_cell_size", p.groundCellSize },
     { "ground_opening_radius", p.groundOpeningRadius },
     { "ground_method", groundMethodName(p.groundMethod) },
-    { "ground_ransac_threshold", p.groundRansacThreshold } };
+    { "ground_ransac_threshold", p.groundRansacThreshold }, { "crease_k", p.creaseK },
+    { "crease_floor", p.creaseFloor }, { "fine_verticality_weight", p.fineVerticalityWeight } };
   return j.dump();
 }
 
@@ -45,6 +46,10 @@ PartitionParameters readPartitionParametersJson(const std::string& text)
       throw Error("unknown ground method '" + method + "' in the partition parameters");
     p.groundMethod = *parsed;
     p.groundRansacThreshold = j.value("ground_ransac_threshold", p.groundRansacThreshold);
+    // Absent: written before crease weights existed, so plain distance weights.
+    p.creaseK = j.value("crease_k", 0);
+    p.creaseFloor = j.value("crease_floor", p.creaseFloor);
+    p.fineVerticalityWeight = j.value("fine_verticality_weight", 0.0);
   }
   catch (const nlohmann::json::exception& e)
   {

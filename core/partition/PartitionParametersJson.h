@@ -1,12 +1,14 @@
 #pragma once
 // PartitionParameters as JSON, for files that record how a partition was (or must be) computed,
 // such as a model file's header. Every field is written; reading takes the fields present and
-// keeps the defaults for the others, except "ground_method": a text without it was written
-// before RANSAC ground existed, so it reads as "terrain" (what such partitions used).
+// keeps the defaults for the others, except those written before they existed: no
+// "ground_method" reads as "terrain", no "crease_k" as 0 (plain distance edge weights) and no
+// "fine_verticality_weight" as 0, what such partitions used.
 //
 // Keys: voxel_size, knn, adjacency_k, lambdas, spatial_weights, min_sizes, max_iterations,
 // threads, elevation_scale, ground_cell_size, ground_opening_radius, ground_method
-// ("terrain" | "ransac"), ground_ransac_threshold.
+// ("terrain" | "ransac"), ground_ransac_threshold, crease_k, crease_floor,
+// fine_verticality_weight.
 
 #include "core/partition/Partition.h"
 

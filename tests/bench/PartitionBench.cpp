@@ -42,6 +42,10 @@ public:
     app.add_option("--min-size", params_.minSizes, "Minimum superpoint size per level, voxels")->delimiter(',');
     app.add_option("--elevation-scale", params_.elevationScale, "Elevation scale in the signal");
     app.add_option("--density", density_, "Points per square metre of the generated bridges");
+    app.add_option("--crease-k", params_.creaseK, "Crease normals' neighbours (< 2 = off)");
+    app.add_option("--crease-floor", params_.creaseFloor, "Crease factor at a right angle");
+    app.add_option("--fine-verticality", params_.fineVerticalityWeight,
+      "Weight of the fine verticality in the signal");
     app.add_option("--ground", ground_, "Ground method: terrain or ransac")
       ->check(CLI::IsMember({ "terrain", "ransac" }));
   }

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <numeric>
 #include <limits>
 #include <map>
 #include <set>
@@ -75,73 +77,122 @@ private:
   mutable std::atomic<int> left_;
 };
 
+/// How level-1 superpoints mix the pieces of a labelled scene, counting every voxel and every
+/// raw point. A voxel is of the piece most of its raw points come from; a stray voxel is one of
+/// another piece than its superpoint's majority.
+struct PieceMixing
+{
+  std::size_t strayVoxels = 0;
+  /// Raw points not of their superpoint's majority piece (mixed voxels' minorities included).
+  std::size_t strayPoints = 0;
+  /// The largest share of one superpoint's raw points that are not of its majority piece.
+  double worstForeignShare = 0;
+  /// The largest distance from a stray voxel to the nearest voxel of its superpoint's majority
+  /// piece, metres: how far from a contact superpoints cross over.
+  double farthestStray = 0;
+};
+
+PieceMixing pieceMixing(const Partition& p)
+{
+  const int bins = p.voxels.classCount + 1;
+  const std::uint32_t n = p.voxels.count;
+  const PartitionLevel& level = p.levels[0];
+  std::vector<std::uint64_t> spPoints(std::size_t(level.count) * bins, 0);
+  std::vector<int> piece(n);
+  for (std::uint32_t v = 0; v < n; ++v)
+  {
+    const std::uint32_t* h = &p.voxels.labelHistogram[std::size_t(v) * bins];
+    piece[v] = int(std::max_element(h, h + bins) - h);
+    for (int c = 0; c < bins; ++c)
+      spPoints[std::size_t(level.parent[v]) * bins + c] += h[c];
+  }
+  std::vector<int> majority(level.count);
+  PieceMixing m;
+  for (std::uint32_t s = 0; s < level.count; ++s)
+  {
+    const std::uint64_t* h = &spPoints[std::size_t(s) * bins];
+    majority[s] = int(std::max_element(h, h + bins) - h);
+    const std::uint64_t total = std::accumulate(h, h + bins, std::uint64_t(0));
+    m.strayPoints += total - h[majority[s]];
+    if (total)
+      m.worstForeignShare = std::max(m.worstForeignShare, double(total - h[majority[s]]) / total);
+  }
+  // Voxels per piece on a coarse grid, to find the nearest voxel of a piece quickly.
+  const double cell = 4 * p.voxels.voxelSize;
+  auto key = [&](std::uint32_t v, int dx, int dy, int dz)
+  {
+    return std::array<int, 3>{ int(std::floor(p.voxels.xyz[3 * v] / cell)) + dx,
+      int(std::floor(p.voxels.xyz[3 * v + 1] / cell)) + dy,
+      int(std::floor(p.voxels.xyz[3 * v + 2] / cell)) + dz };
+  };
+  std::map<std::array<int, 3>, std::vector<std::uint32_t>> grid;
+  for (std::uint32_t v = 0; v < n; ++v)
+    grid[key(v, 0, 0, 0)].push_back(v);
+  for (std::uint32_t v = 0; v < n; ++v)
+  {
+    const int want = majority[level.parent[v]];
+    if (piece[v] == want)
+      continue;
+    ++m.strayVoxels;
+    double best = std::numeric_limits<double>::infinity();
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz)
+        {
+          const auto it = grid.find(key(v, dx, dy, dz));
+          if (it == grid.end())
+            continue;
+          for (std::uint32_t u : it->second)
+            if (piece[u] == want)
+            {
+              double d2 = 0;
+              for (int a = 0; a < 3; ++a)
+                d2 += std::pow(double(p.voxels.xyz[3 * u + a]) - p.voxels.xyz[3 * v + a], 2);
+              best = std::min(best, std::sqrt(d2));
+            }
+        }
+    m.farthestStray = std::max(m.farthestStray, best);
+  }
+  return m;
+}
+
 } // namespace
 
 TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
 {
+  // Every voxel and raw point counts, contacts included (no band is left out). A superpoint
+  // may cross a contact only by the voxels that touch it: where a wall stands on a floor, the
+  // voxels of the wall's lowest few centimetres are wall or floor by the noise of the points
+  // alone, and every neighbourhood of them holds both surfaces, so no partition of whole voxels
+  // is exact there. Checked: every stray voxel lies within 2.5 voxels of a voxel of its
+  // superpoint's own piece, strays are under 1 % of the raw points, and no superpoint is more
+  // than 40 % another piece (measured: 0.21 m, 0.6 %, 29 %, the worst a 10-voxel contact strip).
   const PointCloud cloud = scenes::piecesScene();
   const PartitionParameters params = testParameters();
   const Partition p = computePartition(cloud, params);
   expectConsistentHierarchy(p);
-  // Where two pieces touch, a voxel's PCA neighbourhood (25 voxels, ~0.3 m here) holds both,
-  // so its features are a blend and it may go either way. Every voxel outside that band must
-  // share its superpoint only with voxels of its own piece (or of the band).
-  const int bins = p.voxels.classCount + 1;
-  const std::uint32_t n = p.voxels.count;
-  std::vector<int> pieceOfVoxel(n, -1);
-  for (std::uint32_t v = 0; v < n; ++v)
-    for (int c = 0; c < bins; ++c)
-      if (p.voxels.labelHistogram[std::size_t(v) * bins + c])
-        pieceOfVoxel[v] = pieceOfVoxel[v] == -1 ? c : -2; // -2: mixed voxel
-  const double band = 0.3;
-  std::map<std::array<int, 3>, std::vector<std::uint32_t>> grid;
-  auto cellOf = [&](std::uint32_t v)
-  {
-    return std::array<int, 3>{ int(std::floor(p.voxels.xyz[3 * v] / band)),
-      int(std::floor(p.voxels.xyz[3 * v + 1] / band)), int(std::floor(p.voxels.xyz[3 * v + 2] / band)) };
-  };
-  for (std::uint32_t v = 0; v < n; ++v)
-    grid[cellOf(v)].push_back(v);
-  std::size_t interior = 0;
-  std::vector<int> owner(p.levels[0].count, -1);
-  for (std::uint32_t v = 0; v < n; ++v)
-  {
-    if (pieceOfVoxel[v] < 0)
-      continue;
-    bool nearOther = false;
-    const auto c = cellOf(v);
-    for (int dx = -1; dx <= 1 && !nearOther; ++dx)
-      for (int dy = -1; dy <= 1 && !nearOther; ++dy)
-        for (int dz = -1; dz <= 1 && !nearOther; ++dz)
-        {
-          auto it = grid.find({ c[0] + dx, c[1] + dy, c[2] + dz });
-          if (it == grid.end())
-            continue;
-          for (std::uint32_t u : it->second)
-          {
-            if (pieceOfVoxel[u] == pieceOfVoxel[v])
-              continue;
-            double d2 = 0;
-            for (int a = 0; a < 3; ++a)
-              d2 += std::pow(double(p.voxels.xyz[3 * u + a]) - p.voxels.xyz[3 * v + a], 2);
-            if (d2 < band * band)
-            {
-              nearOther = true;
-              break;
-            }
-          }
-        }
-    if (nearOther)
-      continue;
-    ++interior;
-    int& o = owner[p.levels[0].parent[v]];
-    if (o < 0)
-      o = pieceOfVoxel[v];
-    ASSERT_EQ(o, pieceOfVoxel[v]) << "level-1 superpoint " << p.levels[0].parent[v]
-                                  << " spans two pieces";
-  }
-  EXPECT_GT(interior, n * 9 / 10);
+  const PieceMixing m = pieceMixing(p);
+  EXPECT_LE(m.farthestStray, 2.5 * params.voxelSize) << m.strayVoxels << " stray voxels";
+  EXPECT_LT(m.strayPoints, cloud.size() / 100) << m.strayPoints << " of " << cloud.size();
+  EXPECT_LT(m.worstForeignShare, 0.4);
   EXPECT_GT(p.levels[0].count, 5u);
+  std::printf("pieces: %zu stray voxels of %u, %zu stray points of %zu, worst share %.3f, "
+              "farthest %.3f m\n", m.strayVoxels, p.voxels.count, m.strayPoints, cloud.size(),
+    m.worstForeignShare, m.farthestStray);
+}
+
+TEST(HierarchicalPartition, CreaseWeightsAndFineVerticalityReduceStrays)
+{
+  // The two measures against blending at contacts (PartitionParameters::creaseK and
+  // fineVerticalityWeight) against plain distance weights and the eight-value signal.
+  const PointCloud cloud = scenes::piecesScene();
+  PartitionParameters plain = testParameters();
+  plain.creaseK = 0;
+  plain.fineVerticalityWeight = 0;
+  const PieceMixing before = pieceMixing(computePartition(cloud, plain));
+  const PieceMixing after = pieceMixing(computePartition(cloud, testParameters()));
+  EXPECT_LT(after.strayVoxels * 20, before.strayVoxels * 17)
+    << after.strayVoxels << " vs " << before.strayVoxels;
 }
 
 TEST(HierarchicalPartition, BridgeLevelOneIsPureAndCompact)

@@ -80,7 +80,7 @@ TEST_F(PartitionFileTest, RoundTripKeepsEverything)
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
 
-TEST_F(PartitionFileTest, RecordsTheGroundMethodAndReadsVersionOneAsTerrain)
+TEST_F(PartitionFileTest, RecordsGroundAndCreaseAndReadsVersionOne)
 {
   Partition ransac = partition_;
   ransac.parameters.groundMethod = GroundMethod::Ransac;
@@ -94,6 +94,8 @@ TEST_F(PartitionFileTest, RecordsTheGroundMethodAndReadsVersionOneAsTerrain)
   // A version-1 file (written before the ground method existed) reads as terrain ground.
   ASSERT_EQ(partition_.parameters.groundMethod, GroundMethod::Terrain);
   Partition terrain = partition_;
+  terrain.parameters.creaseK = 0; // plain distance weights: describable by version 1
+  terrain.parameters.fineVerticalityWeight = 0;
   terrain.parameters.groundRansacThreshold = 0.25; // not in version 1: back to the default
   const fs::path old = dir_ / "v1.tpart";
   writePartition(terrain, old, nullptr, 1);
@@ -101,9 +103,14 @@ TEST_F(PartitionFileTest, RecordsTheGroundMethodAndReadsVersionOneAsTerrain)
   const Partition v1 = readPartition(old);
   EXPECT_EQ(v1.parameters.groundMethod, GroundMethod::Terrain);
   EXPECT_EQ(v1.parameters.groundRansacThreshold, PartitionParameters{}.groundRansacThreshold);
+  EXPECT_EQ(v1.parameters.creaseK, 0);
+  EXPECT_EQ(v1.parameters.fineVerticalityWeight, 0);
   EXPECT_EQ(v1.levels.back().parent, partition_.levels.back().parent);
   EXPECT_EQ(v1.voxels.features, partition_.voxels.features);
 
+  EXPECT_EQ(readPartition(file).parameters.creaseK, partition_.parameters.creaseK);
+  if (partition_.parameters.creaseK >= 2)
+    EXPECT_THROW(writePartition(partition_, dir_ / "bad.tpart", nullptr, 2), Error);
   // Version 1 cannot say "RANSAC": refused, nothing written.
   EXPECT_THROW(writePartition(ransac, dir_ / "bad.tpart", nullptr, 1), Error);
   EXPECT_FALSE(fs::exists(dir_ / "bad.tpart"));

@@ -21,6 +21,9 @@ TEST(PartitionParametersJson, EveryFieldSurvivesARoundTrip)
   p.groundOpeningRadius = 7;
   p.groundMethod = GroundMethod::Ransac;
   p.groundRansacThreshold = 0.2;
+  p.creaseK = 5;
+  p.creaseFloor = 0.3;
+  p.fineVerticalityWeight = 0.7;
   const PartitionParameters q = readPartitionParametersJson(writePartitionParametersJson(p));
   EXPECT_EQ(q.voxelSize, p.voxelSize);
   EXPECT_EQ(q.knn, p.knn);
@@ -35,16 +38,21 @@ TEST(PartitionParametersJson, EveryFieldSurvivesARoundTrip)
   EXPECT_EQ(q.groundOpeningRadius, p.groundOpeningRadius);
   EXPECT_EQ(q.groundMethod, GroundMethod::Ransac);
   EXPECT_EQ(q.groundRansacThreshold, p.groundRansacThreshold);
+  EXPECT_EQ(q.creaseK, p.creaseK);
+  EXPECT_EQ(q.creaseFloor, p.creaseFloor);
+  EXPECT_EQ(q.fineVerticalityWeight, p.fineVerticalityWeight);
   EXPECT_NE(writePartitionParametersJson(p).find("\"ground_method\":\"ransac\""), std::string::npos);
 }
 
-TEST(PartitionParametersJson, TextsFromBeforeTheGroundMethodReadAsTerrain)
+TEST(PartitionParametersJson, TextsFromBeforeNewFieldsReadAsTheyWereComputed)
 {
   const PartitionParameters q =
     readPartitionParametersJson(R"({"voxel_size":0.1,"ground_opening_radius":9})");
   EXPECT_EQ(q.voxelSize, 0.1);
   EXPECT_EQ(q.groundOpeningRadius, 9);
   EXPECT_EQ(q.groundMethod, GroundMethod::Terrain);
+  EXPECT_EQ(q.creaseK, 0);
+  EXPECT_EQ(q.fineVerticalityWeight, 0);
   EXPECT_EQ(readPartitionParametersJson("").knn, PartitionParameters{}.knn);
   EXPECT_THROW(readPartitionParametersJson(R"({"ground_method":"plane"})"), Error);
   EXPECT_THROW(readPartitionParametersJson(R"({"knn":"many"})"), Error);
