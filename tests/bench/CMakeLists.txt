@@ -8,6 +8,7 @@ add_executable(trestle-bench
   BenchClouds.cpp LoadBench.cpp SaveBench.cpp
   InferBench.cpp
   PartitionBench.cpp
+  OracleBench.cpp
   BrushBench.cpp
   SimBench.cpp)
 target_link_libraries(trestle-bench PRIVATE trestle::core trestle::compile_options CLI11::CLI11)
