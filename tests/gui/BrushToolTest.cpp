@@ -56,11 +56,12 @@ protected:
     view = std::make_unique<CloudView>();
     view->resize(400, 400);
     view->setEyeDomeLighting(false);
-    view->setPointSize(6); // the deck closes: no ground point shows between its points
     view->setCloud(scene->cloud);
     view->setStandardView(widgets::StandardView::Top);
     view->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(view.get()));
+    // The deck closes: no ground point shows between its points (point sizes are device pixels).
+    view->setPointSize(6 * view->devicePixelRatio());
     view->redraw();
     QApplication::processEvents();
     tool = std::make_unique<BrushTool>(view.get());
@@ -354,6 +355,8 @@ TEST_F(BrushToolTest, HoverReportsTheSuperpointUnderTheCursor)
 
 TEST_F(BrushToolTest, PaintedCloudMatchesItsScreenshot)
 {
+  if (view->devicePixelRatio() != 1.0)
+    GTEST_SKIP() << "the baseline is drawn at a device pixel ratio of 1";
   tool->setRadius(12);
   drag({ at(1.5, 1.5, 1), at(8.5, 8.5, 1) });
   tool->setClass(1);
