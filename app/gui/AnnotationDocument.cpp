@@ -24,6 +24,7 @@ AnnotationDocument::~AnnotationDocument() = default;
 
 void AnnotationDocument::setCloud(std::shared_ptr<PointCloud> cloud, const QString& source)
 {
+  Q_EMIT aboutToReplace();
   cloud_ = std::move(cloud);
   source_ = source;
   partition_.reset();
@@ -70,6 +71,7 @@ void AnnotationDocument::setPartition(std::shared_ptr<Partition> partition,
                   .arg(partition->cloudPointCount)
                   .arg(cloud_->size())
                   .toStdString());
+  Q_EMIT aboutToReplace();
   partition_ = std::move(partition);
   index_ = std::move(index);
   // Confidence belongs to the superpoints of the partition the prediction was made on.
@@ -88,6 +90,17 @@ void AnnotationDocument::setPrediction(PredictionData prediction)
     throw Error(tr("the prediction does not match the cloud").toStdString());
   prediction_ = std::move(prediction);
   std::memcpy(cloud_->allocatePrediction(), prediction_.pointClass.data(), cloud_->size());
+  if (!prediction_.pointConfidence.empty())
+  {
+    Column* column = cloud_->findColumn("confidence");
+    if (!column || column->type() != ScalarType::Float32)
+    {
+      if (column)
+        cloud_->takeColumn("confidence");
+      column = &cloud_->addColumn("confidence", ScalarType::Float32);
+    }
+    std::memcpy(column->data(), prediction_.pointConfidence.data(), cloud_->size() * sizeof(float));
+  }
   Q_EMIT predictionChanged();
 }
 
@@ -111,7 +124,10 @@ const LabelEdit* AnnotationDocument::paint(std::vector<std::uint32_t> points,
     Q_EMIT editRefused(lockReason_);
     return nullptr;
   }
-  return history_->paint(std::move(points), newClass, level);
+  const LabelEdit* edit = history_->paint(std::move(points), newClass, level);
+  if (edit)
+    Q_EMIT editedDirectly(*edit);
+  return edit;
 }
 
 const LabelEdit* AnnotationDocument::paintSuperpoints(int level,
@@ -131,7 +147,10 @@ const LabelEdit* AnnotationDocument::undo()
     Q_EMIT editRefused(lockReason_);
     return nullptr;
   }
-  return history_->undo();
+  const LabelEdit* edit = history_->undo();
+  if (edit)
+    Q_EMIT editedDirectly(*edit);
+  return edit;
 }
 
 const LabelEdit* AnnotationDocument::redo()
@@ -143,7 +162,10 @@ const LabelEdit* AnnotationDocument::redo()
     Q_EMIT editRefused(lockReason_);
     return nullptr;
   }
-  return history_->redo();
+  const LabelEdit* edit = history_->redo();
+  if (edit)
+    Q_EMIT editedDirectly(*edit);
+  return edit;
 }
 
 void AnnotationDocument::restoreHistory(std::vector<std::uint8_t> base,
@@ -154,6 +176,7 @@ void AnnotationDocument::restoreHistory(std::vector<std::uint8_t> base,
   for (const LabelEdit& edit : edits)
     if (!edit.points.empty() && edit.points.back() >= cloud_->size())
       throw Error(tr("edit %1 names points the cloud does not have").arg(edit.id).toStdString());
+  Q_EMIT aboutToReplace();
   baseLabels_ = std::move(base);
   std::memcpy(cloud_->labels(), baseLabels_.data(), baseLabels_.size());
   replayHistory(cloud_->labels(), cloud_->size(), edits, applied);

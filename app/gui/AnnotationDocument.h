@@ -63,7 +63,7 @@ public:
   bool hasPartition() const { return partition_ != nullptr; }
 
   /// Installs a prediction (sizes must match the cloud / level 1); writes the cloud's
-  /// prediction column.
+  /// prediction column and its `confidence` column (what the view's confidence mode shows).
   void setPrediction(PredictionData prediction);
   bool hasPrediction() const;
   const std::vector<float>& pointConfidence() const { return prediction_.pointConfidence; }
@@ -92,6 +92,8 @@ public:
   const QString& lockReason() const { return lockReason_; }
 
 Q_SIGNALS:
+  /// Before the cloud, partition or history is replaced: drop pointers to them now.
+  void aboutToReplace();
   void cloudChanged();
   void partitionChanged();
   void predictionChanged();
@@ -99,6 +101,9 @@ Q_SIGNALS:
   void labelsEdited(trestle::LabelHistory::Event event, const trestle::LabelEdit& edit);
   /// The history was replaced wholesale (project opened).
   void historyRestored();
+  /// An edit made through paint(), undo() or redo() here rather than by the brush (which shows
+  /// its own edits): the view must recolour its points.
+  void editedDirectly(const trestle::LabelEdit& edit);
   void lockChanged(bool locked, const QString& reason);
   /// A paint, undo or redo was refused because the document is locked.
   void editRefused(const QString& reason);

@@ -91,6 +91,7 @@ bool JobRunner::start(const QString& title, Work work)
   if (isRunning())
     return false;
   title_ = title;
+  busy_ = true;
   progress_ = std::make_shared<ProgressRelay>(this);
   std::shared_ptr<ProgressRelay> progress = progress_;
   watcher_.setFuture(QtConcurrent::run([work = std::move(work), progress] {
@@ -125,7 +126,7 @@ void JobRunner::cancel()
     progress_->requestCancel();
 }
 
-bool JobRunner::isRunning() const
+bool JobRunner::isWorking() const
 {
   return watcher_.isRunning();
 }
@@ -156,6 +157,7 @@ void JobRunner::onWorkerFinished()
       Q_EMIT failed(title_, QString::fromStdString(e.what()));
     }
   }
+  busy_ = false;
   Q_EMIT finished();
 }
 

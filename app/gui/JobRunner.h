@@ -36,7 +36,10 @@ public:
   /// Starts `work` under the user-visible `title`. Returns false (doing nothing) while busy.
   bool start(const QString& title, Work work);
   void cancel();
-  bool isRunning() const;
+  /// From start() until finished() was emitted (the installer included).
+  bool isRunning() const { return busy_; }
+  /// True while the worker thread computes (before the installer runs).
+  bool isWorking() const;
   /// Blocks until the worker has finished (the installer has not run yet then).
   void waitForWorker();
   const QString& title() const { return title_; }
@@ -57,6 +60,7 @@ private:
   void onWorkerFinished();
 
   QString title_;
+  bool busy_ = false;
   std::shared_ptr<ProgressRelay> progress_;
   QFutureWatcher<std::shared_ptr<Outcome>> watcher_;
 };

@@ -8,6 +8,7 @@
 #include "ReviewPanel.h"
 
 #include "core/cloud/PointCloud.h"
+#include "widgets/BrushTool.h"
 #include "widgets/CloudView.h"
 #include "widgets/ColorMode.h"
 
@@ -56,6 +57,22 @@ QString colorModeTitle(ColorMode mode)
       return MainWindow::tr("&Class");
     case ColorMode::Prediction:
       return MainWindow::tr("&Prediction");
+    case ColorMode::Error:
+      return MainWindow::tr("E&rror (prediction differs)");
+    case ColorMode::Confidence:
+      return MainWindow::tr("C&onfidence");
+    case ColorMode::Superpoints:
+      return MainWindow::tr("&Superpoints");
+    case ColorMode::HeightAboveGround:
+      return MainWindow::tr("&Height above ground");
+    case ColorMode::Linearity:
+      return MainWindow::tr("&Linearity");
+    case ColorMode::Planarity:
+      return MainWindow::tr("Pla&narity");
+    case ColorMode::Scattering:
+      return MainWindow::tr("Sc&attering");
+    case ColorMode::Verticality:
+      return MainWindow::tr("&Verticality");
   }
   return {};
 }
@@ -134,23 +151,31 @@ MainWindow::MainWindow(QWidget* parent)
   });
   connect(jobs_, &JobRunner::finished, this, &MainWindow::onJobEnded);
 
-  connect(document_, &AnnotationDocument::labelsEdited, this,
-    [this](LabelHistory::Event, const LabelEdit& edit) {
-      if (!brush_)
-        view_->updateColors(edit.points.data(), edit.points.size());
-      updateActions();
-    });
+  connect(document_, &AnnotationDocument::labelsEdited, this, &MainWindow::updateActions);
+  connect(document_, &AnnotationDocument::editedDirectly, this, [this](const LabelEdit& edit) {
+    if (view_->cloud() == document_->cloud())
+      view_->updateColors(edit.points.data(), edit.points.size());
+  });
   connect(document_, &AnnotationDocument::historyRestored, this, [this] {
     view_->updateAllColors();
     updateActions();
   });
   connect(document_, &AnnotationDocument::predictionChanged, this, [this] {
-    if (view_->hasCloud())
-      view_->updateAllColors();
+    // The cloud may have gained prediction and confidence columns: the view looks them up anew.
+    if (view_->hasCloud() && view_->cloud() == document_->cloud())
+      view_->setSchema(document_->schema());
     updateColorActions();
     updateActions();
   });
-  connect(document_, &AnnotationDocument::partitionChanged, this, &MainWindow::updateActions);
+  connect(document_, &AnnotationDocument::partitionChanged, this, [this] {
+    retargetBrush();
+    updateActions();
+  });
+  connect(document_, &AnnotationDocument::historyRestored, this, &MainWindow::retargetBrush);
+  // The view keeps drawing with the partition it has until retargetBrush gives it the new one:
+  // shownPartition_ keeps that alive, so only the brush has to let go now.
+  connect(document_, &AnnotationDocument::aboutToReplace, this,
+    [this] { brush_->setTarget(nullptr, nullptr); });
   connect(document_, &AnnotationDocument::editRefused, this, [this](const QString& reason) {
     statusBar()->showMessage(tr("Not painted: %1").arg(reason), 5000);
   });
@@ -160,6 +185,7 @@ MainWindow::MainWindow(QWidget* parent)
     showError("journalErrorDialog", tr("Project not updated"), message, QString());
   });
   connect(review_, &ReviewPanel::superpointRequested, this, [this](std::uint32_t superpoint) {
+    view_->flyToSuperpoint(1, superpoint);
     statusBar()->showMessage(tr("Superpoint %1 (level 1), confidence %2")
                                .arg(superpoint)
                                .arg(document_->superpointConfidence().at(superpoint), 0, 'f', 2),
@@ -172,7 +198,12 @@ MainWindow::MainWindow(QWidget* parent)
   restoreState(settings.value("window/state").toByteArray());
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+  // The brush filters events of the view's render widget: it goes first.
+  delete brush_;
+  brush_ = nullptr;
+}
 
 QAction* MainWindow::action(const QString& objectName) const
 {
@@ -254,12 +285,20 @@ void MainWindow::createFileMenu()
 void MainWindow::createEditMenu()
 {
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  undoAction_ = addAction(edit, "actionUndo", tr("&Undo"), QKeySequence(Qt::CTRL | Qt::Key_Z),
-    tr("Undo the latest stroke"));
-  redoAction_ = addAction(edit, "actionRedo", tr("&Redo"),
-    QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), tr("Redo the stroke undone last"));
-  connect(undoAction_, &QAction::triggered, this, [this] { document_->undo(); });
-  connect(redoAction_, &QAction::triggered, this, [this] { document_->redo(); });
+  // The brush's own undo/redo: they go through the label history (so the journal and the review
+  // panel hear them) and recolour only the points of the edit.
+  undoAction_ = brush_->undoAction();
+  undoAction_->setObjectName("actionUndo");
+  undoAction_->setShortcuts({ QKeySequence(Qt::CTRL | Qt::Key_Z) });
+  redoAction_ = brush_->redoAction();
+  redoAction_->setObjectName("actionRedo");
+  redoAction_->setShortcuts(
+    { QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y) });
+  for (QAction* a : { undoAction_, redoAction_ })
+  {
+    a->setShortcutContext(Qt::WindowShortcut);
+    edit->addAction(a);
+  }
 }
 
 void MainWindow::createViewMenu()
@@ -271,7 +310,8 @@ void MainWindow::createViewMenu()
   for (ColorMode mode : widgets::kAllColorModes)
   {
     QAction* action = addAction(colorMenu, QStringLiteral("actionColour%1").arg(number),
-      colorModeTitle(mode), QKeySequence(Qt::CTRL | (Qt::Key_0 + number)),
+      colorModeTitle(mode),
+      number <= 9 ? QKeySequence(Qt::CTRL | (Qt::Key_0 + number)) : QKeySequence(),
       tr("Colour points by %1").arg(plain(colorModeTitle(mode)).toLower()));
     ++number;
     action->setCheckable(true);
@@ -522,6 +562,7 @@ void MainWindow::showDocumentCloud()
 {
   source_ = document_->source();
   view_->setCloud(document_->cloud());
+  retargetBrush();
   updateTitle();
   updateColorActions();
   updateActions();
@@ -647,6 +688,7 @@ void MainWindow::closeEvent(QCloseEvent* event)
   loader_->cancel();
   jobs_->cancel();
   jobs_->waitForWorker();
+  settings.setValue("brush/radius", brush_->status().radius);
   QMainWindow::closeEvent(event);
 }
 

@@ -19,6 +19,12 @@ class QActionGroup;
 class QLabel;
 class QProgressDialog;
 
+namespace trestle
+{
+struct Partition;
+class SuperpointIndex;
+} // namespace trestle
+
 namespace trestle::widgets
 {
 class BrushTool;
@@ -103,6 +109,8 @@ private:
   void createReviewMenu();
   void createHelpMenu();
   void createBrush();
+  void retargetBrush();
+  void updateBrushStatus();
   QAction* addAction(QMenu* menu, const QString& name, const QString& text,
     const QKeySequence& key, const QString& tip);
   void beginLoad(const QString& source);
@@ -145,6 +153,9 @@ private:
   QLabel* brushLabel_ = nullptr;
   QLabel* hoverLabel_ = nullptr;
   QLabel* modeLabel_ = nullptr;
+  /// What the view was given (it holds raw pointers): kept alive until it gets the next.
+  std::shared_ptr<const Partition> shownPartition_;
+  std::shared_ptr<const SuperpointIndex> shownIndex_;
   QString source_;
   qint64 loadStartedMs_ = 0;
   bool jobSucceeded_ = false;

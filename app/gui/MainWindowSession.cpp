@@ -13,11 +13,13 @@
 #include "core/labels/SuperpointIndex.h"
 #include "core/partition/Partition.h"
 #include "core/project/ProjectFile.h"
+#include "widgets/BrushTool.h"
 #include "widgets/CloudView.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QLabel>
+#include <QLocale>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenuBar>
@@ -31,13 +33,98 @@ namespace trestle::gui
 
 void MainWindow::createBrush()
 {
+  brush_ = new widgets::BrushTool(view_, this);
+  brush_->setSchema(document_->schema());
+  brush_->setRadius(QSettings().value("brush/radius", 30.0).toDouble());
+  connect(brush_, &widgets::BrushTool::stateChanged, this, &MainWindow::updateBrushStatus);
+  connect(brush_, &widgets::BrushTool::strokeRefused, this, [this](const QString& reason) {
+    statusBar()->showMessage(tr("Not painted: %1").arg(reason), 5000);
+  });
+}
+
+void MainWindow::retargetBrush()
+{
+  // The brush and the view's superpoint modes need the document's cloud to be the one shown.
+  if (!document_->hasCloud() || view_->cloud() != document_->cloud())
+  {
+    brush_->setTarget(nullptr, nullptr);
+    if (shownPartition_)
+      view_->setPartition(nullptr, nullptr);
+    shownPartition_.reset();
+    shownIndex_.reset();
+    return;
+  }
+  if (shownPartition_ != document_->partition())
+  {
+    // Redraws the frame (software GL: the one slow step of installing a partition).
+    view_->setPartition(document_->partition().get(), document_->index().get());
+    shownPartition_ = document_->partition();
+    shownIndex_ = document_->index();
+  }
+  brush_->setTarget(document_->history(), document_->index().get());
+  brush_->setLocked(document_->isLocked(), document_->lockReason());
+  updateBrushStatus();
+}
+
+void MainWindow::updateBrushStatus()
+{
+  const widgets::BrushStatus status = brush_->status();
+  const QString level =
+    status.level == 0 ? tr("raw points") : tr("level %1").arg(status.level);
+  QString text = tr("Class: %1, %2, radius %3 px")
+                   .arg(QString::fromStdString(document_->schema().label(status.classId)), level)
+                   .arg(status.radius, 0, 'f', 0);
+  if (!status.enabled)
+    text = tr("Brush off (B) - %1").arg(text);
+  if (status.locked)
+    text += tr(" [locked]");
+  brushLabel_->setText(text);
+  if (status.stroking)
+    hoverLabel_->setText(tr("Stroke: %1 points").arg(QLocale().toString(
+      static_cast<qulonglong>(status.strokePoints))));
+  else if (status.hoveredSuperpoint)
+    hoverLabel_->setText(status.level == 0
+        ? tr("Point %1").arg(*status.hoveredSuperpoint)
+        : tr("Superpoint %1: %2 points")
+            .arg(*status.hoveredSuperpoint)
+            .arg(QLocale().toString(status.hoveredSize)));
+  else
+    hoverLabel_->clear();
 }
 
 void MainWindow::createAnnotateMenu()
 {
   QMenu* annotate = menuBar()->addMenu(tr("&Annotate"));
   annotate->setObjectName("annotateMenu");
-  annotate->setEnabled(brush_ != nullptr);
+  QMenu* classes = nullptr;
+  QMenu* filters = nullptr;
+  for (QAction* a : brush_->actions())
+  {
+    if (a == brush_->undoAction() || a == brush_->redoAction())
+      continue; // in the Edit menu
+    a->setShortcutContext(Qt::WindowShortcut);
+    // Group the long lists into submenus: classes (plain digits) and the repaint-only filters
+    // (Ctrl+Alt+digit, Ctrl+Alt+A).
+    const int key = a->shortcut().isEmpty() ? 0 : a->shortcut()[0];
+    const int modifiers = key & static_cast<int>(Qt::KeyboardModifierMask);
+    const int bare = key & ~static_cast<int>(Qt::KeyboardModifierMask);
+    const bool digit = bare >= Qt::Key_0 && bare <= Qt::Key_9;
+    if (modifiers == static_cast<int>(Qt::CTRL | Qt::ALT) && (digit || bare == Qt::Key_A))
+    {
+      if (!filters)
+        filters = annotate->addMenu(tr("Repaint &only"));
+      filters->addAction(a);
+      continue;
+    }
+    if (modifiers == 0 && digit)
+    {
+      if (!classes)
+        classes = annotate->addMenu(tr("&Class"));
+      classes->addAction(a);
+      continue;
+    }
+    annotate->addAction(a);
+  }
 }
 
 void MainWindow::updateActions()
@@ -45,11 +132,8 @@ void MainWindow::updateActions()
   const bool busy = jobs_->isRunning();
   const bool cloud = document_->hasCloud();
   const LabelHistory* history = document_->history();
-  if (!brush_)
-  {
-    undoAction_->setEnabled(!busy && history && history->canUndo());
-    redoAction_->setEnabled(!busy && history && history->canRedo());
-  }
+  undoAction_->setEnabled(!busy && history && history->canUndo());
+  redoAction_->setEnabled(!busy && history && history->canRedo());
   action("actionPartition")->setEnabled(!busy && cloud);
   const bool model = findModelFile().has_value() || document_->tunedModel();
   action("actionPredict")->setEnabled(!busy && document_->hasPartition() && model);
@@ -62,10 +146,6 @@ void MainWindow::updateActions()
     action(name)->setEnabled(!busy && cloud);
   action("actionExportReport")->setEnabled(!busy && document_->hasPrediction());
   action("actionNextUncertain")->setEnabled(!document_->superpointConfidence().empty());
-  if (!brush_)
-    brushLabel_->setText(document_->hasPartition()
-        ? tr("Levels: %1").arg(document_->index()->levelCount())
-        : QString());
 }
 
 bool MainWindow::startJob(const QString& title, const std::function<JobRunner::Work()>& make)
@@ -94,12 +174,14 @@ void MainWindow::onJobStarted(const QString& title)
   // Strokes are refused, with this message, rather than racing the worker for the labels.
   const QString reason = tr("%1 is running; wait for it or cancel it (Shift+Esc)").arg(title);
   document_->setLocked(true, reason);
+  brush_->setLocked(true, reason);
   updateActions();
 }
 
 void MainWindow::onJobEnded()
 {
   document_->setLocked(false);
+  brush_->setLocked(false);
   updateActions();
   updateStatus();
   Q_EMIT jobFinished(jobs_->title(), jobSucceeded_);

@@ -315,8 +315,8 @@ TEST_F(MainWindowTest, HelpListsTheKeyboardShortcutsOfTheMenus)
   EXPECT_TRUE(all.contains("Ctrl+O = File > Open...")) << all.toStdString();
   EXPECT_TRUE(all.contains("Ctrl+4 = View > Colour by > Class")) << all.toStdString();
   EXPECT_TRUE(all.contains("Shift+T = View > Top")) << all.toStdString();
-  EXPECT_TRUE(all.contains("Ctrl+Z = Edit > Undo")) << all.toStdString();
-  EXPECT_TRUE(all.contains("Ctrl+Shift+Z = Edit > Redo")) << all.toStdString();
+  EXPECT_TRUE(all.contains("Ctrl+Z = Edit > Undo stroke")) << all.toStdString();
+  EXPECT_TRUE(all.contains("Ctrl+Shift+Z or Ctrl+Y = Edit > Redo stroke")) << all.toStdString();
   EXPECT_TRUE(all.contains("F5 = Jobs > Partition")) << all.toStdString();
   EXPECT_TRUE(all.contains("N = Review > Next most uncertain")) << all.toStdString();
   EXPECT_TRUE(all.contains("Ctrl+S = File > Save Project")) << all.toStdString();
