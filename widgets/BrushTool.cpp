@@ -136,6 +136,11 @@ BrushTool::BrushTool(CloudView* view, QObject* parent)
   d_->overlay = new BrushOverlay(d_->surface);
   d_->overlay->setGeometry(d_->surface->rect());
   d_->overlay->hide();
+  // A moving camera leaves the highlighted dots behind: drop them until the next hover.
+  connect(view, &CloudView::interactionStarted, this, [this] {
+    d_->hovered.reset();
+    d_->overlay->setHighlight({});
+  });
 
   auto make = [this](const QString& text, const QKeySequence& key, const QString& tip) {
     auto* action = new QAction(text, this);

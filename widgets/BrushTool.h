@@ -6,7 +6,9 @@
 // superpoint) in a transparent overlay, so moving the cursor never redraws the cloud.
 //
 // The app owns the cloud, partition, SuperpointIndex and LabelHistory; it hands them over with
-// setTarget and keeps them alive until setTarget(nullptr, nullptr) or the tool's destruction.
+// setTarget and keeps them alive until setTarget(nullptr, nullptr) or the tool's destruction, and
+// calls setTarget again whenever the view shows another cloud or the partition is replaced
+// (strokes on a cloud the target was not set for are refused).
 // The cloud shown by the view must have a class column (PointCloud::ensureLabels) and the
 // history must edit exactly that column.
 //
