@@ -259,6 +259,7 @@ void BrushTool::setSchema(const ClassSchema& schema)
     d_->filterActions << only;
     connect(only, &QAction::triggered, this, [this, id = id] { setOnlyFrom(id); });
   }
+  Q_EMIT actionsChanged();
 }
 
 void BrushTool::setTarget(LabelHistory* history, const SuperpointIndex* index)
@@ -443,9 +444,12 @@ QAction* BrushTool::redoAction() const
 
 bool BrushTool::paintAt(const QPointF& position)
 {
-  if (!beginStroke(position))
-    return false;
-  return finishStroke();
+  // A click is a circle dab in either mode.
+  const bool lasso = d_->lasso;
+  d_->lasso = false;
+  const bool painted = beginStroke(position) && finishStroke();
+  d_->lasso = lasso;
+  return painted;
 }
 
 void BrushTool::undo()

@@ -90,7 +90,9 @@ public:
   /// What strokes edit. Null history: the brush cannot paint (its action is disabled). A null
   /// index allows raw points (level 0) only. Drops a stroke in progress.
   void setTarget(trestle::LabelHistory* history, const trestle::SuperpointIndex* index);
-  /// Class names and keys for the class actions (bridge4 by default).
+  /// Class names and keys for the class actions (bridge4 by default). Rebuilds the class and
+  /// filter actions (the old ones are deleted): call it before adding actions() to menus, or
+  /// add them again on actionsChanged.
   void setSchema(const trestle::ClassSchema& schema);
 
   /// While locked (a job is running) a stroke is refused with strokeRefused(reason) and a stroke
@@ -142,6 +144,8 @@ Q_SIGNALS:
   void strokeRefused(const QString& reason);
   /// Class, level, radius, modes, hover or stroke size changed (status()).
   void stateChanged();
+  /// setSchema replaced the class and filter actions.
+  void actionsChanged();
 
 protected:
   bool eventFilter(QObject* watched, QEvent* event) override;

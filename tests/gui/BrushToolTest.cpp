@@ -251,6 +251,17 @@ TEST_F(BrushToolTest, LassoFillsTheOutline)
   expectWholeSuperpoints(changed, 3);
 }
 
+TEST_F(BrushToolTest, PaintAtIsOneCircleDabInEitherMode)
+{
+  QSignalSpy committed(tool.get(), &BrushTool::strokeCommitted);
+  tool->setLassoMode(true);
+  EXPECT_TRUE(tool->paintAt(at(5.5, 5.5, 1)));
+  EXPECT_EQ(changedPoints().size(), 100u);
+  EXPECT_EQ(committed.count(), 1);
+  EXPECT_TRUE(tool->status().lasso);
+  EXPECT_FALSE(tool->paintAt(at(5.5, 5.5, 1))) << "nothing left to change there";
+}
+
 TEST_F(BrushToolTest, EscapeDropsTheStroke)
 {
   mouse(QEvent::MouseButtonPress, at(5.5, 5.5, 1), Qt::LeftButton);
