@@ -107,16 +107,21 @@ int runBrushViewBench(const BenchContext& context, std::shared_ptr<PointCloud> c
 
     // Hover (no button): the superpoint under the cursor, drawn in the overlay, no 3D frame.
     std::vector<double> hoverMs;
+    int hoverHits = 0;
     for (int k = 0; k < 9; ++k)
     {
       const auto t0 = Clock::now();
       send(QEvent::MouseMove, QPointF(cx - 100 + 25 * k, cy), Qt::NoButton);
       hoverMs.push_back(ms(Clock::now() - t0));
+      hoverHits += tool.status().hoveredSuperpoint.has_value() ? 1 : 0;
     }
+    if (hoverHits == 0)
+      ++failures; // the deck fills the middle of the window
 
     // One stroke: press (reads the depth buffer once), then dabs along a line.
     std::vector<double> eventToDraw, frameMs;
     std::size_t fewestDrawn = cloud->size();
+    std::vector<double> uploadBytes;
     auto timedEvent = [&](QEvent::Type type, QPointF at, Qt::MouseButtons buttons) {
       const std::uint64_t frames = view.frameCount();
       const auto t0 = Clock::now();
@@ -125,6 +130,7 @@ int runBrushViewBench(const BenchContext& context, std::shared_ptr<PointCloud> c
         return -1.0;
       const double latency = ms(view.lastDrawIssued() - t0);
       fewestDrawn = std::min(fewestDrawn, view.lastDrawnPointCount());
+      uploadBytes.push_back(double(view.lastColorUploadBytes()));
       const auto issued = view.lastDrawIssued();
       view.finishDrawing();
       frameMs.push_back(ms(Clock::now() - issued));
@@ -186,12 +192,14 @@ int runBrushViewBench(const BenchContext& context, std::shared_ptr<PointCloud> c
       qPrintable(view.graphicsDescription()), options.width, options.height, cloud->size(),
       options.eyeDome ? "on" : "off");
     report("brush.view.hover_event", median(hoverMs), "ms");
+    report("brush.view.hover_hits", hoverHits, "of 9");
     report("brush.view.stroke_press_to_draw", pressMs, "ms");
     report("brush.view.dab_event_to_draw.median", median(eventToDraw), "ms");
     report("brush.view.dab_event_to_draw.p95", percentile(eventToDraw, 0.95), "ms");
     report("brush.view.dab_event_to_draw.max", percentile(eventToDraw, 1.0), "ms");
     report("brush.view.dabs", double(eventToDraw.size()), "events");
     report("brush.view.dab_frame_points", double(fewestDrawn), "points");
+    report("brush.view.dab_upload.median", median(uploadBytes) / 1024.0, "KiB");
     report("brush.view.stroke_release_commit", releaseMs, "ms");
     report("brush.view.stroke_points", double(strokePoints), "points");
     report("brush.view.undo_100_level1_event_to_draw.median", median(undoMs), "ms");
