@@ -76,14 +76,15 @@ int jobThreadCount()
   return std::max(1, QThread::idealThreadCount() - 1);
 }
 
-JobRunner::Work makePartitionJob(AnnotationDocument& document, const std::optional<QString>& model)
+JobRunner::Work makePartitionJob(AnnotationDocument& document, const std::optional<QString>& model,
+  int threads)
 {
   std::shared_ptr<PointCloud> cloud = document.cloud();
   if (!cloud)
     throw Error(AnnotationDocument::tr("there is no cloud to partition").toStdString());
   AnnotationDocument* target = &document;
   const std::optional<QString> modelFile = model;
-  return [cloud, target, modelFile](Progress* progress) -> JobRunner::Installer {
+  return [cloud, target, modelFile, threads](Progress* progress) -> JobRunner::Installer {
     PartitionParameters parameters;
     if (modelFile)
     {
@@ -92,7 +93,7 @@ JobRunner::Work makePartitionJob(AnnotationDocument& document, const std::option
       if (!trained.partitionParametersJson().empty())
         parameters = partitionParametersFromJson(trained.partitionParametersJson());
     }
-    parameters.threads = jobThreadCount();
+    parameters.threads = threads > 0 ? threads : jobThreadCount();
     auto partition = std::make_shared<Partition>(computePartition(*cloud, parameters, progress));
     throwIfCancelled(progress);
     auto index = std::make_shared<SuperpointIndex>(*partition);

@@ -23,7 +23,10 @@ std::optional<QString> findModelFile();
 /// Threads a job may use: all cores but one, so the GUI thread always has a core.
 int jobThreadCount();
 
-JobRunner::Work makePartitionJob(AnnotationDocument& document, const std::optional<QString>& model);
+/// `threads` 0 = jobThreadCount(). Cut pursuit's result depends on the thread count, so tests
+/// and reproducible sessions fix it (setting jobs/partitionThreads).
+JobRunner::Work makePartitionJob(AnnotationDocument& document, const std::optional<QString>& model,
+  int threads = 0);
 JobRunner::Work makePredictJob(AnnotationDocument& document, const QString& model);
 /// Fine-tunes (the session's tuned model, or a fresh copy of `model`) for `epochs` on the current
 /// labels, then predicts with it.

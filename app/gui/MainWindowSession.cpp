@@ -189,7 +189,9 @@ void MainWindow::onJobEnded()
 
 bool MainWindow::runPartition()
 {
-  return startJob(tr("Partition"), [this] { return makePartitionJob(*document_, findModelFile()); });
+  const int threads = QSettings().value("jobs/partitionThreads", 0).toInt();
+  return startJob(tr("Partition"),
+    [this, threads] { return makePartitionJob(*document_, findModelFile(), threads); });
 }
 
 bool MainWindow::runPredict()

@@ -2,6 +2,7 @@
 # Tests are listed at test time (PRE_TEST), which needs no display; without one they skip.
 add_executable(gui_tests
   AnnotationSessionTest.cpp
+  EndToEndTest.cpp
   GuiTestMain.cpp
   ImageCompare.cpp
   MainWindowTest.cpp)
@@ -13,6 +14,8 @@ target_compile_definitions(gui_tests PRIVATE
   TRESTLE_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(gui_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS gui TIMEOUT 300)
+# The end-to-end test starts the trestle binary as a child process.
+add_dependencies(gui_tests trestle)
 
 # Widget tools on a real CloudView (no main window): the brush, view modes and actions.
 add_executable(widget_gui_tests
