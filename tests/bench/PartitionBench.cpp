@@ -13,6 +13,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -46,6 +47,8 @@ public:
     app.add_option("--crease-floor", params_.creaseFloor, "Crease factor at a right angle");
     app.add_option("--fine-verticality", params_.fineVerticalityWeight,
       "Weight of the fine verticality in the signal");
+    app.add_option("--runs", runs_, "Partitions per size; times are medians, peak RSS the largest")
+      ->check(CLI::Range(1, 100));
     app.add_option("--ground", ground_, "Ground method: terrain or ransac")
       ->check(CLI::IsMember({ "terrain", "ransac" }));
   }
@@ -84,25 +87,46 @@ private:
     report(prefix + "points", double(cloud.size()), "points");
     PartitionParameters params = params_;
     params.threads = threads_;
-    PartitionTimings timings;
-    resetPeakRss();
-    const double cpuStart = cpuSeconds();
-    const auto start = std::chrono::steady_clock::now();
-    const Partition partition = computePartition(cloud, params, nullptr, &timings);
-    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    for (std::size_t i = 0; i < timings.stages.size(); ++i)
+    std::vector<PartitionTimings> timings(static_cast<std::size_t>(runs_));
+    std::vector<double> totals, cpus;
+    double peak = 0;
+    Partition partition;
+    for (int run = 0; run < runs_; ++run)
     {
-      std::string key = timings.stages[i].first;
+      partition = Partition{};
+      resetPeakRss();
+      const double cpuStart = cpuSeconds();
+      const auto start = std::chrono::steady_clock::now();
+      partition = computePartition(cloud, params, nullptr, &timings[std::size_t(run)]);
+      totals.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      cpus.push_back(cpuSeconds() - cpuStart);
+      peak = std::max(peak, double(peakRssBytes()) / (1 << 20));
+    }
+    for (std::size_t i = 0; i < timings[0].stages.size(); ++i)
+    {
+      std::string key = timings[0].stages[i].first;
       for (char& c : key)
         if (c == ' ')
           c = '_';
-      report(prefix + "time." + key, timings.stages[i].second, "s");
-      report(prefix + "cpu." + key, timings.cpuSeconds[i], "s");
+      std::vector<double> wall, cpu;
+      for (const PartitionTimings& t : timings)
+      {
+        wall.push_back(t.stages[i].second);
+        cpu.push_back(t.cpuSeconds[i]);
+      }
+      report(prefix + "time." + key, median(wall), "s");
+      report(prefix + "cpu." + key, median(cpu), "s");
     }
+    const double total = median(totals);
     report(prefix + "time.total", total, "s");
+    if (runs_ > 1)
+    {
+      report(prefix + "time.total_min", *std::min_element(totals.begin(), totals.end()), "s");
+      report(prefix + "time.total_max", *std::max_element(totals.begin(), totals.end()), "s");
+    }
     // CPU time tells a loaded machine from a slow partition (wall <= 60 s is the target).
-    report(prefix + "time.cpu", cpuSeconds() - cpuStart, "s");
-    report(prefix + "peak_rss", double(peakRssBytes()) / (1 << 20), "MiB");
+    report(prefix + "time.cpu", median(cpus), "s");
+    report(prefix + "peak_rss", peak, "MiB");
     report(prefix + "voxels", partition.voxels.count, "voxels");
     for (std::size_t l = 0; l < partition.levels.size(); ++l)
     {
@@ -127,6 +151,7 @@ private:
   }
 
   std::vector<double> sizes_;
+  int runs_ = 1;
   std::string input_;
   int threads_ = 0;
   double density_ = 800;
