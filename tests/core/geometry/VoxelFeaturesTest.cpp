@@ -132,3 +132,69 @@ TEST(GroundModel, FollowsRollingTerrainUnderADeck)
       worst = std::max(worst, double(std::abs(ground.heightAt(x, y) - 2 * std::sin(x / 15))));
   EXPECT_LT(worst, 0.7) << "a single plane would be off by up to 2 m here";
 }
+
+TEST(VoxelFeatures, CreaseFactorWeakensEdgesBetweenPerpendicularSurfaces)
+{
+  // A floor and a wall standing on it along x = 0: edges between a floor voxel and a wall voxel
+  // get the crease factor, edges within either surface keep ~1 / (1 + d / mean d).
+  PointCloud floor = sampled(40000, { -2, 0, 0 }, { 4, 0, 0 }, { 0, 4, 0 }, 1);
+  PointCloud wall = sampled(20000, { 0, 0, 0 }, { 0, 4, 0 }, { 0, 0, 2 }, 2);
+  PointCloud both;
+  both.resize(floor.size() + wall.size());
+  std::copy(floor.xyz(), floor.xyz() + 3 * floor.size(), both.xyz());
+  std::copy(wall.xyz(), wall.xyz() + 3 * wall.size(), both.xyz() + 3 * floor.size());
+  const VoxelSet base = voxelize(both, 0.05);
+  auto meanWeights = [&](int creaseK)
+  {
+    VoxelSet v = base;
+    VoxelFeatureParameters p;
+    p.creaseK = creaseK;
+    p.creaseFloor = 0.1;
+    AdjacencyGraph g;
+    std::vector<float> fine;
+    computeVoxelFeatures(v, p, &g, nullptr, &fine);
+    // Across: one end on the floor (z < 0.015, x < -0.04), the other on the wall
+    // (x > -0.015, z > 0.04); within: both ends on the floor far from the wall.
+    double across = 0, within = 0;
+    std::size_t nAcross = 0, nWithin = 0;
+    for (std::uint32_t a = 0; a < g.vertexCount; ++a)
+      for (std::uint64_t k = g.offsets[a]; k < g.offsets[a + 1]; ++k)
+      {
+        const std::uint32_t b = g.targets[k];
+        auto onFloor = [&](std::uint32_t u)
+        { return v.xyz[3 * u + 2] < 0.015f && v.xyz[3 * u] < -0.04f; };
+        auto onWall = [&](std::uint32_t u)
+        { return v.xyz[3 * u] > -0.015f && v.xyz[3 * u + 2] > 0.04f; };
+        if ((onFloor(a) && onWall(b)) || (onWall(a) && onFloor(b)))
+        {
+          across += g.weights[k];
+          ++nAcross;
+        }
+        else if (onFloor(a) && onFloor(b) && v.xyz[3 * a] < -1 && v.xyz[3 * b] < -1)
+        {
+          within += g.weights[k];
+          ++nWithin;
+        }
+      }
+    EXPECT_GT(nAcross, 0u);
+    EXPECT_GT(nWithin, 100u);
+    // The fine verticality tells the two surfaces apart even next to the contact.
+    double floorVert = 0, wallVert = 0;
+    std::size_t nf = 0, nw = 0;
+    for (std::uint32_t u = 0; u < v.count; ++u)
+      if (v.xyz[3 * u + 2] < 0.01f && v.xyz[3 * u] < -0.1f && v.xyz[3 * u] > -0.3f)
+        floorVert += fine[u], ++nf;
+      else if (v.xyz[3 * u] > -0.01f && v.xyz[3 * u + 2] > 0.1f && v.xyz[3 * u + 2] < 0.3f)
+        wallVert += fine[u], ++nw;
+    return std::array<double, 4>{ across / std::max<std::size_t>(nAcross, 1),
+      within / std::max<std::size_t>(nWithin, 1), floorVert / std::max<std::size_t>(nf, 1),
+      wallVert / std::max<std::size_t>(nw, 1) };
+  };
+  const auto plain = meanWeights(0);
+  const auto crease = meanWeights(8);
+  EXPECT_NEAR(crease[1], plain[1], 0.05 * plain[1]); // within a surface: unchanged
+  EXPECT_LT(crease[0], 0.5 * plain[0]); // across the crease: much weaker
+  EXPECT_LT(crease[2], 0.2); // floor next to the wall: horizontal
+  EXPECT_GT(crease[3], 0.8); // wall's foot: vertical
+  EXPECT_EQ(plain[2], 0.0); // creaseK < 2: no fine normals at all
+}
