@@ -58,3 +58,9 @@ set_tests_properties(gui.screenshot gui.screenshot_missing_file_fails
 # trestle exits with 3 when there is no display: skipped, not failed, outside xvfb-run.
 set_tests_properties(gui.screenshot gui.screenshot_missing_file_message PROPERTIES
   SKIP_RETURN_CODE 3)
+
+# The window's logic without a window: review statistics and the uncertainty queue.
+trestle_add_gtest(gui_logic_tests
+  SOURCES ReviewStatisticsTest.cpp
+  LIBS trestle::gui
+  LABELS widgets)
