@@ -8,7 +8,6 @@
 #include <QPointF>
 #include <QVector>
 #include <QWidget>
-
 #include <optional>
 
 namespace trestle::widgets

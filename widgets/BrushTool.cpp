@@ -14,7 +14,6 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QWheelEvent>
-
 #include <algorithm>
 #include <bitset>
 #include <cmath>
@@ -109,9 +108,11 @@ struct BrushTool::Internals
     const std::bitset<256> hidden = view->hiddenClasses();
     if (hidden.none())
       return;
-    points.erase(std::remove_if(points.begin(), points.end(),
-                   [&](std::uint32_t p) { return hidden[selectionCloud->labels()[p]]; }),
-      points.end());
+    points.erase(std::remove_if(points.begin(),
+                                points.end(),
+                                [&](std::uint32_t p)
+                                { return hidden[selectionCloud->labels()[p]]; }),
+                 points.end());
   }
 
   void refreshDepth(const ViewProjection& projection)
@@ -137,22 +138,28 @@ BrushTool::BrushTool(CloudView* view, QObject* parent)
   d_->overlay->setGeometry(d_->surface->rect());
   d_->overlay->hide();
   // A moving camera leaves the highlighted dots behind: drop them until the next hover.
-  connect(view, &CloudView::interactionStarted, this, [this] {
-    d_->hovered.reset();
-    d_->overlay->setHighlight({});
-  });
+  connect(view,
+          &CloudView::interactionStarted,
+          this,
+          [this]
+          {
+            d_->hovered.reset();
+            d_->overlay->setHighlight({});
+          });
 
-  auto make = [this](const QString& text, const QKeySequence& key, const QString& tip) {
+  auto make = [this](const QString& text, const QKeySequence& key, const QString& tip)
+  {
     auto* action = new QAction(text, this);
     action->setShortcut(key);
     action->setToolTip(tip + QStringLiteral(" (") + key.toString(QKeySequence::NativeText) +
-      QStringLiteral(")"));
+                       QStringLiteral(")"));
     action->setStatusTip(tip);
     return action;
   };
 
-  d_->toggle = make(tr("&Brush"), QKeySequence(Qt::Key_B),
-    tr("Paint classes onto whole superpoints with the left mouse button"));
+  d_->toggle = make(tr("&Brush"),
+                    QKeySequence(Qt::Key_B),
+                    tr("Paint classes onto whole superpoints with the left mouse button"));
   d_->toggle->setCheckable(true);
   d_->toggle->setEnabled(false);
   connect(d_->toggle, &QAction::toggled, this, [this](bool on) { setEnabled(on); });
@@ -162,12 +169,16 @@ BrushTool::BrushTool(CloudView* view, QObject* parent)
   d_->filterGroup = new QActionGroup(this);
   setSchema(d_->schema);
 
-  const QString levelTexts[] = { tr("Raw &points"), tr("Superpoint level &1"),
-    tr("Superpoint level &2"), tr("Superpoint level &3") };
+  const QString levelTexts[] = { tr("Raw &points"),
+                                 tr("Superpoint level &1"),
+                                 tr("Superpoint level &2"),
+                                 tr("Superpoint level &3") };
   for (int l = 0; l <= kMaxLevels; ++l)
   {
-    QAction* action = make(levelTexts[l], QKeySequence(Qt::ALT | (Qt::Key_0 + l)),
-      l == 0 ? tr("Paint single points") : tr("Paint whole superpoints of level %1").arg(l));
+    QAction* action =
+      make(levelTexts[l],
+           QKeySequence(Qt::ALT | (Qt::Key_0 + l)),
+           l == 0 ? tr("Paint single points") : tr("Paint whole superpoints of level %1").arg(l));
     action->setCheckable(true);
     action->setData(l);
     d_->levelGroup->addAction(action);
@@ -175,20 +186,26 @@ BrushTool::BrushTool(CloudView* view, QObject* parent)
     connect(action, &QAction::triggered, this, [this, l] { setLevel(l); });
   }
 
-  d_->smaller = make(tr("Smaller brush"), QKeySequence(Qt::Key_BracketLeft),
-    tr("Make the brush radius smaller (Ctrl+wheel too)"));
+  d_->smaller = make(tr("Smaller brush"),
+                     QKeySequence(Qt::Key_BracketLeft),
+                     tr("Make the brush radius smaller (Ctrl+wheel too)"));
   connect(d_->smaller, &QAction::triggered, this, [this] { setRadius(d_->radius / 1.25); });
-  d_->larger = make(tr("Larger brush"), QKeySequence(Qt::Key_BracketRight),
-    tr("Make the brush radius larger (Ctrl+wheel too)"));
+  d_->larger = make(tr("Larger brush"),
+                    QKeySequence(Qt::Key_BracketRight),
+                    tr("Make the brush radius larger (Ctrl+wheel too)"));
   connect(d_->larger, &QAction::triggered, this, [this] { setRadius(d_->radius * 1.25); });
 
-  d_->seeThroughAction = make(tr("&See-through brush"), QKeySequence(Qt::Key_T),
-    tr("Paint every point under the brush, also those hidden behind the front surface"));
+  d_->seeThroughAction =
+    make(tr("&See-through brush"),
+         QKeySequence(Qt::Key_T),
+         tr("Paint every point under the brush, also those hidden behind the front surface"));
   d_->seeThroughAction->setCheckable(true);
   connect(d_->seeThroughAction, &QAction::toggled, this, [this](bool on) { setSeeThrough(on); });
 
-  d_->lassoAction = make(tr("&Lasso fill"), QKeySequence(Qt::Key_L),
-    tr("Draw an outline with the left mouse button and paint everything inside it"));
+  d_->lassoAction =
+    make(tr("&Lasso fill"),
+         QKeySequence(Qt::Key_L),
+         tr("Draw an outline with the left mouse button and paint everything inside it"));
   d_->lassoAction->setCheckable(true);
   connect(d_->lassoAction, &QAction::toggled, this, [this](bool on) { setLassoMode(on); });
 
@@ -217,11 +234,12 @@ void BrushTool::setSchema(const ClassSchema& schema)
   d_->classActions.clear();
   d_->filterActions.clear();
 
-  auto make = [this](const QString& text, const QKeySequence& key, const QString& tip) {
+  auto make = [this](const QString& text, const QKeySequence& key, const QString& tip)
+  {
     auto* action = new QAction(text, this);
     action->setShortcut(key);
     action->setToolTip(tip + QStringLiteral(" (") + key.toString(QKeySequence::NativeText) +
-      QStringLiteral(")"));
+                       QStringLiteral(")"));
     action->setStatusTip(tip);
     action->setCheckable(true);
     return action;
@@ -232,8 +250,9 @@ void BrushTool::setSchema(const ClassSchema& schema)
     keyed.emplace_back(schema.classes()[k].id, Qt::Key_1 + static_cast<int>(k));
   keyed.emplace_back(kUnlabelled, Qt::Key_0);
 
-  QAction* any = make(tr("Repaint &any class"), QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_A),
-    tr("The brush repaints points of every class"));
+  QAction* any = make(tr("Repaint &any class"),
+                      QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_A),
+                      tr("The brush repaints points of every class"));
   any->setChecked(!d_->onlyFrom);
   d_->filterGroup->addAction(any);
   d_->filterActions << any;
@@ -243,7 +262,8 @@ void BrushTool::setSchema(const ClassSchema& schema)
   {
     const QString name = QString::fromStdString(schema.label(id));
     QAction* paint = make(id == kUnlabelled ? tr("&Unlabelled (erase)") : name,
-      QKeySequence(key), tr("Paint the class \"%1\"").arg(name));
+                          QKeySequence(key),
+                          tr("Paint the class \"%1\"").arg(name));
     paint->setData(id);
     paint->setChecked(id == d_->classId);
     d_->classGroup->addAction(paint);
@@ -251,8 +271,8 @@ void BrushTool::setSchema(const ClassSchema& schema)
     connect(paint, &QAction::triggered, this, [this, id = id] { setClass(id); });
 
     QAction* only = make(tr("Repaint only \"%1\"").arg(name),
-      QKeySequence(Qt::CTRL | Qt::ALT | key),
-      tr("The brush changes only points that are now \"%1\"").arg(name));
+                         QKeySequence(Qt::CTRL | Qt::ALT | key),
+                         tr("The brush changes only points that are now \"%1\"").arg(name));
     only->setData(id);
     only->setChecked(d_->onlyFrom && *d_->onlyFrom == id);
     d_->filterGroup->addAction(only);
@@ -293,7 +313,8 @@ void BrushTool::setTarget(LabelHistory* history, const SuperpointIndex* index)
 void BrushTool::setLocked(bool locked, const QString& reason)
 {
   d_->locked = locked;
-  d_->lockReason = reason.isEmpty() ? tr("A job is running; the labels cannot change now.") : reason;
+  d_->lockReason =
+    reason.isEmpty() ? tr("A job is running; the labels cannot change now.") : reason;
   if (locked && d_->stroke)
   {
     cancelStroke();
@@ -570,8 +591,7 @@ void BrushTool::dabAt(const QPointF& position)
   }
   d_->lastDab = position;
   if (d_->preview.size() > before)
-    d_->view->previewLabels(d_->preview.data() + before, d_->preview.size() - before,
-      d_->classId);
+    d_->view->previewLabels(d_->preview.data() + before, d_->preview.size() - before, d_->classId);
   Q_EMIT stateChanged();
 }
 
@@ -582,7 +602,7 @@ void BrushTool::appendPreview(const std::vector<std::uint32_t>& joined, const st
   const std::bitset<256> hidden = d_->view->hiddenClasses();
   for (std::uint32_t p : joined)
     if (labels[p] != d_->classId && (!d_->onlyFrom || labels[p] == *d_->onlyFrom) &&
-      !hidden[labels[p]])
+        !hidden[labels[p]])
       d_->preview.push_back(p);
 }
 
@@ -598,8 +618,8 @@ bool BrushTool::finishStroke()
     const std::size_t before = d_->preview.size();
     appendPreview(d_->stroke->add(d_->selected), d_->selectionCloud->labels());
     if (d_->preview.size() > before)
-      d_->view->previewLabels(d_->preview.data() + before, d_->preview.size() - before,
-        d_->classId);
+      d_->view->previewLabels(
+        d_->preview.data() + before, d_->preview.size() - before, d_->classId);
   }
   // The preview holds exactly the points the commit changes (same filter), already on screen
   // in the new class: committing needs no new frame.
@@ -609,9 +629,10 @@ bool BrushTool::finishStroke()
   if (hidden.any())
   {
     const std::uint8_t* labels = d_->selectionCloud->labels();
-    points.erase(std::remove_if(points.begin(), points.end(),
-                   [&](std::uint32_t p) { return hidden[labels[p]]; }),
-      points.end());
+    points.erase(std::remove_if(points.begin(),
+                                points.end(),
+                                [&](std::uint32_t p) { return hidden[labels[p]]; }),
+                 points.end());
   }
   const LabelEdit* edit =
     d_->history->paint(std::move(points), settings.classId, settings.level, settings.onlyFrom);
@@ -638,15 +659,16 @@ void BrushTool::updateHover(const QPointF& position)
   if (!d_->seeThrough)
     d_->refreshDepth(projection);
   const auto w = d_->toWindow(position, projection);
-  const auto picked = d_->selection->superpointUnder(projection, w[0], w[1], d_->level,
-    d_->brushDepth(projection), 3.0 * d_->dpr());
+  const auto picked = d_->selection->superpointUnder(
+    projection, w[0], w[1], d_->level, d_->brushDepth(projection), 3.0 * d_->dpr());
   std::optional<std::uint32_t> hovered;
   if (picked && !d_->view->hiddenClasses()[d_->selectionCloud->labels()[picked->point]])
     hovered = picked->superpoint;
   if (hovered == d_->hovered)
     return;
   d_->hovered = hovered;
-  d_->hoveredSize = hovered && d_->index ? d_->index->sizeOf(d_->level, *hovered) : (hovered ? 1 : 0);
+  d_->hoveredSize =
+    hovered && d_->index ? d_->index->sizeOf(d_->level, *hovered) : (hovered ? 1 : 0);
   // Highlight: the superpoint's points (a subsample of big ones) as dots in the overlay.
   QVector<QPointF> dots;
   if (hovered && d_->level > 0 && d_->index)

@@ -38,7 +38,6 @@
 #include <QObject>
 #include <QPointF>
 #include <QString>
-
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -64,8 +63,8 @@ struct BrushStatus
   bool enabled = false;
   bool locked = false;
   std::uint8_t classId = 0;
-  int level = 1;               ///< 0 = raw points
-  double radius = 30;          ///< logical (widget) pixels
+  int level = 1;      ///< 0 = raw points
+  double radius = 30; ///< logical (widget) pixels
   bool seeThrough = false;
   bool lasso = false;
   std::optional<std::uint8_t> onlyFrom;

@@ -5,7 +5,6 @@
 #include "widgets/CloudView.h"
 
 #include <QAction>
-
 #include <bitset>
 
 namespace trestle::widgets
@@ -44,20 +43,24 @@ void ClassVisibilityActions::setSchema(const ClassSchema& schema)
     toggle->setToolTip(tr("Show or hide the points of \"%1\" (%2)")
                          .arg(name, QKeySequence(key).toString(QKeySequence::NativeText)));
     toggle->setData(id);
-    connect(toggle, &QAction::toggled, this, [this, id](bool shown) {
-      std::bitset<256> hidden = view_->hiddenClasses();
-      if (hidden[id] == !shown)
-        return;
-      hidden[id] = !shown;
-      view_->setHiddenClasses(hidden);
-    });
+    connect(toggle,
+            &QAction::toggled,
+            this,
+            [this, id](bool shown)
+            {
+              std::bitset<256> hidden = view_->hiddenClasses();
+              if (hidden[id] == !shown)
+                return;
+              hidden[id] = !shown;
+              view_->setHiddenClasses(hidden);
+            });
     toggles_ << toggle;
 
     auto* soloAction = new QAction(tr("Only \"%1\"").arg(name), this);
     soloAction->setShortcut(QKeySequence(Qt::SHIFT | key));
-    soloAction->setToolTip(tr("Show only the points of \"%1\"; again to show all (%2)")
-                             .arg(name,
-                               QKeySequence(Qt::SHIFT | key).toString(QKeySequence::NativeText)));
+    soloAction->setToolTip(
+      tr("Show only the points of \"%1\"; again to show all (%2)")
+        .arg(name, QKeySequence(Qt::SHIFT | key).toString(QKeySequence::NativeText)));
     connect(soloAction, &QAction::triggered, this, [this, id] { solo(id); });
     solos_ << soloAction;
   }

@@ -10,7 +10,6 @@
 
 #include <QList>
 #include <QObject>
-
 #include <cstdint>
 
 class QAction;

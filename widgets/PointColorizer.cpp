@@ -152,7 +152,8 @@ void PointColorizer::setPartition(const Partition* partition, const SuperpointIn
     heightRange_ = percentileRange(
       cloud_.size(),
       [&](std::size_t i) {
-        return double(voxels.features[std::size_t(voxels.pointToVoxel[i]) * kVoxelFeatureCount + f]);
+        const std::size_t voxel = voxels.pointToVoxel[i];
+        return double(voxels.features[voxel * kVoxelFeatureCount + f]);
       },
       0.005, 0.995);
   }
@@ -341,7 +342,8 @@ void PointColorizer::colorize(std::uint8_t* rgba, std::size_t count, PointAt poi
       for (std::size_t k = 0; k < count; ++k)
       {
         const std::size_t i = pointAt(k);
-        const auto color = superpointColor(index_->superpointOf(static_cast<std::uint32_t>(i), level));
+        const auto color =
+          superpointColor(index_->superpointOf(static_cast<std::uint32_t>(i), level));
         rgba[4 * i] = color[0];
         rgba[4 * i + 1] = color[1];
         rgba[4 * i + 2] = color[2];

@@ -16,7 +16,6 @@
 #include <QApplication>
 #include <QMouseEvent>
 #include <QWindow>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -43,9 +42,12 @@ double percentile(std::vector<double> v, double fraction)
 }
 } // namespace
 
-int runBrushViewBench(const BenchContext& context, std::shared_ptr<PointCloud> cloud,
-  const Partition& partition, const SuperpointIndex& index,
-  const std::vector<std::uint32_t>& tiles100, const BrushViewOptions& options)
+int runBrushViewBench(const BenchContext& context,
+                      std::shared_ptr<PointCloud> cloud,
+                      const Partition& partition,
+                      const SuperpointIndex& index,
+                      const std::vector<std::uint32_t>& tiles100,
+                      const BrushViewOptions& options)
 {
   (void)context;
   if (!std::getenv("DISPLAY"))
@@ -71,7 +73,7 @@ int runBrushViewBench(const BenchContext& context, std::shared_ptr<PointCloud> c
     view.show();
     const auto shown = Clock::now();
     while (!(view.windowHandle() && view.windowHandle()->isExposed()) &&
-      Clock::now() - shown < std::chrono::seconds(10))
+           Clock::now() - shown < std::chrono::seconds(10))
       QApplication::processEvents(QEventLoop::AllEvents, 50);
     view.setCloud(cloud);
     view.setPartition(&partition, &index);
@@ -79,8 +81,8 @@ int runBrushViewBench(const BenchContext& context, std::shared_ptr<PointCloud> c
 
     // Frame a 30 m stretch of the deck in the middle, seen obliquely.
     const float* xyz = cloud->xyz();
-    const double midX = 0.5 * (cloud->bounds().max[0] + cloud->bounds().min[0]) -
-      cloud->origin()[0];
+    const double midX =
+      0.5 * (cloud->bounds().max[0] + cloud->bounds().min[0]) - cloud->origin()[0];
     std::vector<std::uint32_t> stretch;
     for (std::uint32_t i = 0; i < cloud->size(); i += 97)
       if (std::abs(xyz[3 * std::size_t(i)] - midX) < 15 && xyz[3 * std::size_t(i) + 2] > 4)
@@ -98,9 +100,10 @@ int runBrushViewBench(const BenchContext& context, std::shared_ptr<PointCloud> c
     tool.setRadius(options.radius);
 
     QWidget* target = view.renderWidget();
-    auto send = [&](QEvent::Type type, QPointF at, Qt::MouseButtons buttons) {
-      QMouseEvent event(type, at, target->mapToGlobal(at.toPoint()), Qt::LeftButton, buttons,
-        Qt::NoModifier);
+    auto send = [&](QEvent::Type type, QPointF at, Qt::MouseButtons buttons)
+    {
+      QMouseEvent event(
+        type, at, target->mapToGlobal(at.toPoint()), Qt::LeftButton, buttons, Qt::NoModifier);
       QApplication::sendEvent(target, &event);
     };
     const double cx = target->width() / 2.0, cy = target->height() / 2.0;
@@ -122,7 +125,8 @@ int runBrushViewBench(const BenchContext& context, std::shared_ptr<PointCloud> c
     std::vector<double> eventToDraw, frameMs;
     std::size_t fewestDrawn = cloud->size();
     std::vector<double> uploadBytes;
-    auto timedEvent = [&](QEvent::Type type, QPointF at, Qt::MouseButtons buttons) {
+    auto timedEvent = [&](QEvent::Type type, QPointF at, Qt::MouseButtons buttons)
+    {
       const std::uint64_t frames = view.frameCount();
       const auto t0 = Clock::now();
       send(type, at, buttons);
@@ -189,8 +193,11 @@ int runBrushViewBench(const BenchContext& context, std::shared_ptr<PointCloud> c
       }
 
     std::printf("# brush.view: %s, window %dx%d, %zu points, eye-dome lighting %s\n",
-      qPrintable(view.graphicsDescription()), options.width, options.height, cloud->size(),
-      options.eyeDome ? "on" : "off");
+                qPrintable(view.graphicsDescription()),
+                options.width,
+                options.height,
+                cloud->size(),
+                options.eyeDome ? "on" : "off");
     report("brush.view.hover_event", median(hoverMs), "ms");
     report("brush.view.hover_hits", hoverHits, "of 9");
     report("brush.view.stroke_press_to_draw", pressMs, "ms");

@@ -4,14 +4,14 @@
 //
 // The scene (LayeredScene.h) is seen from straight above, so the deck hides the ground.
 
+#include "widgets/BrushTool.h"
+
 #include "ImageCompare.h"
 #include "LayeredScene.h"
-
 #include "core/cloud/PointCloud.h"
 #include "core/labels/LabelHistory.h"
 #include "core/labels/SuperpointIndex.h"
 #include "core/partition/Partition.h"
-#include "widgets/BrushTool.h"
 #include "widgets/CloudView.h"
 
 #include <QAction>
@@ -20,12 +20,10 @@
 #include <QSignalSpy>
 #include <QTest>
 #include <QWheelEvent>
-
-#include <gtest/gtest.h>
-
-#include <cstdlib>
-#include <memory>
 #include <bitset>
+#include <cstdlib>
+#include <gtest/gtest.h>
+#include <memory>
 #include <set>
 
 namespace trestle
@@ -87,8 +85,11 @@ protected:
     return QPoint(static_cast<int>(w.x / dpr), static_cast<int>((vp.height() - w.y) / dpr));
   }
 
-  void mouse(QEvent::Type type, QPoint position, Qt::MouseButtons buttons,
-    Qt::MouseButton button = Qt::LeftButton, Qt::KeyboardModifiers modifiers = Qt::NoModifier)
+  void mouse(QEvent::Type type,
+             QPoint position,
+             Qt::MouseButtons buttons,
+             Qt::MouseButton button = Qt::LeftButton,
+             Qt::KeyboardModifiers modifiers = Qt::NoModifier)
   {
     QWidget* target = view->renderWidget();
     QMouseEvent event(type, position, target->mapToGlobal(position), button, buttons, modifiers);
@@ -205,7 +206,7 @@ TEST_F(BrushToolTest, UndoAndRedoRestoreExactly)
   QSignalSpy labelsChanged(tool.get(), &BrushTool::labelsChanged);
   drag({ at(2.5, 2.5, 1), at(4.5, 2.5, 1) });
   const std::vector<std::uint8_t> painted(scene->cloud->labels(),
-    scene->cloud->labels() + scene->cloud->size());
+                                          scene->cloud->labels() + scene->cloud->size());
   ASSERT_GE(changedPoints().size(), 300u) << "a drag across three tiles";
   tool->undoAction()->trigger();
   EXPECT_TRUE(changedPoints().empty());
@@ -320,9 +321,16 @@ TEST_F(BrushToolTest, CtrlWheelSetsTheRadiusAndThePlainWheelStillZooms)
 {
   QWidget* target = view->renderWidget();
   const QPoint centre = at(5, 5, 1);
-  auto wheel = [&](int delta, Qt::KeyboardModifiers modifiers) {
-    QWheelEvent event(QPointF(centre), QPointF(target->mapToGlobal(centre)), QPoint(),
-      QPoint(0, delta), Qt::NoButton, modifiers, Qt::NoScrollPhase, false);
+  auto wheel = [&](int delta, Qt::KeyboardModifiers modifiers)
+  {
+    QWheelEvent event(QPointF(centre),
+                      QPointF(target->mapToGlobal(centre)),
+                      QPoint(),
+                      QPoint(0, delta),
+                      Qt::NoButton,
+                      modifiers,
+                      Qt::NoScrollPhase,
+                      false);
     QApplication::sendEvent(target, &event);
   };
   const double r = tool->status().radius;

@@ -2,20 +2,18 @@
 // through ClassVisibilityActions, the error mode drawn by the shader palette, flying to a
 // superpoint, and the superpoint colour level following the brush.
 
-#include "LayeredScene.h"
+#include "widgets/CloudView.h"
 
+#include "LayeredScene.h"
 #include "widgets/BrushTool.h"
 #include "widgets/ClassVisibilityActions.h"
-#include "widgets/CloudView.h"
 #include "widgets/PointColorizer.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QTest>
-
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 namespace trestle
 {
@@ -51,13 +49,13 @@ protected:
     const WindowPoint w = vp.project(x, y, z);
     const double scale = image.width() / double(vp.width());
     return image.pixelColor(static_cast<int>(w.x * scale),
-      static_cast<int>((vp.height() - w.y) * scale));
+                            static_cast<int>((vp.height() - w.y) * scale));
   }
 
   static bool near(const QColor& c, const std::array<std::uint8_t, 3>& rgb)
   {
     return std::abs(c.red() - rgb[0]) + std::abs(c.green() - rgb[1]) + std::abs(c.blue() - rgb[2]) <
-      30;
+           30;
   }
 
   std::unique_ptr<LayeredScene> scene;

@@ -2,14 +2,12 @@
 // confidence, superpoints of a level, and the partition's per-voxel features (or point columns
 // of the same name).
 
+#include "core/labels/SuperpointIndex.h"
+#include "core/partition/Partition.h"
 #include "widgets/ColorModeText.h"
 #include "widgets/PointColorizer.h"
 
-#include "core/labels/SuperpointIndex.h"
-#include "core/partition/Partition.h"
-
 #include <gtest/gtest.h>
-
 #include <set>
 #include <vector>
 
@@ -99,7 +97,7 @@ TEST(ColorModes, ConfidenceRunsFromRedToGreen)
   EXPECT_GT(rgbOf(rgba, 7)[1], rgbOf(rgba, 7)[0] + 100) << "sure is green";
   for (int i = 1; i < 8; ++i)
     EXPECT_GE(int(rgbOf(rgba, i)[1]) - int(rgbOf(rgba, i)[0]),
-      int(rgbOf(rgba, i - 1)[1]) - int(rgbOf(rgba, i - 1)[0]));
+              int(rgbOf(rgba, i - 1)[1]) - int(rgbOf(rgba, i - 1)[0]));
 }
 
 TEST(ColorModes, SuperpointsShareAColourAndNeighboursDiffer)
