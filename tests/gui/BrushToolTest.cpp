@@ -21,6 +21,7 @@
 #include <QTest>
 #include <QWheelEvent>
 #include <bitset>
+#include <cmath>
 #include <cstdlib>
 #include <gtest/gtest.h>
 #include <memory>
@@ -287,6 +288,38 @@ TEST_F(BrushToolTest, LockedToolRefusesWithAMessage)
   tool->setLocked(false);
   drag({ at(5.5, 5.5, 1) });
   EXPECT_EQ(changedPoints().size(), 100u);
+}
+
+TEST_F(BrushToolTest, UndoWhileLockedIsRefusedToo)
+{
+  drag({ at(5.5, 5.5, 1) });
+  ASSERT_EQ(changedPoints().size(), 100u);
+  QSignalSpy refused(tool.get(), &BrushTool::strokeRefused);
+  tool->setLocked(true, QStringLiteral("Prediction is running"));
+  tool->undo();
+  EXPECT_EQ(refused.count(), 1);
+  EXPECT_EQ(changedPoints().size(), 100u);
+  tool->setLocked(false);
+  tool->undo();
+  EXPECT_TRUE(changedPoints().empty());
+}
+
+TEST_F(BrushToolTest, WithoutAPartitionTheBrushPaintsRawPoints)
+{
+  tool->setTarget(scene->history.get(), nullptr);
+  EXPECT_EQ(tool->status().level, 0);
+  tool->setLevel(2);
+  EXPECT_EQ(tool->status().level, 0) << "no superpoint levels without a partition";
+  drag({ at(5.5, 5.5, 1) });
+  const auto changed = changedPoints();
+  ASSERT_FALSE(changed.empty());
+  EXPECT_LT(changed.size(), 30u) << "the points under a 4-pixel brush, not a whole tile";
+  for (std::uint32_t p : changed)
+  {
+    EXPECT_TRUE(isDeck(p));
+    const float* q = scene->cloud->xyz() + 3 * std::size_t(p);
+    EXPECT_LT(std::hypot(q[0] - 5.5, q[1] - 5.5), 0.3);
+  }
 }
 
 TEST_F(BrushToolTest, KeysSwitchClassLevelAndRadius)
