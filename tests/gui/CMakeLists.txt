@@ -5,7 +5,8 @@ add_executable(gui_tests
   EndToEndTest.cpp
   GuiTestMain.cpp
   ImageCompare.cpp
-  MainWindowTest.cpp)
+  MainWindowTest.cpp
+  ModelJobsTest.cpp)
 target_link_libraries(gui_tests PRIVATE trestle::gui trestle::core Qt5::Test GTest::gtest
   SQLite::SQLite3 trestle::compile_options)
 target_include_directories(gui_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/gui)
