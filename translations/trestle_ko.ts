@@ -1284,7 +1284,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
     <message>
         <location line="+18"/>
         <source> million points</source>
-        <translation>백만 점</translation>
+        <translation> 백만 점</translation>
     </message>
     <message>
         <location line="+1"/>
