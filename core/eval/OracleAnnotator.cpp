@@ -47,8 +47,11 @@ struct Stroke
 class Oracle
 {
 public:
-  Oracle(const Partition& partition, const std::uint8_t* truth, std::size_t count,
-    std::vector<std::uint8_t>& labels, const OracleSettings& settings)
+  Oracle(const Partition& partition,
+         const std::uint8_t* truth,
+         std::size_t count,
+         std::vector<std::uint8_t>& labels,
+         const OracleSettings& settings)
     : partition_(partition)
     , truth_(truth)
     , count_(count)
@@ -218,7 +221,7 @@ private:
     }
     Candidate out;
     if (size == 0 || double(size - right) <= settings_.mostlyWrong * double(size) ||
-      double(bestTruth) < settings_.minPurity * double(size))
+        double(bestTruth) < settings_.minPurity * double(size))
       return out;
     const std::uint64_t fixes = bestTruth - m[major * bins_ + major];
     const std::uint64_t breaks = right - m[major * bins_ + major];
@@ -262,8 +265,8 @@ private:
         if (!visited.insert(b).second)
           continue;
         const float* q = c.centroid + 3 * std::size_t(b);
-        const double d2 = double(q[0] - o[0]) * (q[0] - o[0]) + double(q[1] - o[1]) * (q[1] - o[1]) +
-          double(q[2] - o[2]) * (q[2] - o[2]);
+        const double d2 = double(q[0] - o[0]) * (q[0] - o[0]) +
+                          double(q[1] - o[1]) * (q[1] - o[1]) + double(q[2] - o[2]) * (q[2] - o[2]);
         if (d2 > r2)
           continue;
         const Candidate k2 = candidate(c, b);
@@ -331,18 +334,21 @@ private:
 
 } // namespace
 
-OracleResult runOracleAnnotator(const Partition& partition, const std::uint8_t* truth,
-  std::size_t count, std::vector<std::uint8_t>& labels, const OracleSettings& settings,
-  Progress* progress)
+OracleResult runOracleAnnotator(const Partition& partition,
+                                const std::uint8_t* truth,
+                                std::size_t count,
+                                std::vector<std::uint8_t>& labels,
+                                const OracleSettings& settings,
+                                Progress* progress)
 {
   if (labels.empty())
     labels.assign(count, kUnlabelled);
   if (labels.size() != count)
     throw Error("oracle: the starting labelling has " + std::to_string(labels.size()) +
-      " points, the truth " + std::to_string(count));
+                " points, the truth " + std::to_string(count));
   if (partition.cloudPointCount != count || partition.voxels.pointToVoxel.size() != count)
     throw Error("oracle: the partition covers " + std::to_string(partition.cloudPointCount) +
-      " points, the truth " + std::to_string(count));
+                " points, the truth " + std::to_string(count));
   if (count && !truth)
     throw Error("oracle: no truth labels");
   if (!(settings.targetAccuracy > 0 && settings.targetAccuracy <= 1))
@@ -368,7 +374,8 @@ OracleResult runOracleAnnotator(const Partition& partition, const std::uint8_t* 
     ++result.strokesPerLevel[std::size_t(stroke.level)];
     result.log.push_back(record);
     if (progress && settings.targetAccuracy > start)
-      reportProgress(progress,
+      reportProgress(
+        progress,
         std::clamp((oracle.accuracy() - start) / (settings.targetAccuracy - start), 0.0, 1.0));
   }
   result.finalAccuracy = oracle.accuracy();

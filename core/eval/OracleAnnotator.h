@@ -37,10 +37,10 @@ class Progress;
 struct OracleSettings
 {
   double targetAccuracy = 0.99; ///< stop when this share of truth-labelled points is right
-  double strokeRadius = 5.0; ///< metres: the footprint of one superpoint stroke (see above)
-  double mostlyWrong = 0.5; ///< a superpoint is brushed when more than this share is wrong
-  double minPurity = 0.9; ///< ... and at least this share of its truth is the painted class
-  bool pointLevel = true; ///< allow level-0 strokes (see above)
+  double strokeRadius = 5.0;    ///< metres: the footprint of one superpoint stroke (see above)
+  double mostlyWrong = 0.5;     ///< a superpoint is brushed when more than this share is wrong
+  double minPurity = 0.9;       ///< ... and at least this share of its truth is the painted class
+  bool pointLevel = true;       ///< allow level-0 strokes (see above)
   std::size_t maxStrokes = 100000;
 };
 
@@ -49,8 +49,8 @@ struct OracleStrokeRecord
   int level = 0;
   std::uint8_t classId = 0;
   std::uint32_t superpoints = 0; ///< superpoints in the stroke (level >= 1)
-  std::uint64_t fixed = 0; ///< points made right
-  std::uint64_t broken = 0; ///< points that were right and are now wrong
+  std::uint64_t fixed = 0;       ///< points made right
+  std::uint64_t broken = 0;      ///< points that were right and are now wrong
   double accuracyAfter = 0;
 };
 
@@ -58,7 +58,7 @@ struct OracleResult
 {
   std::size_t strokes = 0;
   std::vector<std::size_t> strokesPerLevel; ///< index = level (0 = raw points)
-  std::uint64_t labelledPoints = 0; ///< points whose truth is a class (not 255)
+  std::uint64_t labelledPoints = 0;         ///< points whose truth is a class (not 255)
   double startAccuracy = 0;
   double finalAccuracy = 0;
   bool reachedTarget = false; ///< false: no useful stroke left, or maxStrokes
@@ -68,8 +68,11 @@ struct OracleResult
 /// Runs the oracle. `truth` holds `count` class ids (255 = unknown); `labels` is the starting
 /// labelling (empty: every point unlabelled) and holds the corrected one afterwards. Throws
 /// Error when the sizes disagree with each other or with the partition, Cancelled on request.
-OracleResult runOracleAnnotator(const Partition& partition, const std::uint8_t* truth,
-  std::size_t count, std::vector<std::uint8_t>& labels, const OracleSettings& settings = {},
-  Progress* progress = nullptr);
+OracleResult runOracleAnnotator(const Partition& partition,
+                                const std::uint8_t* truth,
+                                std::size_t count,
+                                std::vector<std::uint8_t>& labels,
+                                const OracleSettings& settings = {},
+                                Progress* progress = nullptr);
 
 } // namespace trestle

@@ -1,12 +1,11 @@
 #include "core/geometry/RansacGroundPlane.h"
 
+#include <algorithm>
+#include <cmath>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/ransac.h>
 #include <pcl/sample_consensus/sac_model_plane.h>
-
-#include <algorithm>
-#include <cmath>
 
 namespace trestle
 {
@@ -36,8 +35,9 @@ GroundPlane fitRansacGroundPlane(const float* xyz, std::size_t count, double thr
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   cloud->resize(count);
   for (std::size_t i = 0; i < count; ++i)
-    (*cloud)[i] = pcl::PointXYZ(float(xyz[3 * i] - centre[0]), float(xyz[3 * i + 1] - centre[1]),
-      float(xyz[3 * i + 2] - centre[2]));
+    (*cloud)[i] = pcl::PointXYZ(float(xyz[3 * i] - centre[0]),
+                                float(xyz[3 * i + 1] - centre[1]),
+                                float(xyz[3 * i + 2] - centre[2]));
   // random = false: PCL seeds its sampler with a constant, so a cloud always gets the same plane.
   pcl::SampleConsensusModelPlane<pcl::PointXYZ>::Ptr model(
     new pcl::SampleConsensusModelPlane<pcl::PointXYZ>(cloud, false));

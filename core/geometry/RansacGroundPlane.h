@@ -17,8 +17,8 @@ struct GroundPlane
   /// z = slopeX * x + slopeY * y + offset, local coordinates.
   double slopeX = 0, slopeY = 0, offset = 0;
   std::size_t candidates = 0; ///< lowest points the plane was fitted to
-  std::size_t inliers = 0; ///< of them, within the threshold of the plane
-  bool fitted = false; ///< false: the horizontal fallback described above
+  std::size_t inliers = 0;    ///< of them, within the threshold of the plane
+  bool fitted = false;        ///< false: the horizontal fallback described above
 
   float heightAt(float x, float y) const noexcept
   {

@@ -306,7 +306,8 @@ void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parame
           {
             const std::int8_t* a = &fineNormal[3 * u];
             const std::int8_t* c = &fineNormal[3 * std::size_t(graph->targets[k])];
-            const double dot = std::abs(double(a[0]) * c[0] + double(a[1]) * c[1] + double(a[2]) * c[2]) /
+            const double dot =
+              std::abs(double(a[0]) * c[0] + double(a[1]) * c[1] + double(a[2]) * c[2]) /
               (127.0 * 127.0);
             w *= floor + (1 - floor) * std::min(1.0, dot) * std::min(1.0, dot);
           }

@@ -9,15 +9,22 @@ namespace trestle
 
 std::string writePartitionParametersJson(const PartitionParameters& p)
 {
-  const nlohmann::json j{ { "voxel_size", p.voxelSize }, { "knn", p.knn },
-    { "adjacency_k", p.adjacencyK }, { "lambdas", p.lambdas },
-    { "spatial_weights", p.spatialWeights }, { "min_sizes", p.minSizes },
-    { "max_iterations", p.maxIterations }, { "threads", p.threads },
-    { "elevation_scale", p.elevationScale }, { "ground_cell_size", p.groundCellSize },
-    { "ground_opening_radius", p.groundOpeningRadius },
-    { "ground_method", groundMethodName(p.groundMethod) },
-    { "ground_ransac_threshold", p.groundRansacThreshold }, { "crease_k", p.creaseK },
-    { "crease_floor", p.creaseFloor }, { "fine_verticality_weight", p.fineVerticalityWeight } };
+  const nlohmann::json j{ { "voxel_size", p.voxelSize },
+                          { "knn", p.knn },
+                          { "adjacency_k", p.adjacencyK },
+                          { "lambdas", p.lambdas },
+                          { "spatial_weights", p.spatialWeights },
+                          { "min_sizes", p.minSizes },
+                          { "max_iterations", p.maxIterations },
+                          { "threads", p.threads },
+                          { "elevation_scale", p.elevationScale },
+                          { "ground_cell_size", p.groundCellSize },
+                          { "ground_opening_radius", p.groundOpeningRadius },
+                          { "ground_method", groundMethodName(p.groundMethod) },
+                          { "ground_ransac_threshold", p.groundRansacThreshold },
+                          { "crease_k", p.creaseK },
+                          { "crease_floor", p.creaseFloor },
+                          { "fine_verticality_weight", p.fineVerticalityWeight } };
   return j.dump();
 }
 

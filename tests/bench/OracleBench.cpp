@@ -6,7 +6,6 @@
 
 #include "BenchCommand.h"
 #include "BenchUtil.h"
-
 #include "core/cloud/ClassSchema.h"
 #include "core/eval/OracleAnnotator.h"
 #include "core/io/CloudIO.h"
@@ -72,7 +71,8 @@ public:
     {
       const double flight = flight_ > 0 ? flight_ : context.quick ? 15.0 : 60.0;
       std::printf("# simulating bridge seed %llu, %.0f s of UAV flight\n",
-        static_cast<unsigned long long>(seed_), flight);
+                  static_cast<unsigned long long>(seed_),
+                  flight);
       std::fflush(stdout);
       const sim::BridgeScene scene = sim::generateBridgeScene(seed_);
       sim::LidarOptions lo;
@@ -118,8 +118,10 @@ public:
   }
 
 private:
-  int measure(const std::string& prefix, const Partition& partition,
-    const std::vector<std::uint8_t>& truth, std::vector<std::uint8_t> labels)
+  int measure(const std::string& prefix,
+              const Partition& partition,
+              const std::vector<std::uint8_t>& truth,
+              std::vector<std::uint8_t> labels)
   {
     OracleResult r;
     const double seconds = timeSeconds(
@@ -145,7 +147,10 @@ private:
 
 } // namespace
 
-TRESTLE_REGISTER_BENCH(OracleBench, "oracle", 45,
+TRESTLE_REGISTER_BENCH(
+  OracleBench,
+  "oracle",
+  45,
   "Strokes a truth-knowing annotator needs to reach 99 % accuracy on a held-out bridge");
 
 } // namespace trestle::bench

@@ -1,9 +1,8 @@
 #include "core/geometry/GroundModel.h"
 #include "core/geometry/RansacGroundPlane.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <random>
 #include <vector>
 
@@ -117,7 +116,7 @@ TEST(RansacGround, DegenerateInputsGiveTheHorizontalPlaneThroughTheLowestPoint)
     const GroundPlane plane = fitRansacGroundPlane(xyz.data(), xyz.size() / 3, 0.05);
     if (plane.fitted)
       EXPECT_GE(1.0 / std::sqrt(1 + plane.slopeX * plane.slopeX + plane.slopeY * plane.slopeY),
-        std::sqrt(0.5) - 1e-9);
+                std::sqrt(0.5) - 1e-9);
     for (float h : { plane.heightAt(0, 0), plane.heightAt(5, 0.02f) })
       EXPECT_TRUE(std::isfinite(h));
   }

@@ -1,6 +1,6 @@
-#include "SyntheticScenes.h"
-
 #include "core/eval/OracleAnnotator.h"
+
+#include "SyntheticScenes.h"
 #include "core/partition/HierarchicalPartition.h"
 #include "core/util/Error.h"
 
@@ -47,8 +47,7 @@ TEST(OracleAnnotator, ReachesTheTargetFromNothing)
 {
   const Scene& s = bridge();
   std::vector<std::uint8_t> labels; // no prediction: everything unlabelled
-  const OracleResult r =
-    runOracleAnnotator(s.partition, s.truth.data(), s.truth.size(), labels);
+  const OracleResult r = runOracleAnnotator(s.partition, s.truth.data(), s.truth.size(), labels);
   EXPECT_EQ(r.startAccuracy, 0.0);
   EXPECT_TRUE(r.reachedTarget);
   EXPECT_GE(r.finalAccuracy, 0.99);
@@ -88,7 +87,8 @@ TEST(OracleAnnotator, OneWrongSuperpointIsOneStroke)
   std::vector<std::uint32_t> points(l2.count, 0);
   for (std::size_t i = 0; i < s.truth.size(); ++i)
     ++points[l2.parent[l1.parent[s.partition.voxels.pointToVoxel[i]]]];
-  const std::uint32_t big = std::uint32_t(std::max_element(points.begin(), points.end()) - points.begin());
+  const std::uint32_t big =
+    std::uint32_t(std::max_element(points.begin(), points.end()) - points.begin());
   std::vector<std::uint8_t> labels = s.truth;
   std::size_t flipped = 0;
   for (std::size_t i = 0; i < s.truth.size(); ++i)

@@ -1,4 +1,5 @@
 #include "core/partition/PartitionParametersJson.h"
+
 #include "core/util/Error.h"
 
 #include <gtest/gtest.h>
@@ -41,7 +42,8 @@ TEST(PartitionParametersJson, EveryFieldSurvivesARoundTrip)
   EXPECT_EQ(q.creaseK, p.creaseK);
   EXPECT_EQ(q.creaseFloor, p.creaseFloor);
   EXPECT_EQ(q.fineVerticalityWeight, p.fineVerticalityWeight);
-  EXPECT_NE(writePartitionParametersJson(p).find("\"ground_method\":\"ransac\""), std::string::npos);
+  EXPECT_NE(writePartitionParametersJson(p).find("\"ground_method\":\"ransac\""),
+            std::string::npos);
 }
 
 TEST(PartitionParametersJson, TextsFromBeforeNewFieldsReadAsTheyWereComputed)
