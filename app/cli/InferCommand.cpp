@@ -10,6 +10,7 @@
 #include "core/model/SuperpointTransformer.h"
 #include "core/partition/HierarchicalPartition.h"
 #include "core/partition/PartitionFile.h"
+#include "core/util/DataPaths.h"
 #include "core/util/Error.h"
 
 #include <unistd.h>
@@ -24,19 +25,16 @@ namespace trestle::cli
 namespace
 {
 
-/// The shipped model: installed beside the binary (share/trestle/models) or in the source tree
-/// of a build directory (resources/models).
+constexpr const char* kShippedModel = "models/bridge-spt.tmodel";
+
+/// The shipped model: $TRESTLE_DATA_DIR, share/trestle beside the binary (installed) or the
+/// source tree's resources/ (a build that was not installed), as core/util/DataPaths finds them.
 std::filesystem::path shippedModel()
 {
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  const std::filesystem::path bin = exe.parent_path();
-  for (const auto& candidate : { bin / "../share/trestle/models/bridge-spt.tmdl",
-         bin / "../../resources/models/bridge-spt.tmdl" })
-    if (std::filesystem::exists(candidate, ec))
-      return candidate;
-  throw Error("infer: no --model given and the shipped model (share/trestle/models/"
-              "bridge-spt.tmdl) is not installed");
+  if (const auto found = findDataFile(kShippedModel))
+    return *found;
+  throw Error(std::string("infer: no --model given and the shipped model (") + kShippedModel +
+    ") is in none of the data folders (share/trestle, resources/, $TRESTLE_DATA_DIR)");
 }
 
 class InferCommand final : public CliCommand

@@ -46,6 +46,8 @@ public:
       "Probability that a cloud's intensity is hidden for a step")
       ->check(CLI::Range(0.0, 1.0));
     app.add_flag("--no-balance", noBalance_, "No class weights (rare classes weigh as much)");
+    app.add_option("--neighbours", config_.maxNeighbours,
+      "Nearest graph neighbours each superpoint attends to (new models; 0 = all)");
     app.add_option("--dim", config_.dim, "Width of the transformer stages");
     app.add_option("--heads", config_.heads, "Attention heads");
     app.add_option("--threads", threads_, "LibTorch threads (0 = all cores)");
@@ -71,13 +73,30 @@ public:
       : SuperpointTransformer::load(init_, &schema);
     if (!init_.empty() && model.partitionParametersJson() != "{}")
       partition_ = partitionParametersFromJson(model.partitionParametersJson());
-    model.setPartitionParametersJson(partitionParametersToJson(partition_));
 
     std::vector<Partition> trainSet, valSet;
     for (const std::string& f : trainFiles)
       trainSet.push_back(load(f, true));
     for (const std::string& f : valFiles)
       valSet.push_back(load(f, true));
+    // The model records how its partitions were made (read from .tpart files, or partition_
+    // for clouds partitioned here), so that infer partitions a new cloud the same way.
+    const std::string used = comparableParameters(trainSet.front().parameters);
+    for (std::size_t i = 0; i < trainSet.size() + valSet.size(); ++i)
+    {
+      const Partition& p = i < trainSet.size() ? trainSet[i] : valSet[i - trainSet.size()];
+      const std::string& file =
+        i < trainSet.size() ? trainFiles[i] : valFiles[i - trainSet.size()];
+      if (comparableParameters(p.parameters) != used)
+        throw Error("train: '" + file + "' was partitioned with " +
+          comparableParameters(p.parameters) + ", '" + trainFiles.front() + "' with " + used +
+          "; one model needs one partition recipe");
+    }
+    if (!init_.empty() && model.partitionParametersJson() != "{}" &&
+      comparableParameters(partitionParametersFromJson(model.partitionParametersJson())) != used)
+      throw Error("train: the partitions were made with other parameters than --init's model "
+                  "was trained on: " + used + " vs " + model.partitionParametersJson());
+    model.setPartitionParametersJson(partitionParametersToJson(trainSet.front().parameters));
     std::vector<const Partition*> trainPointers;
     for (const Partition& p : trainSet)
       trainPointers.push_back(&p);
@@ -152,6 +171,13 @@ public:
   }
 
 private:
+  /// The partition recipe as JSON, without the thread count (it does not change the recipe).
+  static std::string comparableParameters(PartitionParameters p)
+  {
+    p.threads = 0;
+    return partitionParametersToJson(p);
+  }
+
   Partition load(const std::string& file, bool needLabels)
   {
     Partition p = partitionFor(file, partition_, quiet_);

@@ -5,5 +5,5 @@ trestle_core_module(model
   SOURCES SceneFeatures.cpp SuperpointTransformer.cpp ModelFile.cpp ModelTrainer.cpp
     PartitionEvaluation.cpp
     detail/SegmentOps.cpp detail/SptNetwork.cpp
-  DEPENDS eval cloud util
+  DEPENDS partition eval cloud util
   LIBS "${TORCH_LIBRARIES}" nlohmann_json::nlohmann_json)

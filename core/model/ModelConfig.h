@@ -50,6 +50,9 @@ struct ModelConfig
   /// prediction (evenly spread over the superpoint's voxels); 0 = all. Max-pooling over the
   /// same number in both keeps the pooled features alike, and bounds the point stage's cost.
   int voxelsPerSuperpoint = 32;
+  /// Graph edges per superpoint the attention looks at (its nearest neighbours, plus itself),
+  /// in training and prediction; 0 = every adjacent superpoint.
+  int maxNeighbours = 16;
 };
 
 } // namespace trestle

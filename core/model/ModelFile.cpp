@@ -66,7 +66,8 @@ json configToJson(const ModelConfig& c)
     { "heads", c.heads }, { "adjacency_hidden", c.adjacencyHidden },
     { "feed_forward_multiplier", c.feedForwardMultiplier }, { "level1_blocks", c.level1Blocks },
     { "level2_blocks", c.level2Blocks }, { "decoder_blocks", c.decoderBlocks },
-    { "elevation_scale", c.elevationScale }, { "voxels_per_superpoint", c.voxelsPerSuperpoint } };
+    { "elevation_scale", c.elevationScale }, { "voxels_per_superpoint", c.voxelsPerSuperpoint },
+    { "max_neighbours", c.maxNeighbours } };
 }
 
 ModelConfig configFromJson(const json& j)
@@ -84,13 +85,14 @@ ModelConfig configFromJson(const json& j)
   c.elevationScale = j.at("elevation_scale").get<double>();
   // Files from before the field pooled every voxel at prediction.
   c.voxelsPerSuperpoint = j.value("voxels_per_superpoint", 0);
+  c.maxNeighbours = j.value("max_neighbours", 0);
   auto inRange = [](int v, int lo, int hi) { return v >= lo && v <= hi; };
   if (!inRange(c.pointHidden, 1, 4096) || !inRange(c.pointDim, 1, 4096) ||
     !inRange(c.dim, 1, 4096) || !inRange(c.heads, 1, 256) || c.dim % c.heads != 0 ||
     !inRange(c.adjacencyHidden, 1, 4096) || !inRange(c.feedForwardMultiplier, 1, 16) ||
     !inRange(c.level1Blocks, 0, 64) || !inRange(c.level2Blocks, 0, 64) ||
     !inRange(c.decoderBlocks, 0, 64) || !(c.elevationScale > 0) ||
-    !inRange(c.voxelsPerSuperpoint, 0, 1 << 20))
+    !inRange(c.voxelsPerSuperpoint, 0, 1 << 20) || !inRange(c.maxNeighbours, 0, 1 << 20))
     throw Error("network shape in the header is out of range");
   return c;
 }

@@ -7,6 +7,9 @@
 #include "core/util/Progress.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <random>
 
@@ -165,6 +168,18 @@ EpochStats ModelTrainer::trainEpoch(const std::vector<const Partition*>& clouds,
     std::swap(order[i - 1], order[st.rng() % i]);
 
   network.train();
+  // TRESTLE_MODEL_TRACE=1 prints the wall time of each stage of a step to stderr.
+  static const bool trace = std::getenv("TRESTLE_MODEL_TRACE") != nullptr;
+  auto clock = std::chrono::steady_clock::now();
+  auto lap = [&](const char* stage)
+  {
+    if (!trace)
+      return;
+    const auto now = std::chrono::steady_clock::now();
+    std::fprintf(stderr, "train: %-12s %.3f s\n", stage,
+      std::chrono::duration<double>(now - clock).count());
+    clock = now;
+  };
   double correct = 0, labelled = 0;
   std::vector<std::uint32_t> voxels;
   std::vector<std::int64_t> offsets;
@@ -183,9 +198,15 @@ EpochStats ModelTrainer::trainEpoch(const std::vector<const Partition*>& clouds,
       aug.dropIntensity = unit(st.rng) < o.intensityDropout;
     }
     const SceneFeatures scene =
-      assembleScene(partition, impl.schema, impl.config.elevationScale, aug);
+      assembleScene(partition, impl.schema, impl.config.elevationScale, aug,
+        impl.config.maxNeighbours);
     if (scene.level1.labelHistogram.empty())
       throw Error("training needs labelled clouds; a partition has no label histograms");
+    lap("assembly");
+    if (trace)
+      std::fprintf(stderr, "train: %u + %u superpoints, %zu + %zu directed edges\n",
+        scene.level1.count, scene.level2.count, scene.level1.edgeCount(),
+        scene.level2.edgeCount());
     sampleVoxels(scene, impl.config.voxelsPerSuperpoint, st.rng, voxels, offsets);
     rows.resize(voxels.size() * kVoxelInputCount);
     assembleVoxelInputs(partition, scene, voxels.data(), voxels.size(), rows.data());
@@ -193,8 +214,11 @@ EpochStats ModelTrainer::trainEpoch(const std::vector<const Partition*>& clouds,
       { static_cast<std::int64_t>(voxels.size()), kVoxelInputCount }, torch::kFloat32)
                                    .to(device);
     const model::SceneTensors tensors = model::toTensors(scene, device);
+    lap("voxel rows");
     const torch::Tensor pooled = model::segmentMax(network.pointStage(inputs), offsets);
+    lap("point stage");
     const model::NetworkOutput out = network.forward(pooled, tensors);
+    lap("transformer");
 
     // Eq. 4. Sizes count labelled raw points only; |C| is the cloud's labelled point count.
     const torch::Tensor hist1 = torch::from_blob(const_cast<float*>(scene.level1.labelHistogram.data()),
@@ -221,6 +245,7 @@ EpochStats ModelTrainer::trainEpoch(const std::vector<const Partition*>& clouds,
     st.optimizer->zero_grad();
     loss.backward();
     st.optimizer->step();
+    lap("backward");
 
     stats.loss += loss.item<double>();
     stats.level1Loss += loss1.item<double>();

@@ -63,9 +63,10 @@ float gaussianNoise(std::uint64_t seed, std::uint64_t index, int channel)
   return static_cast<float>(std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2));
 }
 
-/// Directed edges with self loops and adjacency features for one level.
+/// Directed edges with self loops and adjacency features for one level; with maxNeighbours > 0
+/// each superpoint keeps only its maxNeighbours nearest neighbours (centroid distance).
 void buildEdges(const PartitionLevel& level, const LevelInputs& inputs, const Augmentation& aug,
-  LevelInputs& out)
+  int maxNeighbours, LevelInputs& out)
 {
   const std::size_t undirected = level.graph.edgeCount();
   const std::uint32_t n = level.count;
@@ -89,7 +90,39 @@ void buildEdges(const PartitionLevel& level, const LevelInputs& inputs, const Au
   }
   std::vector<std::int64_t> order;
   groupBy(src.data(), src.size(), n, out.edgeOffsets, &order, nullptr);
-  const std::size_t m = src.size();
+  if (maxNeighbours > 0)
+  {
+    // Per source: the self edge (first: it was pushed first and the grouping is stable), then
+    // the nearest maxNeighbours others; ties broken by target id so the result is unique.
+    auto distance2 = [&](std::int64_t e)
+    {
+      const float* ca = &inputs.centroid[3 * static_cast<std::size_t>(src[e])];
+      const float* cb = &inputs.centroid[3 * static_cast<std::size_t>(dst[e])];
+      const float dx = cb[0] - ca[0], dy = cb[1] - ca[1], dz = cb[2] - ca[2];
+      return dx * dx + dy * dy + dz * dz;
+    };
+    std::vector<std::int64_t> kept, offsets(1, 0);
+    kept.reserve(std::min(order.size(), static_cast<std::size_t>(n) * (maxNeighbours + 1)));
+    for (std::uint32_t s = 0; s < n; ++s)
+    {
+      const auto begin = order.begin() + out.edgeOffsets[s];
+      const auto end = order.begin() + out.edgeOffsets[s + 1];
+      kept.push_back(*begin);
+      if (end - begin - 1 > maxNeighbours)
+        std::partial_sort(begin + 1, begin + 1 + maxNeighbours, end,
+          [&](std::int64_t a, std::int64_t b)
+          {
+            const float da = distance2(a), db = distance2(b);
+            return da < db || (da == db && dst[a] < dst[b]);
+          });
+      const auto last = begin + 1 + std::min<std::int64_t>(maxNeighbours, end - begin - 1);
+      kept.insert(kept.end(), begin + 1, last);
+      offsets.push_back(static_cast<std::int64_t>(kept.size()));
+    }
+    order = std::move(kept);
+    out.edgeOffsets = std::move(offsets);
+  }
+  const std::size_t m = order.size();
   out.edgeSource.resize(m);
   out.edgeTarget.resize(m);
   out.edgeFeatures.assign(m * kEdgeInputCount, 0.0f);
@@ -218,7 +251,7 @@ void validatePartition(const Partition& partition)
 }
 
 SceneFeatures assembleScene(const Partition& partition, const ClassSchema& schema,
-  double elevationScale, const Augmentation& augmentation)
+  double elevationScale, const Augmentation& augmentation, int maxNeighbours)
 {
   const int classCount = static_cast<int>(schema.size());
   validatePartition(partition);
@@ -280,8 +313,8 @@ SceneFeatures assembleScene(const Partition& partition, const ClassSchema& schem
     augmentation);
   buildSuperpointRows(l1, scene.level1, &scene.level1Parent, &scene.level2, cloudSphere,
     elevationScale, augmentation);
-  buildEdges(l1, scene.level1, augmentation, scene.level1);
-  buildEdges(l2, scene.level2, augmentation, scene.level2);
+  buildEdges(l1, scene.level1, augmentation, maxNeighbours, scene.level1);
+  buildEdges(l2, scene.level2, augmentation, maxNeighbours, scene.level2);
 
   if (!voxels.labelHistogram.empty())
   {

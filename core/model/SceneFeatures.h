@@ -76,8 +76,11 @@ void validatePartition(const Partition& partition);
 /// Assembles everything but the voxel rows. Label histograms (columns = the schema's classes in
 /// schema order) are filled when the partition has labels; a voxel histogram bin is a class id
 /// (bins past the partition's classCount are empty, bins of ids outside the schema ignored).
+/// maxNeighbours > 0 keeps, per superpoint, only the edges to its nearest maxNeighbours
+/// neighbours (plus the self edge): attention cost is per edge, and a level-1 superpoint of a
+/// dense bridge cloud can touch dozens.
 SceneFeatures assembleScene(const Partition& partition, const ClassSchema& schema,
-  double elevationScale, const Augmentation& augmentation = {});
+  double elevationScale, const Augmentation& augmentation = {}, int maxNeighbours = 0);
 
 /// Up to `cap` voxels of every level-1 superpoint (all when it has fewer, or cap <= 0), spread
 /// evenly over its voxels in scene.voxelOrder; grouped by superpoint. Deterministic: prediction

@@ -3,6 +3,7 @@
 #include "core/model/detail/ModelImpl.h"
 #include "core/model/detail/SegmentOps.h"
 #include "core/partition/Partition.h"
+#include "core/partition/PartitionParametersJson.h"
 #include "core/util/Error.h"
 #include "core/util/Progress.h"
 
@@ -291,7 +292,8 @@ SuperpointPrediction SuperpointTransformer::predict(const Partition& partition,
       std::chrono::duration<double>(now - clock).count());
     clock = now;
   };
-  const SceneFeatures scene = assembleScene(partition, impl_->schema, impl_->config.elevationScale);
+  const SceneFeatures scene = assembleScene(partition, impl_->schema,
+    impl_->config.elevationScale, {}, impl_->config.maxNeighbours);
   lap("assembly");
   model::SptNetworkImpl& network = *impl_->network;
   network.eval();
@@ -370,36 +372,19 @@ void applyPrediction(const Partition& partition, const SuperpointPrediction& pre
 
 std::string partitionParametersToJson(const PartitionParameters& p)
 {
-  return nlohmann::json{ { "voxel_size", p.voxelSize }, { "knn", p.knn },
-    { "adjacency_k", p.adjacencyK }, { "lambdas", p.lambdas },
-    { "spatial_weights", p.spatialWeights }, { "min_sizes", p.minSizes },
-    { "max_iterations", p.maxIterations }, { "elevation_scale", p.elevationScale },
-    { "ground_cell_size", p.groundCellSize }, { "ground_opening_radius", p.groundOpeningRadius } }
-    .dump();
+  return writePartitionParametersJson(p);
 }
 
 PartitionParameters partitionParametersFromJson(const std::string& text)
 {
-  PartitionParameters p;
   try
   {
-    const nlohmann::json j = nlohmann::json::parse(text.empty() ? std::string("{}") : text);
-    p.voxelSize = j.value("voxel_size", p.voxelSize);
-    p.knn = j.value("knn", p.knn);
-    p.adjacencyK = j.value("adjacency_k", p.adjacencyK);
-    p.lambdas = j.value("lambdas", p.lambdas);
-    p.spatialWeights = j.value("spatial_weights", p.spatialWeights);
-    p.minSizes = j.value("min_sizes", p.minSizes);
-    p.maxIterations = j.value("max_iterations", p.maxIterations);
-    p.elevationScale = j.value("elevation_scale", p.elevationScale);
-    p.groundCellSize = j.value("ground_cell_size", p.groundCellSize);
-    p.groundOpeningRadius = j.value("ground_opening_radius", p.groundOpeningRadius);
+    return readPartitionParametersJson(text);
   }
-  catch (const nlohmann::json::exception& e)
+  catch (const Error& e)
   {
-    throw Error(std::string("partition parameters in the model are unreadable: ") + e.what());
+    throw Error(std::string("the model's partition parameters cannot be used: ") + e.what());
   }
-  return p;
 }
 
 } // namespace trestle

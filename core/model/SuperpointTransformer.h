@@ -87,9 +87,11 @@ void applyPrediction(const Partition& partition, const SuperpointPrediction& pre
 /// thread when the cores are shared with other jobs; the tests use one.
 void setModelThreadCount(int threads);
 
-/// Partition parameters as the JSON stored in model files.
+/// Partition parameters as the JSON stored in model files (core/partition's
+/// PartitionParametersJson: every field, so prediction partitions a new cloud as training did).
 std::string partitionParametersToJson(const PartitionParameters& parameters);
-/// The inverse; missing fields keep their defaults. Throws Error on unreadable JSON.
+/// The inverse; fields missing from older files read as what those files used. Throws Error on
+/// unreadable JSON.
 PartitionParameters partitionParametersFromJson(const std::string& json);
 
 } // namespace trestle
