@@ -28,7 +28,7 @@ int printPartitionInfo(const std::string& file, bool quiet)
     progress.finish();
   }
   std::printf("file:        %s\n", file.c_str());
-  std::printf("format:      Trestle partition (version %u)\n", kPartitionFileVersion);
+  std::printf("format:      Trestle partition (version %u)\n", partitionFileVersion(file));
   std::printf("points:      %llu\n", static_cast<unsigned long long>(p.cloudPointCount));
   std::printf("cloud digest %s\n", p.cloudChecksum.c_str());
   std::printf("voxels:      %u (%.3g m), knn %d, adjacency k %d\n", p.voxels.count,

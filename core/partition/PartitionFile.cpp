@@ -374,6 +374,16 @@ bool isPartitionFile(const std::filesystem::path& file)
   return in && std::memcmp(magic, kMagic, 8) == 0;
 }
 
+std::uint32_t partitionFileVersion(const std::filesystem::path& file)
+{
+  std::ifstream in(file, std::ios::binary);
+  Header h{};
+  in.read(reinterpret_cast<char*>(&h), sizeof h);
+  if (!in || std::memcmp(h.magic, kMagic, 8) != 0)
+    return 0;
+  return h.version;
+}
+
 Partition readPartition(const std::filesystem::path& file, Progress* progress)
 {
   std::error_code ec;

@@ -33,4 +33,7 @@ Partition readPartition(const std::filesystem::path& file, Progress* progress = 
 /// True when the file starts with the partition magic (cheap; does not verify the rest).
 bool isPartitionFile(const std::filesystem::path& file);
 
+/// The format version in a partition file's header (0 when it is not a partition file).
+std::uint32_t partitionFileVersion(const std::filesystem::path& file);
+
 } // namespace trestle

@@ -100,6 +100,8 @@ TEST_F(PartitionFileTest, RecordsGroundAndCreaseAndReadsVersionOne)
   const fs::path old = dir_ / "v1.tpart";
   writePartition(terrain, old, nullptr, 1);
   EXPECT_LT(fs::file_size(old), fs::file_size(file));
+  EXPECT_EQ(partitionFileVersion(old), 1u);
+  EXPECT_EQ(partitionFileVersion(file), kPartitionFileVersion);
   const Partition v1 = readPartition(old);
   EXPECT_EQ(v1.parameters.groundMethod, GroundMethod::Terrain);
   EXPECT_EQ(v1.parameters.groundRansacThreshold, PartitionParameters{}.groundRansacThreshold);
