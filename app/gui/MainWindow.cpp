@@ -264,7 +264,7 @@ void MainWindow::createFileMenu()
       ExportKind::CloudComparePly },
     { "actionExportLas", tr("&LAS with classification..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
       tr("LAS whose classification holds the schema's LAS codes"), ExportKind::Las },
-    { "actionExportLabelList", tr("Label &list..."), QKeySequence(),
+    { "actionExportLabelList", tr("Label &list..."), QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_L),
       tr("A text file with one class id per line, in point order"), ExportKind::LabelList },
     { "actionExportReport", tr("&IoU report..."), QKeySequence(Qt::CTRL | Qt::Key_I),
       tr("Confusion matrix and per-class IoU of the prediction against the labels "
@@ -311,7 +311,9 @@ void MainWindow::createViewMenu()
   {
     QAction* action = addAction(colorMenu, QStringLiteral("actionColour%1").arg(number),
       colorModeTitle(mode),
-      number <= 9 ? QKeySequence(Qt::CTRL | (Qt::Key_0 + number)) : QKeySequence(),
+      number <= 9    ? QKeySequence(Qt::CTRL | (Qt::Key_0 + number))
+        : number == 10 ? QKeySequence(Qt::CTRL | Qt::Key_0)
+                       : QKeySequence(),
       tr("Colour points by %1").arg(plain(colorModeTitle(mode)).toLower()));
     ++number;
     action->setCheckable(true);
@@ -343,7 +345,8 @@ void MainWindow::createViewMenu()
     view_->setPointSize(view_->pointSize() - 1);
     QSettings().setValue("view/pointSize", view_->pointSize());
   });
-  connect(addAction(viewMenu, "actionPointBudget", tr("Point &budget..."), QKeySequence(),
+  connect(addAction(viewMenu, "actionPointBudget", tr("Point &budget..."),
+            QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_B),
             tr("How many points are drawn while the camera moves")),
     &QAction::triggered, this, &MainWindow::choosePointBudget);
 

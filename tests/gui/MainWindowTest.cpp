@@ -21,6 +21,7 @@
 #include <QMouseEvent>
 #include <QProgressDialog>
 #include <QPushButton>
+#include <QSettings>
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -50,6 +51,7 @@ protected:
     if (!qApp)
       GTEST_SKIP() << "no X display (run the GUI tests under xvfb-run)";
     ASSERT_TRUE(dir_.isValid());
+    QSettings().clear(); // defaults, whatever an earlier test set
     window_ = std::make_unique<MainWindow>();
     // A fixed view size, so screenshots compare pixel for pixel whatever the fonts and menus.
     window_->cloudView()->setFixedSize(640, 400);

@@ -14,6 +14,7 @@
 
 #include <QApplication>
 #include <QMessageBox>
+#include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -34,6 +35,8 @@ protected:
     if (!qApp)
       GTEST_SKIP() << "no X display (run the GUI tests under xvfb-run)";
     ASSERT_TRUE(dir_.isValid());
+    // Every test starts from default settings (point size, docks, brush radius ...).
+    QSettings().clear();
     window_ = std::make_unique<gui::MainWindow>();
     window_->cloudView()->setFixedSize(640, 400);
     window_->show();
