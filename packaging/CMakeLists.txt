@@ -11,6 +11,10 @@ foreach(size 16 32 48 64 128 256)
     DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/${size}x${size}/apps RENAME trestle.png)
 endforeach()
 
+# Debian policy: every package carries its licence as /usr/share/doc/<package>/copyright.
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/trestle
+  RENAME copyright)
+
 # Man pages from the binaries' own --help.
 set(_man_dir ${PROJECT_BINARY_DIR}/man)
 add_custom_command(OUTPUT ${_man_dir}/trestle-cli.1.gz

@@ -1,6 +1,7 @@
 // The shipped Korean catalogue loads and translates the window's strings; the language choice
 // follows --lang, then the Preferences, then the system locale.
 
+#include "translations/ClassNameTranslation.h"
 #include "translations/TranslationCatalog.h"
 
 #include <QCoreApplication>
@@ -68,6 +69,18 @@ TEST_F(TranslationCatalogTest, KoreanCatalogueTranslatesTheMenuTitles)
   EXPECT_EQ(translator.translate("trestle::gui::MainWindow", "&View"), QString::fromUtf8("보기(&V)"));
 }
 
+TEST_F(TranslationCatalogTest, KoreanCatalogueKeepsTheNamespacedContextsOfEveryLayer)
+{
+  // moc names a context after the namespaced class; lupdate needs -I to see that in widgets/.
+  QTranslator translator;
+  ASSERT_TRUE(translator.load(kQmFolder + "/trestle_ko.qm"));
+  EXPECT_EQ(translator.translate("trestle::widgets::BrushTool", "&Brush"),
+    QString::fromUtf8("브러시(&B)"));
+  EXPECT_EQ(translator.translate("trestle::gui::PreferencesDialog", "&Preferences..."),
+    QString::fromUtf8("환경 설정(&P)..."));
+  EXPECT_EQ(translator.translate("ClassSchema", "substructure"), QString::fromUtf8("하부구조"));
+}
+
 TEST_F(TranslationCatalogTest, BuildTreeFolderIsSearchedAndKoreanIsOffered)
 {
   const QString expected = QDir::cleanPath(QFileInfo(kQmFolder).absoluteFilePath());
@@ -88,6 +101,15 @@ TEST_F(TranslationCatalogTest, RegionalKoreanFallsBackToKorean)
 {
   EXPECT_EQ(TranslationCatalog::install(application(), "ko_KR"), "ko");
   EXPECT_EQ(fileMenu(), QString::fromUtf8("파일(&F)"));
+}
+
+TEST_F(TranslationCatalogTest, SchemaClassNamesAreTranslatedAndUnknownOnesKept)
+{
+  EXPECT_EQ(trestle::translatedClassName("parapet"), "parapet") << "source language";
+  ASSERT_EQ(TranslationCatalog::install(application(), "ko"), "ko");
+  EXPECT_EQ(trestle::translatedClassName("background"), QString::fromUtf8("배경"));
+  EXPECT_EQ(trestle::translatedClassName("superstructure"), QString::fromUtf8("상부구조"));
+  EXPECT_EQ(trestle::translatedClassName("pier cap"), "pier cap") << "a custom schema's name";
 }
 
 TEST_F(TranslationCatalogTest, EnglishAndUnknownLanguagesKeepTheSourceStrings)

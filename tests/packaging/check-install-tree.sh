@@ -18,7 +18,7 @@ for f in bin/trestle bin/trestle-cli \
   share/icons/hicolor/scalable/apps/trestle.svg \
   share/man/man1/trestle.1.gz share/man/man1/trestle-cli.1.gz \
   share/trestle/schemas/bridge-4class.json share/trestle/translations/trestle_ko.qm \
-  share/trestle/demo/demo-bridge.ply; do
+  share/trestle/demo/demo-bridge.ply share/doc/trestle/copyright; do
   need "$f"
 done
 
