@@ -34,6 +34,27 @@ log "package $(basename "$deb") ($(du -h "$deb" | cut -f1))"
 dpkg-deb -f "$deb" Depends | tr ',' '\n' | sed 's/^ */  depends: /'
 dpkg-deb -f "$deb" Recommends | sed 's/^/  recommends: /'
 
+# Every library the binaries link (NEEDED) must come from a package Depends names itself, not
+# from one that happens to be pulled in by another dependency.
+unpacked=$work/unpacked
+rm -rf "$unpacked"
+dpkg-deb -x "$deb" "$unpacked"
+depends=$(dpkg-deb -f "$deb" Depends | tr ',|' '\n\n' | sed 's/(.*)//; s/ //g' | sort -u)
+uncovered=0
+for so in $(readelf -d "$unpacked"/usr/bin/* | sed -n 's/.*NEEDED.*\[\(.*\)\]/\1/p' | sort -u); do
+  path=$(ldconfig -p | awk -v so="$so" '$1 == so && /x86-64/ {print $NF; exit}')
+  package=
+  for candidate in "$path" "/usr${path#/usr}" "${path#/usr}"; do # dpkg knows one of /lib, /usr/lib
+    [ -n "$path" ] && package=$(dpkg -S "$candidate" 2>/dev/null | head -1 | cut -d: -f1)
+    [ -n "$package" ] && break
+  done
+  if [ -z "$package" ]; then log "  NEEDED $so: no package on this machine"; continue; fi
+  grep -qx "$package" <<<"$depends" || { log "  NEEDED $so ($package) not in Depends"; uncovered=1; }
+done
+rm -rf "$unpacked"
+[ "$uncovered" -eq 0 ] && log "every NEEDED library's package is in Depends" ||
+  { log "Depends is incomplete"; exit 1; }
+
 # ---- a clean Debian 12 root ------------------------------------------------------------------
 mirror=${TRESTLE_MIRROR:-$(grep -hoE '^(URIs:|deb) +https?://[^ ]+' /etc/apt/sources.list \
   /etc/apt/sources.list.d/*.sources /etc/apt/sources.list.d/*.list 2>/dev/null |
