@@ -56,12 +56,18 @@ void MainWindow::retargetBrush()
   }
   if (shownPartition_ != document_->partition())
   {
+    // A first partition: superpoints are what the brush is for (it fell back to raw points).
+    const bool first = !shownPartition_ && document_->partition();
     // Redraws the frame (software GL: the one slow step of installing a partition).
     view_->setPartition(document_->partition().get(), document_->index().get());
     shownPartition_ = document_->partition();
     shownIndex_ = document_->index();
+    brush_->setTarget(document_->history(), document_->index().get());
+    if (first)
+      brush_->setLevel(1);
   }
-  brush_->setTarget(document_->history(), document_->index().get());
+  else
+    brush_->setTarget(document_->history(), document_->index().get());
   brush_->setLocked(document_->isLocked(), document_->lockReason());
   updateBrushStatus();
 }

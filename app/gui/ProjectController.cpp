@@ -155,8 +155,10 @@ void ProjectController::saveAs(const QString& path)
   {
     removeDatabaseFiles(scratch);
     std::string why = e.what();
-    throw FileError(target, "the project was not saved (" + why + "); any earlier file of that "
-                            "name is unchanged");
+    throw FileError(target, tr("the project was not saved (%1); any earlier file of that name "
+                               "is unchanged")
+                              .arg(QString::fromStdString(why))
+                              .toStdString());
   }
   project_ = std::make_unique<ProjectFile>(ProjectFile::open(target));
   setModified(false);

@@ -59,7 +59,18 @@ ReviewPanel::ReviewPanel(AnnotationDocument* document, QWidget* parent)
   matrix_->setToolTip(tr("Points by current label (rows) and prediction (columns); IoU per "
                          "class of the prediction against the current labels"));
   matrix_->setVerticalHeaderLabels(rows);
-  matrix_->setHorizontalHeaderLabels(columns);
+  // Columns by class id (names in their tooltips) so the matrix fits a narrow dock.
+  for (int c = 0; c < columns.size(); ++c)
+  {
+    const QString title = c < n ? QString::number(classes[static_cast<std::size_t>(c)].id)
+                                : columns[c];
+    auto* header = new QTableWidgetItem(title);
+    header->setToolTip(columns[c]);
+    matrix_->setHorizontalHeaderItem(c, header);
+  }
+  for (int r = 0; r < n; ++r)
+    matrix_->verticalHeaderItem(r)->setText(
+      tr("%1 %2").arg(classes[static_cast<std::size_t>(r)].id).arg(rows[r]));
   matrix_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   matrix_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   layout->addWidget(new QLabel(tr("Confusion matrix (rows: labels, columns: prediction)"), body));

@@ -15,6 +15,7 @@
 #include "core/labels/SuperpointIndex.h"
 #include "core/partition/HierarchicalPartition.h"
 #include "core/project/ProjectFile.h"
+#include "widgets/BrushTool.h"
 
 #include <QElapsedTimer>
 #include <QFile>
@@ -131,7 +132,15 @@ TEST_F(AnnotationSessionTest, PartitionJobKeepsTheWindowResponsiveAndRefusesStro
     [&](const QString& reason) { refusal = reason; });
   EXPECT_EQ(document()->paint({ 1, 2, 3 }, 1, 0), nullptr);
   EXPECT_TRUE(refusal.contains("Partition")) << refusal.toStdString();
-  EXPECT_EQ(document()->history()->edits().size(), 0u);
+  // The same through the brush, as a click on the view would.
+  widgets::BrushTool* brush = window_->brushTool();
+  brush->setEnabled(true);
+  QString brushRefusal;
+  QObject::connect(brush, &widgets::BrushTool::strokeRefused,
+    [&](const QString& reason) { brushRefusal = reason; });
+  EXPECT_FALSE(brush->paintAt(QPointF(320, 200)));
+  EXPECT_TRUE(brushRefusal.contains("Partition")) << brushRefusal.toStdString();
+  EXPECT_EQ(document()->history()->edits().size(), 0u) << "nothing half-applied";
   EXPECT_TRUE(window_->statusBar()->currentMessage().contains("Not painted"));
 
   ASSERT_TRUE(waitForJob());
@@ -321,6 +330,45 @@ TEST_F(AnnotationSessionTest, ChangedCloudWarnsAndRelocationReopensTheLabels)
   EXPECT_EQ(QString::fromStdString(gui::ProjectController::peekCloud(project).path.string()),
     QFileInfo(copy).absoluteFilePath())
     << "the project now points at the relocated cloud";
+}
+
+TEST_F(AnnotationSessionTest, ProjectKeepsPartitionPredictionConfidenceAndUndoneEdits)
+{
+  ASSERT_NO_FATAL_FAILURE(openPartitioned());
+  installPrediction();
+  ASSERT_NE(document()->paintSuperpoints(1, { 2 }, 3), nullptr);
+  ASSERT_NE(document()->paintSuperpoints(1, { 9 }, 1), nullptr);
+  ASSERT_NE(document()->undo(), nullptr); // on the redo stack, kept too
+  const std::vector<std::uint8_t> labels(document()->cloud()->labels(),
+    document()->cloud()->labels() + document()->cloud()->size());
+  const std::vector<std::uint8_t> prediction(document()->cloud()->prediction(),
+    document()->cloud()->prediction() + document()->cloud()->size());
+  const std::vector<float> confidence = document()->superpointConfidence();
+  const std::uint32_t superpoints = document()->index()->superpointCount(1);
+  const QString project = dir_.filePath("full.trestle");
+  ASSERT_TRUE(window_->saveProjectAs(project));
+  EXPECT_FALSE(window_->isWindowModified());
+  EXPECT_TRUE(window_->windowTitle().contains("full.trestle"));
+
+  // A fresh window opens it as the user would, from the command line or File > Open.
+  window_ = std::make_unique<gui::MainWindow>();
+  window_->show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+  QApplication::setActiveWindow(window_.get());
+  window_->openFile(project);
+  ASSERT_TRUE(waitForJob());
+  const PointCloud& cloud = *document()->cloud();
+  EXPECT_TRUE(std::equal(labels.begin(), labels.end(), cloud.labels()));
+  ASSERT_TRUE(cloud.hasPrediction());
+  EXPECT_TRUE(std::equal(prediction.begin(), prediction.end(), cloud.prediction()));
+  EXPECT_EQ(document()->superpointConfidence(), confidence);
+  ASSERT_TRUE(document()->hasPartition());
+  EXPECT_EQ(document()->index()->superpointCount(1), superpoints);
+  EXPECT_EQ(document()->history()->appliedCount(), 1u);
+  ASSERT_TRUE(document()->history()->canRedo()) << "the undone edit can be redone";
+  QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_EQ(document()->history()->appliedCount(), 2u);
+  EXPECT_TRUE(window_->reviewPanel()->statistics().hasPrediction());
 }
 
 TEST_F(AnnotationSessionTest, ExportsCarryTheCurrentLabels)

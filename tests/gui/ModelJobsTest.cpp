@@ -14,6 +14,7 @@
 #include "widgets/ColorMode.h"
 
 #include <QAction>
+#include <QDir>
 #include <QSettings>
 
 #include <iostream>
@@ -85,6 +86,15 @@ TEST_F(ModelJobsTest, PredictFillsPredictionConfidenceAndTheReviewPanel)
   EXPECT_TRUE(window_->cloudView()->isColorModeAvailable(widgets::ColorMode::Confidence));
   EXPECT_TRUE(window_->reviewPanel()->statistics().hasPrediction());
   EXPECT_TRUE(window_->action("actionExportReport")->isEnabled());
+  // The whole window with the review panel, for people to look at (fonts vary: no baseline).
+  window_->cloudView()->setMinimumSize(0, 0);
+  window_->cloudView()->setMaximumSize(QWIDGETSIZE_MAX, QWIDGETSIZE_MAX);
+  window_->resize(1200, 760);
+  QTest::keyClick(window_.get(), Qt::Key_6, Qt::ControlModifier); // colour by error
+  QTest::qWait(200);
+  window_->cloudView()->renderImage();
+  QDir().mkpath(TRESTLE_BINARY_DIR "/tests/gui/images");
+  EXPECT_TRUE(window_->grab().save(TRESTLE_BINARY_DIR "/tests/gui/images/session-window.png"));
   // N flies to the least confident superpoint.
   const auto least = std::min_element(confidence.begin(), confidence.end()) - confidence.begin();
   EXPECT_EQ(window_->reviewPanel()->nextUncertain(),
