@@ -32,92 +32,92 @@
 <context>
     <name>ColorModeText</name>
     <message>
-        <location filename="../widgets/ColorModeText.cpp" line="+10"/>
+        <location filename="../widgets/ColorModeText.cpp" line="+11"/>
         <source>&amp;RGB</source>
         <translation>RGB(&amp;R)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>&amp;Intensity</source>
         <translation>반사 강도(&amp;I)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>&amp;Elevation</source>
         <translation>표고(&amp;E)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>&amp;Class</source>
         <translation>클래스(&amp;C)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>&amp;Prediction</source>
         <translation>예측(&amp;P)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Prediction e&amp;rrors</source>
         <translation>예측 오류(&amp;R)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>C&amp;onfidence</source>
         <translation>신뢰도(&amp;O)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>&amp;Superpoints</source>
         <translation>슈퍼포인트(&amp;S)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>&amp;Height above ground</source>
         <translation>지면 위 높이(&amp;H)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>&amp;Linearity</source>
         <translation>선형성(&amp;L)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Pla&amp;narity</source>
         <translation>평면성(&amp;N)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Sc&amp;attering</source>
         <translation>산란도(&amp;A)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>&amp;Verticality</source>
         <translation>수직성(&amp;V)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>Colour points by their recorded RGB colour</source>
         <translation>기록된 RGB 색으로 점을 색칠합니다</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Colour points by return intensity</source>
         <translation>반사 강도로 점을 색칠합니다</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Colour points by height (z)</source>
         <translation>높이(z)로 점을 색칠합니다</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Colour points by their current class label</source>
         <translation>현재 클래스 레이블로 점을 색칠합니다</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Colour points by the model&apos;s predicted class</source>
         <translation>모델이 예측한 클래스로 점을 색칠합니다</translation>
     </message>
@@ -142,22 +142,22 @@
         <translation>분할의 지면 모델 위 높이로 점을 색칠합니다</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Colour points by the linearity feature</source>
         <translation>선형성 특징으로 점을 색칠합니다</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Colour points by the planarity feature</source>
         <translation>평면성 특징으로 점을 색칠합니다</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Colour points by the scattering feature</source>
         <translation>산란도 특징으로 점을 색칠합니다</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Colour points by the verticality feature</source>
         <translation>수직성 특징으로 점을 색칠합니다</translation>
     </message>
@@ -190,37 +190,31 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
     </message>
     <message>
         <location line="+3"/>
-        <location filename="../../desk-snap/main/app/gui/main.cpp" line="+72"/>
         <source>Render FILE (whole cloud) to the PNG OUT and exit.</source>
         <translation>FILE(점군 전체)을 PNG 파일 OUT으로 렌더링한 뒤 종료합니다.</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../../desk-snap/main/app/gui/main.cpp" line="+2"/>
         <source>Screenshot size in pixels (default 1280x800).</source>
         <translation>스크린샷 크기(픽셀, 기본값 1280x800).</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location filename="../../desk-snap/main/app/gui/main.cpp" line="+3"/>
         <source>Screenshot colour mode: rgb, intensity, elevation, class, prediction (default: class if labelled, else rgb, intensity, elevation).</source>
         <translation>스크린샷 색상 모드: rgb, intensity, elevation, class, prediction (기본값: 레이블이 있으면 class, 없으면 rgb, intensity, elevation 순).</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location filename="../../desk-snap/main/app/gui/main.cpp" line="+5"/>
         <source>Screenshot view: top, front, side, iso (default iso).</source>
         <translation>스크린샷 시점: top, front, side, iso (기본값 iso).</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location filename="../../desk-snap/main/app/gui/main.cpp" line="+3"/>
         <source>Screenshot eye-dome lighting: on or off (default on).</source>
         <translation>스크린샷 아이돔 조명(EDL): on 또는 off (기본값 on).</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location filename="../../desk-snap/main/app/gui/main.cpp" line="+3"/>
         <source>Screenshot point size in pixels (default 2).</source>
         <translation>스크린샷 점 크기(픽셀, 기본값 2).</translation>
     </message>
@@ -241,25 +235,8 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
     </message>
     <message>
         <location line="+5"/>
-        <location filename="../../desk-snap/main/app/gui/main.cpp" line="+3"/>
         <source>Interface language, e.g. ko or en (default: Edit &gt; Preferences, else the system locale).</source>
         <translation>인터페이스 언어, 예: ko 또는 en (기본값: 편집 &gt; 환경 설정, 없으면 시스템 로캘).</translation>
-    </message>
-    <message>
-        <location filename="../../desk-snap/main/app/gui/main.cpp" line="-29"/>
-        <source>Trestle - annotation and review of bridge point clouds.
-Opens FILE (PLY, LAS, PCD, XYZ/TXT/CSV) when given. Mouse: left drag rotates, middle drag pans, wheel zooms; Help &gt; Keyboard shortcuts lists the keys.
-
-Example: trestle --screenshot bridge.png --size 1280x800 --color class bridge.ply</source>
-        <translation>Trestle - 교량 점군의 주석 작업과 검토.
-FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 드래그는 회전, 가운데 드래그는 이동, 휠은 확대/축소입니다. 도움말 &gt; 단축키에서 모든 키를 볼 수 있습니다.
-
-예: trestle --screenshot bridge.png --size 1280x800 --color class bridge.ply</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>Point cloud to open.</source>
-        <translation>열 점군.</translation>
     </message>
 </context>
 <context>
@@ -285,7 +262,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
         <translation>편집 %1이(가) 점군에 없는 점을 가리킵니다</translation>
     </message>
     <message>
-        <location filename="../app/gui/AnnotationJobs.cpp" line="+83"/>
+        <location filename="../app/gui/AnnotationJobs.cpp" line="+84"/>
         <source>there is no cloud to partition</source>
         <translation>분할할 점군이 없습니다</translation>
     </message>
@@ -383,7 +360,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
 <context>
     <name>trestle::gui::JobRunner</name>
     <message>
-        <location filename="../app/gui/JobRunner.cpp" line="+110"/>
+        <location filename="../app/gui/JobRunner.cpp" line="+111"/>
         <source>not enough memory for this job</source>
         <translation>이 작업에 필요한 메모리가 부족합니다</translation>
     </message>
@@ -392,32 +369,27 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
     <name>trestle::gui::MainWindow</name>
     <message>
         <location filename="../app/gui/MainWindow.cpp" line="+51"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+45"/>
         <source>&amp;RGB</source>
         <translation>RGB(&amp;R)</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+2"/>
         <source>&amp;Intensity</source>
         <translation>반사 강도(&amp;I)</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+2"/>
         <source>&amp;Elevation</source>
         <translation>표고(&amp;E)</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../app/gui/MainWindowSession.cpp" line="+122"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+2"/>
+        <location filename="../app/gui/MainWindowSession.cpp" line="+128"/>
         <source>&amp;Class</source>
         <translation>클래스(&amp;C)</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+2"/>
         <source>&amp;Prediction</source>
         <translation>예측(&amp;P)</translation>
     </message>
@@ -463,13 +435,12 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
     </message>
     <message>
         <location line="+20"/>
-        <location line="+528"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+16"/>
+        <location line="+531"/>
         <source>Trestle</source>
         <translation>Trestle</translation>
     </message>
     <message>
-        <location line="-479"/>
+        <location line="-482"/>
         <source>%1 finished</source>
         <translation>%1 완료</translation>
     </message>
@@ -485,7 +456,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
     </message>
     <message>
         <location line="+30"/>
-        <location filename="../app/gui/MainWindowSession.cpp" line="-81"/>
+        <location filename="../app/gui/MainWindowSession.cpp" line="-87"/>
         <source>Not painted: %1</source>
         <translation>칠하지 않음: %1</translation>
     </message>
@@ -501,13 +472,11 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
     </message>
     <message>
         <location line="+39"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+38"/>
         <source>&amp;File</source>
         <translation>파일(&amp;F)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+1"/>
         <source>&amp;Open...</source>
         <translation>열기(&amp;O)...</translation>
     </message>
@@ -518,7 +487,6 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+3"/>
         <source>Open &amp;Recent</source>
         <translation>최근 파일(&amp;R)</translation>
     </message>
@@ -609,7 +577,6 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
     </message>
     <message>
         <location line="+11"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+4"/>
         <source>&amp;Quit</source>
         <translation>종료(&amp;Q)</translation>
     </message>
@@ -625,109 +592,91 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
     </message>
     <message>
         <location line="+19"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+18"/>
         <source>&amp;View</source>
         <translation>보기(&amp;V)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+1"/>
         <source>&amp;Colour by</source>
         <translation>색상 기준(&amp;C)</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+7"/>
+        <location line="+10"/>
         <source>Colour points by %1</source>
         <translation>점을 %1 기준으로 색칠합니다</translation>
     </message>
     <message>
         <location line="+9"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+7"/>
         <source>&amp;Eye-dome lighting</source>
         <translation>아이돔 조명(EDL)(&amp;E)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+1"/>
         <source>Shade points by depth differences so edges and surfaces read without normals</source>
         <translation>깊이 차이로 점에 음영을 넣어 법선 없이도 모서리와 면이 드러나게 합니다</translation>
     </message>
     <message>
         <location line="+8"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+8"/>
         <source>&amp;Larger points</source>
         <translation>점 크게(&amp;L)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+1"/>
         <source>Draw points one pixel larger</source>
         <translation>점을 1픽셀 크게 그립니다</translation>
     </message>
     <message>
         <location line="+6"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+6"/>
         <source>&amp;Smaller points</source>
         <translation>점 작게(&amp;S)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+1"/>
         <source>Draw points one pixel smaller</source>
         <translation>점을 1픽셀 작게 그립니다</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+5"/>
         <source>Point &amp;budget...</source>
         <translation>표시 점 한도(&amp;B)...</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+1"/>
+        <location line="+2"/>
         <source>How many points are drawn while the camera moves</source>
         <translation>카메라가 움직이는 동안 그릴 점의 수</translation>
     </message>
     <message>
         <location line="+13"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+10"/>
         <source>&amp;Top</source>
         <translation>위(&amp;T)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+1"/>
         <source>&amp;Front</source>
         <translation>정면(&amp;F)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+0"/>
         <source>S&amp;ide</source>
         <translation>측면(&amp;I)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+1"/>
         <source>&amp;Isometric</source>
         <translation>등각(&amp;I)</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+4"/>
         <source>Look at the whole cloud from the %1</source>
         <translation>점군 전체를 %1에서 봅니다</translation>
     </message>
     <message>
         <location line="+4"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+4"/>
         <source>&amp;Reset view</source>
         <translation>시점 초기화(&amp;R)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+1"/>
         <source>Frame the whole cloud, keeping the direction of view</source>
         <translation>보는 방향은 그대로 두고 점군 전체가 화면에 들어오게 합니다</translation>
     </message>
@@ -798,13 +747,11 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
     </message>
     <message>
         <location line="+7"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+6"/>
         <source>&amp;Help</source>
         <translation>도움말(&amp;H)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+1"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>단축키(&amp;K)</translation>
     </message>
@@ -815,7 +762,6 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
     </message>
     <message>
         <location line="+3"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+2"/>
         <source>&amp;About Trestle</source>
         <translation>Trestle 정보(&amp;A)</translation>
     </message>
@@ -826,43 +772,36 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+1"/>
         <source>About Trestle</source>
         <translation>Trestle 정보</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+1"/>
         <source>&lt;b&gt;Trestle %1&lt;/b&gt;&lt;p&gt;Annotation and review of bridge point clouds with superpoints.&lt;/p&gt;</source>
         <translation>&lt;b&gt;Trestle %1&lt;/b&gt;&lt;p&gt;슈퍼포인트를 이용한 교량 점군 주석 작업과 검토.&lt;/p&gt;</translation>
     </message>
     <message>
         <location line="+11"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+11"/>
         <source>Keyboard shortcuts</source>
         <translation>단축키</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+3"/>
         <source>Key</source>
         <translation>키</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+0"/>
         <source>Action</source>
         <translation>동작</translation>
     </message>
     <message>
         <location line="+19"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+19"/>
         <source> or </source>
         <translation> 또는 </translation>
     </message>
     <message>
         <location line="+7"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+7"/>
         <source>Left drag</source>
         <translation>왼쪽 드래그</translation>
     </message>
@@ -873,25 +812,21 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+1"/>
         <source>Middle drag / Shift+left drag</source>
         <translation>가운데 드래그 / Shift+왼쪽 드래그</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+0"/>
         <source>Pan</source>
         <translation>이동</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+1"/>
         <source>Wheel / right drag</source>
         <translation>휠 / 오른쪽 드래그</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+0"/>
         <source>Zoom</source>
         <translation>확대/축소</translation>
     </message>
@@ -907,19 +842,16 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+1"/>
         <source>Ctrl+left drag</source>
         <translation>Ctrl+왼쪽 드래그</translation>
     </message>
     <message>
         <location line="+0"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+0"/>
         <source>Roll</source>
         <translation>롤 회전</translation>
     </message>
     <message>
         <location line="+24"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+15"/>
         <source>Open point cloud</source>
         <translation>점군 열기</translation>
     </message>
@@ -930,50 +862,43 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
     </message>
     <message>
         <location line="+18"/>
-        <location filename="../app/gui/MainWindowSession.cpp" line="+227"/>
+        <location filename="../app/gui/MainWindowSession.cpp" line="+235"/>
         <source>Busy: wait for the running job or load to end</source>
         <translation>사용 중: 실행 중인 작업이나 불러오기가 끝날 때까지 기다리십시오</translation>
     </message>
     <message>
         <location line="+18"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+32"/>
         <source>Loading %1</source>
         <translation>%1 불러오는 중</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+1"/>
         <source>Cancel</source>
         <translation>취소</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+2"/>
         <source>Opening point cloud</source>
         <translation>점군 여는 중</translation>
     </message>
     <message>
         <location line="+27"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+27"/>
         <source>Loaded in %1 s</source>
         <translation>%1초 만에 불러옴</translation>
     </message>
     <message>
         <location line="+19"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+10"/>
         <source>Cannot open point cloud</source>
         <translation>점군을 열 수 없습니다</translation>
     </message>
     <message>
         <location line="+1"/>
         <location filename="../app/gui/MainWindowSession.cpp" line="+11"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+1"/>
         <source>Could not open %1.</source>
         <translation>%1을(를) 열 수 없습니다.</translation>
     </message>
     <message>
         <location line="+17"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+11"/>
         <source>Loading %1 cancelled</source>
         <translation>%1 불러오기 취소됨</translation>
     </message>
@@ -984,31 +909,26 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
     </message>
     <message>
         <location line="+8"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+28"/>
         <source>No cloud - File &gt; Open (Ctrl+O) or drop a file here</source>
         <translation>점군 없음 - 파일 &gt; 열기(Ctrl+O) 또는 여기에 파일을 끌어다 놓으십시오</translation>
     </message>
     <message>
         <location line="+6"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+6"/>
         <source>%1 points</source>
         <translation>점 %1개</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+2"/>
         <source>Colour: %1</source>
         <translation>색상: %1</translation>
     </message>
     <message>
         <location line="+6"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+6"/>
         <source>Point budget</source>
         <translation>표시 점 한도</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="+1"/>
         <source>Points drawn while the camera moves (millions):</source>
         <translation>카메라가 움직이는 동안 그릴 점 수(백만 단위):</translation>
     </message>
@@ -1025,7 +945,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/MainWindowSession.cpp" line="-182"/>
+        <location filename="../app/gui/MainWindowSession.cpp" line="-184"/>
         <source>&amp;Annotate</source>
         <translation>주석(&amp;A)</translation>
     </message>
@@ -1076,12 +996,12 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
     </message>
     <message>
         <location line="+40"/>
-        <location line="+208"/>
+        <location line="+210"/>
         <source>Busy: %1 is running</source>
         <translation>사용 중: %1 실행 중</translation>
     </message>
     <message>
-        <location line="-198"/>
+        <location line="-200"/>
         <source>%1 cannot start.</source>
         <translation>%1을(를) 시작할 수 없습니다.</translation>
     </message>
@@ -1091,12 +1011,12 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
         <translation>%1 실행 중입니다. 끝날 때까지 기다리거나 취소하십시오 (Shift+Esc)</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>Partition</source>
         <translation>분할</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <location line="+4"/>
         <source>Predict</source>
         <translation>예측</translation>
@@ -1243,31 +1163,6 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
         <source>Saved %1</source>
         <translation>%1 저장됨</translation>
     </message>
-    <message>
-        <location filename="../../desk-snap/main/app/gui/MainWindow.cpp" line="-278"/>
-        <source>Open a point cloud (PLY, LAS, PCD, XYZ/TXT/CSV)</source>
-        <translation>점군(PLY, LAS, PCD, XYZ/TXT/CSV)을 엽니다</translation>
-    </message>
-    <message>
-        <location line="+133"/>
-        <source>Rotate the camera</source>
-        <translation>카메라 회전</translation>
-    </message>
-    <message>
-        <location line="+20"/>
-        <source>Point clouds (*.ply *.las *.pcd *.xyz *.txt *.csv *.asc *.pts);;PLY (*.ply);;LAS (*.las);;PCD (*.pcd);;ASCII (*.xyz *.txt *.csv *.asc *.pts);;All files (*)</source>
-        <translation>점군 (*.ply *.las *.pcd *.xyz *.txt *.csv *.asc *.pts);;PLY (*.ply);;LAS (*.las);;PCD (*.pcd);;ASCII (*.xyz *.txt *.csv *.asc *.pts);;모든 파일 (*)</translation>
-    </message>
-    <message>
-        <location line="+12"/>
-        <source>Still loading %1</source>
-        <translation>아직 %1 불러오는 중</translation>
-    </message>
-    <message>
-        <location line="+46"/>
-        <source>%1 - Trestle</source>
-        <translation>%1 - Trestle</translation>
-    </message>
 </context>
 <context>
     <name>trestle::gui::PreferencesDialog</name>
@@ -1360,7 +1255,12 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
         <translation>점군 &quot;%1&quot;은(는) 파일이 아닙니다. 프로젝트는 점군을 파일로 참조하므로 먼저 점군을 내보낸 뒤(파일 &gt; 내보내기) 그 파일을 여십시오</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+22"/>
+        <source>the project was not saved (%1); any earlier file of that name is unchanged</source>
+        <translation>프로젝트를 저장하지 못했습니다(%1). 같은 이름의 기존 파일은 바뀌지 않았습니다</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>the document has no project file yet; use Save Project As</source>
         <translation>아직 프로젝트 파일이 없습니다. 다른 이름으로 프로젝트 저장을 사용하십시오</translation>
     </message>
@@ -1426,7 +1326,12 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
         <translation>현재 레이블(행)과 예측(열)별 점 수, 현재 레이블 대비 예측의 클래스별 IoU</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+14"/>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Confusion matrix (rows: labels, columns: prediction)</source>
         <translation>혼동 행렬 (행: 레이블, 열: 예측)</translation>
     </message>
@@ -1484,12 +1389,12 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
 <context>
     <name>trestle::widgets::BrushTool</name>
     <message>
-        <location filename="../widgets/BrushTool.cpp" line="+149"/>
+        <location filename="../widgets/BrushTool.cpp" line="+160"/>
         <source>&amp;Brush</source>
         <translation>브러시(&amp;B)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Paint classes onto whole superpoints with the left mouse button</source>
         <translation>마우스 왼쪽 버튼으로 슈퍼포인트 전체에 클래스를 칠합니다</translation>
     </message>
@@ -1499,7 +1404,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
         <translation>개별 점(&amp;P)</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Superpoint level &amp;1</source>
         <translation>슈퍼포인트 레벨 &amp;1</translation>
     </message>
@@ -1509,12 +1414,12 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
         <translation>슈퍼포인트 레벨 &amp;2</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Superpoint level &amp;3</source>
         <translation>슈퍼포인트 레벨 &amp;3</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
         <source>Paint single points</source>
         <translation>점을 하나씩 칠합니다</translation>
     </message>
@@ -1529,7 +1434,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
         <translation>브러시 작게</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Make the brush radius smaller (Ctrl+wheel too)</source>
         <translation>브러시 반경을 줄입니다 (Ctrl+휠도 가능)</translation>
     </message>
@@ -1539,27 +1444,27 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
         <translation>브러시 크게</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Make the brush radius larger (Ctrl+wheel too)</source>
         <translation>브러시 반경을 늘립니다 (Ctrl+휠도 가능)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>&amp;See-through brush</source>
         <translation>투과 브러시(&amp;S)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Paint every point under the brush, also those hidden behind the front surface</source>
         <translation>앞면 뒤에 가려진 점까지 브러시 아래의 모든 점을 칠합니다</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>&amp;Lasso fill</source>
         <translation>올가미 채우기(&amp;L)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Draw an outline with the left mouse button and paint everything inside it</source>
         <translation>마우스 왼쪽 버튼으로 윤곽을 그려 그 안을 모두 칠합니다</translation>
     </message>
@@ -1584,12 +1489,12 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
         <translation>마지막으로 취소한 레이블 편집을 다시 실행합니다</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+38"/>
         <source>Repaint &amp;any class</source>
         <translation>모든 클래스 덧칠(&amp;A)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>The brush repaints points of every class</source>
         <translation>브러시가 모든 클래스의 점을 다시 칠합니다</translation>
     </message>
@@ -1599,7 +1504,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
         <translation>미분류(지우기)(&amp;U)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Paint the class &quot;%1&quot;</source>
         <translation>&quot;%1&quot; 클래스를 칠합니다</translation>
     </message>
@@ -1614,12 +1519,12 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
         <translation>브러시가 현재 &quot;%1&quot;인 점만 바꿉니다</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+42"/>
         <source>A job is running; the labels cannot change now.</source>
         <translation>작업이 실행 중이어서 지금은 레이블을 바꿀 수 없습니다.</translation>
     </message>
     <message>
-        <location line="+217"/>
+        <location line="+220"/>
         <source>Nothing to paint: open a cloud first.</source>
         <translation>칠할 대상이 없습니다. 먼저 점군을 여십시오.</translation>
     </message>
@@ -1632,7 +1537,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
 <context>
     <name>trestle::widgets::ClassVisibilityActions</name>
     <message>
-        <location filename="../widgets/ClassVisibilityActions.cpp" line="+18"/>
+        <location filename="../widgets/ClassVisibilityActions.cpp" line="+17"/>
         <source>Show &amp;all classes</source>
         <translation>모든 클래스 표시(&amp;A)</translation>
     </message>
@@ -1652,12 +1557,12 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV)을 지정하면 엽니다. 마우스: 왼쪽 �
         <translation>&quot;%1&quot;의 점을 보이거나 숨깁니다 (%2)</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+16"/>
         <source>Only &quot;%1&quot;</source>
         <translation>&quot;%1&quot;만</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Show only the points of &quot;%1&quot;; again to show all (%2)</source>
         <translation>&quot;%1&quot;의 점만 표시합니다. 다시 누르면 모두 표시 (%2)</translation>
     </message>
