@@ -282,6 +282,28 @@ TEST_F(AnnotationSessionTest, FullDiskDuringSaveLeavesTheEarlierFileIntact)
   EXPECT_EQ(QDir(dir_.path()).entryList({ "*.saving-*" }).size(), 0) << "no temporary left";
 }
 
+TEST_F(AnnotationSessionTest, AJournalWriteThatFailsSaysSoAndKeepsTheStroke)
+{
+  ASSERT_NO_FATAL_FAILURE(openPartitioned());
+  const QString project = dir_.filePath("journal.trestle");
+  ASSERT_TRUE(window_->saveProjectAs(project));
+  // Files may not grow past 1 KiB now: the next journal write fails as on a full disk.
+  rlimit saved{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &saved), 0);
+  auto* previousHandler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit limited = saved;
+  limited.rlim_cur = 1024;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &limited), 0);
+  const LabelEdit* edit = document()->paint(document()->index()->expand(2, { 0, 1 }), 3, 2);
+  setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, previousHandler);
+  ASSERT_NE(edit, nullptr) << "the stroke is applied in memory";
+  QMessageBox* box = dialog("journalErrorDialog");
+  ASSERT_TRUE(box) << "the user hears that the project did not get the stroke";
+  EXPECT_TRUE(box->text().contains("Save Project As")) << box->text().toStdString();
+  EXPECT_EQ(document()->history()->appliedCount(), 1u);
+}
+
 TEST_F(AnnotationSessionTest, ProjectFromANewerTrestleIsRefusedClearly)
 {
   ASSERT_NO_FATAL_FAILURE(openPartitioned());
@@ -414,12 +436,13 @@ TEST_F(AnnotationSessionTest, ExportsCarryTheCurrentLabels)
   const PointCloud las = readCloud(exportAndWait(gui::ExportKind::Las, "labels.las").toStdString());
   ASSERT_EQ(las.size(), cloud.size());
   const ClassSchema& schema = document()->schema();
-  // The reader adopts the classification as class ids through the codes, or keeps the codes.
+  // The classification field holds the schema's LAS codes (the reader gives the field back as
+  // it is, without mapping codes to ids).
   std::size_t matching = 0;
   for (std::size_t i = 0; i < cloud.size(); ++i)
-    matching += las.labels()[i] == schema.lasCode(cloud.labels()[i]) ||
-      las.labels()[i] == cloud.labels()[i];
+    matching += las.labels()[i] == schema.lasCode(cloud.labels()[i]);
   EXPECT_EQ(matching, cloud.size());
+  EXPECT_EQ(schema.lasCode(3), 65) << "parapet";
 
   std::ifstream list(exportAndWait(gui::ExportKind::LabelList, "labels.labels").toStdString());
   std::size_t lines = 0;
