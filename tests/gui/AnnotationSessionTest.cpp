@@ -93,7 +93,11 @@ protected:
 
 TEST_F(AnnotationSessionTest, PartitionJobKeepsTheWindowResponsiveAndRefusesStrokes)
 {
-  const QString file = writeSyntheticPly("bridge.ply", 60'000);
+  // TRESTLE_STALL_POINTS=N measures on a bigger cloud (the figure in the report); 60 k by default.
+  const std::size_t points = qEnvironmentVariableIsSet("TRESTLE_STALL_POINTS")
+    ? qEnvironmentVariable("TRESTLE_STALL_POINTS").toULongLong()
+    : 60'000;
+  const QString file = writeSyntheticPly("bridge.ply", points);
   ASSERT_TRUE(openAndWait(file));
   // A heartbeat every 5 ms: the longest gap between two beats while the worker runs is the
   // longest event-loop stall the job causes. Installing the result (one redraw of the view,
@@ -145,7 +149,8 @@ TEST_F(AnnotationSessionTest, PartitionJobKeepsTheWindowResponsiveAndRefusesStro
 
   ASSERT_TRUE(waitForJob());
   heartbeat.stop();
-  std::cout << "[ figure ] longest event-loop stall while the partition worker ran: " << longest
+  std::cout << "[ figure ] " << points << " points: longest event-loop stall while the partition "
+            << "worker ran: " << longest
             << " ms over " << beats << " beats, " << clock.elapsed() << " ms in all; installing "
             << "the partition (view and brush retargeted, one redraw): " << installMs << " ms\n";
   RecordProperty("max_stall_ms", static_cast<int>(longest));
@@ -391,6 +396,20 @@ TEST_F(AnnotationSessionTest, ProjectKeepsPartitionPredictionConfidenceAndUndone
   QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
   EXPECT_EQ(document()->history()->appliedCount(), 2u);
   EXPECT_TRUE(window_->reviewPanel()->statistics().hasPrediction());
+}
+
+TEST_F(AnnotationSessionTest, CtrlSStoresAPredictionMadeAfterTheProjectWasSaved)
+{
+  ASSERT_NO_FATAL_FAILURE(openPartitioned());
+  const QString project = dir_.filePath("later.trestle");
+  ASSERT_TRUE(window_->saveProjectAs(project));
+  installPrediction();
+  EXPECT_TRUE(window_->isWindowModified()) << "a new prediction is not on disk yet: [*]";
+  QTest::keyClick(window_.get(), Qt::Key_S, Qt::ControlModifier);
+  EXPECT_FALSE(window_->isWindowModified());
+  const auto stored = ProjectFile::open(project.toStdString()).loadBlob("prediction");
+  ASSERT_TRUE(stored.has_value());
+  EXPECT_TRUE(std::equal(stored->begin(), stored->end(), document()->cloud()->prediction()));
 }
 
 TEST_F(AnnotationSessionTest, ExportsCarryTheCurrentLabels)
