@@ -58,13 +58,12 @@ void AnnotationDocument::makeHistory()
   if (!cloud_)
     return;
   history_ = std::make_unique<LabelHistory>(cloud_->labels(), cloud_->size());
-  history_->setObserver([this](LabelHistory::Event event, const LabelEdit& edit) {
-    Q_EMIT labelsEdited(event, edit);
-  });
+  history_->setObserver([this](LabelHistory::Event event, const LabelEdit& edit)
+                        { Q_EMIT labelsEdited(event, edit); });
 }
 
 void AnnotationDocument::setPartition(std::shared_ptr<Partition> partition,
-  std::shared_ptr<SuperpointIndex> index)
+                                      std::shared_ptr<SuperpointIndex> index)
 {
   if (partition && cloud_ && partition->cloudPointCount != cloud_->size())
     throw Error(tr("the partition is of a cloud of %1 points, this one has %2")
@@ -86,7 +85,7 @@ void AnnotationDocument::setPartition(std::shared_ptr<Partition> partition,
 void AnnotationDocument::setPrediction(PredictionData prediction)
 {
   if (!cloud_ || prediction.pointClass.size() != cloud_->size() ||
-    (!prediction.pointConfidence.empty() && prediction.pointConfidence.size() != cloud_->size()))
+      (!prediction.pointConfidence.empty() && prediction.pointConfidence.size() != cloud_->size()))
     throw Error(tr("the prediction does not match the cloud").toStdString());
   prediction_ = std::move(prediction);
   std::memcpy(cloud_->allocatePrediction(), prediction_.pointClass.data(), cloud_->size());
@@ -115,7 +114,8 @@ void AnnotationDocument::setTunedModel(std::shared_ptr<SuperpointTransformer> mo
 }
 
 const LabelEdit* AnnotationDocument::paint(std::vector<std::uint32_t> points,
-  std::uint8_t newClass, int level)
+                                           std::uint8_t newClass,
+                                           int level)
 {
   if (!history_)
     return nullptr;
@@ -131,7 +131,8 @@ const LabelEdit* AnnotationDocument::paint(std::vector<std::uint32_t> points,
 }
 
 const LabelEdit* AnnotationDocument::paintSuperpoints(int level,
-  const std::vector<std::uint32_t>& superpoints, std::uint8_t newClass)
+                                                      const std::vector<std::uint32_t>& superpoints,
+                                                      std::uint8_t newClass)
 {
   if (level <= 0 || !index_)
     return paint(superpoints, newClass, 0);
@@ -169,7 +170,8 @@ const LabelEdit* AnnotationDocument::redo()
 }
 
 void AnnotationDocument::restoreHistory(std::vector<std::uint8_t> base,
-  std::vector<LabelEdit> edits, std::size_t applied)
+                                        std::vector<LabelEdit> edits,
+                                        std::size_t applied)
 {
   if (!cloud_ || base.size() != cloud_->size())
     throw Error(tr("the project's labels do not match the cloud").toStdString());

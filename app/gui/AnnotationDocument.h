@@ -13,7 +13,6 @@
 
 #include <QObject>
 #include <QString>
-
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -79,13 +78,15 @@ public:
   /// Paints like a brush stroke; null when nothing changed or the document is locked.
   const LabelEdit* paint(std::vector<std::uint32_t> points, std::uint8_t newClass, int level);
   /// Paints whole superpoints of `level` (>= 1; level 0 = raw point ids).
-  const LabelEdit* paintSuperpoints(int level, const std::vector<std::uint32_t>& superpoints,
-    std::uint8_t newClass);
+  const LabelEdit* paintSuperpoints(int level,
+                                    const std::vector<std::uint32_t>& superpoints,
+                                    std::uint8_t newClass);
   const LabelEdit* undo();
   const LabelEdit* redo();
   /// Installs a history read from a project: `base` labels, then the applied edits replayed.
-  void restoreHistory(std::vector<std::uint8_t> base, std::vector<LabelEdit> edits,
-    std::size_t applied);
+  void restoreHistory(std::vector<std::uint8_t> base,
+                      std::vector<LabelEdit> edits,
+                      std::size_t applied);
 
   void setLocked(bool locked, const QString& reason = {});
   bool isLocked() const { return locked_; }

@@ -1,7 +1,6 @@
 #include "AnnotationJobs.h"
 
 #include "AnnotationDocument.h"
-
 #include "core/cloud/PointCloud.h"
 #include "core/labels/SuperpointIndex.h"
 #include "core/model/ModelTrainer.h"
@@ -13,7 +12,6 @@
 
 #include <QDir>
 #include <QThread>
-
 #include <algorithm>
 #include <cstdlib>
 
@@ -22,8 +20,9 @@ namespace trestle::gui
 namespace
 {
 /// Runs the model on the partition and spreads level-1 results onto the raw points.
-PredictionData predictPoints(const SuperpointTransformer& model, const Partition& partition,
-  Progress* progress)
+PredictionData predictPoints(const SuperpointTransformer& model,
+                             const Partition& partition,
+                             Progress* progress)
 {
   const SuperpointPrediction prediction = model.predict(partition, progress);
   PredictionData data;
@@ -36,8 +35,9 @@ PredictionData predictPoints(const SuperpointTransformer& model, const Partition
 
 /// Recounts the voxels' label histograms from `labels` (by class id, as VoxelGrid does), so
 /// training sees the labels as the user has corrected them.
-void recountLabelHistogram(Partition& partition, const std::vector<std::uint8_t>& labels,
-  const ClassSchema& schema)
+void recountLabelHistogram(Partition& partition,
+                           const std::vector<std::uint8_t>& labels,
+                           const ClassSchema& schema)
 {
   VoxelSet& voxels = partition.voxels;
   int classCount = 0;
@@ -50,7 +50,7 @@ void recountLabelHistogram(Partition& partition, const std::vector<std::uint8_t>
   {
     const int l = labels[p];
     ++voxels.labelHistogram[voxels.pointToVoxel[p] * bins +
-      (l < classCount ? static_cast<std::size_t>(l) : bins - 1)];
+                            (l < classCount ? static_cast<std::size_t>(l) : bins - 1)];
   }
 }
 } // namespace
@@ -76,15 +76,17 @@ int jobThreadCount()
   return std::max(1, QThread::idealThreadCount() - 1);
 }
 
-JobRunner::Work makePartitionJob(AnnotationDocument& document, const std::optional<QString>& model,
-  int threads)
+JobRunner::Work makePartitionJob(AnnotationDocument& document,
+                                 const std::optional<QString>& model,
+                                 int threads)
 {
   std::shared_ptr<PointCloud> cloud = document.cloud();
   if (!cloud)
     throw Error(AnnotationDocument::tr("there is no cloud to partition").toStdString());
   AnnotationDocument* target = &document;
   const std::optional<QString> modelFile = model;
-  return [cloud, target, modelFile, threads](Progress* progress) -> JobRunner::Installer {
+  return [cloud, target, modelFile, threads](Progress* progress) -> JobRunner::Installer
+  {
     PartitionParameters parameters;
     if (modelFile)
     {
@@ -97,7 +99,8 @@ JobRunner::Work makePartitionJob(AnnotationDocument& document, const std::option
     auto partition = std::make_shared<Partition>(computePartition(*cloud, parameters, progress));
     throwIfCancelled(progress);
     auto index = std::make_shared<SuperpointIndex>(*partition);
-    return [target, cloud, partition, index] {
+    return [target, cloud, partition, index]
+    {
       if (target->cloud() != cloud)
         throw Error(AnnotationDocument::tr("another cloud was opened meanwhile").toStdString());
       target->setPartition(partition, index);
@@ -109,21 +112,25 @@ JobRunner::Work makePredictJob(AnnotationDocument& document, const QString& mode
 {
   std::shared_ptr<Partition> partition = document.partition();
   if (!partition)
-    throw Error(AnnotationDocument::tr("partition the cloud first (Jobs > Partition)").toStdString());
+    throw Error(
+      AnnotationDocument::tr("partition the cloud first (Jobs > Partition)").toStdString());
   std::shared_ptr<SuperpointTransformer> tuned = document.tunedModel();
   std::shared_ptr<PointCloud> cloud = document.cloud();
   AnnotationDocument* target = &document;
   const ClassSchema schema = document.schema();
-  return [=](Progress* progress) -> JobRunner::Installer {
+  return [=](Progress* progress) -> JobRunner::Installer
+  {
     setModelThreadCount(jobThreadCount());
     std::shared_ptr<const SuperpointTransformer> network = tuned;
     if (!network)
       network = std::make_shared<SuperpointTransformer>(
         SuperpointTransformer::load(model.toStdString(), &schema));
     auto data = std::make_shared<PredictionData>(predictPoints(*network, *partition, progress));
-    return [target, cloud, partition, data] {
+    return [target, cloud, partition, data]
+    {
       if (target->cloud() != cloud || target->partition() != partition)
-        throw Error(AnnotationDocument::tr("the cloud or its partition changed meanwhile").toStdString());
+        throw Error(
+          AnnotationDocument::tr("the cloud or its partition changed meanwhile").toStdString());
       target->setPrediction(std::move(*data));
     };
   };
@@ -134,14 +141,16 @@ JobRunner::Work makeTrainJob(AnnotationDocument& document, const QString& model,
   std::shared_ptr<Partition> partition = document.partition();
   std::shared_ptr<PointCloud> cloud = document.cloud();
   if (!partition || !cloud)
-    throw Error(AnnotationDocument::tr("partition the cloud first (Jobs > Partition)").toStdString());
+    throw Error(
+      AnnotationDocument::tr("partition the cloud first (Jobs > Partition)").toStdString());
   // A snapshot: the worker trains on the labels as they are now.
-  auto labels = std::make_shared<std::vector<std::uint8_t>>(cloud->labels(),
-    cloud->labels() + cloud->size());
+  auto labels =
+    std::make_shared<std::vector<std::uint8_t>>(cloud->labels(), cloud->labels() + cloud->size());
   std::shared_ptr<SuperpointTransformer> tuned = document.tunedModel();
   AnnotationDocument* target = &document;
   const ClassSchema schema = document.schema();
-  return [=](Progress* progress) -> JobRunner::Installer {
+  return [=](Progress* progress) -> JobRunner::Installer
+  {
     setModelThreadCount(jobThreadCount());
     // The histogram is only read by training and partition reports, never by the GUI thread.
     recountLabelHistogram(*partition, *labels, schema);
@@ -169,9 +178,11 @@ JobRunner::Work makeTrainJob(AnnotationDocument& document, const QString& model,
       progress->setStage(AnnotationDocument::tr("Predicting").toStdString());
     ProgressSpan predictSpan(progress, 0.8, 1.0);
     auto data = std::make_shared<PredictionData>(predictPoints(*network, *partition, &predictSpan));
-    return [target, cloud, partition, data, network] {
+    return [target, cloud, partition, data, network]
+    {
       if (target->cloud() != cloud || target->partition() != partition)
-        throw Error(AnnotationDocument::tr("the cloud or its partition changed meanwhile").toStdString());
+        throw Error(
+          AnnotationDocument::tr("the cloud or its partition changed meanwhile").toStdString());
       target->setTunedModel(network);
       target->setPrediction(std::move(*data));
     };

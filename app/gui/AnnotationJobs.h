@@ -8,7 +8,6 @@
 #include "JobRunner.h"
 
 #include <QString>
-
 #include <optional>
 
 namespace trestle::gui
@@ -25,8 +24,9 @@ int jobThreadCount();
 
 /// `threads` 0 = jobThreadCount(). Cut pursuit's result depends on the thread count, so tests
 /// and reproducible sessions fix it (setting jobs/partitionThreads).
-JobRunner::Work makePartitionJob(AnnotationDocument& document, const std::optional<QString>& model,
-  int threads = 0);
+JobRunner::Work makePartitionJob(AnnotationDocument& document,
+                                 const std::optional<QString>& model,
+                                 int threads = 0);
 JobRunner::Work makePredictJob(AnnotationDocument& document, const QString& model);
 /// Fine-tunes (the session's tuned model, or a fresh copy of `model`) for `epochs` on the current
 /// labels, then predicts with it.

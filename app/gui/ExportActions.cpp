@@ -1,7 +1,6 @@
 #include "ExportActions.h"
 
 #include "AnnotationDocument.h"
-
 #include "core/cloud/PointCloud.h"
 #include "core/eval/EvaluationReport.h"
 #include "core/eval/ReportWriters.h"
@@ -11,7 +10,6 @@
 #include "core/util/Progress.h"
 
 #include <QFileInfo>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -32,8 +30,11 @@ const Column* findIntensity(const PointCloud& cloud)
 }
 
 /// Positions, intensity (converted to `intensityType`) and the given class column.
-std::shared_ptr<PointCloud> labelledCopy(const PointCloud& source, const std::uint8_t* labels,
-  const std::string& intensityName, ScalarType intensityType, const std::string& className)
+std::shared_ptr<PointCloud> labelledCopy(const PointCloud& source,
+                                         const std::uint8_t* labels,
+                                         const std::string& intensityName,
+                                         ScalarType intensityType,
+                                         const std::string& className)
 {
   auto out = std::make_shared<PointCloud>();
   const std::size_t n = source.size();
@@ -42,22 +43,28 @@ std::shared_ptr<PointCloud> labelledCopy(const PointCloud& source, const std::ui
   std::memcpy(out->xyz(), source.xyz(), n * 3 * sizeof(float));
   Column& intensity = out->addColumn(intensityName, intensityType);
   const Column* input = findIntensity(source);
-  intensity.visit([&](auto* to) {
-    using T = std::remove_pointer_t<decltype(to)>;
-    if (!input)
-      std::fill(to, to + n, T{});
-    else
-      input->visit([&](const auto* from) {
-        for (std::size_t i = 0; i < n; ++i)
-        {
-          if constexpr (std::is_integral_v<T>)
-            to[i] = static_cast<T>(std::clamp<double>(std::round(static_cast<double>(from[i])),
-              0.0, static_cast<double>(std::numeric_limits<T>::max())));
-          else
-            to[i] = static_cast<T>(from[i]);
-        }
-      });
-  });
+  intensity.visit(
+    [&](auto* to)
+    {
+      using T = std::remove_pointer_t<decltype(to)>;
+      if (!input)
+        std::fill(to, to + n, T{});
+      else
+        input->visit(
+          [&](const auto* from)
+          {
+            for (std::size_t i = 0; i < n; ++i)
+            {
+              if constexpr (std::is_integral_v<T>)
+                to[i] = static_cast<T>(
+                  std::clamp<double>(std::round(static_cast<double>(from[i])),
+                                     0.0,
+                                     static_cast<double>(std::numeric_limits<T>::max())));
+              else
+                to[i] = static_cast<T>(from[i]);
+            }
+          });
+    });
   std::memcpy(out->allocateLabels(), labels, n);
   out->setLabelOrigin({ className, ScalarType::UInt8 });
   return out;
@@ -76,7 +83,8 @@ QString exportFilter(ExportKind kind)
     case ExportKind::LabelList:
       return AnnotationDocument::tr("Label list (*.labels *.txt)");
     case ExportKind::Report:
-      return AnnotationDocument::tr("HTML report (*.html);;JSON report (*.json);;CSV report (*.csv)");
+      return AnnotationDocument::tr(
+        "HTML report (*.html);;JSON report (*.json);;CSV report (*.csv)");
   }
   return {};
 }
@@ -98,8 +106,9 @@ QString exportSuffix(ExportKind kind)
   return {};
 }
 
-JobRunner::Work makeExportJob(const AnnotationDocument& document, ExportKind kind,
-  const QString& file)
+JobRunner::Work makeExportJob(const AnnotationDocument& document,
+                              ExportKind kind,
+                              const QString& file)
 {
   const auto& cloud = document.cloud();
   if (!cloud)
@@ -114,9 +123,13 @@ JobRunner::Work makeExportJob(const AnnotationDocument& document, ExportKind kin
     case ExportKind::CloudComparePly:
     {
       const bool cc = kind == ExportKind::CloudComparePly;
-      auto out = labelledCopy(*cloud, cloud->labels(), cc ? "scalar_intensity" : "intensity",
-        ScalarType::Float32, cc ? "scalar_class" : "class");
-      return [out, path](Progress* progress) -> JobRunner::Installer {
+      auto out = labelledCopy(*cloud,
+                              cloud->labels(),
+                              cc ? "scalar_intensity" : "intensity",
+                              ScalarType::Float32,
+                              cc ? "scalar_class" : "class");
+      return [out, path](Progress* progress) -> JobRunner::Installer
+      {
         writeCloud(*out, path, {}, progress);
         return {};
       };
@@ -126,9 +139,10 @@ JobRunner::Work makeExportJob(const AnnotationDocument& document, ExportKind kin
       std::vector<std::uint8_t> codes(n);
       for (std::size_t i = 0; i < n; ++i)
         codes[i] = schema.lasCode(cloud->labels()[i]);
-      auto out = labelledCopy(*cloud, codes.data(), "intensity", ScalarType::UInt16,
-        "classification");
-      return [out, path](Progress* progress) -> JobRunner::Installer {
+      auto out =
+        labelledCopy(*cloud, codes.data(), "intensity", ScalarType::UInt16, "classification");
+      return [out, path](Progress* progress) -> JobRunner::Installer
+      {
         WriteOptions options;
         options.format = CloudFormat::Las;
         writeCloud(*out, path, options, progress);
@@ -137,8 +151,10 @@ JobRunner::Work makeExportJob(const AnnotationDocument& document, ExportKind kin
     }
     case ExportKind::LabelList:
     {
-      auto labels = std::make_shared<std::vector<std::uint8_t>>(cloud->labels(), cloud->labels() + n);
-      return [labels, path](Progress* progress) -> JobRunner::Installer {
+      auto labels =
+        std::make_shared<std::vector<std::uint8_t>>(cloud->labels(), cloud->labels() + n);
+      return [labels, path](Progress* progress) -> JobRunner::Installer
+      {
         std::string text;
         text.reserve(labels->size() * 4);
         char digits[4];
@@ -161,11 +177,16 @@ JobRunner::Work makeExportJob(const AnnotationDocument& document, ExportKind kin
                       .toStdString());
       auto report = std::make_shared<EvaluationReport>(schema);
       const std::string name = QFileInfo(document.source()).completeBaseName().toStdString();
-      report->addCloud(name.empty() ? "cloud" : name,
+      report->addCloud(
+        name.empty() ? "cloud" : name,
         AnnotationDocument::tr("current labels of %1").arg(document.source()).toStdString(),
-        AnnotationDocument::tr("model prediction").toStdString(), cloud->labels(), n,
-        cloud->prediction(), n);
-      return [report, path](Progress*) -> JobRunner::Installer {
+        AnnotationDocument::tr("model prediction").toStdString(),
+        cloud->labels(),
+        n,
+        cloud->prediction(),
+        n);
+      return [report, path](Progress*) -> JobRunner::Installer
+      {
         writeReport(*report, path);
         return {};
       };

@@ -32,8 +32,9 @@ enum class ExportKind
 
 /// The work of one export to `file`. Throws Error when the document cannot give it (no cloud;
 /// no prediction for a report).
-JobRunner::Work makeExportJob(const AnnotationDocument& document, ExportKind kind,
-  const QString& file);
+JobRunner::Work makeExportJob(const AnnotationDocument& document,
+                              ExportKind kind,
+                              const QString& file);
 
 /// File dialog filter and default suffix of an export.
 QString exportFilter(ExportKind kind);

@@ -30,21 +30,33 @@ JobProgressWidget::JobProgressWidget(JobRunner* runner, QWidget* parent)
   cancel_->setText(tr("Cancel"));
   cancel_->setToolTip(tr("Stop the running job; nothing it computed so far is kept"));
   connect(cancel_, &QToolButton::clicked, runner_, &JobRunner::cancel);
-  connect(runner_, &JobRunner::started, this, [this](const QString& title) {
-    label_->setText(title);
-    bar_->setValue(0);
-    cancel_->setEnabled(true);
-    show();
-  });
-  connect(runner_, &JobRunner::progressChanged, this, [this](int permille, const QString& stage) {
-    bar_->setValue(std::max(0, permille));
-    if (!stage.isEmpty())
-      label_->setText(tr("%1: %2").arg(runner_->title(), stage));
-  });
-  connect(cancel_, &QToolButton::clicked, this, [this] {
-    cancel_->setEnabled(false);
-    label_->setText(tr("Cancelling %1...").arg(runner_->title()));
-  });
+  connect(runner_,
+          &JobRunner::started,
+          this,
+          [this](const QString& title)
+          {
+            label_->setText(title);
+            bar_->setValue(0);
+            cancel_->setEnabled(true);
+            show();
+          });
+  connect(runner_,
+          &JobRunner::progressChanged,
+          this,
+          [this](int permille, const QString& stage)
+          {
+            bar_->setValue(std::max(0, permille));
+            if (!stage.isEmpty())
+              label_->setText(tr("%1: %2").arg(runner_->title(), stage));
+          });
+  connect(cancel_,
+          &QToolButton::clicked,
+          this,
+          [this]
+          {
+            cancel_->setEnabled(false);
+            label_->setText(tr("Cancelling %1...").arg(runner_->title()));
+          });
   connect(runner_, &JobRunner::finished, this, &QWidget::hide);
   hide();
 }

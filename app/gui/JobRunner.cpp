@@ -6,7 +6,6 @@
 #include <QMetaObject>
 #include <QPointer>
 #include <QtConcurrent/QtConcurrentRun>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -60,7 +59,9 @@ private:
   {
     QPointer<JobRunner> runner = runner_;
     QMetaObject::invokeMethod(
-      runner_, [runner, permille, stage] {
+      runner_,
+      [runner, permille, stage]
+      {
         if (runner && runner->isRunning())
           Q_EMIT runner->progressChanged(permille, stage);
       },
@@ -76,8 +77,10 @@ private:
 JobRunner::JobRunner(QObject* parent)
   : QObject(parent)
 {
-  connect(&watcher_, &QFutureWatcher<std::shared_ptr<Outcome>>::finished, this,
-    &JobRunner::onWorkerFinished);
+  connect(&watcher_,
+          &QFutureWatcher<std::shared_ptr<Outcome>>::finished,
+          this,
+          &JobRunner::onWorkerFinished);
 }
 
 JobRunner::~JobRunner()
@@ -94,28 +97,30 @@ bool JobRunner::start(const QString& title, Work work)
   busy_ = true;
   progress_ = std::make_shared<ProgressRelay>(this);
   std::shared_ptr<ProgressRelay> progress = progress_;
-  watcher_.setFuture(QtConcurrent::run([work = std::move(work), progress] {
-    auto outcome = std::make_shared<Outcome>();
-    try
+  watcher_.setFuture(QtConcurrent::run(
+    [work = std::move(work), progress]
     {
-      outcome->install = work(progress.get());
-      if (progress->isCancelRequested())
+      auto outcome = std::make_shared<Outcome>();
+      try
+      {
+        outcome->install = work(progress.get());
+        if (progress->isCancelRequested())
+          outcome->cancelled = true;
+      }
+      catch (const Cancelled&)
+      {
         outcome->cancelled = true;
-    }
-    catch (const Cancelled&)
-    {
-      outcome->cancelled = true;
-    }
-    catch (const std::bad_alloc&)
-    {
-      outcome->error = JobRunner::tr("not enough memory for this job");
-    }
-    catch (const std::exception& e)
-    {
-      outcome->error = QString::fromStdString(e.what());
-    }
-    return outcome;
-  }));
+      }
+      catch (const std::bad_alloc&)
+      {
+        outcome->error = JobRunner::tr("not enough memory for this job");
+      }
+      catch (const std::exception& e)
+      {
+        outcome->error = QString::fromStdString(e.what());
+      }
+      return outcome;
+    }));
   Q_EMIT started(title_);
   return true;
 }

@@ -6,7 +6,6 @@
 #include "ProjectController.h"
 #include "RecentFiles.h"
 #include "ReviewPanel.h"
-
 #include "core/cloud/PointCloud.h"
 #include "widgets/BrushTool.h"
 #include "widgets/CloudView.h"
@@ -98,8 +97,10 @@ MainWindow::MainWindow(QWidget* parent)
   view_->setSchema(document_->schema());
 
   QSettings settings;
-  view_->setPointBudget(settings.value("view/pointBudget",
-    static_cast<qulonglong>(widgets::CloudView::kDefaultPointBudget)).toULongLong());
+  view_->setPointBudget(
+    settings
+      .value("view/pointBudget", static_cast<qulonglong>(widgets::CloudView::kDefaultPointBudget))
+      .toULongLong());
   view_->setPointSize(settings.value("view/pointSize", 2.0).toDouble());
   view_->setEyeDomeLighting(settings.value("view/eyeDomeLighting", true).toBool());
 
@@ -134,63 +135,103 @@ MainWindow::MainWindow(QWidget* parent)
   connect(loader_, &widgets::CloudLoader::loaded, this, &MainWindow::onLoaded);
   connect(loader_, &widgets::CloudLoader::failed, this, &MainWindow::onFailed);
   connect(loader_, &widgets::CloudLoader::cancelled, this, &MainWindow::onCancelled);
-  connect(view_, &widgets::CloudView::colorModeChanged, this, [this] {
-    updateColorActions();
-    updateStatus();
-  });
+  connect(view_,
+          &widgets::CloudView::colorModeChanged,
+          this,
+          [this]
+          {
+            updateColorActions();
+            updateStatus();
+          });
   connect(jobs_, &JobRunner::started, this, &MainWindow::onJobStarted);
-  connect(jobs_, &JobRunner::succeeded, this, [this](const QString& title) {
-    jobSucceeded_ = true;
-    statusBar()->showMessage(tr("%1 finished").arg(title), 5000);
-  });
-  connect(jobs_, &JobRunner::failed, this, [this](const QString& title, const QString& message) {
-    showError("jobErrorDialog", title, tr("%1 failed.").arg(title), message);
-  });
-  connect(jobs_, &JobRunner::cancelled, this, [this](const QString& title) {
-    statusBar()->showMessage(tr("%1 cancelled").arg(title), 5000);
-  });
+  connect(jobs_,
+          &JobRunner::succeeded,
+          this,
+          [this](const QString& title)
+          {
+            jobSucceeded_ = true;
+            statusBar()->showMessage(tr("%1 finished").arg(title), 5000);
+          });
+  connect(jobs_,
+          &JobRunner::failed,
+          this,
+          [this](const QString& title, const QString& message)
+          { showError("jobErrorDialog", title, tr("%1 failed.").arg(title), message); });
+  connect(jobs_,
+          &JobRunner::cancelled,
+          this,
+          [this](const QString& title)
+          { statusBar()->showMessage(tr("%1 cancelled").arg(title), 5000); });
   connect(jobs_, &JobRunner::finished, this, &MainWindow::onJobEnded);
 
   connect(document_, &AnnotationDocument::labelsEdited, this, &MainWindow::updateActions);
-  connect(document_, &AnnotationDocument::editedDirectly, this, [this](const LabelEdit& edit) {
-    if (view_->cloud() == document_->cloud())
-      view_->updateColors(edit.points.data(), edit.points.size());
-  });
-  connect(document_, &AnnotationDocument::historyRestored, this, [this] {
-    view_->updateAllColors();
-    updateActions();
-  });
-  connect(document_, &AnnotationDocument::predictionChanged, this, [this] {
-    // The cloud may have gained prediction and confidence columns: the view looks them up anew.
-    if (view_->hasCloud() && view_->cloud() == document_->cloud())
-      view_->setSchema(document_->schema());
-    updateColorActions();
-    updateActions();
-  });
-  connect(document_, &AnnotationDocument::partitionChanged, this, [this] {
-    retargetBrush();
-    updateActions();
-  });
+  connect(document_,
+          &AnnotationDocument::editedDirectly,
+          this,
+          [this](const LabelEdit& edit)
+          {
+            if (view_->cloud() == document_->cloud())
+              view_->updateColors(edit.points.data(), edit.points.size());
+          });
+  connect(document_,
+          &AnnotationDocument::historyRestored,
+          this,
+          [this]
+          {
+            view_->updateAllColors();
+            updateActions();
+          });
+  connect(document_,
+          &AnnotationDocument::predictionChanged,
+          this,
+          [this]
+          {
+            // The cloud may have gained prediction and confidence columns: the view looks them up
+            // anew.
+            if (view_->hasCloud() && view_->cloud() == document_->cloud())
+              view_->setSchema(document_->schema());
+            updateColorActions();
+            updateActions();
+          });
+  connect(document_,
+          &AnnotationDocument::partitionChanged,
+          this,
+          [this]
+          {
+            retargetBrush();
+            updateActions();
+          });
   connect(document_, &AnnotationDocument::historyRestored, this, &MainWindow::retargetBrush);
   // The view keeps drawing with the partition it has until retargetBrush gives it the new one:
   // shownPartition_ keeps that alive, so only the brush has to let go now.
-  connect(document_, &AnnotationDocument::aboutToReplace, this,
-    [this] { brush_->setTarget(nullptr, nullptr); });
-  connect(document_, &AnnotationDocument::editRefused, this, [this](const QString& reason) {
-    statusBar()->showMessage(tr("Not painted: %1").arg(reason), 5000);
-  });
+  connect(document_,
+          &AnnotationDocument::aboutToReplace,
+          this,
+          [this] { brush_->setTarget(nullptr, nullptr); });
+  connect(document_,
+          &AnnotationDocument::editRefused,
+          this,
+          [this](const QString& reason)
+          { statusBar()->showMessage(tr("Not painted: %1").arg(reason), 5000); });
   connect(project_, &ProjectController::projectChanged, this, &MainWindow::updateTitle);
   connect(project_, &ProjectController::modifiedChanged, this, &MainWindow::updateTitle);
-  connect(project_, &ProjectController::journalFailed, this, [this](const QString& message) {
-    showError("journalErrorDialog", tr("Project not updated"), message, QString());
-  });
-  connect(review_, &ReviewPanel::superpointRequested, this, [this](std::uint32_t superpoint) {
-    view_->flyToSuperpoint(1, superpoint);
-    statusBar()->showMessage(tr("Superpoint %1 (level 1), confidence %2")
-                               .arg(superpoint)
-                               .arg(document_->superpointConfidence().at(superpoint), 0, 'f', 2),
-      8000);
-  });
+  connect(project_,
+          &ProjectController::journalFailed,
+          this,
+          [this](const QString& message)
+          { showError("journalErrorDialog", tr("Project not updated"), message, QString()); });
+  connect(review_,
+          &ReviewPanel::superpointRequested,
+          this,
+          [this](std::uint32_t superpoint)
+          {
+            view_->flyToSuperpoint(1, superpoint);
+            statusBar()->showMessage(
+              tr("Superpoint %1 (level 1), confidence %2")
+                .arg(superpoint)
+                .arg(document_->superpointConfidence().at(superpoint), 0, 'f', 2),
+              8000);
+          });
   updateColorActions();
   updateActions();
   updateStatus();
@@ -210,8 +251,11 @@ QAction* MainWindow::action(const QString& objectName) const
   return findChild<QAction*>(objectName);
 }
 
-QAction* MainWindow::addAction(QMenu* menu, const QString& name, const QString& text,
-  const QKeySequence& key, const QString& tip)
+QAction* MainWindow::addAction(QMenu* menu,
+                               const QString& name,
+                               const QString& text,
+                               const QKeySequence& key,
+                               const QString& tip)
 {
   QAction* action = menu->addAction(text);
   action->setObjectName(name);
@@ -226,24 +270,44 @@ QAction* MainWindow::addAction(QMenu* menu, const QString& name, const QString& 
 void MainWindow::createFileMenu()
 {
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  connect(addAction(file, "actionOpen", tr("&Open..."), QKeySequence::Open,
-            tr("Open a point cloud (PLY, LAS, PCD, XYZ/TXT/CSV) or a Trestle project")),
-    &QAction::triggered, this, &MainWindow::showOpenDialog);
+  connect(addAction(file,
+                    "actionOpen",
+                    tr("&Open..."),
+                    QKeySequence::Open,
+                    tr("Open a point cloud (PLY, LAS, PCD, XYZ/TXT/CSV) or a Trestle project")),
+          &QAction::triggered,
+          this,
+          &MainWindow::showOpenDialog);
   QMenu* recentMenu = file->addMenu(tr("Open &Recent"));
   recent_ = new RecentFiles(recentMenu, this);
   connect(recent_, &RecentFiles::openRequested, this, &MainWindow::openFile);
   file->addSeparator();
-  connect(addAction(file, "actionOpenProject", tr("Open &Project..."),
+  connect(addAction(
+            file,
+            "actionOpenProject",
+            tr("Open &Project..."),
             QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O),
             tr("Open a Trestle project (.trestle): cloud, partition, labels, prediction, history")),
-    &QAction::triggered, this, &MainWindow::showOpenProjectDialog);
-  connect(addAction(file, "actionSaveProject", tr("&Save Project"), QKeySequence::Save,
-            tr("Save the session as a project; from then on every stroke is on disk at once")),
-    &QAction::triggered, this, &MainWindow::saveProject);
-  connect(addAction(file, "actionSaveProjectAs", tr("Save Project &As..."),
-            QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S),
-            tr("Save the session as a new project file")),
-    &QAction::triggered, this, &MainWindow::showSaveProjectAsDialog);
+          &QAction::triggered,
+          this,
+          &MainWindow::showOpenProjectDialog);
+  connect(
+    addAction(file,
+              "actionSaveProject",
+              tr("&Save Project"),
+              QKeySequence::Save,
+              tr("Save the session as a project; from then on every stroke is on disk at once")),
+    &QAction::triggered,
+    this,
+    &MainWindow::saveProject);
+  connect(addAction(file,
+                    "actionSaveProjectAs",
+                    tr("Save Project &As..."),
+                    QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S),
+                    tr("Save the session as a new project file")),
+          &QAction::triggered,
+          this,
+          &MainWindow::showSaveProjectAsDialog);
   QMenu* exportMenu = file->addMenu(tr("&Export"));
   struct Entry
   {
@@ -254,19 +318,30 @@ void MainWindow::createFileMenu()
     ExportKind kind;
   };
   const Entry entries[] = {
-    { "actionExportSptPly", tr("Labelled &PLY (x y z intensity class)..."),
+    { "actionExportSptPly",
+      tr("Labelled &PLY (x y z intensity class)..."),
       QKeySequence(Qt::CTRL | Qt::Key_E),
-      tr("Binary PLY with x y z intensity class, as the SPT tooling reads it"), ExportKind::SptPly },
-    { "actionExportCloudComparePly", tr("Labelled PLY for &CloudCompare..."),
+      tr("Binary PLY with x y z intensity class, as the SPT tooling reads it"),
+      ExportKind::SptPly },
+    { "actionExportCloudComparePly",
+      tr("Labelled PLY for &CloudCompare..."),
       QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_E),
       tr("Binary PLY with scalar_intensity and scalar_class, which CloudCompare imports as "
          "scalar fields"),
       ExportKind::CloudComparePly },
-    { "actionExportLas", tr("&LAS with classification..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
-      tr("LAS whose classification holds the schema's LAS codes"), ExportKind::Las },
-    { "actionExportLabelList", tr("Label &list..."), QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_L),
-      tr("A text file with one class id per line, in point order"), ExportKind::LabelList },
-    { "actionExportReport", tr("&IoU report..."), QKeySequence(Qt::CTRL | Qt::Key_I),
+    { "actionExportLas",
+      tr("&LAS with classification..."),
+      QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
+      tr("LAS whose classification holds the schema's LAS codes"),
+      ExportKind::Las },
+    { "actionExportLabelList",
+      tr("Label &list..."),
+      QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_L),
+      tr("A text file with one class id per line, in point order"),
+      ExportKind::LabelList },
+    { "actionExportReport",
+      tr("&IoU report..."),
+      QKeySequence(Qt::CTRL | Qt::Key_I),
       tr("Confusion matrix and per-class IoU of the prediction against the labels "
          "(HTML, JSON or CSV)"),
       ExportKind::Report },
@@ -275,11 +350,15 @@ void MainWindow::createFileMenu()
   {
     const ExportKind kind = entry.kind;
     connect(addAction(exportMenu, entry.name, entry.text, entry.key, entry.tip),
-      &QAction::triggered, this, [this, kind] { askExport(kind); });
+            &QAction::triggered,
+            this,
+            [this, kind] { askExport(kind); });
   }
   file->addSeparator();
   connect(addAction(file, "actionQuit", tr("&Quit"), QKeySequence::Quit, tr("Close Trestle")),
-    &QAction::triggered, this, &QWidget::close);
+          &QAction::triggered,
+          this,
+          &QWidget::close);
 }
 
 void MainWindow::createEditMenu()
@@ -309,12 +388,14 @@ void MainWindow::createViewMenu()
   int number = 1;
   for (ColorMode mode : widgets::kAllColorModes)
   {
-    QAction* action = addAction(colorMenu, QStringLiteral("actionColour%1").arg(number),
-      colorModeTitle(mode),
-      number <= 9    ? QKeySequence(Qt::CTRL | (Qt::Key_0 + number))
-        : number == 10 ? QKeySequence(Qt::CTRL | Qt::Key_0)
-                       : QKeySequence(),
-      tr("Colour points by %1").arg(plain(colorModeTitle(mode)).toLower()));
+    QAction* action =
+      addAction(colorMenu,
+                QStringLiteral("actionColour%1").arg(number),
+                colorModeTitle(mode),
+                number <= 9    ? QKeySequence(Qt::CTRL | (Qt::Key_0 + number))
+                : number == 10 ? QKeySequence(Qt::CTRL | Qt::Key_0)
+                               : QKeySequence(),
+                tr("Colour points by %1").arg(plain(colorModeTitle(mode)).toLower()));
     ++number;
     action->setCheckable(true);
     action->setData(static_cast<int>(mode));
@@ -323,32 +404,58 @@ void MainWindow::createViewMenu()
   }
 
   // E, not L: L belongs to the brush's lasso.
-  eyeDomeAction_ = addAction(viewMenu, "actionEyeDome", tr("&Eye-dome lighting"), Qt::Key_E,
-    tr("Shade points by depth differences so edges and surfaces read without normals"));
+  eyeDomeAction_ =
+    addAction(viewMenu,
+              "actionEyeDome",
+              tr("&Eye-dome lighting"),
+              Qt::Key_E,
+              tr("Shade points by depth differences so edges and surfaces read without normals"));
   eyeDomeAction_->setCheckable(true);
   eyeDomeAction_->setChecked(view_->eyeDomeLighting());
-  connect(eyeDomeAction_, &QAction::toggled, this, [this](bool on) {
-    view_->setEyeDomeLighting(on);
-    QSettings().setValue("view/eyeDomeLighting", on);
-  });
+  connect(eyeDomeAction_,
+          &QAction::toggled,
+          this,
+          [this](bool on)
+          {
+            view_->setEyeDomeLighting(on);
+            QSettings().setValue("view/eyeDomeLighting", on);
+          });
 
-  QAction* larger = addAction(viewMenu, "actionLargerPoints", tr("&Larger points"), Qt::Key_Plus,
-    tr("Draw points one pixel larger"));
+  QAction* larger = addAction(viewMenu,
+                              "actionLargerPoints",
+                              tr("&Larger points"),
+                              Qt::Key_Plus,
+                              tr("Draw points one pixel larger"));
   larger->setShortcuts({ QKeySequence(Qt::Key_Plus), QKeySequence(Qt::Key_Equal) });
-  connect(larger, &QAction::triggered, this, [this] {
-    view_->setPointSize(view_->pointSize() + 1);
-    QSettings().setValue("view/pointSize", view_->pointSize());
-  });
-  QAction* smaller = addAction(viewMenu, "actionSmallerPoints", tr("&Smaller points"),
-    Qt::Key_Minus, tr("Draw points one pixel smaller"));
-  connect(smaller, &QAction::triggered, this, [this] {
-    view_->setPointSize(view_->pointSize() - 1);
-    QSettings().setValue("view/pointSize", view_->pointSize());
-  });
-  connect(addAction(viewMenu, "actionPointBudget", tr("Point &budget..."),
-            QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_B),
-            tr("How many points are drawn while the camera moves")),
-    &QAction::triggered, this, &MainWindow::choosePointBudget);
+  connect(larger,
+          &QAction::triggered,
+          this,
+          [this]
+          {
+            view_->setPointSize(view_->pointSize() + 1);
+            QSettings().setValue("view/pointSize", view_->pointSize());
+          });
+  QAction* smaller = addAction(viewMenu,
+                               "actionSmallerPoints",
+                               tr("&Smaller points"),
+                               Qt::Key_Minus,
+                               tr("Draw points one pixel smaller"));
+  connect(smaller,
+          &QAction::triggered,
+          this,
+          [this]
+          {
+            view_->setPointSize(view_->pointSize() - 1);
+            QSettings().setValue("view/pointSize", view_->pointSize());
+          });
+  connect(addAction(viewMenu,
+                    "actionPointBudget",
+                    tr("Point &budget..."),
+                    QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_B),
+                    tr("How many points are drawn while the camera moves")),
+          &QAction::triggered,
+          this,
+          &MainWindow::choosePointBudget);
 
   viewMenu->addSeparator();
   // Shift+letter: the plain letters T (see-through) and digits belong to the brush.
@@ -367,14 +474,24 @@ void MainWindow::createViewMenu()
   };
   for (const ViewEntry& entry : views)
   {
-    QAction* action = addAction(viewMenu, entry.name, entry.text, entry.key,
-      tr("Look at the whole cloud from the %1").arg(plain(entry.text).toLower()));
+    QAction* action =
+      addAction(viewMenu,
+                entry.name,
+                entry.text,
+                entry.key,
+                tr("Look at the whole cloud from the %1").arg(plain(entry.text).toLower()));
     const StandardView standard = entry.view;
-    connect(action, &QAction::triggered, this, [this, standard] { view_->setStandardView(standard); });
+    connect(
+      action, &QAction::triggered, this, [this, standard] { view_->setStandardView(standard); });
   }
-  connect(addAction(viewMenu, "actionResetView", tr("&Reset view"), Qt::Key_R,
-            tr("Frame the whole cloud, keeping the direction of view")),
-    &QAction::triggered, this, [this] { view_->resetView(); });
+  connect(addAction(viewMenu,
+                    "actionResetView",
+                    tr("&Reset view"),
+                    Qt::Key_R,
+                    tr("Frame the whole cloud, keeping the direction of view")),
+          &QAction::triggered,
+          this,
+          [this] { view_->resetView(); });
   viewMenu->addSeparator();
   QAction* reviewToggle = review_->toggleViewAction();
   reviewToggle->setObjectName("actionShowReview");
@@ -387,26 +504,51 @@ void MainWindow::createViewMenu()
 void MainWindow::createJobsMenu()
 {
   QMenu* jobsMenu = menuBar()->addMenu(tr("&Jobs"));
-  connect(addAction(jobsMenu, "actionPartition", tr("&Partition"), Qt::Key_F5,
-            tr("Cut the cloud into the superpoint hierarchy the brush and the model work on")),
-    &QAction::triggered, this, &MainWindow::runPartition);
-  connect(addAction(jobsMenu, "actionPredict", tr("P&redict"), Qt::Key_F6,
-            tr("Run the bridge model on the superpoints (needs a partition and a model file)")),
-    &QAction::triggered, this, &MainWindow::runPredict);
-  connect(addAction(jobsMenu, "actionTrain", tr("&Fine-tune and predict"), Qt::Key_F7,
-            tr("Train the model further on the current labels, then predict again")),
-    &QAction::triggered, this, &MainWindow::runTrain);
+  connect(
+    addAction(jobsMenu,
+              "actionPartition",
+              tr("&Partition"),
+              Qt::Key_F5,
+              tr("Cut the cloud into the superpoint hierarchy the brush and the model work on")),
+    &QAction::triggered,
+    this,
+    &MainWindow::runPartition);
+  connect(
+    addAction(jobsMenu,
+              "actionPredict",
+              tr("P&redict"),
+              Qt::Key_F6,
+              tr("Run the bridge model on the superpoints (needs a partition and a model file)")),
+    &QAction::triggered,
+    this,
+    &MainWindow::runPredict);
+  connect(addAction(jobsMenu,
+                    "actionTrain",
+                    tr("&Fine-tune and predict"),
+                    Qt::Key_F7,
+                    tr("Train the model further on the current labels, then predict again")),
+          &QAction::triggered,
+          this,
+          &MainWindow::runTrain);
   jobsMenu->addSeparator();
-  connect(addAction(jobsMenu, "actionCancelJob", tr("&Cancel job"),
-            QKeySequence(Qt::SHIFT | Qt::Key_Escape), tr("Stop the running job")),
-    &QAction::triggered, jobs_, &JobRunner::cancel);
+  connect(addAction(jobsMenu,
+                    "actionCancelJob",
+                    tr("&Cancel job"),
+                    QKeySequence(Qt::SHIFT | Qt::Key_Escape),
+                    tr("Stop the running job")),
+          &QAction::triggered,
+          jobs_,
+          &JobRunner::cancel);
 }
 
 void MainWindow::createReviewMenu()
 {
   QMenu* reviewMenu = menuBar()->addMenu(tr("&Review"));
-  QAction* next = addAction(reviewMenu, "actionNextUncertain", tr("&Next most uncertain"),
-    Qt::Key_N, tr("Fly to the least confident superpoint not yet reviewed"));
+  QAction* next = addAction(reviewMenu,
+                            "actionNextUncertain",
+                            tr("&Next most uncertain"),
+                            Qt::Key_N,
+                            tr("Fly to the least confident superpoint not yet reviewed"));
   connect(next, &QAction::triggered, this, &MainWindow::nextUncertain);
   review_->setNextAction(next);
 }
@@ -414,17 +556,27 @@ void MainWindow::createReviewMenu()
 void MainWindow::createHelpMenu()
 {
   QMenu* help = menuBar()->addMenu(tr("&Help"));
-  QAction* keys = addAction(help, "actionKeyboardShortcuts", tr("&Keyboard shortcuts"),
-    QKeySequence::HelpContents, tr("List every key and mouse gesture"));
+  QAction* keys = addAction(help,
+                            "actionKeyboardShortcuts",
+                            tr("&Keyboard shortcuts"),
+                            QKeySequence::HelpContents,
+                            tr("List every key and mouse gesture"));
   keys->setShortcuts({ QKeySequence::HelpContents, QKeySequence(Qt::Key_Question) });
   connect(keys, &QAction::triggered, this, &MainWindow::showKeyboardShortcuts);
   QAction* about = help->addAction(tr("&About Trestle"));
   about->setToolTip(tr("Version and purpose of Trestle"));
-  connect(about, &QAction::triggered, this, [this] {
-    QMessageBox::about(this, tr("About Trestle"),
-      tr("<b>Trestle %1</b><p>Annotation and review of bridge point clouds with superpoints.</p>")
-        .arg(QApplication::applicationVersion()));
-  });
+  connect(
+    about,
+    &QAction::triggered,
+    this,
+    [this]
+    {
+      QMessageBox::about(
+        this,
+        tr("About Trestle"),
+        tr("<b>Trestle %1</b><p>Annotation and review of bridge point clouds with superpoints.</p>")
+          .arg(QApplication::applicationVersion()));
+    });
 }
 
 void MainWindow::showKeyboardShortcuts()
@@ -439,13 +591,15 @@ void MainWindow::showKeyboardShortcuts()
   table->setHorizontalHeaderLabels({ tr("Key"), tr("Action") });
   table->verticalHeader()->hide();
   table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  auto addRow = [table](const QString& key, const QString& action) {
+  auto addRow = [table](const QString& key, const QString& action)
+  {
     const int row = table->rowCount();
     table->insertRow(row);
     table->setItem(row, 0, new QTableWidgetItem(key));
     table->setItem(row, 1, new QTableWidgetItem(action));
   };
-  std::function<void(QMenu*, const QString&)> walk = [&](QMenu* menu, const QString& prefix) {
+  std::function<void(QMenu*, const QString&)> walk = [&](QMenu* menu, const QString& prefix)
+  {
     for (QAction* action : menu->actions())
     {
       if (action->menu())
@@ -490,7 +644,10 @@ void MainWindow::rememberFolder(const QString& file)
 
 void MainWindow::showOpenDialog()
 {
-  const QString file = QFileDialog::getOpenFileName(this, tr("Open point cloud"), lastFolder(),
+  const QString file = QFileDialog::getOpenFileName(
+    this,
+    tr("Open point cloud"),
+    lastFolder(),
     tr("Point clouds and projects (*.ply *.las *.pcd *.xyz *.txt *.csv *.asc *.pts *.trestle);;"
        "PLY (*.ply);;LAS (*.las);;PCD (*.pcd);;ASCII (*.xyz *.txt *.csv *.asc *.pts);;"
        "Trestle projects (*.trestle);;All files (*)"));
@@ -527,8 +684,8 @@ void MainWindow::openJob(const QString& source, widgets::CloudLoader::Job job)
 void MainWindow::beginLoad(const QString& source)
 {
   loadStartedMs_ = QDateTime::currentMSecsSinceEpoch();
-  progress_ = new QProgressDialog(tr("Loading %1").arg(QFileInfo(source).fileName()),
-    tr("Cancel"), 0, 1000, this);
+  progress_ = new QProgressDialog(
+    tr("Loading %1").arg(QFileInfo(source).fileName()), tr("Cancel"), 0, 1000, this);
   progress_->setObjectName("loadProgressDialog");
   progress_->setWindowTitle(tr("Opening point cloud"));
   progress_->setWindowModality(Qt::WindowModal);
@@ -576,13 +733,17 @@ void MainWindow::onFailed(const QString& source, const QString& message)
 {
   endLoad();
   // Non-blocking, so the window stays responsive and tests can find and close the dialog.
-  showError("loadErrorDialog", tr("Cannot open point cloud"),
-    tr("Could not open %1.").arg(QFileInfo(source).fileName()), message);
+  showError("loadErrorDialog",
+            tr("Cannot open point cloud"),
+            tr("Could not open %1.").arg(QFileInfo(source).fileName()),
+            message);
   Q_EMIT loadFinished();
 }
 
-void MainWindow::showError(const QString& objectName, const QString& title, const QString& text,
-  const QString& details)
+void MainWindow::showError(const QString& objectName,
+                           const QString& title,
+                           const QString& text,
+                           const QString& details)
 {
   auto* box = new QMessageBox(QMessageBox::Critical, title, text, QMessageBox::Ok, this);
   box->setObjectName(objectName);
@@ -637,17 +798,23 @@ void MainWindow::updateStatus()
     return;
   }
   fileLabel_->setText(QDir::toNativeSeparators(source_));
-  countLabel_->setText(tr("%1 points").arg(QLocale().toString(
-    static_cast<qulonglong>(view_->cloud()->size()))));
+  countLabel_->setText(
+    tr("%1 points").arg(QLocale().toString(static_cast<qulonglong>(view_->cloud()->size()))));
   modeLabel_->setText(tr("Colour: %1").arg(plain(colorModeTitle(view_->colorMode())).toLower()));
 }
 
 void MainWindow::choosePointBudget()
 {
   bool ok = false;
-  const double millions = QInputDialog::getDouble(this, tr("Point budget"),
-    tr("Points drawn while the camera moves (millions):"),
-    static_cast<double>(view_->pointBudget()) / 1e6, 0.01, 100.0, 2, &ok);
+  const double millions =
+    QInputDialog::getDouble(this,
+                            tr("Point budget"),
+                            tr("Points drawn while the camera moves (millions):"),
+                            static_cast<double>(view_->pointBudget()) / 1e6,
+                            0.01,
+                            100.0,
+                            2,
+                            &ok);
   if (!ok)
     return;
   view_->setPointBudget(static_cast<std::size_t>(millions * 1e6));
@@ -675,10 +842,14 @@ void MainWindow::closeEvent(QCloseEvent* event)
   const LabelHistory* history = document_->history();
   if (history && history->appliedCount() > 0 && !project_->hasProject())
   {
-    const auto answer = QMessageBox::question(this, tr("Unsaved labels"),
-      tr("%n stroke(s) are not in a project. Save them before closing?", nullptr,
-        static_cast<int>(history->appliedCount())),
-      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    const auto answer =
+      QMessageBox::question(this,
+                            tr("Unsaved labels"),
+                            tr("%n stroke(s) are not in a project. Save them before closing?",
+                               nullptr,
+                               static_cast<int>(history->appliedCount())),
+                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
+                            QMessageBox::Save);
     if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !saveProject()))
     {
       event->ignore();

@@ -6,11 +6,9 @@
 
 #include "ExportActions.h"
 #include "JobRunner.h"
-
 #include "widgets/CloudLoader.h"
 
 #include <QMainWindow>
-
 #include <memory>
 #include <optional>
 
@@ -111,8 +109,11 @@ private:
   void createBrush();
   void retargetBrush();
   void updateBrushStatus();
-  QAction* addAction(QMenu* menu, const QString& name, const QString& text,
-    const QKeySequence& key, const QString& tip);
+  QAction* addAction(QMenu* menu,
+                     const QString& name,
+                     const QString& text,
+                     const QKeySequence& key,
+                     const QString& tip);
   void beginLoad(const QString& source);
   void onProgress(int permille, const QString& stage);
   void onLoaded(const QString& source, std::shared_ptr<trestle::PointCloud> cloud);
@@ -123,8 +124,10 @@ private:
   bool startJob(const QString& title, const std::function<JobRunner::Work()>& make);
   void onJobStarted(const QString& title);
   void onJobEnded();
-  void showError(const QString& objectName, const QString& title, const QString& text,
-    const QString& details);
+  void showError(const QString& objectName,
+                 const QString& title,
+                 const QString& text,
+                 const QString& details);
   void askExport(ExportKind kind);
   void updateColorActions();
   void updateActions();

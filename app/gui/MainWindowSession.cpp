@@ -1,14 +1,12 @@
 // MainWindow, the session half: jobs, projects, export, review navigation and the brush wiring.
 // Assembly only: the logic is in AnnotationJobs, ProjectController, ExportActions, ReviewPanel.
 
-#include "MainWindow.h"
-
 #include "AnnotationDocument.h"
 #include "AnnotationJobs.h"
+#include "MainWindow.h"
 #include "ProjectController.h"
 #include "RecentFiles.h"
 #include "ReviewPanel.h"
-
 #include "core/cloud/PointCloud.h"
 #include "core/labels/SuperpointIndex.h"
 #include "core/partition/Partition.h"
@@ -18,10 +16,10 @@
 
 #include <QAction>
 #include <QApplication>
-#include <QLabel>
-#include <QLocale>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QLabel>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
@@ -37,9 +35,11 @@ void MainWindow::createBrush()
   brush_->setSchema(document_->schema());
   brush_->setRadius(QSettings().value("brush/radius", 30.0).toDouble());
   connect(brush_, &widgets::BrushTool::stateChanged, this, &MainWindow::updateBrushStatus);
-  connect(brush_, &widgets::BrushTool::strokeRefused, this, [this](const QString& reason) {
-    statusBar()->showMessage(tr("Not painted: %1").arg(reason), 5000);
-  });
+  connect(brush_,
+          &widgets::BrushTool::strokeRefused,
+          this,
+          [this](const QString& reason)
+          { statusBar()->showMessage(tr("Not painted: %1").arg(reason), 5000); });
 }
 
 void MainWindow::retargetBrush()
@@ -75,8 +75,7 @@ void MainWindow::retargetBrush()
 void MainWindow::updateBrushStatus()
 {
   const widgets::BrushStatus status = brush_->status();
-  const QString level =
-    status.level == 0 ? tr("raw points") : tr("level %1").arg(status.level);
+  const QString level = status.level == 0 ? tr("raw points") : tr("level %1").arg(status.level);
   QString text = tr("Class: %1, %2, radius %3 px")
                    .arg(QString::fromStdString(document_->schema().label(status.classId)), level)
                    .arg(status.radius, 0, 'f', 0);
@@ -86,14 +85,13 @@ void MainWindow::updateBrushStatus()
     text += tr(" [locked]");
   brushLabel_->setText(text);
   if (status.stroking)
-    hoverLabel_->setText(tr("Stroke: %1 points").arg(QLocale().toString(
-      static_cast<qulonglong>(status.strokePoints))));
+    hoverLabel_->setText(tr("Stroke: %1 points")
+                           .arg(QLocale().toString(static_cast<qulonglong>(status.strokePoints))));
   else if (status.hoveredSuperpoint)
-    hoverLabel_->setText(status.level == 0
-        ? tr("Point %1").arg(*status.hoveredSuperpoint)
-        : tr("Superpoint %1: %2 points")
-            .arg(*status.hoveredSuperpoint)
-            .arg(QLocale().toString(status.hoveredSize)));
+    hoverLabel_->setText(status.level == 0 ? tr("Point %1").arg(*status.hoveredSuperpoint)
+                                           : tr("Superpoint %1: %2 points")
+                                               .arg(*status.hoveredSuperpoint)
+                                               .arg(QLocale().toString(status.hoveredSize)));
   else
     hoverLabel_->clear();
 }
@@ -147,8 +145,10 @@ void MainWindow::updateActions()
   action("actionCancelJob")->setEnabled(busy);
   action("actionSaveProject")->setEnabled(!busy && cloud);
   action("actionSaveProjectAs")->setEnabled(!busy && cloud);
-  for (const char* name : { "actionExportSptPly", "actionExportCloudComparePly",
-         "actionExportLas", "actionExportLabelList" })
+  for (const char* name : { "actionExportSptPly",
+                            "actionExportCloudComparePly",
+                            "actionExportLas",
+                            "actionExportLabelList" })
     action(name)->setEnabled(!busy && cloud);
   action("actionExportReport")->setEnabled(!busy && document_->hasPrediction());
   action("actionNextUncertain")->setEnabled(!document_->superpointConfidence().empty());
@@ -168,7 +168,8 @@ bool MainWindow::startJob(const QString& title, const std::function<JobRunner::W
   }
   catch (const std::exception& e)
   {
-    showError("jobErrorDialog", title, tr("%1 cannot start.").arg(title), QString::fromUtf8(e.what()));
+    showError(
+      "jobErrorDialog", title, tr("%1 cannot start.").arg(title), QString::fromUtf8(e.what()));
     return false;
   }
   jobSucceeded_ = false;
@@ -197,7 +198,8 @@ bool MainWindow::runPartition()
 {
   const int threads = QSettings().value("jobs/partitionThreads", 0).toInt();
   return startJob(tr("Partition"),
-    [this, threads] { return makePartitionJob(*document_, findModelFile(), threads); });
+                  [this, threads]
+                  { return makePartitionJob(*document_, findModelFile(), threads); });
 }
 
 bool MainWindow::runPredict()
@@ -205,12 +207,14 @@ bool MainWindow::runPredict()
   const auto model = findModelFile();
   if (!model && !document_->tunedModel())
   {
-    showError("jobErrorDialog", tr("Predict"), tr("No model file was found."),
-      tr("Put a model at share/trestle/models/bridge-spt.tmodel or set TRESTLE_MODEL."));
+    showError("jobErrorDialog",
+              tr("Predict"),
+              tr("No model file was found."),
+              tr("Put a model at share/trestle/models/bridge-spt.tmodel or set TRESTLE_MODEL."));
     return false;
   }
   return startJob(tr("Predict"),
-    [this, model] { return makePredictJob(*document_, model.value_or(QString())); });
+                  [this, model] { return makePredictJob(*document_, model.value_or(QString())); });
 }
 
 bool MainWindow::runTrain()
@@ -218,14 +222,16 @@ bool MainWindow::runTrain()
   const auto model = findModelFile();
   if (!model && !document_->tunedModel())
   {
-    showError("jobErrorDialog", tr("Fine-tune"), tr("No model file was found."),
-      tr("Put a model at share/trestle/models/bridge-spt.tmodel or set TRESTLE_MODEL."));
+    showError("jobErrorDialog",
+              tr("Fine-tune"),
+              tr("No model file was found."),
+              tr("Put a model at share/trestle/models/bridge-spt.tmodel or set TRESTLE_MODEL."));
     return false;
   }
   const int epochs = QSettings().value("jobs/fineTuneEpochs", 20).toInt();
-  return startJob(tr("Fine-tune"), [this, model, epochs] {
-    return makeTrainJob(*document_, model.value_or(QString()), epochs);
-  });
+  return startJob(tr("Fine-tune"),
+                  [this, model, epochs]
+                  { return makeTrainJob(*document_, model.value_or(QString()), epochs); });
 }
 
 void MainWindow::askExport(ExportKind kind)
@@ -246,7 +252,7 @@ void MainWindow::askExport(ExportKind kind)
 bool MainWindow::exportTo(ExportKind kind, const QString& file)
 {
   return startJob(tr("Export to %1").arg(QFileInfo(file).fileName()),
-    [this, kind, file] { return makeExportJob(*document_, kind, file); });
+                  [this, kind, file] { return makeExportJob(*document_, kind, file); });
 }
 
 void MainWindow::nextUncertain()
@@ -261,8 +267,8 @@ void MainWindow::nextUncertain()
 
 void MainWindow::showOpenProjectDialog()
 {
-  const QString file = QFileDialog::getOpenFileName(this, tr("Open project"), lastFolder(),
-    tr("Trestle projects (*.trestle);;All files (*)"));
+  const QString file = QFileDialog::getOpenFileName(
+    this, tr("Open project"), lastFolder(), tr("Trestle projects (*.trestle);;All files (*)"));
   if (file.isEmpty())
     return;
   rememberFolder(file);
@@ -283,8 +289,10 @@ void MainWindow::openProject(const QString& file, const QString& cloudOverride)
   }
   catch (const std::exception& e)
   {
-    showError("projectErrorDialog", tr("Cannot open project"),
-      tr("Could not open %1.").arg(QFileInfo(file).fileName()), QString::fromUtf8(e.what()));
+    showError("projectErrorDialog",
+              tr("Cannot open project"),
+              tr("Could not open %1.").arg(QFileInfo(file).fileName()),
+              QString::fromUtf8(e.what()));
     return;
   }
   if (cloudOverride.isEmpty())
@@ -293,12 +301,15 @@ void MainWindow::openProject(const QString& file, const QString& cloudOverride)
     if (status != CloudStatus::Unchanged)
     {
       const QString cloud = QString::fromStdString(reference.path.string());
-      auto* box = new QMessageBox(QMessageBox::Warning, tr("Cloud changed"),
+      auto* box = new QMessageBox(
+        QMessageBox::Warning,
+        tr("Cloud changed"),
         status == CloudStatus::Missing
           ? tr("The cloud of %1 is missing:\n%2").arg(QFileInfo(file).fileName(), cloud)
           : tr("The cloud of %1 changed on disk since the project was saved:\n%2")
               .arg(QFileInfo(file).fileName(), cloud),
-        QMessageBox::Cancel, this);
+        QMessageBox::Cancel,
+        this);
       box->setObjectName("cloudChangedDialog");
       box->setInformativeText(tr("Point the project at the right copy of the cloud, or open it "
                                  "with the changed file if you know the points are the same."));
@@ -311,35 +322,46 @@ void MainWindow::openProject(const QString& file, const QString& cloudOverride)
         anyway->setObjectName("openAnywayButton");
       }
       box->setAttribute(Qt::WA_DeleteOnClose);
-      connect(box, &QMessageBox::finished, this, [this, box, relocate, anyway, file, cloud] {
-        if (box->clickedButton() == relocate)
+      connect(
+        box,
+        &QMessageBox::finished,
+        this,
+        [this, box, relocate, anyway, file, cloud]
         {
-          const QString moved = QFileDialog::getOpenFileName(this, tr("Where is %1?")
-            .arg(QFileInfo(cloud).fileName()), QFileInfo(file).absolutePath(),
-            tr("Point clouds (*.ply *.las *.pcd *.xyz *.txt *.csv *.asc *.pts);;All files (*)"));
-          if (!moved.isEmpty())
-            openProject(file, moved);
-        }
-        else if (anyway && box->clickedButton() == anyway)
-          openProject(file, cloud);
-      });
+          if (box->clickedButton() == relocate)
+          {
+            const QString moved = QFileDialog::getOpenFileName(
+              this,
+              tr("Where is %1?").arg(QFileInfo(cloud).fileName()),
+              QFileInfo(file).absolutePath(),
+              tr("Point clouds (*.ply *.las *.pcd *.xyz *.txt *.csv *.asc *.pts);;All files (*)"));
+            if (!moved.isEmpty())
+              openProject(file, moved);
+          }
+          else if (anyway && box->clickedButton() == anyway)
+            openProject(file, cloud);
+        });
       box->open();
       return;
     }
   }
   const QString projectFile = file;
-  if (startJob(tr("Open project %1").arg(QFileInfo(file).fileName()), [this, projectFile,
-        cloudOverride]() -> JobRunner::Work {
-        return [this, projectFile, cloudOverride](Progress* progress) -> JobRunner::Installer {
-          auto loaded = std::make_shared<LoadedProject>(
-            ProjectController::read(projectFile, cloudOverride, progress));
-          return [this, loaded] {
-            project_->install(std::move(*loaded));
-            showDocumentCloud();
-            recent_->add(project_->projectPath());
-          };
-        };
-      }))
+  if (startJob(tr("Open project %1").arg(QFileInfo(file).fileName()),
+               [this, projectFile, cloudOverride]() -> JobRunner::Work
+               {
+                 return
+                   [this, projectFile, cloudOverride](Progress* progress) -> JobRunner::Installer
+                 {
+                   auto loaded = std::make_shared<LoadedProject>(
+                     ProjectController::read(projectFile, cloudOverride, progress));
+                   return [this, loaded]
+                   {
+                     project_->install(std::move(*loaded));
+                     showDocumentCloud();
+                     recent_->add(project_->projectPath());
+                   };
+                 };
+               }))
     statusBar()->showMessage(tr("Opening %1").arg(QFileInfo(file).fileName()));
 }
 
@@ -354,8 +376,8 @@ bool MainWindow::showSaveProjectAsDialog()
 {
   QString base = QFileInfo(document_->source()).completeBaseName();
   const QString suggestion = QDir(lastFolder()).filePath(base + ".trestle");
-  QString file = QFileDialog::getSaveFileName(this, tr("Save project"), suggestion,
-    tr("Trestle projects (*.trestle)"));
+  QString file = QFileDialog::getSaveFileName(
+    this, tr("Save project"), suggestion, tr("Trestle projects (*.trestle)"));
   if (file.isEmpty())
     return false;
   if (QFileInfo(file).suffix().isEmpty())
@@ -379,19 +401,20 @@ bool MainWindow::saveProjectAs(const QString& file)
   catch (const std::exception& e)
   {
     QApplication::restoreOverrideCursor();
-    const QString previous = project_->hasProject()
-      ? tr("The project %1 is unchanged and still records every stroke.")
-          .arg(QDir::toNativeSeparators(project_->projectPath()))
-      : tr("Nothing was written; the labels are still only in this window.");
-    showError("saveErrorDialog", tr("Project not saved"),
-      tr("Could not save %1.").arg(QDir::toNativeSeparators(file)),
-      QString::fromUtf8(e.what()) + QLatin1Char('\n') + previous);
+    const QString previous =
+      project_->hasProject() ? tr("The project %1 is unchanged and still records every stroke.")
+                                 .arg(QDir::toNativeSeparators(project_->projectPath()))
+                             : tr("Nothing was written; the labels are still only in this window.");
+    showError("saveErrorDialog",
+              tr("Project not saved"),
+              tr("Could not save %1.").arg(QDir::toNativeSeparators(file)),
+              QString::fromUtf8(e.what()) + QLatin1Char('\n') + previous);
     return false;
   }
   QApplication::restoreOverrideCursor();
   recent_->add(project_->projectPath());
   statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(project_->projectPath())),
-    5000);
+                           5000);
   return true;
 }
 

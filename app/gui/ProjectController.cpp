@@ -11,10 +11,8 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QFileInfo>
-
-#include <unistd.h>
-
 #include <filesystem>
+#include <unistd.h>
 
 namespace trestle::gui
 {
@@ -38,14 +36,22 @@ ProjectController::ProjectController(AnnotationDocument* document, QObject* pare
   , document_(document)
 {
   connect(document_, &AnnotationDocument::labelsEdited, this, &ProjectController::onEdit);
-  connect(document_, &AnnotationDocument::partitionChanged, this, [this] {
-    if (project_)
-      setModified(true);
-  });
-  connect(document_, &AnnotationDocument::predictionChanged, this, [this] {
-    if (project_)
-      setModified(true);
-  });
+  connect(document_,
+          &AnnotationDocument::partitionChanged,
+          this,
+          [this]
+          {
+            if (project_)
+              setModified(true);
+          });
+  connect(document_,
+          &AnnotationDocument::predictionChanged,
+          this,
+          [this]
+          {
+            if (project_)
+              setModified(true);
+          });
 }
 
 ProjectController::~ProjectController() = default;
@@ -155,10 +161,11 @@ void ProjectController::saveAs(const QString& path)
   {
     removeDatabaseFiles(scratch);
     std::string why = e.what();
-    throw FileError(target, tr("the project was not saved (%1); any earlier file of that name "
-                               "is unchanged")
-                              .arg(QString::fromStdString(why))
-                              .toStdString());
+    throw FileError(target,
+                    tr("the project was not saved (%1); any earlier file of that name "
+                       "is unchanged")
+                      .arg(QString::fromStdString(why))
+                      .toStdString());
   }
   project_ = std::make_unique<ProjectFile>(ProjectFile::open(target));
   setModified(false);
@@ -187,8 +194,9 @@ CloudReference ProjectController::peekCloud(const QString& projectPath)
   return ProjectFile::open(toPath(projectPath)).cloud();
 }
 
-LoadedProject ProjectController::read(const QString& projectPath, const QString& cloudOverride,
-  Progress* progress)
+LoadedProject ProjectController::read(const QString& projectPath,
+                                      const QString& cloudOverride,
+                                      Progress* progress)
 {
   LoadedProject loaded;
   loaded.projectPath = QFileInfo(projectPath).absoluteFilePath();
@@ -203,9 +211,10 @@ LoadedProject ProjectController::read(const QString& projectPath, const QString&
   loaded.cloud = std::make_shared<PointCloud>(readCloud(cloudFile, {}, &readProgress));
   PointCloud& cloud = *loaded.cloud;
   if (cloud.size() != reference.pointCount)
-    throw FileError(cloudFile, "has " + std::to_string(cloud.size()) + " points; the project " +
-        project.path().filename().string() + " was made for " +
-        std::to_string(reference.pointCount));
+    throw FileError(cloudFile,
+                    "has " + std::to_string(cloud.size()) + " points; the project " +
+                      project.path().filename().string() + " was made for " +
+                      std::to_string(reference.pointCount));
   cloud.ensureLabels();
   if (!cloudOverride.isEmpty())
     loaded.relocatedCloud = referenceCloud(cloudFile, cloud.size());
@@ -215,8 +224,9 @@ LoadedProject ProjectController::read(const QString& projectPath, const QString&
   auto base = project.loadBlob(blob::kBaseLabels);
   if (base && base->size() != cloud.size())
     throw FileError(project.path(), "its labels are for another number of points");
-  loaded.baseLabels = base ? std::move(*base)
-                           : std::vector<std::uint8_t>(cloud.labels(), cloud.labels() + cloud.size());
+  loaded.baseLabels = base
+                        ? std::move(*base)
+                        : std::vector<std::uint8_t>(cloud.labels(), cloud.labels() + cloud.size());
   reportProgress(progress, 0.75);
   if (auto partition = loadPartition(project))
   {

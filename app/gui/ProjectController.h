@@ -8,12 +8,10 @@
 // it is complete; a failure (read-only folder, full disk) leaves the previous file as it was.
 
 #include "AnnotationDocument.h"
-
 #include "core/project/ProjectFile.h"
 
 #include <QObject>
 #include <QString>
-
 #include <memory>
 #include <optional>
 
@@ -70,8 +68,9 @@ public:
   /// for a file that is not a project, is corrupted or comes from a newer Trestle.
   static CloudReference peekCloud(const QString& projectPath);
   /// Reads a project and its cloud (from `cloudOverride` when given); runs on a worker thread.
-  static LoadedProject read(const QString& projectPath, const QString& cloudOverride,
-    Progress* progress);
+  static LoadedProject read(const QString& projectPath,
+                            const QString& cloudOverride,
+                            Progress* progress);
   /// Installs a read project into the document and makes it the live journal (GUI thread).
   void install(LoadedProject loaded);
 

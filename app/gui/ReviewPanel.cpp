@@ -1,7 +1,6 @@
 #include "ReviewPanel.h"
 
 #include "AnnotationDocument.h"
-
 #include "core/cloud/PointCloud.h"
 #include "core/labels/SuperpointIndex.h"
 
@@ -62,8 +61,8 @@ ReviewPanel::ReviewPanel(AnnotationDocument* document, QWidget* parent)
   // Columns by class id (names in their tooltips) so the matrix fits a narrow dock.
   for (int c = 0; c < columns.size(); ++c)
   {
-    const QString title = c < n ? QString::number(classes[static_cast<std::size_t>(c)].id)
-                                : columns[c];
+    const QString title =
+      c < n ? QString::number(classes[static_cast<std::size_t>(c)].id) : columns[c];
     auto* header = new QTableWidgetItem(title);
     header->setToolTip(columns[c]);
     matrix_->setHorizontalHeaderItem(c, header);
@@ -95,10 +94,14 @@ ReviewPanel::ReviewPanel(AnnotationDocument* document, QWidget* parent)
 
   connect(document_, &AnnotationDocument::cloudChanged, this, &ReviewPanel::recount);
   connect(document_, &AnnotationDocument::historyRestored, this, &ReviewPanel::recount);
-  connect(document_, &AnnotationDocument::predictionChanged, this, [this] {
-    recount();
-    queue_.reset(document_->superpointConfidence());
-  });
+  connect(document_,
+          &AnnotationDocument::predictionChanged,
+          this,
+          [this]
+          {
+            recount();
+            queue_.reset(document_->superpointConfidence());
+          });
   connect(document_, &AnnotationDocument::partitionChanged, this, [this] { queue_.clear(); });
   connect(document_, &AnnotationDocument::labelsEdited, this, &ReviewPanel::onEdit);
   recount();
@@ -109,7 +112,7 @@ void ReviewPanel::setNextAction(QAction* action)
   next_->disconnect(this);
   connect(next_, &QPushButton::clicked, action, &QAction::trigger);
   next_->setText(tr("%1 (%2)").arg(action->text().remove('&'),
-    action->shortcut().toString(QKeySequence::NativeText)));
+                                   action->shortcut().toString(QKeySequence::NativeText)));
 }
 
 void ReviewPanel::recount()
@@ -118,20 +121,24 @@ void ReviewPanel::recount()
   if (!cloud)
     statistics_.reset(nullptr, nullptr, nullptr, 0);
   else
-    statistics_.reset(cloud->labels(), cloud->hasPrediction() ? cloud->prediction() : nullptr,
-      document_->baseLabels().data(), cloud->size());
+    statistics_.reset(cloud->labels(),
+                      cloud->hasPrediction() ? cloud->prediction() : nullptr,
+                      document_->baseLabels().data(),
+                      cloud->size());
   scheduleRefresh();
 }
 
 void ReviewPanel::onEdit(LabelHistory::Event event, const LabelEdit& edit)
 {
   const auto& cloud = document_->cloud();
-  statistics_.apply(event, edit, cloud->hasPrediction() ? cloud->prediction() : nullptr,
-    document_->baseLabels().data());
+  statistics_.apply(event,
+                    edit,
+                    cloud->hasPrediction() ? cloud->prediction() : nullptr,
+                    document_->baseLabels().data());
   // A superpoint the user painted at level 1 or above has been looked at.
   const auto& index = document_->index();
   if (event == LabelHistory::Event::Applied && edit.level >= 1 && index && queue_.size() &&
-    !edit.points.empty())
+      !edit.points.empty())
   {
     // Edits are ascending point lists: sample the first point of each level-1 run cheaply by
     // marking every distinct level-1 superpoint met (consecutive duplicates skipped).
@@ -163,9 +170,11 @@ void ReviewPanel::refresh()
   for (int t = 0; t <= n; ++t)
   {
     for (int p = 0; p <= n; ++p)
-      matrix_->setItem(t, p, cell(statistics_.hasPrediction()
-          ? locale.toString(static_cast<qulonglong>(statistics_.count(t, p)))
-          : QString()));
+      matrix_->setItem(t,
+                       p,
+                       cell(statistics_.hasPrediction()
+                              ? locale.toString(static_cast<qulonglong>(statistics_.count(t, p)))
+                              : QString()));
     matrix_->setItem(t, n + 1, cell(t < n ? percent(statistics_.iou(t)) : QString()));
     changed_->setItem(t, 0, cell(locale.toString(static_cast<qulonglong>(statistics_.changed(t)))));
   }
@@ -177,11 +186,12 @@ void ReviewPanel::refresh()
   else
     text = tr("mIoU %1, accuracy %2 of the labelled points.")
              .arg(percent(statistics_.meanIou()), percent(statistics_.accuracy()));
-  text += QLatin1Char(' ') +
-    tr("%1 points changed.").arg(locale.toString(static_cast<qulonglong>(statistics_.changedTotal())));
+  text +=
+    QLatin1Char(' ') + tr("%1 points changed.")
+                         .arg(locale.toString(static_cast<qulonglong>(statistics_.changedTotal())));
   if (queue_.size())
     text += QLatin1Char(' ') +
-      tr("%1 of %2 superpoints reviewed.").arg(queue_.reviewedCount()).arg(queue_.size());
+            tr("%1 of %2 superpoints reviewed.").arg(queue_.reviewedCount()).arg(queue_.size());
   summary_->setText(text);
   next_->setEnabled(queue_.size() > queue_.reviewedCount());
   Q_EMIT refreshed();

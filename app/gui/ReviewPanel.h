@@ -7,7 +7,6 @@
 #include "UncertaintyQueue.h"
 
 #include <QDockWidget>
-
 #include <optional>
 
 class QLabel;

@@ -18,8 +18,10 @@ ReviewStatistics::ReviewStatistics(const ClassSchema& schema)
     indexOfId_[schema.classes()[i].id] = i;
 }
 
-void ReviewStatistics::reset(const std::uint8_t* labels, const std::uint8_t* prediction,
-  const std::uint8_t* base, std::size_t size)
+void ReviewStatistics::reset(const std::uint8_t* labels,
+                             const std::uint8_t* prediction,
+                             const std::uint8_t* base,
+                             std::size_t size)
 {
   std::fill(counts_.begin(), counts_.end(), 0);
   std::fill(changed_.begin(), changed_.end(), 0);
@@ -41,8 +43,11 @@ void ReviewStatistics::reset(const std::uint8_t* labels, const std::uint8_t* pre
     changed_[indexOfId_[id]] += changedById[id];
 }
 
-void ReviewStatistics::move(std::uint32_t point, std::uint8_t from, std::uint8_t to,
-  const std::uint8_t* prediction, const std::uint8_t* base)
+void ReviewStatistics::move(std::uint32_t point,
+                            std::uint8_t from,
+                            std::uint8_t to,
+                            const std::uint8_t* prediction,
+                            const std::uint8_t* base)
 {
   if (hasPrediction_ && prediction)
   {
@@ -57,8 +62,10 @@ void ReviewStatistics::move(std::uint32_t point, std::uint8_t from, std::uint8_t
   }
 }
 
-void ReviewStatistics::apply(LabelHistory::Event event, const LabelEdit& edit,
-  const std::uint8_t* prediction, const std::uint8_t* base)
+void ReviewStatistics::apply(LabelHistory::Event event,
+                             const LabelEdit& edit,
+                             const std::uint8_t* prediction,
+                             const std::uint8_t* base)
 {
   const bool undo = event == LabelHistory::Event::Undone;
   for (std::size_t i = 0; i < edit.points.size(); ++i)

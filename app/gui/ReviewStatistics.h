@@ -32,11 +32,15 @@ public:
   explicit ReviewStatistics(const ClassSchema& schema);
 
   /// Counts every point. `prediction` may be null (then only the changed counts are kept).
-  void reset(const std::uint8_t* labels, const std::uint8_t* prediction,
-    const std::uint8_t* base, std::size_t size);
+  void reset(const std::uint8_t* labels,
+             const std::uint8_t* prediction,
+             const std::uint8_t* base,
+             std::size_t size);
   /// Moves the points of one edit (after it was applied, undone or redone).
-  void apply(LabelHistory::Event event, const LabelEdit& edit, const std::uint8_t* prediction,
-    const std::uint8_t* base);
+  void apply(LabelHistory::Event event,
+             const LabelEdit& edit,
+             const std::uint8_t* prediction,
+             const std::uint8_t* base);
 
   std::size_t classCount() const noexcept { return classCount_; }
   bool hasPrediction() const noexcept { return hasPrediction_; }
@@ -59,13 +63,16 @@ public:
 
 private:
   std::size_t indexOf(std::uint8_t id) const noexcept { return indexOfId_[id]; }
-  void move(std::uint32_t point, std::uint8_t from, std::uint8_t to,
-    const std::uint8_t* prediction, const std::uint8_t* base);
+  void move(std::uint32_t point,
+            std::uint8_t from,
+            std::uint8_t to,
+            const std::uint8_t* prediction,
+            const std::uint8_t* base);
 
   ClassSchema schema_;
   std::size_t classCount_;
   std::array<std::size_t, 256> indexOfId_{};
-  std::vector<std::uint64_t> counts_; ///< (classCount + 1)^2, row = truth
+  std::vector<std::uint64_t> counts_;  ///< (classCount + 1)^2, row = truth
   std::vector<std::uint64_t> changed_; ///< classCount + 1
   bool hasPrediction_ = false;
 };

@@ -3,12 +3,10 @@
 #include "AnnotationDocument.h"
 #include "MainWindow.h"
 #include "ProjectController.h"
-
 #include "core/cloud/PointCloud.h"
 #include "core/labels/SuperpointIndex.h"
 
 #include <QTimer>
-
 #include <cstdio>
 
 namespace trestle::gui
@@ -22,15 +20,19 @@ StrokeScript::StrokeScript(MainWindow* window, int strokes, int intervalMs)
 {
   timer_->setInterval(intervalMs);
   connect(timer_, &QTimer::timeout, this, &StrokeScript::paintNext);
-  connect(window_, &MainWindow::jobFinished, this, [this](const QString&, bool succeeded) {
-    if (succeeded && window_->projectController()->hasProject() && !timer_->isActive() &&
-      remaining_ > 0)
-    {
-      std::printf("ready\n");
-      std::fflush(stdout);
-      timer_->start();
-    }
-  });
+  connect(window_,
+          &MainWindow::jobFinished,
+          this,
+          [this](const QString&, bool succeeded)
+          {
+            if (succeeded && window_->projectController()->hasProject() && !timer_->isActive() &&
+                remaining_ > 0)
+            {
+              std::printf("ready\n");
+              std::fflush(stdout);
+              timer_->start();
+            }
+          });
 }
 
 void StrokeScript::paintNext()
@@ -57,8 +59,10 @@ void StrokeScript::paintNext()
   --remaining_;
   if (edit)
   {
-    std::printf("committed %llu %zu %.3f\n", static_cast<unsigned long long>(edit->id),
-      edit->points.size(), window_->projectController()->lastJournalMilliseconds());
+    std::printf("committed %llu %zu %.3f\n",
+                static_cast<unsigned long long>(edit->id),
+                edit->points.size(),
+                window_->projectController()->lastJournalMilliseconds());
     std::fflush(stdout);
   }
 }

@@ -10,9 +10,9 @@ void UncertaintyQueue::reset(const std::vector<float>& confidence)
 {
   order_.resize(confidence.size());
   std::iota(order_.begin(), order_.end(), 0u);
-  std::stable_sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return confidence[a] < confidence[b];
-  });
+  std::stable_sort(order_.begin(),
+                   order_.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return confidence[a] < confidence[b]; });
   reviewed_.assign(confidence.size(), false);
   cursor_ = 0;
   reviewedCount_ = 0;

@@ -5,7 +5,6 @@
 #include "PreferencesDialog.h"
 #include "Screenshot.h"
 #include "StrokeScript.h"
-
 #include "translations/TranslationCatalog.h"
 #include "widgets/CloudView.h"
 
@@ -13,7 +12,6 @@
 #include <QCommandLineParser>
 #include <QRegularExpression>
 #include <QTimer>
-
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -45,13 +43,14 @@ int main(int argc, char** argv)
   const bool textOnly = wantsTextOnly(argc, argv);
   if (!textOnly && !haveDisplay())
   {
-    std::fprintf(stderr, "trestle: no display (DISPLAY is not set); run it under a desktop "
-                         "session or xvfb-run, or use trestle-cli for headless work\n");
+    std::fprintf(stderr,
+                 "trestle: no display (DISPLAY is not set); run it under a desktop "
+                 "session or xvfb-run, or use trestle-cli for headless work\n");
     return 3;
   }
   std::unique_ptr<QCoreApplication> application = textOnly
-    ? std::make_unique<QCoreApplication>(argc, argv)
-    : std::make_unique<QApplication>(argc, argv);
+                                                    ? std::make_unique<QCoreApplication>(argc, argv)
+                                                    : std::make_unique<QApplication>(argc, argv);
   QCoreApplication& app = *application;
   QCoreApplication::setApplicationName("trestle");
   QCoreApplication::setOrganizationName("Trestle");
@@ -60,59 +59,82 @@ int main(int argc, char** argv)
   trestle::TranslationCatalog::installForApplication(app);
 
   QCommandLineParser parser;
-  parser.setApplicationDescription(QCoreApplication::translate("main",
+  parser.setApplicationDescription(QCoreApplication::translate(
+    "main",
     "Trestle - annotation and review of bridge point clouds.\n"
-    "Opens FILE (PLY, LAS, PCD, XYZ/TXT/CSV, or a .trestle project) when given. Mouse: left drag rotates, middle drag "
+    "Opens FILE (PLY, LAS, PCD, XYZ/TXT/CSV, or a .trestle project) when given. Mouse: left drag "
+    "rotates, middle drag "
     "pans, wheel zooms; Help > Keyboard shortcuts lists the keys.\n\n"
     "Example: trestle --screenshot bridge.png --size 1280x800 --color class bridge.ply"));
   parser.addHelpOption();
   parser.addVersionOption();
-  parser.addPositionalArgument("FILE",
+  parser.addPositionalArgument(
+    "FILE",
     QCoreApplication::translate("main", "Point cloud or .trestle project to open."),
     "[FILE]");
-  QCommandLineOption screenshot("screenshot",
-    QCoreApplication::translate("main", "Render FILE (whole cloud) to the PNG OUT and exit."), "OUT");
-  QCommandLineOption size("size",
-    QCoreApplication::translate("main", "Screenshot size in pixels (default 1280x800)."), "WxH",
+  QCommandLineOption screenshot(
+    "screenshot",
+    QCoreApplication::translate("main", "Render FILE (whole cloud) to the PNG OUT and exit."),
+    "OUT");
+  QCommandLineOption size(
+    "size",
+    QCoreApplication::translate("main", "Screenshot size in pixels (default 1280x800)."),
+    "WxH",
     "1280x800");
-  QCommandLineOption color("color",
-    QCoreApplication::translate("main",
+  QCommandLineOption color(
+    "color",
+    QCoreApplication::translate(
+      "main",
       "Screenshot colour mode: rgb, intensity, elevation, class, prediction (default: class if "
       "labelled, else rgb, intensity, elevation)."),
     "MODE");
-  QCommandLineOption view("view",
+  QCommandLineOption view(
+    "view",
     QCoreApplication::translate("main", "Screenshot view: top, front, side, iso (default iso)."),
-    "VIEW", "iso");
-  QCommandLineOption edl("edl",
+    "VIEW",
+    "iso");
+  QCommandLineOption edl(
+    "edl",
     QCoreApplication::translate("main", "Screenshot eye-dome lighting: on or off (default on)."),
     "on|off");
-  QCommandLineOption pointSize("point-size",
-    QCoreApplication::translate("main", "Screenshot point size in pixels (default 2)."), "PIXELS",
+  QCommandLineOption pointSize(
+    "point-size",
+    QCoreApplication::translate("main", "Screenshot point size in pixels (default 2)."),
+    "PIXELS",
     "2");
-  QCommandLineOption model("model",
-    QCoreApplication::translate("main",
+  QCommandLineOption model(
+    "model",
+    QCoreApplication::translate(
+      "main",
       "Model file for Jobs > Predict and Fine-tune (default: the shipped models/bridge-spt.tmodel, "
       "or $TRESTLE_MODEL)."),
     "FILE");
   // Test hooks: the crash test drives strokes into a project and kills the process.
-  QCommandLineOption testStrokes("test-strokes",
-    QCoreApplication::translate("main",
+  QCommandLineOption testStrokes(
+    "test-strokes",
+    QCoreApplication::translate(
+      "main",
       "Testing: once the project FILE is open, paint N strokes through the label history and "
       "print \"committed ID POINTS MS\" after each is journaled."),
     "N");
-  QCommandLineOption testInterval("test-stroke-interval",
-    QCoreApplication::translate("main", "Testing: milliseconds between --test-strokes (default 50)."),
-    "MS", "50");
+  QCommandLineOption testInterval(
+    "test-stroke-interval",
+    QCoreApplication::translate("main",
+                                "Testing: milliseconds between --test-strokes (default 50)."),
+    "MS",
+    "50");
   testStrokes.setFlags(QCommandLineOption::HiddenFromHelp);
   testInterval.setFlags(QCommandLineOption::HiddenFromHelp);
-  QCommandLineOption language("lang",
-    QCoreApplication::translate("main",
+  QCommandLineOption language(
+    "lang",
+    QCoreApplication::translate(
+      "main",
       "Interface language, e.g. ko or en (default: Edit > Preferences, else the system "
       "locale)."),
     "CODE");
   parser.addOption(language);
-  parser.addOptions({ screenshot, size, color, view, edl, pointSize, model, testStrokes,
-    testInterval });
+  parser.addOptions(
+    { screenshot, size, color, view, edl, pointSize, model, testStrokes, testInterval });
   parser.process(app);
   const QStringList files = parser.positionalArguments();
 

@@ -4,12 +4,11 @@
 #include "core/project/ProjectFile.h"
 #include "core/util/Error.h"
 
-#include <unistd.h>
-
 #include <atomic>
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <unistd.h>
 
 namespace trestle
 {
@@ -22,9 +21,9 @@ public:
   ScratchFile()
   {
     static std::atomic<int> counter{ 0 };
-    path_ = std::filesystem::temp_directory_path() /
-      ("trestle-project-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) +
-        ".tpart");
+    path_ =
+      std::filesystem::temp_directory_path() / ("trestle-project-" + std::to_string(::getpid()) +
+                                                "-" + std::to_string(counter++) + ".tpart");
   }
   ~ScratchFile()
   {
@@ -58,7 +57,7 @@ std::optional<Partition> loadPartition(const ProjectFile& project)
   {
     std::ofstream out(scratch.path(), std::ios::binary);
     out.write(reinterpret_cast<const char*>(bytes->data()),
-      static_cast<std::streamsize>(bytes->size()));
+              static_cast<std::streamsize>(bytes->size()));
     if (!out)
       throw FileError(scratch.path(), "cannot be written (is the temporary folder full?)");
   }

@@ -3,12 +3,11 @@
 // errors that keep the previous file, newer formats refused, a changed cloud offering to
 // relocate) and the exports read back.
 
-#include "WindowFixture.h"
-
 #include "JobProgressWidget.h"
 #include "ProjectController.h"
 #include "ReviewPanel.h"
 #include "ReviewStatistics.h"
+#include "WindowFixture.h"
 #include "core/cloud/ClassSchema.h"
 #include "core/eval/ConfusionMatrix.h"
 #include "core/io/CloudIO.h"
@@ -24,13 +23,11 @@
 #include <QTableWidget>
 #include <QTimer>
 #include <QToolButton>
-
-#include <sqlite3.h>
-#include <sys/resource.h>
-
 #include <csignal>
 #include <fstream>
 #include <iostream>
+#include <sqlite3.h>
+#include <sys/resource.h>
 
 namespace trestle
 {
@@ -44,7 +41,8 @@ constexpr std::size_t kPoints = 40'000;
 /// but do not test the partition job.
 const Partition& cachedPartition()
 {
-  static const Partition partition = [] {
+  static const Partition partition = []
+  {
     PartitionParameters parameters;
     parameters.threads = 1;
     return computePartition(testing::makeSyntheticBridge(kPoints, 5), parameters);
@@ -95,8 +93,8 @@ TEST_F(AnnotationSessionTest, PartitionJobKeepsTheWindowResponsiveAndRefusesStro
 {
   // TRESTLE_STALL_POINTS=N measures on a bigger cloud (the figure in the report); 60 k by default.
   const std::size_t points = qEnvironmentVariableIsSet("TRESTLE_STALL_POINTS")
-    ? qEnvironmentVariable("TRESTLE_STALL_POINTS").toULongLong()
-    : 60'000;
+                               ? qEnvironmentVariable("TRESTLE_STALL_POINTS").toULongLong()
+                               : 60'000;
   const QString file = writeSyntheticPly("bridge.ply", points);
   ASSERT_TRUE(openAndWait(file));
   // A heartbeat every 5 ms: the longest gap between two beats while the worker runs is the
@@ -108,22 +106,23 @@ TEST_F(AnnotationSessionTest, PartitionJobKeepsTheWindowResponsiveAndRefusesStro
   int beats = 0;
   QTimer heartbeat;
   heartbeat.setInterval(5);
-  QObject::connect(&heartbeat, &QTimer::timeout, [&] {
-    const qint64 now = clock.elapsed();
-    if (!window_->jobs()->isWorking())
-      return;
-    if (last >= 0)
-      longest = std::max(longest, now - last);
-    last = now;
-    ++beats;
-  });
+  QObject::connect(&heartbeat,
+                   &QTimer::timeout,
+                   [&]
+                   {
+                     const qint64 now = clock.elapsed();
+                     if (!window_->jobs()->isWorking())
+                       return;
+                     if (last >= 0)
+                       longest = std::max(longest, now - last);
+                     last = now;
+                     ++beats;
+                   });
   qint64 installMs = -1;
-  QObject::connect(document(), &gui::AnnotationDocument::aboutToReplace, [&] {
-    installMs = clock.elapsed();
-  });
-  QObject::connect(window_->jobs(), &gui::JobRunner::succeeded, [&] {
-    installMs = clock.elapsed() - installMs;
-  });
+  QObject::connect(
+    document(), &gui::AnnotationDocument::aboutToReplace, [&] { installMs = clock.elapsed(); });
+  QObject::connect(
+    window_->jobs(), &gui::JobRunner::succeeded, [&] { installMs = clock.elapsed() - installMs; });
   clock.start();
   heartbeat.start();
   ASSERT_TRUE(window_->runPartition());
@@ -132,16 +131,18 @@ TEST_F(AnnotationSessionTest, PartitionJobKeepsTheWindowResponsiveAndRefusesStro
 
   // A stroke while the job runs is refused with a message, not lost silently or applied.
   QString refusal;
-  QObject::connect(document(), &gui::AnnotationDocument::editRefused,
-    [&](const QString& reason) { refusal = reason; });
+  QObject::connect(document(),
+                   &gui::AnnotationDocument::editRefused,
+                   [&](const QString& reason) { refusal = reason; });
   EXPECT_EQ(document()->paint({ 1, 2, 3 }, 1, 0), nullptr);
   EXPECT_TRUE(refusal.contains("Partition")) << refusal.toStdString();
   // The same through the brush, as a click on the view would.
   widgets::BrushTool* brush = window_->brushTool();
   brush->setEnabled(true);
   QString brushRefusal;
-  QObject::connect(brush, &widgets::BrushTool::strokeRefused,
-    [&](const QString& reason) { brushRefusal = reason; });
+  QObject::connect(brush,
+                   &widgets::BrushTool::strokeRefused,
+                   [&](const QString& reason) { brushRefusal = reason; });
   EXPECT_FALSE(brush->paintAt(QPointF(320, 200)));
   EXPECT_TRUE(brushRefusal.contains("Partition")) << brushRefusal.toStdString();
   EXPECT_EQ(document()->history()->edits().size(), 0u) << "nothing half-applied";
@@ -150,8 +151,8 @@ TEST_F(AnnotationSessionTest, PartitionJobKeepsTheWindowResponsiveAndRefusesStro
   ASSERT_TRUE(waitForJob());
   heartbeat.stop();
   std::cout << "[ figure ] " << points << " points: longest event-loop stall while the partition "
-            << "worker ran: " << longest
-            << " ms over " << beats << " beats, " << clock.elapsed() << " ms in all; installing "
+            << "worker ran: " << longest << " ms over " << beats << " beats, " << clock.elapsed()
+            << " ms in all; installing "
             << "the partition (view and brush retargeted, one redraw): " << installMs << " ms\n";
   RecordProperty("max_stall_ms", static_cast<int>(longest));
   EXPECT_LT(longest, 100) << "the GUI thread must never block for 100 ms during a job";
@@ -221,7 +222,8 @@ TEST_F(AnnotationSessionTest, ReviewPanelFollowsEveryEditAndMatchesAFullRecount)
   // The table shows it after the coalesced refresh.
   QTest::qWait(20);
   QTableWidget* table = window_->reviewPanel()->matrixTable();
-  EXPECT_EQ(table->item(2, 2)->text(), QLocale().toString(static_cast<qulonglong>(live.count(2, 2))));
+  EXPECT_EQ(table->item(2, 2)->text(),
+            QLocale().toString(static_cast<qulonglong>(live.count(2, 2))));
 
   // N: least confident first (superpoint 0 was painted, so reviewed: the next one is 1).
   QTest::keyClick(window_.get(), Qt::Key_N);
@@ -322,7 +324,8 @@ TEST_F(AnnotationSessionTest, ProjectFromANewerTrestleIsRefusedClearly)
   window_->openProject(project);
   QMessageBox* box = dialog("projectErrorDialog");
   ASSERT_TRUE(box);
-  EXPECT_TRUE(box->informativeText().contains("newer Trestle")) << box->informativeText().toStdString();
+  EXPECT_TRUE(box->informativeText().contains("newer Trestle"))
+    << box->informativeText().toStdString();
   EXPECT_TRUE(box->informativeText().contains("99"));
   EXPECT_FALSE(window_->jobs()->isRunning()) << "nothing is loaded";
 }
@@ -355,7 +358,7 @@ TEST_F(AnnotationSessionTest, ChangedCloudWarnsAndRelocationReopensTheLabels)
   EXPECT_EQ(document()->cloud()->labels()[painted], 3);
   EXPECT_TRUE(document()->hasPartition());
   EXPECT_EQ(QString::fromStdString(gui::ProjectController::peekCloud(project).path.string()),
-    QFileInfo(copy).absoluteFilePath())
+            QFileInfo(copy).absoluteFilePath())
     << "the project now points at the relocated cloud";
 }
 
@@ -366,10 +369,11 @@ TEST_F(AnnotationSessionTest, ProjectKeepsPartitionPredictionConfidenceAndUndone
   ASSERT_NE(document()->paintSuperpoints(1, { 2 }, 3), nullptr);
   ASSERT_NE(document()->paintSuperpoints(1, { 9 }, 1), nullptr);
   ASSERT_NE(document()->undo(), nullptr); // on the redo stack, kept too
-  const std::vector<std::uint8_t> labels(document()->cloud()->labels(),
-    document()->cloud()->labels() + document()->cloud()->size());
+  const std::vector<std::uint8_t> labels(
+    document()->cloud()->labels(), document()->cloud()->labels() + document()->cloud()->size());
   const std::vector<std::uint8_t> prediction(document()->cloud()->prediction(),
-    document()->cloud()->prediction() + document()->cloud()->size());
+                                             document()->cloud()->prediction() +
+                                               document()->cloud()->size());
   const std::vector<float> confidence = document()->superpointConfidence();
   const std::uint32_t superpoints = document()->index()->superpointCount(1);
   const QString project = dir_.filePath("full.trestle");
@@ -418,18 +422,20 @@ TEST_F(AnnotationSessionTest, ExportsCarryTheCurrentLabels)
   installPrediction();
   ASSERT_NE(document()->paintSuperpoints(1, { 0, 1, 2 }, 3), nullptr);
   const PointCloud& cloud = *document()->cloud();
-  auto exportAndWait = [&](gui::ExportKind kind, const QString& name) {
+  auto exportAndWait = [&](gui::ExportKind kind, const QString& name)
+  {
     const QString file = dir_.filePath(name);
     EXPECT_TRUE(window_->exportTo(kind, file));
     EXPECT_TRUE(waitForJob()) << name.toStdString() << ": "
                               << (dialog("jobErrorDialog")
-                                     ? dialog("jobErrorDialog")->informativeText().toStdString()
-                                     : std::string("no error dialog"));
+                                    ? dialog("jobErrorDialog")->informativeText().toStdString()
+                                    : std::string("no error dialog"));
     if (QMessageBox* box = dialog("jobErrorDialog"))
       box->close();
     return file;
   };
-  auto header = [](const QString& file) {
+  auto header = [](const QString& file)
+  {
     std::ifstream in(file.toStdString(), std::ios::binary);
     std::string text, line;
     while (std::getline(in, line) && line != "end_header")

@@ -2,9 +2,8 @@
 // has a key, the keys are unique, the help overlay opens with F1 and ?, and what the user set
 // (window, docks, brush radius, point size) is there again in the next session.
 
-#include "WindowFixture.h"
-
 #include "ReviewPanel.h"
+#include "WindowFixture.h"
 #include "widgets/BrushTool.h"
 
 #include <QAction>
@@ -14,7 +13,6 @@
 #include <QMenuBar>
 #include <QSettings>
 #include <QStatusBar>
-
 #include <map>
 
 namespace trestle
@@ -34,7 +32,8 @@ protected:
   std::vector<std::pair<QString, QAction*>> menuActions() const
   {
     std::vector<std::pair<QString, QAction*>> all;
-    std::function<void(QMenu*, const QString&)> walk = [&](QMenu* menu, const QString& path) {
+    std::function<void(QMenu*, const QString&)> walk = [&](QMenu* menu, const QString& path)
+    {
       for (QAction* a : menu->actions())
       {
         if (a->isSeparator())
@@ -58,8 +57,10 @@ protected:
 TEST_F(DesktopHabitsTest, EveryMenuActionHasATooltipAndAUniqueKey)
 {
   // Colour modes past the tenth and About are the only actions without a key.
-  const QStringList keyless{ "View > Colour by > Planarity", "View > Colour by > Scattering",
-    "View > Colour by > Verticality", "Help > About Trestle" };
+  const QStringList keyless{ "View > Colour by > Planarity",
+                             "View > Colour by > Scattering",
+                             "View > Colour by > Verticality",
+                             "Help > About Trestle" };
   std::map<QString, QString> owner;
   const auto actions = menuActions();
   ASSERT_GT(actions.size(), 50u) << "file, edit, view, annotate, jobs, review, help";
@@ -92,10 +93,14 @@ TEST_F(DesktopHabitsTest, QuestionMarkAndF1OpenTheKeyOverlay)
     QApplication::setActiveWindow(window_.get());
     press();
     QDialog* overlay = nullptr;
-    ASSERT_TRUE(QTest::qWaitFor([&] {
-      overlay = window_->findChild<QDialog*>(QStringLiteral("keyboardShortcutsDialog"));
-      return overlay && overlay->isVisible();
-    }, 2000)) << (which == 0 ? "F1" : "?");
+    ASSERT_TRUE(QTest::qWaitFor(
+      [&]
+      {
+        overlay = window_->findChild<QDialog*>(QStringLiteral("keyboardShortcutsDialog"));
+        return overlay && overlay->isVisible();
+      },
+      2000))
+      << (which == 0 ? "F1" : "?");
     overlay->close();
     QTest::qWaitFor([&] { return !window_->findChild<QDialog*>("keyboardShortcutsDialog"); }, 2000);
     ++which;

@@ -5,11 +5,10 @@
 // export. Screenshots of the view after loading and after the stroke are compared with
 // baselines in tests/data/gui.
 
-#include "WindowFixture.h"
-
 #include "AnnotationJobs.h"
 #include "ImageCompare.h"
 #include "ProjectController.h"
+#include "WindowFixture.h"
 #include "core/cloud/PointCloud.h"
 #include "core/labels/SuperpointIndex.h"
 #include "core/project/ProjectFile.h"
@@ -19,7 +18,6 @@
 #include <QProcess>
 #include <QSettings>
 #include <QSignalSpy>
-
 #include <algorithm>
 #include <iostream>
 #include <map>
@@ -37,7 +35,8 @@ protected:
   void drag(const QPoint& from, const QPoint& to)
   {
     QWidget* target = window_->cloudView()->renderWidget();
-    auto send = [&](QEvent::Type type, QPoint at, Qt::MouseButton button, Qt::MouseButtons held) {
+    auto send = [&](QEvent::Type type, QPoint at, Qt::MouseButton button, Qt::MouseButtons held)
+    {
       QMouseEvent event(type, at, target->mapToGlobal(at), button, held, Qt::NoModifier);
       QApplication::sendEvent(target, &event);
     };
@@ -97,15 +96,13 @@ TEST_F(EndToEndTest, LoadPartitionPredictBrushUndoSaveKillReopenExport)
   ASSERT_FALSE(stroke.points.empty());
   EXPECT_EQ(document()->cloud()->labels()[stroke.points.front()], 3);
   const QImage painted = view();
-  EXPECT_GT(testing::compareImages(painted, loaded).fractionDiffering, 0.002)
-    << "the stroke shows";
+  EXPECT_GT(testing::compareImages(painted, loaded).fractionDiffering, 0.002) << "the stroke shows";
   EXPECT_TRUE(testing::matchesBaseline(painted, "e2e-stroke"));
 
   // Undo with the keyboard: the view is as before the stroke.
   QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
   EXPECT_EQ(document()->history()->appliedCount(), 0u);
-  EXPECT_EQ(document()->cloud()->labels()[stroke.points.front()],
-    stroke.previous.front());
+  EXPECT_EQ(document()->cloud()->labels()[stroke.points.front()], stroke.previous.front());
   EXPECT_LT(testing::compareImages(view(), loaded).fractionDiffering, 0.002)
     << "undo restores the picture";
 
@@ -123,7 +120,7 @@ TEST_F(EndToEndTest, LoadPartitionPredictBrushUndoSaveKillReopenExport)
   child.setProcessEnvironment(environment);
   child.setProcessChannelMode(QProcess::ForwardedErrorChannel);
   child.start(TRESTLE_BINARY_DIR "/bin/trestle",
-    { "--test-strokes", "200", "--test-stroke-interval", "15", project });
+              { "--test-strokes", "200", "--test-stroke-interval", "15", project });
   ASSERT_TRUE(child.waitForStarted(10000));
   std::map<std::uint64_t, std::size_t> committed; // id -> points
   std::vector<double> journalMs;
@@ -179,7 +176,8 @@ TEST_F(EndToEndTest, LoadPartitionPredictBrushUndoSaveKillReopenExport)
   ASSERT_TRUE(waitForJob());
   const PointCloud back = readCloud(exported.toStdString());
   ASSERT_EQ(back.size(), document()->cloud()->size());
-  EXPECT_TRUE(std::equal(back.labels(), back.labels() + back.size(), document()->cloud()->labels()));
+  EXPECT_TRUE(
+    std::equal(back.labels(), back.labels() + back.size(), document()->cloud()->labels()));
 }
 
 } // namespace

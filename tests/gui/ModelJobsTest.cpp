@@ -2,10 +2,9 @@
 // (untrained) model written to a temporary file, so it runs everywhere; the shipped model is
 // tested when it exists and skipped, saying so, when it does not.
 
-#include "WindowFixture.h"
-
 #include "AnnotationJobs.h"
 #include "ReviewPanel.h"
+#include "WindowFixture.h"
 #include "core/cloud/ClassSchema.h"
 #include "core/cloud/PointCloud.h"
 #include "core/labels/SuperpointIndex.h"
@@ -16,10 +15,8 @@
 #include <QAction>
 #include <QDir>
 #include <QSettings>
-
-#include <iostream>
-
 #include <cstdlib>
+#include <iostream>
 
 namespace trestle
 {
@@ -98,7 +95,7 @@ TEST_F(ModelJobsTest, PredictFillsPredictionConfidenceAndTheReviewPanel)
   // N flies to the least confident superpoint.
   const auto least = std::min_element(confidence.begin(), confidence.end()) - confidence.begin();
   EXPECT_EQ(window_->reviewPanel()->nextUncertain(),
-    std::optional<std::uint32_t>(static_cast<std::uint32_t>(least)));
+            std::optional<std::uint32_t>(static_cast<std::uint32_t>(least)));
 }
 
 TEST_F(ModelJobsTest, FineTuneTrainsOnTheCurrentLabelsAndPredictsAgain)

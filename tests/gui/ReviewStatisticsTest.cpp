@@ -3,14 +3,13 @@
 // first, each once.
 
 #include "ReviewStatistics.h"
-#include "UncertaintyQueue.h"
 
+#include "UncertaintyQueue.h"
 #include "core/cloud/ClassSchema.h"
 #include "core/eval/ConfusionMatrix.h"
 #include "core/labels/LabelHistory.h"
 
 #include <gtest/gtest.h>
-
 #include <random>
 
 namespace trestle::gui
@@ -44,9 +43,8 @@ TEST(ReviewStatistics, IncrementalCountsEqualARecountAfterRandomEdits)
   ReviewStatistics live(schema);
   live.reset(labels.data(), prediction.data(), base.data(), n);
   LabelHistory history(labels.data(), n);
-  history.setObserver([&](LabelHistory::Event event, const LabelEdit& edit) {
-    live.apply(event, edit, prediction.data(), base.data());
-  });
+  history.setObserver([&](LabelHistory::Event event, const LabelEdit& edit)
+                      { live.apply(event, edit, prediction.data(), base.data()); });
   for (int step = 0; step < 300; ++step)
   {
     const int action = static_cast<int>(random() % 5);
@@ -59,7 +57,8 @@ TEST(ReviewStatistics, IncrementalCountsEqualARecountAfterRandomEdits)
       std::vector<std::uint32_t> points(1 + random() % 200);
       for (auto& p : points)
         p = static_cast<std::uint32_t>(random() % n);
-      const std::uint8_t cls = random() % 6 == 0 ? kUnlabelled : static_cast<std::uint8_t>(random() % 4);
+      const std::uint8_t cls =
+        random() % 6 == 0 ? kUnlabelled : static_cast<std::uint8_t>(random() % 4);
       history.paint(points, cls, 0);
     }
   }
@@ -92,9 +91,8 @@ TEST(ReviewStatistics, WithoutPredictionOnlyChangesAreCounted)
   ReviewStatistics stats(ClassSchema::bridge4());
   stats.reset(labels.data(), nullptr, base.data(), labels.size());
   LabelHistory history(labels.data(), labels.size());
-  history.setObserver([&](LabelHistory::Event e, const LabelEdit& edit) {
-    stats.apply(e, edit, nullptr, base.data());
-  });
+  history.setObserver([&](LabelHistory::Event e, const LabelEdit& edit)
+                      { stats.apply(e, edit, nullptr, base.data()); });
   history.paint({ 0, 1, 4 }, 2, 0);
   EXPECT_FALSE(stats.hasPrediction());
   EXPECT_FALSE(stats.iou(0).has_value());

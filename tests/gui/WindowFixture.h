@@ -3,11 +3,10 @@
 // view, helpers to load synthetic bridges through the window's own loading path, to wait for
 // jobs, and to close the non-blocking dialogs a test left open.
 
-#include "SyntheticBridge.h"
-
 #include "AnnotationDocument.h"
 #include "JobRunner.h"
 #include "MainWindow.h"
+#include "SyntheticBridge.h"
 #include "core/io/CloudIO.h"
 #include "core/util/Progress.h"
 #include "widgets/CloudView.h"
@@ -17,9 +16,7 @@
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
-
 #include <gtest/gtest.h>
-
 #include <memory>
 
 namespace trestle::testing
@@ -64,8 +61,8 @@ protected:
   bool openAndWait(const QString& file)
   {
     bool ended = false;
-    auto connection = QObject::connect(window_.get(), &gui::MainWindow::loadFinished,
-      [&] { ended = true; });
+    auto connection =
+      QObject::connect(window_.get(), &gui::MainWindow::loadFinished, [&] { ended = true; });
     window_->openFile(file);
     const bool inTime = QTest::qWaitFor([&] { return ended; }, kJobTimeoutMs);
     QObject::disconnect(connection);
@@ -77,11 +74,13 @@ protected:
   {
     bool ended = false;
     bool succeeded = false;
-    auto connection = QObject::connect(window_.get(), &gui::MainWindow::jobFinished,
-      [&](const QString&, bool ok) {
-        ended = true;
-        succeeded = ok;
-      });
+    auto connection = QObject::connect(window_.get(),
+                                       &gui::MainWindow::jobFinished,
+                                       [&](const QString&, bool ok)
+                                       {
+                                         ended = true;
+                                         succeeded = ok;
+                                       });
     if (!window_->jobs()->isRunning())
     {
       QObject::disconnect(connection);
@@ -95,8 +94,8 @@ protected:
   QMessageBox* dialog(const char* objectName) const
   {
     for (QWidget* w : QApplication::topLevelWidgets())
-      if (auto* box = qobject_cast<QMessageBox*>(w); box && box->objectName() == objectName &&
-          box->isVisible())
+      if (auto* box = qobject_cast<QMessageBox*>(w);
+          box && box->objectName() == objectName && box->isVisible())
         return box;
     return window_->findChild<QMessageBox*>(QString::fromLatin1(objectName));
   }

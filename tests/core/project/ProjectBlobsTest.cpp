@@ -1,17 +1,17 @@
 // A whole history written at once (Save As) reads back like one journaled edit by edit, and the
 // partition and float blobs survive a round trip, corrupted ones are refused.
 
-#include "core/labels/LabelHistory.h"
 #include "core/project/ProjectBlobs.h"
-#include "core/project/ProjectFile.h"
+
+#include "core/labels/LabelHistory.h"
 #include "core/partition/Partition.h"
+#include "core/project/ProjectFile.h"
 #include "core/util/Error.h"
 
+#include <fstream>
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 #include <unistd.h>
-
-#include <fstream>
 
 using namespace trestle;
 namespace fs = std::filesystem;
@@ -23,9 +23,9 @@ class ProjectBlobsTest : public ::testing::Test
 protected:
   void SetUp() override
   {
-    dir_ = fs::temp_directory_path() /
-      ("trestle-blobs-" + std::to_string(::getpid()) + "-" +
-        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+      fs::temp_directory_path() / ("trestle-blobs-" + std::to_string(::getpid()) + "-" +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     cloudFile_ = dir_ / "cloud.xyz";
