@@ -581,7 +581,7 @@ void BrushTool::dabAt(const QPointF& position)
   const int steps = std::max(1, static_cast<int>(std::ceil(length / (0.5 * d_->radius))));
   const std::size_t before = d_->preview.size();
   const std::uint8_t* labels = d_->selectionCloud->labels();
-  for (int s = (length > 0 && d_->preview.size() > 0) ? 1 : steps; s <= steps; ++s)
+  for (int s = 1; s <= steps; ++s)
   {
     const QPointF at = d_->lastDab + delta * (double(s) / steps);
     const auto w = d_->toWindow(at, projection);

@@ -189,6 +189,18 @@ TEST_F(BrushToolTest, HiddenClassesAreNeverPainted)
     EXPECT_FALSE(isDeck(p));
 }
 
+TEST_F(BrushToolTest, AFastDragLeavesNoGaps)
+{
+  // Two mouse events 6 m apart along y = 5.5: every tile in between is painted.
+  drag({ at(1.5, 5.5, 1), at(8.5, 5.5, 1) });
+  const auto tiles = superpointsOf(changedPoints());
+  for (int tx = 1; tx <= 8; ++tx)
+    EXPECT_TRUE(
+      tiles.count(scene->index->superpointOf(std::uint32_t((10 * tx + 5) * kSide + 55), 1)))
+      << "tile x = " << tx;
+  EXPECT_EQ(tiles.size(), 8u);
+}
+
 TEST_F(BrushToolTest, SeeThroughPaintsTheHiddenLayerToo)
 {
   tool->setSeeThrough(true);
