@@ -34,6 +34,7 @@
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <bitset>
 
 namespace trestle::gui
 {
@@ -492,6 +493,7 @@ void MainWindow::createViewMenu()
           &QAction::triggered,
           this,
           [this] { view_->resetView(); });
+  createClassVisibilityMenu(viewMenu->addMenu(tr("Show c&lasses")));
   viewMenu->addSeparator();
   QAction* reviewToggle = review_->toggleViewAction();
   reviewToggle->setObjectName("actionShowReview");
@@ -499,6 +501,67 @@ void MainWindow::createViewMenu()
   reviewToggle->setToolTip(tr("Show or hide the review panel"));
   reviewToggle->setStatusTip(reviewToggle->toolTip());
   viewMenu->addAction(reviewToggle);
+}
+
+void MainWindow::createClassVisibilityMenu(QMenu* menu)
+{
+  // Shift+F1.. hides or shows a class, Ctrl+Shift+F1.. shows it alone, Shift+F12 shows all.
+  const auto& classes = document_->schema().classes();
+  for (std::size_t k = 0; k < classes.size() && k < 8; ++k)
+  {
+    const std::uint8_t id = classes[k].id;
+    const QString name = QString::fromStdString(classes[k].name);
+    QAction* hide = addAction(menu,
+                              QStringLiteral("actionHideClass%1").arg(id),
+                              name,
+                              QKeySequence(Qt::SHIFT | (Qt::Key_F1 + static_cast<int>(k))),
+                              tr("Show or hide the points labelled \"%1\"").arg(name));
+    hide->setCheckable(true);
+    hide->setChecked(true);
+    hide->setData(id);
+    connect(hide,
+            &QAction::toggled,
+            this,
+            [this, id](bool shown)
+            {
+              std::bitset<256> hidden = view_->hiddenClasses();
+              hidden.set(id, !shown);
+              view_->setHiddenClasses(hidden);
+            });
+  }
+  menu->addSeparator();
+  for (std::size_t k = 0; k < classes.size() && k < 8; ++k)
+  {
+    const std::uint8_t id = classes[k].id;
+    const QString name = QString::fromStdString(classes[k].name);
+    connect(addAction(menu,
+                      QStringLiteral("actionSoloClass%1").arg(id),
+                      tr("Only %1").arg(name),
+                      QKeySequence(Qt::CTRL | Qt::SHIFT | (Qt::Key_F1 + static_cast<int>(k))),
+                      tr("Show only the points labelled \"%1\"").arg(name)),
+            &QAction::triggered,
+            this,
+            [this, menu, id]
+            {
+              for (QAction* a : menu->actions())
+                if (a->isCheckable())
+                  a->setChecked(a->data().toInt() == id);
+            });
+  }
+  connect(addAction(menu,
+                    "actionShowAllClasses",
+                    tr("&All classes"),
+                    QKeySequence(Qt::SHIFT | Qt::Key_F12),
+                    tr("Show the points of every class")),
+          &QAction::triggered,
+          this,
+          [this, menu]
+          {
+            for (QAction* a : menu->actions())
+              if (a->isCheckable())
+                a->setChecked(true);
+            view_->setHiddenClasses({});
+          });
 }
 
 void MainWindow::createJobsMenu()

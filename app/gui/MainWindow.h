@@ -102,6 +102,7 @@ private:
   void createFileMenu();
   void createEditMenu();
   void createViewMenu();
+  void createClassVisibilityMenu(QMenu* menu);
   void createAnnotateMenu();
   void createJobsMenu();
   void createReviewMenu();

@@ -75,6 +75,9 @@ void MainWindow::retargetBrush()
 void MainWindow::updateBrushStatus()
 {
   const widgets::BrushStatus status = brush_->status();
+  // The superpoint colour mode shows the level the brush paints.
+  if (status.level >= 1 && view_->superpointLevel() != status.level)
+    view_->setSuperpointLevel(status.level);
   const QString level = status.level == 0 ? tr("raw points") : tr("level %1").arg(status.level);
   QString text = tr("Class: %1, %2, radius %3 px")
                    .arg(QString::fromStdString(document_->schema().label(status.classId)), level)

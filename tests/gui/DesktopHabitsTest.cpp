@@ -2,6 +2,7 @@
 // has a key, the keys are unique, the help overlay opens with F1 and ?, and what the user set
 // (window, docks, brush radius, point size) is there again in the next session.
 
+#include "ImageCompare.h"
 #include "ReviewPanel.h"
 #include "WindowFixture.h"
 #include "widgets/BrushTool.h"
@@ -127,6 +128,23 @@ TEST_F(DesktopHabitsTest, SettingsComeBackInTheNextSession)
   EXPECT_EQ(window_->size(), windowSize);
   EXPECT_EQ(QSettings().value("openDirectory").toString().isEmpty(), true)
     << "the folder is only remembered from the file dialogs";
+}
+
+TEST_F(DesktopHabitsTest, ClassesHideAndSoloFromTheKeyboard)
+{
+  ASSERT_TRUE(openAndWait(writeSyntheticPly("bridge.ply", 5'000)));
+  const QImage all = window_->cloudView()->renderImage();
+  QTest::keyClick(window_.get(), Qt::Key_F1, Qt::ShiftModifier); // hide background
+  EXPECT_TRUE(window_->cloudView()->hiddenClasses().test(0));
+  EXPECT_FALSE(window_->cloudView()->hiddenClasses().test(2));
+  EXPECT_GT(testing::compareImages(window_->cloudView()->renderImage(), all).fractionDiffering,
+            0.002)
+    << "the ground (2000 of the 5000 points) disappears";
+  QTest::keyClick(window_.get(), Qt::Key_F4, Qt::ControlModifier | Qt::ShiftModifier); // parapet
+  const auto hidden = window_->cloudView()->hiddenClasses();
+  EXPECT_TRUE(hidden.test(0) && hidden.test(1) && hidden.test(2) && !hidden.test(3));
+  QTest::keyClick(window_.get(), Qt::Key_F12, Qt::ShiftModifier);
+  EXPECT_TRUE(window_->cloudView()->hiddenClasses().none());
 }
 
 TEST_F(DesktopHabitsTest, StatusBarShowsPointsBrushClassAndLevel)
