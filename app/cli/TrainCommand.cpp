@@ -45,6 +45,10 @@ public:
     app.add_option("--intensity-dropout", options_.intensityDropout,
       "Probability that a cloud's intensity is hidden for a step")
       ->check(CLI::Range(0.0, 1.0));
+    app.add_option("--crop-radius", options_.cropRadius,
+      "Train on crops of this radius (m, XY) around random level-2 superpoints (0 = whole clouds)");
+    app.add_option("--crops-per-cloud", options_.cropsPerCloud, "Crops per cloud and epoch")
+      ->check(CLI::Range(1, 1000));
     app.add_flag("--no-balance", noBalance_, "No class weights (rare classes weigh as much)");
     app.add_option("--neighbours", config_.maxNeighbours,
       "Nearest graph neighbours each superpoint attends to (new models; 0 = all)");
@@ -150,7 +154,9 @@ public:
         { "voxels_per_superpoint", model.config().voxelsPerSuperpoint },
         { "intensity_dropout", options_.augment ? options_.intensityDropout : 0.0 },
         { "class_weights", trainer.classWeights() },
-        { "weight_decay", options_.weightDecay },
+        { "weight_decay", options_.weightDecay }, { "crop_radius", options_.cropRadius },
+        { "crops_per_cloud", options_.cropRadius > 0 ? options_.cropsPerCloud : 0 },
+        { "max_neighbours", model.config().maxNeighbours },
         { "init", init_ }, { "training_seconds", seconds } };
       const bool improved = valSet.empty() || (miou && *miou > best);
       if (improved)

@@ -2,7 +2,7 @@
 # headers (SuperpointTransformer.h, ModelTrainer.h, SceneFeatures.h, ModelConfig.h) do not
 # include it; detail/ holds the headers that do.
 trestle_core_module(model
-  SOURCES SceneFeatures.cpp SuperpointTransformer.cpp ModelFile.cpp ModelTrainer.cpp
+  SOURCES SceneFeatures.cpp SuperpointTransformer.cpp ModelFile.cpp ModelTrainer.cpp TrainingCrop.cpp
     PartitionEvaluation.cpp
     detail/SegmentOps.cpp detail/SptNetwork.cpp
   DEPENDS partition eval cloud util

@@ -1,12 +1,15 @@
 #include "core/model/ModelTrainer.h"
 
 #include "core/model/detail/ModelImpl.h"
+#include "core/model/TrainingCrop.h"
 #include "core/model/detail/SegmentOps.h"
 #include "core/partition/Partition.h"
 #include "core/util/Error.h"
 #include "core/util/Progress.h"
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -25,6 +28,7 @@ struct ModelTrainer::State
   std::mt19937_64 rng;
   std::vector<double> classWeights;
   bool weightsChosen = false;
+  std::map<const Partition*, std::array<double, 4>> spheres; ///< per cloud, for crops
 
   State(SuperpointTransformer& m, const TrainingOptions& o)
     : model(m)
@@ -160,10 +164,11 @@ EpochStats ModelTrainer::trainEpoch(const std::vector<const Partition*>& clouds,
   for (auto& group : st.optimizer->param_groups())
     static_cast<torch::optim::AdamWOptions&>(group.options()).lr(stats.learningRate);
 
-  // Visit clouds in a seeded random order.
-  std::vector<std::size_t> order(clouds.size());
+  // Visit clouds (each cropsPerCloud times when cropping) in a seeded random order.
+  const std::size_t visits = o.cropRadius > 0 ? static_cast<std::size_t>(std::max(1, o.cropsPerCloud)) : 1;
+  std::vector<std::size_t> order(clouds.size() * visits);
   for (std::size_t i = 0; i < order.size(); ++i)
-    order[i] = i;
+    order[i] = i % clouds.size();
   for (std::size_t i = order.size(); i > 1; --i)
     std::swap(order[i - 1], order[st.rng() % i]);
 
@@ -186,8 +191,20 @@ EpochStats ModelTrainer::trainEpoch(const std::vector<const Partition*>& clouds,
   std::vector<float> rows;
   for (std::size_t step = 0; step < order.size(); ++step)
   {
-    const Partition& partition = *clouds[order[step]];
+    const Partition& whole = *clouds[order[step]];
+    Partition crop;
     Augmentation aug;
+    if (o.cropRadius > 0)
+    {
+      auto sphere = st.spheres.find(&whole);
+      if (sphere == st.spheres.end())
+        sphere = st.spheres.emplace(&whole, cloudSphereOf(whole)).first;
+      aug.cloudSphere = sphere->second;
+      const PartitionLevel& l2 = whole.levels.at(1);
+      const std::size_t q = static_cast<std::size_t>(st.rng() % std::max<std::uint32_t>(1, l2.count));
+      crop = cropPartition(whole, l2.centroid[3 * q], l2.centroid[3 * q + 1], o.cropRadius);
+    }
+    const Partition& partition = o.cropRadius > 0 ? crop : whole;
     if (o.augment)
     {
       std::uniform_real_distribution<double> unit(0.0, 1.0);

@@ -32,6 +32,11 @@ struct TrainingOptions
   /// Weights each class's terms of Eq. 4 by 1 / sqrt(its share of the labelled training points)
   /// (normalised so the point-weighted mean weight is 1): rare parapets count for more.
   bool balanceClasses = true;
+  /// > 0: every step trains on a crop (TrainingCrop.h) of this radius in metres (XY) around a
+  /// random level-2 superpoint instead of the whole cloud, cropsPerCloud steps per cloud and
+  /// epoch. Many more optimiser steps for the same CPU time.
+  double cropRadius = 0;
+  int cropsPerCloud = 1;
   std::uint64_t seed = 0;
 };
 

@@ -308,6 +308,8 @@ SceneFeatures assembleScene(const Partition& partition, const ClassSchema& schem
                  dz = x[2] - cloudSphere[2];
     cloudSphere[3] = std::max(cloudSphere[3], std::sqrt(dx * dx + dy * dy + dz * dz));
   }
+  if (augmentation.cloudSphere[3] > 0)
+    cloudSphere = augmentation.cloudSphere;
 
   buildSuperpointRows(l2, scene.level2, nullptr, nullptr, cloudSphere, elevationScale,
     augmentation);

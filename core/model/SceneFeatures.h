@@ -14,6 +14,7 @@
 #include "core/cloud/ClassSchema.h"
 #include "core/model/ModelConfig.h"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -32,6 +33,9 @@ struct Augmentation
   /// Intensity input set to 0, as for a cloud without intensity (clouds from other sensors, TLS
   /// exports with xyz only): the model must not depend on it alone.
   bool dropIntensity = false;
+  /// Centre (xyz) and radius of the whole cloud when assembling a training crop of it
+  /// (TrainingCrop.h); radius 0 = the partition's own.
+  std::array<double, 4> cloudSphere{ 0.0, 0.0, 0.0, 0.0 };
 };
 
 struct LevelInputs

@@ -1,0 +1,135 @@
+#include "core/model/TrainingCrop.h"
+
+#include "core/partition/Partition.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace trestle
+{
+namespace
+{
+
+constexpr std::uint32_t kDropped = 0xffffffffu;
+
+/// Copies `width` values per kept element, in the order of the new ids.
+template <class T>
+std::vector<T> gather(const std::vector<T>& values, const std::vector<std::uint32_t>& kept,
+  std::size_t width)
+{
+  std::vector<T> out;
+  if (values.empty())
+    return out;
+  out.resize(kept.size() * width);
+  for (std::size_t i = 0; i < kept.size(); ++i)
+    std::copy_n(values.begin() + static_cast<std::ptrdiff_t>(kept[i] * width), width,
+      out.begin() + static_cast<std::ptrdiff_t>(i * width));
+  return out;
+}
+
+/// The level restricted to `kept` (old ids, ascending; newId maps old -> new), with parents
+/// from the level below mapped through `belowKept` / `newParentOf`.
+PartitionLevel cropLevel(const PartitionLevel& level, const std::vector<std::uint32_t>& kept,
+  const std::vector<std::uint32_t>& newId, const std::vector<std::uint32_t>& belowKept)
+{
+  PartitionLevel out;
+  out.lambda = level.lambda;
+  out.count = static_cast<std::uint32_t>(kept.size());
+  out.parent.resize(belowKept.size());
+  for (std::size_t i = 0; i < belowKept.size(); ++i)
+    out.parent[i] = newId[level.parent[belowKept[i]]];
+  out.pointCount = gather(level.pointCount, kept, 1);
+  out.centroid = gather(level.centroid, kept, 3);
+  out.features = gather(level.features, kept, kVoxelFeatureCount);
+  out.voxelCount = gather(level.voxelCount, kept, 1);
+  const SuperpointGraph& g = level.graph;
+  const bool hasFeatures = g.edgeFeatures.size() == g.source.size() * kEdgeFeatureCount;
+  for (std::size_t e = 0; e < g.source.size(); ++e)
+  {
+    const std::uint32_t a = newId[g.source[e]], b = newId[g.target[e]];
+    if (a == kDropped || b == kDropped)
+      continue;
+    out.graph.source.push_back(a);
+    out.graph.target.push_back(b);
+    if (hasFeatures)
+      out.graph.edgeFeatures.insert(out.graph.edgeFeatures.end(),
+        g.edgeFeatures.begin() + static_cast<std::ptrdiff_t>(e * kEdgeFeatureCount),
+        g.edgeFeatures.begin() + static_cast<std::ptrdiff_t>((e + 1) * kEdgeFeatureCount));
+  }
+  return out;
+}
+
+} // namespace
+
+std::array<double, 4> cloudSphereOf(const Partition& partition)
+{
+  // The same definition as SceneFeatures: point-weighted centroid of level 2, farthest voxel.
+  const PartitionLevel& l2 = partition.levels.at(1);
+  double weight = 0, cx = 0, cy = 0, cz = 0;
+  for (std::uint32_t q = 0; q < l2.count; ++q)
+  {
+    const double w = l2.pointCount[q];
+    weight += w;
+    cx += w * l2.centroid[3 * q];
+    cy += w * l2.centroid[3 * q + 1];
+    cz += w * l2.centroid[3 * q + 2];
+  }
+  weight = std::max(weight, 1.0);
+  std::array<double, 4> sphere{ cx / weight, cy / weight, cz / weight,
+    0.5 * partition.voxels.voxelSize };
+  const std::vector<float>& xyz = partition.voxels.xyz;
+  for (std::size_t v = 0; v < partition.voxels.count; ++v)
+  {
+    const double dx = xyz[3 * v] - sphere[0], dy = xyz[3 * v + 1] - sphere[1],
+                 dz = xyz[3 * v + 2] - sphere[2];
+    sphere[3] = std::max(sphere[3], std::sqrt(dx * dx + dy * dy + dz * dz));
+  }
+  return sphere;
+}
+
+Partition cropPartition(const Partition& partition, double x, double y, double radius)
+{
+  const VoxelSet& voxels = partition.voxels;
+  const PartitionLevel& l1 = partition.levels.at(0);
+  const PartitionLevel& l2 = partition.levels.at(1);
+  std::vector<std::uint32_t> id2(l2.count, kDropped), kept2;
+  for (std::uint32_t q = 0; q < l2.count; ++q)
+  {
+    const double dx = l2.centroid[3 * q] - x, dy = l2.centroid[3 * q + 1] - y;
+    if (dx * dx + dy * dy <= radius * radius)
+    {
+      id2[q] = static_cast<std::uint32_t>(kept2.size());
+      kept2.push_back(q);
+    }
+  }
+  std::vector<std::uint32_t> id1(l1.count, kDropped), kept1;
+  for (std::uint32_t p = 0; p < l1.count; ++p)
+    if (id2[l2.parent[p]] != kDropped)
+    {
+      id1[p] = static_cast<std::uint32_t>(kept1.size());
+      kept1.push_back(p);
+    }
+  std::vector<std::uint32_t> keptVoxels;
+  for (std::uint32_t v = 0; v < voxels.count; ++v)
+    if (id1[l1.parent[v]] != kDropped)
+      keptVoxels.push_back(v);
+
+  Partition out;
+  out.parameters = partition.parameters;
+  out.cloudChecksum = partition.cloudChecksum;
+  VoxelSet& cv = out.voxels;
+  cv.voxelSize = voxels.voxelSize;
+  cv.classCount = voxels.classCount;
+  cv.count = static_cast<std::uint32_t>(keptVoxels.size());
+  cv.pointCount = gather(voxels.pointCount, keptVoxels, 1);
+  cv.xyz = gather(voxels.xyz, keptVoxels, 3);
+  cv.intensity = gather(voxels.intensity, keptVoxels, 1);
+  cv.features = gather(voxels.features, keptVoxels, kVoxelFeatureCount);
+  cv.labelHistogram =
+    gather(voxels.labelHistogram, keptVoxels, static_cast<std::size_t>(voxels.classCount) + 1);
+  out.levels.push_back(cropLevel(l1, kept1, id1, keptVoxels));
+  out.levels.push_back(cropLevel(l2, kept2, id2, kept1));
+  return out;
+}
+
+} // namespace trestle
