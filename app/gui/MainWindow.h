@@ -6,6 +6,7 @@
 
 #include "ExportActions.h"
 #include "JobRunner.h"
+#include "core/project/ProjectFile.h"
 #include "widgets/CloudLoader.h"
 
 #include <QMainWindow>
@@ -90,6 +91,8 @@ public Q_SLOTS:
 Q_SIGNALS:
   /// A load ended: with the cloud shown, an error dialog, or a cancel.
   void loadFinished();
+  /// A project was read and is shown (its journal is live).
+  void projectOpened();
   /// A job (partition, predict, train, export, project open) ended, well or not.
   void jobFinished(const QString& title, bool succeeded);
 
@@ -107,6 +110,10 @@ private:
   void createJobsMenu();
   void createReviewMenu();
   void createHelpMenu();
+  void onProjectCloudChecked(const QString& file,
+                             const CloudReference& reference,
+                             CloudStatus status);
+  void loadProject(const QString& file, const QString& cloudOverride);
   void createBrush();
   void retargetBrush();
   void updateBrushStatus();

@@ -25,6 +25,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 
 namespace trestle::gui
 {
@@ -298,9 +299,36 @@ void MainWindow::openProject(const QString& file, const QString& cloudOverride)
               QString::fromUtf8(e.what()));
     return;
   }
-  if (cloudOverride.isEmpty())
+  if (!cloudOverride.isEmpty())
   {
-    const CloudStatus status = checkCloud(reference);
+    loadProject(file, cloudOverride);
+    return;
+  }
+  // Checksumming the cloud reads all of it: on the worker, then the dialog or the load.
+  const QString projectFile = file;
+  startJob(tr("Checking the cloud of %1").arg(QFileInfo(file).fileName()),
+           [this, projectFile, reference]() -> JobRunner::Work
+           {
+             return [this, projectFile, reference](Progress*) -> JobRunner::Installer
+             {
+               const CloudStatus status = checkCloud(reference);
+               return [this, projectFile, reference, status]
+               {
+                 // After the job has ended, so the next one can start.
+                 QTimer::singleShot(0,
+                                    this,
+                                    [this, projectFile, reference, status]
+                                    { onProjectCloudChecked(projectFile, reference, status); });
+               };
+             };
+           });
+}
+
+void MainWindow::onProjectCloudChecked(const QString& file,
+                                       const CloudReference& reference,
+                                       CloudStatus status)
+{
+  {
     if (status != CloudStatus::Unchanged)
     {
       const QString cloud = QString::fromStdString(reference.path.string());
@@ -348,6 +376,11 @@ void MainWindow::openProject(const QString& file, const QString& cloudOverride)
       return;
     }
   }
+  loadProject(file, QString());
+}
+
+void MainWindow::loadProject(const QString& file, const QString& cloudOverride)
+{
   const QString projectFile = file;
   if (startJob(tr("Open project %1").arg(QFileInfo(file).fileName()),
                [this, projectFile, cloudOverride]() -> JobRunner::Work
@@ -362,6 +395,7 @@ void MainWindow::openProject(const QString& file, const QString& cloudOverride)
                      project_->install(std::move(*loaded));
                      showDocumentCloud();
                      recent_->add(project_->projectPath());
+                     Q_EMIT projectOpened();
                    };
                  };
                }))

@@ -344,16 +344,16 @@ TEST_F(AnnotationSessionTest, ChangedCloudWarnsAndRelocationReopensTheLabels)
   writeCloud(testing::makeSyntheticBridge(kPoints, 99), ply_.toStdString());
 
   window_->openProject(project);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return dialog("cloudChangedDialog") != nullptr; }, 60000))
+    << "a changed cloud is not opened silently";
   QMessageBox* box = dialog("cloudChangedDialog");
-  ASSERT_TRUE(box) << "a changed cloud is not opened silently";
   EXPECT_TRUE(box->text().contains("changed on disk")) << box->text().toStdString();
   EXPECT_TRUE(box->findChild<QPushButton*>("relocateButton"));
   QTest::mouseClick(box->button(QMessageBox::Cancel), Qt::LeftButton);
   EXPECT_FALSE(window_->jobs()->isRunning());
 
   // Relocating (what the button's file dialog leads to) opens the copy with the labels.
-  window_->openProject(project, copy);
-  ASSERT_TRUE(waitForJob());
+  ASSERT_TRUE(openProjectAndWait(project, copy));
   ASSERT_TRUE(document()->hasCloud());
   EXPECT_EQ(document()->cloud()->labels()[painted], 3);
   EXPECT_TRUE(document()->hasPartition());
@@ -386,8 +386,8 @@ TEST_F(AnnotationSessionTest, ProjectKeepsPartitionPredictionConfidenceAndUndone
   window_->show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
   QApplication::setActiveWindow(window_.get());
-  window_->openFile(project);
-  ASSERT_TRUE(waitForJob());
+  ASSERT_TRUE(openProjectAndWait(project, QString(), true))
+    << "File > Open takes .trestle files too";
   const PointCloud& cloud = *document()->cloud();
   EXPECT_TRUE(std::equal(labels.begin(), labels.end(), cloud.labels()));
   ASSERT_TRUE(cloud.hasPrediction());

@@ -153,8 +153,7 @@ TEST_F(EndToEndTest, LoadPartitionPredictBrushUndoSaveKillReopenExport)
   EXPECT_LT(journalMs.back(), 1000.0) << "every stroke is on disk within a second";
 
   // Reopen in this window: every stroke the child reported, and ours, are there.
-  window_->openProject(project);
-  ASSERT_TRUE(waitForJob());
+  ASSERT_TRUE(openProjectAndWait(project));
   const LabelHistory& history = *document()->history();
   std::map<std::uint64_t, std::size_t> reopened;
   for (std::size_t i = 0; i < history.appliedCount(); ++i)

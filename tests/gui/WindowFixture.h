@@ -91,6 +91,30 @@ protected:
     return inTime && succeeded;
   }
 
+  /// Opens a project (the cloud check, then the load, both in the background) and waits.
+  /// `throughOpenFile`: as File > Open (or the command line) does it, by the file's suffix.
+  bool openProjectAndWait(const QString& project,
+                          const QString& cloudOverride = QString(),
+                          bool throughOpenFile = false)
+  {
+    bool opened = false;
+    auto connection =
+      QObject::connect(window_.get(), &gui::MainWindow::projectOpened, [&] { opened = true; });
+    if (throughOpenFile)
+      window_->openFile(project);
+    else
+      window_->openProject(project, cloudOverride);
+    const bool inTime = QTest::qWaitFor(
+      [&]
+      {
+        return opened || (!window_->jobs()->isRunning() && !QApplication::activeModalWidget() &&
+                          dialog("jobErrorDialog"));
+      },
+      kJobTimeoutMs);
+    QObject::disconnect(connection);
+    return inTime && opened;
+  }
+
   QMessageBox* dialog(const char* objectName) const
   {
     for (QWidget* w : QApplication::topLevelWidgets())
