@@ -761,6 +761,17 @@ bool BrushTool::eventFilter(QObject* watched, QEvent* event)
       setRadius(d_->radius * std::pow(1.15, steps));
       return true;
     }
+    case QEvent::ShortcutOverride:
+    {
+      // During a stroke Escape is ours, even if a window action has it as its shortcut.
+      auto* key = static_cast<QKeyEvent*>(event);
+      if (key->key() == Qt::Key_Escape && d_->stroke)
+      {
+        key->accept();
+        return true;
+      }
+      return false;
+    }
     case QEvent::KeyPress:
     {
       auto* key = static_cast<QKeyEvent*>(event);

@@ -282,7 +282,16 @@ TEST_F(BrushToolTest, EscapeDropsTheStroke)
   mouse(QEvent::MouseMove, at(6.5, 5.5, 1), Qt::LeftButton, Qt::NoButton);
   EXPECT_TRUE(tool->status().stroking);
   EXPECT_EQ(view->displayedLabel(kTileCentre), 3) << "the stroke shows while it is drawn";
+  // A window action on Escape does not take the key from a stroke in progress.
+  QAction escapeAction(QStringLiteral("escape"));
+  escapeAction.setShortcut(QKeySequence(Qt::Key_Escape));
+  QSignalSpy escapeTriggered(&escapeAction, &QAction::triggered);
+  view->addAction(&escapeAction);
+  view->activateWindow();
+  ASSERT_TRUE(QTest::qWaitForWindowActive(view.get()));
+  view->renderWidget()->setFocus();
   QTest::keyClick(view->renderWidget(), Qt::Key_Escape);
+  EXPECT_EQ(escapeTriggered.count(), 0);
   mouse(QEvent::MouseButtonRelease, at(6.5, 5.5, 1), Qt::NoButton);
   EXPECT_TRUE(changedPoints().empty());
   EXPECT_FALSE(scene->history->canUndo());
