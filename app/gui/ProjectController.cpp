@@ -11,6 +11,7 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QtConcurrent/QtConcurrentRun>
 #include <filesystem>
 #include <unistd.h>
 
@@ -36,6 +37,8 @@ ProjectController::ProjectController(AnnotationDocument* document, QObject* pare
   , document_(document)
 {
   connect(document_, &AnnotationDocument::labelsEdited, this, &ProjectController::onEdit);
+  connect(
+    document_, &AnnotationDocument::cloudChanged, this, &ProjectController::referenceLoadedCloud);
   connect(document_,
           &AnnotationDocument::partitionChanged,
           this,
@@ -54,7 +57,22 @@ ProjectController::ProjectController(AnnotationDocument* document, QObject* pare
           });
 }
 
-ProjectController::~ProjectController() = default;
+ProjectController::~ProjectController()
+{
+  cloudReference_.waitForFinished();
+}
+
+void ProjectController::referenceLoadedCloud()
+{
+  referencedSource_.clear();
+  const QString source = document_->source();
+  if (!document_->hasCloud() || !QFileInfo(source).isFile())
+    return;
+  referencedSource_ = source;
+  const std::filesystem::path path = toPath(source);
+  const std::uint64_t points = document_->cloud()->size();
+  cloudReference_ = QtConcurrent::run([path, points] { return referenceCloud(path, points); });
+}
 
 QString ProjectController::projectPath() const
 {
@@ -143,7 +161,20 @@ void ProjectController::saveAs(const QString& path)
                    "export the cloud first (File > Export) and open that file")
                   .arg(source)
                   .toStdString());
-  const CloudReference reference = referenceCloud(toPath(source), document_->cloud()->size());
+  CloudReference reference;
+  if (referencedSource_ == source && !cloudReference_.isCanceled())
+  {
+    try
+    {
+      reference = cloudReference_.result(); // usually ready long before the first save
+    }
+    catch (...)
+    {
+      reference = referenceCloud(toPath(source), document_->cloud()->size());
+    }
+  }
+  else
+    reference = referenceCloud(toPath(source), document_->cloud()->size());
   std::filesystem::path scratch = target;
   scratch += ".saving-" + std::to_string(::getpid());
   removeDatabaseFiles(scratch);

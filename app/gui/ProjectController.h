@@ -10,6 +10,7 @@
 #include "AnnotationDocument.h"
 #include "core/project/ProjectFile.h"
 
+#include <QFuture>
 #include <QObject>
 #include <QString>
 #include <memory>
@@ -91,8 +92,14 @@ private:
   void writeDocumentBlobs(ProjectFile& project) const;
   void setModified(bool modified);
 
+  void referenceLoadedCloud();
+
   AnnotationDocument* document_;
   std::unique_ptr<ProjectFile> project_;
+  /// The loaded cloud's file reference (size, checksum), computed in the background as soon as
+  /// the cloud is shown, so the first Save As does not read the whole file on the GUI thread.
+  QFuture<CloudReference> cloudReference_;
+  QString referencedSource_;
   bool modified_ = false;
   double lastJournalMs_ = -1;
   double maxJournalMs_ = -1;
