@@ -18,6 +18,8 @@ ClassVisibilityActions::ClassVisibilityActions(CloudView* view, QObject* parent)
   showAll_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A));
   showAll_->setToolTip(tr("Draw the points of every class (Ctrl+Shift+A)"));
   connect(showAll_, &QAction::triggered, this, &ClassVisibilityActions::showAll);
+  // Hidden classes may change elsewhere too (the app, a project being opened).
+  connect(view, &CloudView::hiddenClassesChanged, this, &ClassVisibilityActions::refresh);
   setSchema(view->schema());
 }
 

@@ -452,6 +452,7 @@ void CloudView::redraw()
 
 void CloudView::setHiddenClasses(const std::bitset<256>& hidden)
 {
+  const bool changed = d_->hidden != hidden;
   d_->hidden = hidden;
   if (d_->colorizer)
   {
@@ -459,6 +460,8 @@ void CloudView::setHiddenClasses(const std::bitset<256>& hidden)
     d_->uploadPalette();
     d_->window->Render();
   }
+  if (changed)
+    Q_EMIT hiddenClassesChanged();
 }
 
 std::bitset<256> CloudView::hiddenClasses() const

@@ -146,6 +146,8 @@ public:
 
 Q_SIGNALS:
   void colorModeChanged(trestle::widgets::ColorMode mode);
+  /// setHiddenClasses changed which classes are drawn.
+  void hiddenClassesChanged();
   void interactionStarted();
   /// The camera rested and the whole cloud was drawn.
   void fullCloudDrawn();

@@ -12,6 +12,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QTest>
+#include <bitset>
 #include <cmath>
 #include <gtest/gtest.h>
 
@@ -94,6 +95,12 @@ TEST_F(CloudViewTest, HideAndSoloClassesThroughTheActions)
   EXPECT_FALSE(deckToggle->isChecked());
   EXPECT_TRUE(near(pixelAt(5, 5, 1), ground));
   groundSolo->trigger(); // solo again: everything back
+  EXPECT_TRUE(deckToggle->isChecked());
+  std::bitset<256> hideDeck;
+  hideDeck[kDeckClass] = true;
+  view->setHiddenClasses(hideDeck); // from elsewhere: the check marks follow
+  EXPECT_FALSE(deckToggle->isChecked());
+  view->setHiddenClasses({});
   EXPECT_TRUE(view->hiddenClasses().none());
   EXPECT_TRUE(near(pixelAt(5, 5, 1), deck));
 }
