@@ -15,8 +15,8 @@ ClassVisibilityActions::ClassVisibilityActions(CloudView* view, QObject* parent)
   , view_(view)
 {
   showAll_ = new QAction(tr("Show &all classes"), this);
-  showAll_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A));
-  showAll_->setToolTip(tr("Draw the points of every class (Ctrl+Shift+A)"));
+  showAll_->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F12));
+  showAll_->setToolTip(tr("Draw the points of every class (Shift+F12)"));
   connect(showAll_, &QAction::triggered, this, &ClassVisibilityActions::showAll);
   // Hidden classes may change elsewhere too (the app, a project being opened).
   connect(view, &CloudView::hiddenClassesChanged, this, &ClassVisibilityActions::refresh);
@@ -37,13 +37,14 @@ void ClassVisibilityActions::setSchema(const ClassSchema& schema)
   {
     const std::uint8_t id = ids[k];
     const QString name = QString::fromStdString(schema.label(id));
-    const int key = k + 1 < ids.size() ? Qt::Key_F5 + static_cast<int>(k) : Qt::Key_F9;
+    const int key = Qt::Key_F1 + static_cast<int>(k);
 
     auto* toggle = new QAction(tr("Show \"%1\"").arg(name), this);
     toggle->setCheckable(true);
-    toggle->setShortcut(QKeySequence(key));
-    toggle->setToolTip(tr("Show or hide the points of \"%1\" (%2)")
-                         .arg(name, QKeySequence(key).toString(QKeySequence::NativeText)));
+    toggle->setShortcut(QKeySequence(Qt::SHIFT | key));
+    toggle->setToolTip(
+      tr("Show or hide the points of \"%1\" (%2)")
+        .arg(name, QKeySequence(Qt::SHIFT | key).toString(QKeySequence::NativeText)));
     toggle->setData(id);
     connect(toggle,
             &QAction::toggled,
@@ -59,10 +60,10 @@ void ClassVisibilityActions::setSchema(const ClassSchema& schema)
     toggles_ << toggle;
 
     auto* soloAction = new QAction(tr("Only \"%1\"").arg(name), this);
-    soloAction->setShortcut(QKeySequence(Qt::SHIFT | key));
+    soloAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | key));
     soloAction->setToolTip(
       tr("Show only the points of \"%1\"; again to show all (%2)")
-        .arg(name, QKeySequence(Qt::SHIFT | key).toString(QKeySequence::NativeText)));
+        .arg(name, QKeySequence(Qt::CTRL | Qt::SHIFT | key).toString(QKeySequence::NativeText)));
     connect(soloAction, &QAction::triggered, this, [this, id] { solo(id); });
     solos_ << soloAction;
   }

@@ -2,11 +2,12 @@
 // Hide / show / solo of classes in a CloudView, as actions for the View menu. Hidden classes are
 // not drawn and never painted by the brush.
 //
-// Keys (layout-independent function keys; the digits belong to the brush and the colour modes):
-//   F5 .. F8      show/hide the schema's 1st..4th class (bridge4: background .. parapet)
-//   F9            show/hide unlabelled points
-//   Shift+F5..F9  solo that class (hide every other); again: show all
-//   Ctrl+Shift+A  show all classes
+// Keys (function keys work on every keyboard layout; F5.. alone belong to the app's jobs; the
+// same keys as the main window's View > Show classes menu):
+//   Shift+F1 .. Shift+F4        show/hide the schema's 1st..4th class (bridge4: background ..
+//                               parapet); Shift+F5 unlabelled points
+//   Ctrl+Shift+F1 .. F5         solo that class (hide every other); again: show all
+//   Shift+F12                   show all classes
 
 #include <QList>
 #include <QObject>

@@ -78,7 +78,7 @@ TEST_F(CloudViewTest, HideAndSoloClassesThroughTheActions)
     EXPECT_FALSE(a->toolTip().isEmpty());
     if (a->isCheckable() && a->data().toUInt() == kDeckClass)
       deckToggle = a;
-    if (a->shortcut() == QKeySequence(Qt::SHIFT | Qt::Key_F5)) // the first class: background
+    if (a->shortcut() == QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F1)) // background
       groundSolo = a;
   }
   ASSERT_TRUE(deckToggle && groundSolo);
