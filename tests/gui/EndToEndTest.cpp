@@ -9,8 +9,10 @@
 #include "ImageCompare.h"
 #include "ProjectController.h"
 #include "WindowFixture.h"
+#include "core/cloud/ClassSchema.h"
 #include "core/cloud/PointCloud.h"
 #include "core/labels/SuperpointIndex.h"
+#include "core/model/SuperpointTransformer.h"
 #include "core/project/ProjectFile.h"
 #include "widgets/BrushTool.h"
 
@@ -54,6 +56,20 @@ TEST_F(EndToEndTest, LoadPartitionPredictBrushUndoSaveKillReopenExport)
 {
   // Cut pursuit depends on the thread count: one thread gives the same superpoints everywhere.
   QSettings().setValue("jobs/partitionThreads", 1);
+  const QString model = dir_.filePath("e2e.tmodel");
+  SuperpointTransformer(ClassSchema::bridge4(), {}, 5).save(model.toStdString());
+  const QByteArray savedModel = qgetenv("TRESTLE_MODEL");
+  const bool hadModel = qEnvironmentVariableIsSet("TRESTLE_MODEL");
+  qputenv("TRESTLE_MODEL", model.toLocal8Bit());
+  struct RestoreModel
+  {
+    QByteArray value;
+    bool had;
+    ~RestoreModel()
+    {
+      had ? (void)qputenv("TRESTLE_MODEL", value) : (void)qunsetenv("TRESTLE_MODEL");
+    }
+  } restoreModel{ savedModel, hadModel };
   const QString ply = writeSyntheticPly("e2e-bridge.ply", 40'000);
   ASSERT_TRUE(openAndWait(ply));
   QTest::keyClick(window_.get(), Qt::Key_4, Qt::ControlModifier); // colour by class
@@ -66,19 +82,15 @@ TEST_F(EndToEndTest, LoadPartitionPredictBrushUndoSaveKillReopenExport)
   ASSERT_TRUE(waitForJob());
   ASSERT_TRUE(document()->hasPartition());
 
-  // Predict with its key, when there is a model.
-  if (const auto model = gui::findModelFile())
-  {
-    QTest::keyClick(window_.get(), Qt::Key_F6);
-    ASSERT_TRUE(waitForJob()) << "predict with " << model->toStdString();
-    EXPECT_TRUE(document()->hasPrediction());
-    QTest::keyClick(window_.get(), Qt::Key_5, Qt::ControlModifier); // colour by prediction
-    view().save(TRESTLE_BINARY_DIR "/tests/gui/images/e2e-prediction.png");
-    QTest::keyClick(window_.get(), Qt::Key_4, Qt::ControlModifier);
-  }
-  else
-    std::cout << "[ skipped  ] predict step: no model file (models/bridge-spt.tmodel or "
-                 "TRESTLE_MODEL); the rest of the session runs without a prediction\n";
+  // Predict with its key. The model is a fresh one from a fixed seed, not the shipped one: this
+  // test is about the session, and a shipped model's own partition recipe would move the
+  // superpoints under the stroke below (ModelJobsTest covers the shipped model).
+  QTest::keyClick(window_.get(), Qt::Key_F6);
+  ASSERT_TRUE(waitForJob()) << "predict";
+  EXPECT_TRUE(document()->hasPrediction());
+  QTest::keyClick(window_.get(), Qt::Key_5, Qt::ControlModifier); // colour by prediction
+  view().save(TRESTLE_BINARY_DIR "/tests/gui/images/e2e-prediction.png");
+  QTest::keyClick(window_.get(), Qt::Key_4, Qt::ControlModifier);
 
   // Brush: B on, class 4 (parapet), level 1, one drag across the middle of the deck.
   widgets::BrushTool* brush = window_->brushTool();
