@@ -54,6 +54,7 @@ public:
   int run() override
   {
     setModelThreadCount(threads_);
+    retainFreedMemory();
     const auto started = std::chrono::steady_clock::now();
     const std::filesystem::path modelFile = model_.empty() ? shippedModel() : std::filesystem::path(model_);
     const SuperpointTransformer model =

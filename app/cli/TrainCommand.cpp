@@ -66,6 +66,7 @@ public:
     options_.augment = !noAugment_;
     options_.balanceClasses = !noBalance_;
     setModelThreadCount(threads_);
+    retainFreedMemory();
     const ClassSchema& schema = ClassSchema::bridge4();
     const std::vector<std::string> trainFiles = expandCloudList(train_);
     const std::vector<std::string> valFiles = expandCloudList(val_);

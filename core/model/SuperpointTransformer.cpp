@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <torch/csrc/autograd/profiler_legacy.h>
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <cmath>
@@ -222,6 +224,12 @@ torch::Tensor pooledPointFeatures(SptNetworkImpl& network, const Partition& part
 }
 
 } // namespace model
+
+void retainFreedMemory()
+{
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+}
 
 void setModelThreadCount(int threads)
 {

@@ -87,6 +87,12 @@ void applyPrediction(const Partition& partition, const SuperpointPrediction& pre
 /// thread when the cores are shared with other jobs; the tests use one.
 void setModelThreadCount(int threads);
 
+/// Keeps freed memory in the process for reuse (glibc: no mmap for blocks under 1 GB, no trim)
+/// instead of returning it to the system. The network allocates hundreds of MB of fresh
+/// temporaries per step, and first-touch page faults on them cost more than the arithmetic in
+/// this VM (training steps ran 2-3x faster). Process-wide: for command-line tools, not the GUI.
+void retainFreedMemory();
+
 /// Partition parameters as the JSON stored in model files (core/partition's
 /// PartitionParametersJson: every field, so prediction partitions a new cloud as training did).
 std::string partitionParametersToJson(const PartitionParameters& parameters);

@@ -12,10 +12,12 @@
 #include "core/model/SceneFeatures.h"
 #include "core/model/SuperpointTransformer.h"
 #include "core/partition/Partition.h"
+#include "core/util/DataPaths.h"
 
 #include <sys/resource.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 namespace trestle::bench
@@ -138,14 +140,27 @@ public:
   {
     app.add_option("--points", points_, "Raw points of the synthetic partition (default 2e7)");
     app.add_option("--threads", threads_, "LibTorch threads (0 = all cores)");
+    app.add_option("--model", model_,
+      "Model file whose network shape, voxel sample and neighbour cap to time (default: the "
+      "shipped model when installed, else a fresh default network)");
   }
 
   int run(const BenchContext& context) override
   {
     const double points = points_ > 0 ? points_ : context.quick ? 1e6 : 2e7;
     setModelThreadCount(threads_);
+    retainFreedMemory();
     const Partition partition = gridPartition(static_cast<std::uint64_t>(points));
-    const SuperpointTransformer model(ClassSchema::bridge4());
+    std::filesystem::path modelFile = model_;
+    if (modelFile.empty())
+      if (const auto shipped = findDataFile("models/bridge-spt.tmodel"))
+        modelFile = *shipped;
+    const SuperpointTransformer model = modelFile.empty()
+      ? SuperpointTransformer(ClassSchema::bridge4())
+      : SuperpointTransformer::load(modelFile, &ClassSchema::bridge4());
+    std::printf("model: %s (%d voxels per superpoint, %d neighbours)\n",
+      modelFile.empty() ? "fresh default network" : modelFile.string().c_str(),
+      model.config().voxelsPerSuperpoint, model.config().maxNeighbours);
     report("infer.parameters", static_cast<double>(model.parameterCount()), "");
     std::filesystem::create_directories(context.workdir);
     const auto file = context.workdir / "infer-bench.tmdl";
@@ -160,7 +175,11 @@ public:
     const std::uint64_t before = currentRssBytes();
     const double assembleCpu0 = cpuSeconds();
     const double assembleSeconds = timeSeconds(
-      [&] { const SceneFeatures f = assembleScene(partition, model.schema(), 10.0); });
+      [&]
+      {
+        const SceneFeatures f = assembleScene(
+          partition, model.schema(), 10.0, {}, model.config().maxNeighbours);
+      });
     report(tag + ".assemble_scene", assembleSeconds, "s");
     report(tag + ".assemble_scene_cpu", cpuSeconds() - assembleCpu0, "s");
     report(tag + ".assemble_scene_peak_rss_above_partition",
@@ -190,6 +209,7 @@ public:
 private:
   double points_ = 0;
   int threads_ = 0;
+  std::string model_;
 };
 
 } // namespace
