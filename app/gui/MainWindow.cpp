@@ -8,6 +8,7 @@
 #include "ReviewPanel.h"
 #include "core/cloud/PointCloud.h"
 #include "widgets/BrushTool.h"
+#include "widgets/ClassVisibilityActions.h"
 #include "widgets/CloudView.h"
 #include "widgets/ColorMode.h"
 
@@ -505,63 +506,20 @@ void MainWindow::createViewMenu()
 
 void MainWindow::createClassVisibilityMenu(QMenu* menu)
 {
-  // Shift+F1.. hides or shows a class, Ctrl+Shift+F1.. shows it alone, Shift+F12 shows all.
-  const auto& classes = document_->schema().classes();
-  for (std::size_t k = 0; k < classes.size() && k < 8; ++k)
+  // widgets' hide/solo actions (Shift+F1.. hide, Ctrl+Shift+F1.. solo, Shift+F12 all).
+  auto* visibility = new widgets::ClassVisibilityActions(view_, this);
+  visibility->setSchema(document_->schema());
+  auto fill = [menu, visibility]
   {
-    const std::uint8_t id = classes[k].id;
-    const QString name = QString::fromStdString(classes[k].name);
-    QAction* hide = addAction(menu,
-                              QStringLiteral("actionHideClass%1").arg(id),
-                              name,
-                              QKeySequence(Qt::SHIFT | (Qt::Key_F1 + static_cast<int>(k))),
-                              tr("Show or hide the points labelled \"%1\"").arg(name));
-    hide->setCheckable(true);
-    hide->setChecked(true);
-    hide->setData(id);
-    connect(hide,
-            &QAction::toggled,
-            this,
-            [this, id](bool shown)
-            {
-              std::bitset<256> hidden = view_->hiddenClasses();
-              hidden.set(id, !shown);
-              view_->setHiddenClasses(hidden);
-            });
-  }
-  menu->addSeparator();
-  for (std::size_t k = 0; k < classes.size() && k < 8; ++k)
-  {
-    const std::uint8_t id = classes[k].id;
-    const QString name = QString::fromStdString(classes[k].name);
-    connect(addAction(menu,
-                      QStringLiteral("actionSoloClass%1").arg(id),
-                      tr("Only %1").arg(name),
-                      QKeySequence(Qt::CTRL | Qt::SHIFT | (Qt::Key_F1 + static_cast<int>(k))),
-                      tr("Show only the points labelled \"%1\"").arg(name)),
-            &QAction::triggered,
-            this,
-            [this, menu, id]
-            {
-              for (QAction* a : menu->actions())
-                if (a->isCheckable())
-                  a->setChecked(a->data().toInt() == id);
-            });
-  }
-  connect(addAction(menu,
-                    "actionShowAllClasses",
-                    tr("&All classes"),
-                    QKeySequence(Qt::SHIFT | Qt::Key_F12),
-                    tr("Show the points of every class")),
-          &QAction::triggered,
-          this,
-          [this, menu]
-          {
-            for (QAction* a : menu->actions())
-              if (a->isCheckable())
-                a->setChecked(true);
-            view_->setHiddenClasses({});
-          });
+    menu->clear();
+    for (QAction* a : visibility->actions())
+    {
+      a->setShortcutContext(Qt::WindowShortcut);
+      menu->addAction(a);
+    }
+  };
+  fill();
+  connect(visibility, &widgets::ClassVisibilityActions::actionsChanged, menu, fill);
 }
 
 void MainWindow::createJobsMenu()
