@@ -104,6 +104,19 @@ in_root /usr/bin/trestle-cli info /usr/share/trestle/demo/demo-bridge.ply >"$wor
   fail "trestle-cli info on the shipped demo"
 log "trestle-cli info demo: $(grep -m1 -i 'points' "$work/info.txt" || head -1 "$work/info.txt")"
 
+# The shipped model predicts on the shipped demo in the clean install (data found under /usr/share).
+if [ -s "$root/usr/share/trestle/models/bridge-spt.tmodel" ]; then
+  if in_root /usr/bin/trestle-cli infer -q /usr/share/trestle/demo/demo-bridge.ply --out /tmp/pred.ply \
+    >"$work/infer.log" 2>&1 && in_root /usr/bin/trestle-cli eval --truth /usr/share/trestle/demo/demo-bridge.ply \
+    --pred /tmp/pred.ply >"$work/eval.txt" 2>&1; then
+    log "trestle-cli infer + eval on the demo with the shipped model: $(grep -m1 -i 'miou' "$work/eval.txt")"
+  else
+    cat "$work/infer.log" "$work/eval.txt" 2>/dev/null | tail -20; fail "trestle-cli infer/eval with the shipped model"
+  fi
+else
+  log "no shipped model in the package (resources/models/bridge-spt.tmodel absent): infer not tried"
+fi
+
 for binary in /usr/bin/trestle /usr/bin/trestle-cli; do
   missing=$(in_root ldd "$binary" | grep 'not found' || true)
   [ -z "$missing" ] || fail "$binary: unresolved libraries (Depends incomplete): $missing"

@@ -19,5 +19,6 @@ trestle_add_gtest(preferences_tests
 # `cmake --install` into a scratch prefix: every file the package needs, valid desktop entry and
 # metainfo, icon sizes, man pages, and the installed binaries finding their data.
 add_test(NAME packaging.install_tree
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check-install-tree.sh ${PROJECT_BINARY_DIR})
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check-install-tree.sh ${PROJECT_BINARY_DIR}
+    ${PROJECT_SOURCE_DIR})
 set_tests_properties(packaging.install_tree PROPERTIES LABELS packaging TIMEOUT 300)

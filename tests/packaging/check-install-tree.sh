@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Installs a build into a scratch prefix (what CPack packs into the .deb) and checks it:
 # binaries, data under share/trestle, desktop entry, AppStream metainfo, icons, man pages.
-# Usage: check-install-tree.sh BUILD_DIR
+# Usage: check-install-tree.sh BUILD_DIR [SOURCE_DIR]
 set -euo pipefail
-build=${1:?usage: check-install-tree.sh BUILD_DIR}
+build=${1:?usage: check-install-tree.sh BUILD_DIR [SOURCE_DIR]}
+source=${2:-}
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 prefix=$scratch/usr
@@ -21,6 +22,13 @@ for f in bin/trestle bin/trestle-cli \
   share/trestle/demo/demo-bridge.ply share/doc/trestle/copyright; do
   need "$f"
 done
+
+# Shipped models (resources/models, when the source tree has them) go to share/trestle/models.
+if [ -n "$source" ]; then
+  for model in "$source"/resources/models/*.tmodel; do
+    [ -e "$model" ] && need "share/trestle/models/$(basename "$model")"
+  done
+fi
 
 # PNG icons: the size in the folder name is the size in the file (IHDR width and height).
 for size in 16 32 48 64 128 256; do
