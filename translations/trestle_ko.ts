@@ -173,7 +173,7 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="+63"/>
+        <location filename="../app/gui/main.cpp" line="+62"/>
         <source>Trestle - annotation and review of bridge point clouds.
 Opens FILE (PLY, LAS, PCD, XYZ/TXT/CSV, or a .trestle project) when given. Mouse: left drag rotates, middle drag pans, wheel zooms; Help &gt; Keyboard shortcuts lists the keys.
 
@@ -184,57 +184,57 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
 예: trestle --screenshot bridge.png --size 1280x800 --color class bridge.ply</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+11"/>
         <source>Point cloud or .trestle project to open.</source>
         <translation>열 점군 또는 .trestle 프로젝트.</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Render FILE (whole cloud) to the PNG OUT and exit.</source>
         <translation>FILE(점군 전체)을 PNG 파일 OUT으로 렌더링한 뒤 종료합니다.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Screenshot size in pixels (default 1280x800).</source>
         <translation>스크린샷 크기(픽셀, 기본값 1280x800).</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>Screenshot colour mode: rgb, intensity, elevation, class, prediction (default: class if labelled, else rgb, intensity, elevation).</source>
         <translation>스크린샷 색상 모드: rgb, intensity, elevation, class, prediction (기본값: 레이블이 있으면 class, 없으면 rgb, intensity, elevation 순).</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+7"/>
         <source>Screenshot view: top, front, side, iso (default iso).</source>
         <translation>스크린샷 시점: top, front, side, iso (기본값 iso).</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>Screenshot eye-dome lighting: on or off (default on).</source>
         <translation>스크린샷 아이돔 조명(EDL): on 또는 off (기본값 on).</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Screenshot point size in pixels (default 2).</source>
         <translation>스크린샷 점 크기(픽셀, 기본값 2).</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>Model file for Jobs &gt; Predict and Fine-tune (default: the shipped models/bridge-spt.tmodel, or $TRESTLE_MODEL).</source>
         <translation>작업 &gt; 예측 및 미세 조정에 쓸 모델 파일 (기본값: 함께 설치된 models/bridge-spt.tmodel 또는 $TRESTLE_MODEL).</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>Testing: once the project FILE is open, paint N strokes through the label history and print &quot;committed ID POINTS MS&quot; after each is journaled.</source>
         <translation>테스트용: 프로젝트 FILE이 열리면 레이블 기록을 통해 N개의 획을 칠하고, 각 획이 저널에 기록될 때마다 &quot;committed ID POINTS MS&quot;를 출력합니다.</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+7"/>
         <source>Testing: milliseconds between --test-strokes (default 50).</source>
         <translation>테스트용: --test-strokes 사이의 간격(밀리초, 기본값 50).</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+8"/>
         <source>Interface language, e.g. ko or en (default: Edit &gt; Preferences, else the system locale).</source>
         <translation>인터페이스 언어, 예: ko 또는 en (기본값: 편집 &gt; 환경 설정, 없으면 시스템 로캘).</translation>
     </message>
@@ -242,7 +242,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
 <context>
     <name>trestle::gui::AnnotationDocument</name>
     <message>
-        <location filename="../app/gui/AnnotationDocument.cpp" line="+70"/>
+        <location filename="../app/gui/AnnotationDocument.cpp" line="+69"/>
         <source>the partition is of a cloud of %1 points, this one has %2</source>
         <translation>분할 결과는 점 %1개짜리 점군의 것인데, 이 점군은 점이 %2개입니다</translation>
     </message>
@@ -252,7 +252,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>예측 결과가 점군과 맞지 않습니다</translation>
     </message>
     <message>
-        <location line="+85"/>
+        <location line="+88"/>
         <source>the project&apos;s labels do not match the cloud</source>
         <translation>프로젝트의 레이블이 점군과 맞지 않습니다</translation>
     </message>
@@ -262,29 +262,29 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>편집 %1이(가) 점군에 없는 점을 가리킵니다</translation>
     </message>
     <message>
-        <location filename="../app/gui/AnnotationJobs.cpp" line="+84"/>
+        <location filename="../app/gui/AnnotationJobs.cpp" line="+85"/>
         <source>there is no cloud to partition</source>
         <translation>분할할 점군이 없습니다</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+20"/>
         <source>another cloud was opened meanwhile</source>
         <translation>그 사이에 다른 점군이 열렸습니다</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <location line="+25"/>
+        <location line="+11"/>
+        <location line="+29"/>
         <source>partition the cloud first (Jobs &gt; Partition)</source>
         <translation>먼저 점군을 분할하십시오 (작업 &gt; 분할)</translation>
     </message>
     <message>
-        <location line="-11"/>
-        <location line="+48"/>
+        <location line="-12"/>
+        <location line="+52"/>
         <source>the cloud or its partition changed meanwhile</source>
         <translation>그 사이에 점군이나 분할 결과가 바뀌었습니다</translation>
     </message>
     <message>
-        <location line="-13"/>
+        <location line="-15"/>
         <source>Training epoch %1 of %2</source>
         <translation>학습 에포크 %1/%2</translation>
     </message>
@@ -294,7 +294,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>예측 중</translation>
     </message>
     <message>
-        <location filename="../app/gui/ExportActions.cpp" line="+73"/>
+        <location filename="../app/gui/ExportActions.cpp" line="+80"/>
         <source>PLY (*.ply)</source>
         <translation>PLY (*.ply)</translation>
     </message>
@@ -314,17 +314,17 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>HTML 보고서 (*.html);;JSON 보고서 (*.json);;CSV 보고서 (*.csv)</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+29"/>
         <source>there is no cloud to export</source>
         <translation>내보낼 점군이 없습니다</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+61"/>
         <source>there is no prediction to evaluate (Jobs &gt; Predict)</source>
         <translation>평가할 예측 결과가 없습니다 (작업 &gt; 예측)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>current labels of %1</source>
         <translation>%1의 현재 레이블</translation>
     </message>
@@ -347,12 +347,12 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>실행 중인 작업을 멈춥니다. 지금까지 계산한 결과는 남지 않습니다</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+19"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+8"/>
         <source>Cancelling %1...</source>
         <translation>%1 취소 중...</translation>
     </message>
@@ -360,7 +360,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
 <context>
     <name>trestle::gui::JobRunner</name>
     <message>
-        <location filename="../app/gui/JobRunner.cpp" line="+111"/>
+        <location filename="../app/gui/JobRunner.cpp" line="+116"/>
         <source>not enough memory for this job</source>
         <translation>이 작업에 필요한 메모리가 부족합니다</translation>
     </message>
@@ -368,7 +368,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
 <context>
     <name>trestle::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/MainWindow.cpp" line="+51"/>
+        <location filename="../app/gui/MainWindow.cpp" line="+52"/>
         <source>&amp;RGB</source>
         <translation>RGB(&amp;R)</translation>
     </message>
@@ -384,7 +384,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../app/gui/MainWindowSession.cpp" line="+128"/>
+        <location filename="../app/gui/MainWindowSession.cpp" line="+130"/>
         <source>&amp;Class</source>
         <translation>클래스(&amp;C)</translation>
     </message>
@@ -435,63 +435,63 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
     </message>
     <message>
         <location line="+20"/>
-        <location line="+531"/>
+        <location line="+712"/>
         <source>Trestle</source>
         <translation>Trestle</translation>
     </message>
     <message>
-        <location line="-482"/>
+        <location line="-653"/>
         <source>%1 finished</source>
         <translation>%1 완료</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+6"/>
         <source>%1 failed.</source>
         <translation>%1 실패.</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>%1 cancelled</source>
         <translation>%1 취소됨</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+51"/>
         <location filename="../app/gui/MainWindowSession.cpp" line="-87"/>
         <source>Not painted: %1</source>
         <translation>칠하지 않음: %1</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+7"/>
         <source>Project not updated</source>
         <translation>프로젝트가 갱신되지 않았습니다</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+8"/>
         <source>Superpoint %1 (level 1), confidence %2</source>
         <translation>슈퍼포인트 %1 (레벨 1), 신뢰도 %2</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+42"/>
         <source>&amp;File</source>
         <translation>파일(&amp;F)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>&amp;Open...</source>
         <translation>열기(&amp;O)...</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Open a point cloud (PLY, LAS, PCD, XYZ/TXT/CSV) or a Trestle project</source>
         <translation>점군(PLY, LAS, PCD, XYZ/TXT/CSV) 또는 Trestle 프로젝트를 엽니다</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Open &amp;Recent</source>
         <translation>최근 파일(&amp;R)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+7"/>
         <source>Open &amp;Project...</source>
         <translation>프로젝트 열기(&amp;P)...</translation>
     </message>
@@ -501,17 +501,17 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>Trestle 프로젝트(.trestle)를 엽니다: 점군, 분할, 레이블, 예측, 기록</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+7"/>
         <source>&amp;Save Project</source>
         <translation>프로젝트 저장(&amp;S)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Save the session as a project; from then on every stroke is on disk at once</source>
         <translation>세션을 프로젝트로 저장합니다. 그 뒤로는 모든 획이 즉시 디스크에 기록됩니다</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+6"/>
         <source>Save Project &amp;As...</source>
         <translation>다른 이름으로 프로젝트 저장(&amp;A)...</translation>
     </message>
@@ -521,12 +521,12 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>세션을 새 프로젝트 파일로 저장합니다</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>&amp;Export</source>
         <translation>내보내기(&amp;E)</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>Labelled &amp;PLY (x y z intensity class)...</source>
         <translation>레이블 포함 PLY(&amp;P) (x y z intensity class)...</translation>
     </message>
@@ -536,7 +536,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>SPT 도구가 읽는 형식의 x y z intensity class 바이너리 PLY</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Labelled PLY for &amp;CloudCompare...</source>
         <translation>CloudCompare용 레이블 포함 PLY(&amp;C)...</translation>
     </message>
@@ -546,37 +546,37 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>CloudCompare가 스칼라 필드로 가져오는 scalar_intensity, scalar_class를 담은 바이너리 PLY</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>&amp;LAS with classification...</source>
         <translation>분류 코드 포함 LAS(&amp;L)...</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>LAS whose classification holds the schema&apos;s LAS codes</source>
         <translation>분류(classification) 필드에 스키마의 LAS 코드를 담은 LAS</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Label &amp;list...</source>
         <translation>레이블 목록(&amp;L)...</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>A text file with one class id per line, in point order</source>
         <translation>점 순서대로 한 줄에 클래스 ID 하나씩 적은 텍스트 파일</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>&amp;IoU report...</source>
         <translation>IoU 보고서(&amp;I)...</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Confusion matrix and per-class IoU of the prediction against the labels (HTML, JSON or CSV)</source>
         <translation>레이블 대비 예측의 혼동 행렬과 클래스별 IoU (HTML, JSON 또는 CSV)</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
         <source>&amp;Quit</source>
         <translation>종료(&amp;Q)</translation>
     </message>
@@ -586,7 +586,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>Trestle을 닫습니다</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>&amp;Edit</source>
         <translation>편집(&amp;E)</translation>
     </message>
@@ -601,42 +601,42 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>색상 기준(&amp;C)</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
         <source>Colour points by %1</source>
         <translation>점을 %1 기준으로 색칠합니다</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+12"/>
         <source>&amp;Eye-dome lighting</source>
         <translation>아이돔 조명(EDL)(&amp;E)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Shade points by depth differences so edges and surfaces read without normals</source>
         <translation>깊이 차이로 점에 음영을 넣어 법선 없이도 모서리와 면이 드러나게 합니다</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+14"/>
         <source>&amp;Larger points</source>
         <translation>점 크게(&amp;L)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Draw points one pixel larger</source>
         <translation>점을 1픽셀 크게 그립니다</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+12"/>
         <source>&amp;Smaller points</source>
         <translation>점 작게(&amp;S)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Draw points one pixel smaller</source>
         <translation>점을 1픽셀 작게 그립니다</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+11"/>
         <source>Point &amp;budget...</source>
         <translation>표시 점 한도(&amp;B)...</translation>
     </message>
@@ -646,7 +646,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>카메라가 움직이는 동안 그릴 점의 수</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+15"/>
         <source>&amp;Top</source>
         <translation>위(&amp;T)</translation>
     </message>
@@ -666,82 +666,87 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>등각(&amp;I)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+9"/>
         <source>Look at the whole cloud from the %1</source>
         <translation>점군 전체를 %1에서 봅니다</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+7"/>
         <source>&amp;Reset view</source>
         <translation>시점 초기화(&amp;R)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Frame the whole cloud, keeping the direction of view</source>
         <translation>보는 방향은 그대로 두고 점군 전체가 화면에 들어오게 합니다</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+4"/>
+        <source>Show c&amp;lasses</source>
+        <translation>클래스 표시(&amp;L)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Show or hide the review panel</source>
         <translation>검토 패널을 보이거나 숨깁니다</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+25"/>
         <source>&amp;Jobs</source>
         <translation>작업(&amp;J)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>&amp;Partition</source>
         <translation>분할(&amp;P)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Cut the cloud into the superpoint hierarchy the brush and the model work on</source>
         <translation>브러시와 모델이 사용하는 슈퍼포인트 계층으로 점군을 나눕니다</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+7"/>
         <source>P&amp;redict</source>
         <translation>예측(&amp;R)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Run the bridge model on the superpoints (needs a partition and a model file)</source>
         <translation>슈퍼포인트에 교량 모델을 실행합니다 (분할 결과와 모델 파일 필요)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+6"/>
         <source>&amp;Fine-tune and predict</source>
         <translation>미세 조정 후 예측(&amp;F)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Train the model further on the current labels, then predict again</source>
         <translation>현재 레이블로 모델을 추가 학습한 뒤 다시 예측합니다</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+7"/>
         <source>&amp;Cancel job</source>
         <translation>작업 취소(&amp;C)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Stop the running job</source>
         <translation>실행 중인 작업을 멈춥니다</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>&amp;Review</source>
         <translation>검토(&amp;R)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>&amp;Next most uncertain</source>
         <translation>다음 불확실 항목(&amp;N)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Fly to the least confident superpoint not yet reviewed</source>
         <translation>아직 검토하지 않은 슈퍼포인트 중 신뢰도가 가장 낮은 곳으로 이동합니다</translation>
     </message>
@@ -751,12 +756,12 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>도움말(&amp;H)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>&amp;Keyboard shortcuts</source>
         <translation>단축키(&amp;K)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>List every key and mouse gesture</source>
         <translation>모든 키와 마우스 동작을 보여 줍니다</translation>
     </message>
@@ -771,7 +776,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>Trestle의 버전과 용도</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+9"/>
         <source>About Trestle</source>
         <translation>Trestle 정보</translation>
     </message>
@@ -796,7 +801,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>동작</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+21"/>
         <source> or </source>
         <translation> 또는 </translation>
     </message>
@@ -851,28 +856,28 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>롤 회전</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+26"/>
         <source>Open point cloud</source>
         <translation>점군 열기</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Point clouds and projects (*.ply *.las *.pcd *.xyz *.txt *.csv *.asc *.pts *.trestle);;PLY (*.ply);;LAS (*.las);;PCD (*.pcd);;ASCII (*.xyz *.txt *.csv *.asc *.pts);;Trestle projects (*.trestle);;All files (*)</source>
         <translation>점군 및 프로젝트 (*.ply *.las *.pcd *.xyz *.txt *.csv *.asc *.pts *.trestle);;PLY (*.ply);;LAS (*.las);;PCD (*.pcd);;ASCII (*.xyz *.txt *.csv *.asc *.pts);;Trestle 프로젝트 (*.trestle);;모든 파일 (*)</translation>
     </message>
     <message>
         <location line="+18"/>
-        <location filename="../app/gui/MainWindowSession.cpp" line="+235"/>
+        <location filename="../app/gui/MainWindowSession.cpp" line="+243"/>
         <source>Busy: wait for the running job or load to end</source>
         <translation>사용 중: 실행 중인 작업이나 불러오기가 끝날 때까지 기다리십시오</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>Loading %1</source>
         <translation>%1 불러오는 중</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Cancel</source>
         <translation>취소</translation>
     </message>
@@ -887,18 +892,18 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>%1초 만에 불러옴</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>Cannot open point cloud</source>
         <translation>점군을 열 수 없습니다</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location filename="../app/gui/MainWindowSession.cpp" line="+11"/>
+        <location filename="../app/gui/MainWindowSession.cpp" line="+12"/>
         <source>Could not open %1.</source>
         <translation>%1을(를) 열 수 없습니다.</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+20"/>
         <source>Loading %1 cancelled</source>
         <translation>%1 불러오기 취소됨</translation>
     </message>
@@ -913,17 +918,17 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>점군 없음 - 파일 &gt; 열기(Ctrl+O) 또는 여기에 파일을 끌어다 놓으십시오</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>%1 points</source>
         <translation>점 %1개</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Colour: %1</source>
         <translation>색상: %1</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>Point budget</source>
         <translation>표시 점 한도</translation>
     </message>
@@ -933,7 +938,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>카메라가 움직이는 동안 그릴 점 수(백만 단위):</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+35"/>
         <source>Unsaved labels</source>
         <translation>저장하지 않은 레이블</translation>
     </message>
@@ -945,12 +950,12 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         </translation>
     </message>
     <message>
-        <location filename="../app/gui/MainWindowSession.cpp" line="-184"/>
+        <location filename="../app/gui/MainWindowSession.cpp" line="-193"/>
         <source>&amp;Annotate</source>
         <translation>주석(&amp;A)</translation>
     </message>
     <message>
-        <location line="-24"/>
+        <location line="-23"/>
         <source>raw points</source>
         <translation>개별 점</translation>
     </message>
@@ -980,7 +985,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>획: 점 %1개</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>Point %1</source>
         <translation>점 %1</translation>
     </message>
@@ -995,13 +1000,13 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>다음만 덧칠(&amp;O)</translation>
     </message>
     <message>
-        <location line="+40"/>
-        <location line="+210"/>
+        <location line="+42"/>
+        <location line="+265"/>
         <source>Busy: %1 is running</source>
         <translation>사용 중: %1 실행 중</translation>
     </message>
     <message>
-        <location line="-200"/>
+        <location line="-254"/>
         <source>%1 cannot start.</source>
         <translation>%1을(를) 시작할 수 없습니다.</translation>
     </message>
@@ -1016,26 +1021,26 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>분할</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <location line="+4"/>
+        <location line="+11"/>
+        <location line="+5"/>
         <source>Predict</source>
         <translation>예측</translation>
     </message>
     <message>
         <location line="-4"/>
-        <location line="+13"/>
+        <location line="+15"/>
         <source>No model file was found.</source>
         <translation>모델 파일을 찾지 못했습니다.</translation>
     </message>
     <message>
-        <location line="-12"/>
-        <location line="+13"/>
+        <location line="-14"/>
+        <location line="+15"/>
         <source>Put a model at share/trestle/models/bridge-spt.tmodel or set TRESTLE_MODEL.</source>
         <translation>share/trestle/models/bridge-spt.tmodel에 모델을 두거나 TRESTLE_MODEL을 설정하십시오.</translation>
     </message>
     <message>
-        <location line="-1"/>
-        <location line="+5"/>
+        <location line="-2"/>
+        <location line="+6"/>
         <source>Fine-tune</source>
         <translation>미세 조정</translation>
     </message>
@@ -1060,22 +1065,27 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>예측이 있는 슈퍼포인트를 모두 검토했습니다</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Open project</source>
         <translation>프로젝트 열기</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Trestle projects (*.trestle);;All files (*)</source>
         <translation>Trestle 프로젝트 (*.trestle);;모든 파일 (*)</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <source>Cannot open project</source>
         <translation>프로젝트를 열 수 없습니다</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
+        <source>Checking the cloud of %1</source>
+        <translation>%1의 점군 확인 중</translation>
+    </message>
+    <message>
+        <location line="+28"/>
         <source>Cloud changed</source>
         <translation>점군이 바뀌었습니다</translation>
     </message>
@@ -1094,7 +1104,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
 %2</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Point the project at the right copy of the cloud, or open it with the changed file if you know the points are the same.</source>
         <translation>프로젝트가 올바른 점군 사본을 가리키게 하거나, 점이 같다는 것을 안다면 바뀐 파일로 그대로 여십시오.</translation>
     </message>
@@ -1109,7 +1119,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>그래도 열기(&amp;A)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+14"/>
         <source>Where is %1?</source>
         <translation>%1은(는) 어디에 있습니까?</translation>
     </message>
@@ -1119,22 +1129,22 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>점군 (*.ply *.las *.pcd *.xyz *.txt *.csv *.asc *.pts);;모든 파일 (*)</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+17"/>
         <source>Open project %1</source>
         <translation>프로젝트 %1 열기</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+17"/>
         <source>Opening %1</source>
         <translation>%1 여는 중</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Save project</source>
         <translation>프로젝트 저장</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Trestle projects (*.trestle)</source>
         <translation>Trestle 프로젝트 (*.trestle)</translation>
     </message>
@@ -1149,7 +1159,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>아무것도 기록되지 않았습니다. 레이블은 아직 이 창에만 있습니다.</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Project not saved</source>
         <translation>프로젝트를 저장하지 못했습니다</translation>
     </message>
@@ -1240,7 +1250,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
 <context>
     <name>trestle::gui::ProjectController</name>
     <message>
-        <location filename="../app/gui/ProjectController.cpp" line="+89"/>
+        <location filename="../app/gui/ProjectController.cpp" line="+113"/>
         <source>The edit could not be written to %1: %2. It is kept in memory; save the project elsewhere (File &gt; Save Project As).</source>
         <translation>편집 내용을 %1에 기록할 수 없습니다: %2. 편집 내용은 메모리에 남아 있으니 프로젝트를 다른 곳에 저장하십시오 (파일 &gt; 다른 이름으로 프로젝트 저장).</translation>
     </message>
@@ -1255,7 +1265,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>점군 &quot;%1&quot;은(는) 파일이 아닙니다. 프로젝트는 점군을 파일로 참조하므로 먼저 점군을 내보낸 뒤(파일 &gt; 내보내기) 그 파일을 여십시오</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+36"/>
         <source>the project was not saved (%1); any earlier file of that name is unchanged</source>
         <translation>프로젝트를 저장하지 못했습니다(%1). 같은 이름의 기존 파일은 바뀌지 않았습니다</translation>
     </message>
@@ -1265,12 +1275,12 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>아직 프로젝트 파일이 없습니다. 다른 이름으로 프로젝트 저장을 사용하십시오</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+31"/>
         <source>Reading %1</source>
         <translation>%1 읽는 중</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>Reading the project</source>
         <translation>프로젝트 읽는 중</translation>
     </message>
@@ -1296,7 +1306,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
 <context>
     <name>trestle::gui::ReviewPanel</name>
     <message>
-        <location filename="../app/gui/ReviewPanel.cpp" line="+24"/>
+        <location filename="../app/gui/ReviewPanel.cpp" line="+23"/>
         <source>n/a</source>
         <translation>해당 없음</translation>
     </message>
@@ -1356,12 +1366,12 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>아직 검토하지 않은 슈퍼포인트 중 신뢰도가 가장 낮은 곳으로 이동합니다</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+24"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+69"/>
         <source>No cloud.</source>
         <translation>점군이 없습니다.</translation>
     </message>
@@ -1381,7 +1391,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
         <translation>점 %1개가 바뀌었습니다.</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>%1 of %2 superpoints reviewed.</source>
         <translation>슈퍼포인트 %2개 중 %1개 검토함.</translation>
     </message>
@@ -1389,7 +1399,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
 <context>
     <name>trestle::widgets::BrushTool</name>
     <message>
-        <location filename="../widgets/BrushTool.cpp" line="+160"/>
+        <location filename="../widgets/BrushTool.cpp" line="+162"/>
         <source>&amp;Brush</source>
         <translation>브러시(&amp;B)</translation>
     </message>
@@ -1543,16 +1553,16 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
     </message>
     <message>
         <location line="+2"/>
-        <source>Draw the points of every class (Ctrl+Shift+A)</source>
-        <translation>모든 클래스의 점을 그립니다 (Ctrl+Shift+A)</translation>
+        <source>Draw the points of every class (Shift+F12)</source>
+        <translation>모든 클래스의 점을 그립니다 (Shift+F12)</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+23"/>
         <source>Show &quot;%1&quot;</source>
         <translation>&quot;%1&quot; 표시</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Show or hide the points of &quot;%1&quot; (%2)</source>
         <translation>&quot;%1&quot;의 점을 보이거나 숨깁니다 (%2)</translation>
     </message>
