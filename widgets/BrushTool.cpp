@@ -12,6 +12,7 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QKeyEvent>
+#include <QPointer>
 #include <QMouseEvent>
 #include <QWheelEvent>
 #include <algorithm>
@@ -32,7 +33,8 @@ constexpr std::size_t kMaxHighlightPoints = 6000;
 struct BrushTool::Internals
 {
   CloudView* view = nullptr;
-  QWidget* surface = nullptr; ///< the view's render widget
+  /// The view's render widget; guarded, because the view may be deleted before the tool.
+  QPointer<QWidget> surface;
   BrushOverlay* overlay = nullptr;
 
   LabelHistory* history = nullptr;

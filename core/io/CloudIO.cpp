@@ -1,5 +1,6 @@
 #include "core/io/CloudIO.h"
 
+#include "core/cloud/ClassSchema.h"
 #include "core/io/AsciiIO.h"
 #include "core/io/LasIO.h"
 #include "core/io/PcdIO.h"
@@ -7,6 +8,7 @@
 #include "core/util/Error.h"
 #include "core/util/Progress.h"
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -28,6 +30,39 @@ void checkFinite(const PointCloud& cloud, const std::filesystem::path& file)
     throw FileError(file, std::to_string(bad) + " coordinate value(s) are NaN or infinite");
 }
 } // namespace
+
+bool mapLasCodesToClasses(PointCloud& cloud, const ClassSchema& schema)
+{
+  if (!cloud.hasLabels() || cloud.labelOrigin().name != "classification")
+    return false;
+  std::array<bool, 256> present{};
+  const std::uint8_t* labels = cloud.labels();
+  for (std::size_t i = 0, n = cloud.size(); i < n; ++i)
+    present[labels[i]] = true;
+  // Only a file whose every code is one of the schema's, and which uses a code that is not also
+  // a plausible class id of its own, is read as the schema's codes: a raw airborne LAS (ground 2,
+  // vegetation 5, ...) or a LAS that stores class ids directly stays as it is.
+  bool distinctive = false;
+  for (int code = 0; code < 256; ++code)
+  {
+    if (!present[code])
+      continue;
+    const std::uint8_t id = schema.idForLasCode(static_cast<std::uint8_t>(code));
+    if (id == kUnlabelled && code != schema.unlabelled().lasCode)
+      return false;
+    distinctive |= id != kUnlabelled && id != code && !schema.find(static_cast<std::uint8_t>(code));
+  }
+  if (!distinctive)
+    return false;
+  std::array<std::uint8_t, 256> toId{};
+  for (int code = 0; code < 256; ++code)
+    toId[code] = schema.idForLasCode(static_cast<std::uint8_t>(code));
+  std::uint8_t* out = cloud.labels();
+  for (std::size_t i = 0, n = cloud.size(); i < n; ++i)
+    out[i] = toId[out[i]];
+  cloud.metadata()["las.class_codes"] = schema.name();
+  return true;
+}
 
 PointCloud readCloud(const std::filesystem::path& file, const ReadOptions& options, Progress* progress)
 {
@@ -52,6 +87,8 @@ PointCloud readCloud(const std::filesystem::path& file, const ReadOptions& optio
   }
   checkFinite(cloud, file);
   adoptLabelColumns(cloud);
+  if (format == CloudFormat::Las)
+    mapLasCodesToClasses(cloud, ClassSchema::bridge4());
   return cloud;
 }
 

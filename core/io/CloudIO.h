@@ -10,6 +10,7 @@
 
 namespace trestle
 {
+class ClassSchema;
 
 class Progress;
 
@@ -47,9 +48,17 @@ struct WriteOptions
 };
 
 /// Reads a whole cloud. Throws FileError naming the file and the problem; a cloud is returned only
-/// when it was read completely. Label fields are adopted (see adoptLabelColumns).
+/// when it was read completely. Label fields are adopted (see adoptLabelColumns); a LAS file whose
+/// classification holds bridge4's LAS codes gets class ids (see mapLasCodesToClasses).
 PointCloud readCloud(const std::filesystem::path& file, const ReadOptions& options = {},
   Progress* progress = nullptr);
+
+/// Turns a LAS classification column adopted as labels into the schema's class ids when every
+/// code present is one of the schema's LAS codes (or unlabelled's) and at least one of them could
+/// not be a class id itself (64, 17, 65 for bridge4): what Trestle's LAS export writes. Raw ASPRS
+/// files (ground 2, vegetation 5, ...) and LAS files that hold class ids stay as they are. Returns
+/// whether it mapped; sets metadata "las.class_codes" to the schema name then.
+bool mapLasCodesToClasses(PointCloud& cloud, const ClassSchema& schema);
 
 /// Writes a cloud, keeping every column. The write goes to a temporary file in the same folder
 /// that is renamed over `file` at the end, so a failed write never leaves half a file behind.

@@ -11,6 +11,7 @@
 #include "core/cloud/ClassSchema.h"
 #include "core/eval/ConfusionMatrix.h"
 #include "core/io/CloudIO.h"
+#include "core/io/LasIO.h"
 #include "core/labels/SuperpointIndex.h"
 #include "core/partition/HierarchicalPartition.h"
 #include "core/project/ProjectFile.h"
@@ -458,15 +459,22 @@ TEST_F(AnnotationSessionTest, ExportsCarryTheCurrentLabels)
   EXPECT_NE(ccHeader.find("property float scalar_intensity"), std::string::npos) << ccHeader;
   EXPECT_NE(ccHeader.find("property uchar scalar_class"), std::string::npos) << ccHeader;
 
-  const PointCloud las = readCloud(exportAndWait(gui::ExportKind::Las, "labels.las").toStdString());
-  ASSERT_EQ(las.size(), cloud.size());
+  const std::string lasFile = exportAndWait(gui::ExportKind::Las, "labels.las").toStdString();
+  const PointCloud rawLas = readLas(lasFile);
+  ASSERT_EQ(rawLas.size(), cloud.size());
   const ClassSchema& schema = document()->schema();
-  // The classification field holds the schema's LAS codes (the reader gives the field back as
-  // it is, without mapping codes to ids).
-  std::size_t matching = 0;
+  // The classification field holds the schema's LAS codes, and readCloud maps them back to ids.
+  const Column* codes = rawLas.findColumn("classification");
+  ASSERT_NE(codes, nullptr);
+  const PointCloud las = readCloud(lasFile);
+  std::size_t matchingCodes = 0, matchingIds = 0;
   for (std::size_t i = 0; i < cloud.size(); ++i)
-    matching += las.labels()[i] == schema.lasCode(cloud.labels()[i]);
-  EXPECT_EQ(matching, cloud.size());
+  {
+    matchingCodes += codes->get(i) == schema.lasCode(cloud.labels()[i]);
+    matchingIds += las.labels()[i] == cloud.labels()[i];
+  }
+  EXPECT_EQ(matchingCodes, cloud.size());
+  EXPECT_EQ(matchingIds, cloud.size());
   EXPECT_EQ(schema.lasCode(3), 65) << "parapet";
 
   std::ifstream list(exportAndWait(gui::ExportKind::LabelList, "labels.labels").toStdString());

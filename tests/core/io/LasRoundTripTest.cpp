@@ -1,6 +1,7 @@
 // LAS writer -> reader round trips: every point format the writer produces, extra bytes, labels,
 // coordinates to the millimetre, and the writer's refusals.
 #include "LasTestUtil.h"
+#include "core/cloud/ClassSchema.h"
 #include "core/io/CloudIO.h"
 #include "core/io/LasIO.h"
 #include "core/util/Error.h"
@@ -262,6 +263,51 @@ TEST(LasRoundTrip, ExtraBytesScaleFromMetadataIsWrittenBack)
   ASSERT_NE(back.findColumn("amplitude"), nullptr);
   EXPECT_EQ(back.findColumn("amplitude")->get(1), 20);
   EXPECT_EQ(back.metadata().at("las.extra_bytes.amplitude.scale"), "0.25");
+}
+
+TEST(LasRoundTrip, SchemaLasCodesComeBackAsClassIds)
+{
+  // What the GUI's LAS export writes: bridge4's codes (1, 64, 17, 65; 0 = unlabelled).
+  test::TempDir dir;
+  const ClassSchema& schema = ClassSchema::bridge4();
+  PointCloud cloud;
+  cloud.resize(5);
+  for (int i = 0; i < 15; ++i)
+    cloud.xyz()[i] = static_cast<float>(i);
+  cloud.ensureLabels();
+  const std::uint8_t ids[5] = { 0, 1, 2, 3, kUnlabelled };
+  for (int i = 0; i < 5; ++i)
+    cloud.labels()[i] = schema.lasCode(ids[i]);
+  writeCloud(cloud, dir / "codes.las");
+  const PointCloud back = readCloud(dir / "codes.las");
+  for (int i = 0; i < 5; ++i)
+    EXPECT_EQ(back.labels()[i], ids[i]) << "point " << i;
+  EXPECT_EQ(back.metadata().at("las.class_codes"), schema.name());
+  // The raw reader leaves the codes alone.
+  const PointCloud raw = readLas(dir / "codes.las");
+  EXPECT_EQ(raw.findColumn("classification")->get(2), 17.0);
+}
+
+TEST(LasRoundTrip, RawAsprsCodesAndClassIdsAreNotRemapped)
+{
+  test::TempDir dir;
+  PointCloud cloud;
+  cloud.resize(4);
+  for (int i = 0; i < 12; ++i)
+    cloud.xyz()[i] = static_cast<float>(i);
+  cloud.ensureLabels();
+  // Ground 2 and vegetation 5 are not bridge4 codes; {0, 1} alone could be ids or codes, and
+  // stays as ids.
+  for (const std::vector<std::uint8_t>& labels :
+    { std::vector<std::uint8_t>{ 1, 2, 5, 17 }, std::vector<std::uint8_t>{ 0, 1, 1, 0 } })
+  {
+    std::copy(labels.begin(), labels.end(), cloud.labels());
+    writeCloud(cloud, dir / "raw.las");
+    const PointCloud back = readCloud(dir / "raw.las");
+    for (int i = 0; i < 4; ++i)
+      EXPECT_EQ(back.labels()[i], labels[i]);
+    EXPECT_EQ(back.metadata().count("las.class_codes"), 0u);
+  }
 }
 
 } // namespace
