@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <string>
 
 namespace trestle::bench
 {
@@ -54,7 +55,14 @@ public:
   void setup(CLI::App& app) override
   {
     app.add_option("--seed", seed_, "Scene seed of the held-out bridge (default 101)");
-    app.add_option("--flight", flight_, "Seconds of UAV flight (default 60, quick 15)");
+    app.add_option(
+      "--flight",
+      flight_,
+      "Seconds of UAV flight (default: the whole path, as trestle-cli dataset; quick 15)");
+    app.add_option(
+      "--output-voxel",
+      outputVoxel_,
+      "Keep one point per voxel of this size, metres (default 0.05, as trestle-cli dataset)");
     app.add_option("--input", input_, "A labelled cloud file instead of a simulated bridge");
     app.add_option("--model", model_, "Model file (default: resources/models/*.tmdl if any)");
     app.add_flag("--no-model", noModel_, "Only the run from no labels");
@@ -69,17 +77,20 @@ public:
       cloud = readCloud(input_);
     else
     {
-      const double flight = flight_ > 0 ? flight_ : context.quick ? 15.0 : 60.0;
-      std::printf("# simulating bridge seed %llu, %.0f s of UAV flight\n",
+      // The recipe of `trestle-cli dataset` (the model's training data): the whole flight path,
+      // one point per 5 cm voxel. Quick: 15 s of it.
+      const double flight = flight_ > 0 ? flight_ : context.quick ? 15.0 : 0.0;
+      std::printf("# simulating bridge seed %llu, %s UAV flight, %.3g m output voxels\n",
                   static_cast<unsigned long long>(seed_),
-                  flight);
+                  flight > 0 ? (std::to_string(int(flight)) + " s of").c_str() : "the whole",
+                  outputVoxel_);
       std::fflush(stdout);
       const sim::BridgeScene scene = sim::generateBridgeScene(seed_);
       sim::LidarOptions lo;
       lo.seed = seed_;
-      lo.maxFlightSeconds = flight;
-      if (context.quick)
-        lo.outputVoxel = 0.05; // fewer points so that CI stays in seconds
+      if (flight > 0)
+        lo.maxFlightSeconds = flight;
+      lo.outputVoxel = outputVoxel_;
       cloud = sim::simulateUavLidar(scene.mesh, lo).cloud;
     }
     if (!cloud.hasLabels())
@@ -140,6 +151,7 @@ private:
 
   std::uint64_t seed_ = 101;
   double flight_ = 0;
+  double outputVoxel_ = 0.05;
   std::string input_, model_;
   bool noModel_ = false;
   OracleSettings settings_;
