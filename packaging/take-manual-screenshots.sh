@@ -38,8 +38,11 @@ export DISPLAY=$display
 sleep 1
 
 # A fresh configuration (no stored window state or language), the requested locale.
-env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG="$locale" XDG_CONFIG_HOME="$scratch/config" \
-  XDG_RUNTIME_DIR="$scratch" "$bin/trestle" "$demo" >"$scratch/app.log" 2>&1 &
+# From an empty folder, so the export dialog shows what a user's fresh folder would.
+mkdir -p "$scratch/home"
+(cd "$scratch/home" && exec env -u LANGUAGE -u LC_ALL -u LC_MESSAGES LANG="$locale" \
+  XDG_CONFIG_HOME="$scratch/config" XDG_RUNTIME_DIR="$scratch" "$bin/trestle" "$demo") \
+  >"$scratch/app.log" 2>&1 &
 app=$!
 
 # Waits until the process has used no CPU for `quiet` seconds (a job or load has ended).
@@ -75,7 +78,7 @@ done
 xdotool windowfocus "$window" 2>/dev/null || true
 wait_idle 3 120
 
-step=${STEPS:-"open menus partition predict correct review export"}
+step=${STEPS:-"open colours menus partition predict correct export review"}
 for s in $step; do
   case $s in
     open)
@@ -88,7 +91,7 @@ for s in $step; do
       wait_idle 4 600
       key ctrl+8; grab 05-superpoints ;;
     preferences)
-      key alt+e; grab 12-edit-menu; key p; grab 13-preferences 1.5; key Escape ;;
+      key alt+e; grab 12-edit-menu; key p; grab 13-preferences 1.5; xdotool key Escape; sleep 0.7 ;;
     colours)
       key alt+v; key c; grab 11-colour-menu; key Escape; key Escape ;;
     predict)
@@ -106,8 +109,9 @@ for s in $step; do
       wait_idle 2 60
       key ctrl+4; grab 08-corrected ;;
     review)
-      key n; wait_idle 2 60; grab 09-review ;;
+      key n; wait_idle 3 60; grab 09-review 2 ;;
     export)
-      key ctrl+e; grab 10-export-dialog 1.5; key Escape ;;
+      # Escape goes to the dialog, which has the focus (key() would focus the main window).
+      key ctrl+e; grab 10-export-dialog 1.5; xdotool key Escape; sleep 0.7 ;;
   esac
 done

@@ -42,11 +42,11 @@ dpkg-deb -x "$deb" "$unpacked"
 depends=$(dpkg-deb -f "$deb" Depends | tr ',|' '\n\n' | sed 's/(.*)//; s/ //g' | sort -u)
 uncovered=0
 for so in $(readelf -d "$unpacked"/usr/bin/* | sed -n 's/.*NEEDED.*\[\(.*\)\]/\1/p' | sort -u); do
-  path=$(ldconfig -p | awk -v so="$so" '$1 == so && /x86-64/ {print $NF; exit}')
+  path=$(ldconfig -p | awk -v so="$so" '$1 == so && /x86-64/ && !found {print $NF; found = 1}')
   package=
   for candidate in "$path" "/usr${path#/usr}" "${path#/usr}"; do # dpkg knows one of /lib, /usr/lib
-    [ -n "$path" ] && package=$(dpkg -S "$candidate" 2>/dev/null | head -1 | cut -d: -f1)
-    [ -n "$package" ] && break
+    [ -n "$path" ] && package=$(dpkg -S "$candidate" 2>/dev/null | head -1 | cut -d: -f1 || true)
+    if [ -n "$package" ]; then break; fi
   done
   if [ -z "$package" ]; then log "  NEEDED $so: no package on this machine"; continue; fi
   grep -qx "$package" <<<"$depends" || { log "  NEEDED $so ($package) not in Depends"; uncovered=1; }
