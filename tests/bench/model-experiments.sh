@@ -61,27 +61,32 @@ evaluate() # model partition-dir tag -> eval/<tag>.html/.json and per-bridge fig
   rm -f pred/$tag-test_*.ply
 }
 
+# The experiments are short runs (4 training bridges, 10 epochs of 8 crops each, last epoch, no
+# validation), both sides alike; the shipped model's run is far longer.
+SHORT_OPTS=(--epochs 10 --lr 8e-4 --max-voxels 16 --neighbours 12 --threads 1 --seed 1 --crop-radius 20 --crops-per-cloud 8)
+
 table7() # 4 sampled vs 4 simulated training bridges (same scenes), no validation, last epoch
 {
   [ -f sampling-train/manifest.json ] || "$CLI" dataset --mode sampling --count 4 --seed 1000 --out sampling-train -q
   mkdir -p part01s runs
   for i in 0 1 2 3; do partition sampling-train/bridge_00$i.ply part01s/train_00$i.tpart; done
-  "$CLI" train --train part01s/train_00{0,1,2,3}.tpart --epochs 20 --lr 8e-4 "${TRAIN_OPTS[@]}" \
+  "$CLI" train --train part01s/train_00{0,1,2,3}.tpart "${SHORT_OPTS[@]}" \
     --out runs/t7-sampling.tmodel | tee runs/t7-sampling.log
-  "$CLI" train --train part01/train_00{0,1,2,3}.tpart --epochs 20 --lr 8e-4 "${TRAIN_OPTS[@]}" \
+  "$CLI" train --train part01/train_00{0,1,2,3}.tpart "${SHORT_OPTS[@]}" \
     --out runs/t7-uav.tmodel | tee runs/t7-uav.log
   evaluate runs/t7-sampling.tmodel part01 t7-sampling
   evaluate runs/t7-uav.tmodel part01 t7-uav
 }
 
-table4() # lambda settings: 4 training bridges, 20 epochs, last epoch, test partitions alike
+table4() # lambda settings: 4 training bridges, short runs, last epoch, test partitions alike
 {
   for setting in "0.05,0.1,0.2:lam005" "0.1,0.2,0.4:lam01" "0.2,0.4,0.8:lam02"; do
     IFS=: read -r lambdas dir <<< "$setting"
     mkdir -p "$dir"
     for i in 0 1 2 3; do partition uav-train/bridge_00$i.ply "$dir/train_00$i.tpart" --lambda "$lambdas"; done
+    # (lam01 is part01's recipe; partitioning again keeps the loop simple)
     for i in 0 1 2; do partition uav-test/bridge_00$i.ply "$dir/test_00$i.tpart" --lambda "$lambdas"; done
-    "$CLI" train --train "$dir"/train_00{0,1,2,3}.tpart --epochs 20 --lr 8e-4 "${TRAIN_OPTS[@]}" \
+    "$CLI" train --train "$dir"/train_00{0,1,2,3}.tpart "${SHORT_OPTS[@]}" \
       --out "runs/t4-$dir.tmodel" | tee "runs/t4-$dir.log"
     evaluate "runs/t4-$dir.tmodel" "$dir" "t4-$dir"
   done
