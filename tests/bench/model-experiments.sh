@@ -12,13 +12,16 @@ BIN=${BIN:-$(cd "$(dirname "$0")/../.." && pwd)/build/bin}
 DATA=${DATA:-/work/data/model}
 CLI="$BIN/trestle-cli"
 VOXEL=0.1
+# The shipped model's partition recipe: plain distance edge weights, no fine verticality (what
+# partitions were before crease weights became the default; the model header records it).
+RECIPE=(--voxel $VOXEL --crease-k 0 --fine-verticality 0)
 mkdir -p "$DATA" && cd "$DATA"
 step=${1:-all}
 
 partition() # cloud out [extra options]
 {
   local cloud=$1 out=$2; shift 2
-  [ -f "$out" ] || "$CLI" partition "$cloud" --voxel $VOXEL "$@" --out "$out" -q
+  [ -f "$out" ] || "$CLI" partition "$cloud" "${RECIPE[@]}" "$@" --out "$out" -q
 }
 
 # Training settings of the shipped model (see the README for what each one is for).
