@@ -50,7 +50,10 @@ void MainWindow::retargetBrush()
   {
     brush_->setTarget(nullptr, nullptr);
     if (shownPartition_)
+    {
       view_->setPartition(nullptr, nullptr);
+      updateColorActions();
+    }
     shownPartition_.reset();
     shownIndex_.reset();
     return;
@@ -66,6 +69,8 @@ void MainWindow::retargetBrush()
     brush_->setTarget(document_->history(), document_->index().get());
     if (first)
       brush_->setLevel(1);
+    // Superpoint and feature colour modes exist only with a partition.
+    updateColorActions();
   }
   else
     brush_->setTarget(document_->history(), document_->index().get());

@@ -16,7 +16,9 @@
 #include "core/partition/HierarchicalPartition.h"
 #include "core/project/ProjectFile.h"
 #include "widgets/BrushTool.h"
+#include "widgets/ColorMode.h"
 
+#include <QAction>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QPushButton>
@@ -161,6 +163,13 @@ TEST_F(AnnotationSessionTest, PartitionJobKeepsTheWindowResponsiveAndRefusesStro
   ASSERT_TRUE(document()->hasPartition());
   EXPECT_GE(document()->index()->levelCount(), 1);
   EXPECT_FALSE(document()->isLocked());
+  // The superpoint colour mode of the View menu is there once the partition is.
+  bool superpointModeEnabled = false;
+  for (QAction* action : window_->findChildren<QAction*>())
+    if (action->objectName().startsWith("actionColour") &&
+        action->data().toInt() == static_cast<int>(widgets::ColorMode::Superpoints))
+      superpointModeEnabled = action->isEnabled();
+  EXPECT_TRUE(superpointModeEnabled) << "View > Colour by > Superpoints after a partition";
   // Strokes work again.
   EXPECT_NE(document()->paintSuperpoints(1, { 0 }, 3), nullptr);
 }
