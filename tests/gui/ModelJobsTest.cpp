@@ -46,10 +46,11 @@ protected:
     qputenv("TRESTLE_MODEL", file.toLocal8Bit());
   }
 
-  void openAndPartition()
+  /// Opens `file` (default: a 30 k-point synthetic toy bridge) and partitions it from the window.
+  void openAndPartition(const QString& file = QString())
   {
     QSettings().setValue("jobs/partitionThreads", 1);
-    ASSERT_TRUE(openAndWait(writeSyntheticPly("bridge.ply", 30'000)));
+    ASSERT_TRUE(openAndWait(file.isEmpty() ? writeSyntheticPly("bridge.ply", 30'000) : file));
     ASSERT_TRUE(window_->runPartition());
     ASSERT_TRUE(waitForJob());
     ASSERT_TRUE(document()->hasPartition());
@@ -117,19 +118,22 @@ TEST_F(ModelJobsTest, FineTuneTrainsOnTheCurrentLabelsAndPredictsAgain)
   EXPECT_EQ(document()->superpointConfidence(), tuned);
 }
 
-TEST_F(ModelJobsTest, ShippedModelPredictsTheSyntheticBridge)
+TEST_F(ModelJobsTest, ShippedModelPredictsTheDemoBridge)
 {
   if (qEnvironmentVariableIsSet("TRESTLE_MODEL") || !gui::findModelFile())
-    GTEST_SKIP() << "no shipped model (models/bridge-spt.tmodel under the data folders): the "
-                    "model helper has not committed one yet";
-  ASSERT_NO_FATAL_FAILURE(openAndPartition());
+    GTEST_SKIP() << "no shipped model (models/bridge-spt.tmodel under the data folders)";
+  // The labelled demo bridge (simulated UAV LiDAR, 429 k points): a cloud like the model's
+  // training data, unlike the toy bridge, which has no terrain or realistic sampling. The window
+  // partitions it with the model's recipe, then predicts.
+  ASSERT_NO_FATAL_FAILURE(
+    openAndPartition(QStringLiteral(TRESTLE_SOURCE_DIR "/resources/demo/demo-bridge.ply")));
   ASSERT_TRUE(window_->runPredict());
   ASSERT_TRUE(waitForJob());
   const auto accuracy = window_->reviewPanel()->statistics().accuracy();
   ASSERT_TRUE(accuracy.has_value());
-  std::cout << "[ figure ] shipped model accuracy on the 30k synthetic bridge: " << *accuracy
-            << "\n";
-  EXPECT_GT(*accuracy, 0.5) << "better than guessing among four classes";
+  std::cout << "[ figure ] shipped model accuracy on the demo bridge: " << *accuracy << "\n";
+  // trestle-cli infer + eval measured 92.7 % on this cloud; background alone is 63 % of it.
+  EXPECT_GT(*accuracy, 0.85) << "well above labelling everything background";
 }
 
 TEST_F(ModelJobsTest, PredictWithoutAModelSaysWhereToPutOne)
