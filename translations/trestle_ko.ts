@@ -384,7 +384,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../app/gui/MainWindowSession.cpp" line="+130"/>
+        <location filename="../app/gui/MainWindowSession.cpp" line="+135"/>
         <source>&amp;Class</source>
         <translation>클래스(&amp;C)</translation>
     </message>
@@ -456,7 +456,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
     </message>
     <message>
         <location line="+51"/>
-        <location filename="../app/gui/MainWindowSession.cpp" line="-87"/>
+        <location filename="../app/gui/MainWindowSession.cpp" line="-92"/>
         <source>Not painted: %1</source>
         <translation>칠하지 않음: %1</translation>
     </message>
@@ -867,7 +867,7 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
     </message>
     <message>
         <location line="+18"/>
-        <location filename="../app/gui/MainWindowSession.cpp" line="+243"/>
+        <location filename="../app/gui/MainWindowSession.cpp" line="+248"/>
         <source>Busy: wait for the running job or load to end</source>
         <translation>사용 중: 실행 중인 작업이나 불러오기가 끝날 때까지 기다리십시오</translation>
     </message>
