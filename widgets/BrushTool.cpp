@@ -8,6 +8,7 @@
 #include "core/labels/SuperpointIndex.h"
 #include "widgets/BrushOverlay.h"
 #include "widgets/CloudView.h"
+#include "translations/ClassNameTranslation.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -262,7 +263,7 @@ void BrushTool::setSchema(const ClassSchema& schema)
 
   for (const auto& [id, key] : keyed)
   {
-    const QString name = QString::fromStdString(schema.label(id));
+    const QString name = translatedClassName(schema.label(id));
     QAction* paint = make(id == kUnlabelled ? tr("&Unlabelled (erase)") : name,
                           QKeySequence(key),
                           tr("Paint the class \"%1\"").arg(name));

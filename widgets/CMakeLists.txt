@@ -17,6 +17,6 @@ find_package(OpenGL REQUIRED)
 target_include_directories(trestle_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(trestle_widgets PUBLIC QT_NO_KEYWORDS)
 target_link_libraries(trestle_widgets
-  PUBLIC trestle::core Qt5::Widgets Qt5::Concurrent ${VTK_LIBRARIES}
+  PUBLIC trestle::core trestle::translations Qt5::Widgets Qt5::Concurrent ${VTK_LIBRARIES}
   PRIVATE OpenGL::GL trestle::compile_options)
 vtk_module_autoinit(TARGETS trestle_widgets MODULES ${VTK_LIBRARIES})

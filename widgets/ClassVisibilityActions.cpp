@@ -3,6 +3,7 @@
 #include "core/cloud/ClassSchema.h"
 #include "core/cloud/PointCloud.h"
 #include "widgets/CloudView.h"
+#include "translations/ClassNameTranslation.h"
 
 #include <QAction>
 #include <bitset>
@@ -36,7 +37,7 @@ void ClassVisibilityActions::setSchema(const ClassSchema& schema)
   for (std::size_t k = 0; k < ids.size(); ++k)
   {
     const std::uint8_t id = ids[k];
-    const QString name = QString::fromStdString(schema.label(id));
+    const QString name = translatedClassName(schema.label(id));
     const int key = Qt::Key_F1 + static_cast<int>(k);
 
     auto* toggle = new QAction(tr("Show \"%1\"").arg(name), this);

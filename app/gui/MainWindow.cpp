@@ -13,6 +13,7 @@
 #include "widgets/ColorMode.h"
 
 #include <QAction>
+#include <QRegularExpression>
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
@@ -78,8 +79,11 @@ QString colorModeTitle(ColorMode mode)
   return {};
 }
 
+/// A menu title without its accelerator: "&Class" -> "Class", and the "(&C)" that translations
+/// append (Korean "클래스(&C)") goes whole.
 QString plain(QString text)
 {
+  text.remove(QRegularExpression(QStringLiteral("\\(&[^)]\\)")));
   return text.remove('&');
 }
 } // namespace

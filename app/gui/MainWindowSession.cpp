@@ -13,6 +13,7 @@
 #include "core/project/ProjectFile.h"
 #include "widgets/BrushTool.h"
 #include "widgets/CloudView.h"
+#include "translations/ClassNameTranslation.h"
 
 #include <QAction>
 #include <QApplication>
@@ -86,7 +87,7 @@ void MainWindow::updateBrushStatus()
     view_->setSuperpointLevel(status.level);
   const QString level = status.level == 0 ? tr("raw points") : tr("level %1").arg(status.level);
   QString text = tr("Class: %1, %2, radius %3 px")
-                   .arg(QString::fromStdString(document_->schema().label(status.classId)), level)
+                   .arg(translatedClassName(document_->schema().label(status.classId)), level)
                    .arg(status.radius, 0, 'f', 0);
   if (!status.enabled)
     text = tr("Brush off (B) - %1").arg(text);

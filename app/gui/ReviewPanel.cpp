@@ -3,7 +3,9 @@
 #include "AnnotationDocument.h"
 #include "core/cloud/PointCloud.h"
 #include "core/labels/SuperpointIndex.h"
+#include "translations/ClassNameTranslation.h"
 
+#include <QRegularExpression>
 #include <QAction>
 #include <QHeaderView>
 #include <QLabel>
@@ -47,7 +49,7 @@ ReviewPanel::ReviewPanel(AnnotationDocument* document, QWidget* parent)
   const int n = static_cast<int>(classes.size());
   QStringList names;
   for (const ClassInfo& c : classes)
-    names << QString::fromStdString(c.name);
+    names << translatedClassName(c.name);
   QStringList rows = names;
   rows << tr("unlabelled");
   QStringList columns = names;
@@ -111,7 +113,7 @@ void ReviewPanel::setNextAction(QAction* action)
 {
   next_->disconnect(this);
   connect(next_, &QPushButton::clicked, action, &QAction::trigger);
-  next_->setText(tr("%1 (%2)").arg(action->text().remove('&'),
+  next_->setText(tr("%1 (%2)").arg(action->text().remove(QRegularExpression(QStringLiteral("\\(&[^)]\\)"))).remove('&'),
                                    action->shortcut().toString(QKeySequence::NativeText)));
 }
 

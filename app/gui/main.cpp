@@ -5,11 +5,13 @@
 #include "PreferencesDialog.h"
 #include "Screenshot.h"
 #include "StrokeScript.h"
+#include "core/util/DataPaths.h"
 #include "translations/TranslationCatalog.h"
 #include "widgets/CloudView.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QIcon>
 #include <QRegularExpression>
 #include <QTimer>
 #include <cstdio>
@@ -55,6 +57,17 @@ int main(int argc, char** argv)
   QCoreApplication::setApplicationName("trestle");
   QCoreApplication::setOrganizationName("Trestle");
   QCoreApplication::setApplicationVersion(TRESTLE_VERSION);
+  if (auto* gui = qobject_cast<QApplication*>(&app))
+  {
+    // Lets the desktop match windows to org.trestle.Trestle.desktop (its icon, its name).
+    QGuiApplication::setDesktopFileName(QStringLiteral("org.trestle.Trestle"));
+    // The installed hicolor icon, else the one of the source tree (a build not installed).
+    QIcon icon = QIcon::fromTheme(QStringLiteral("trestle"));
+    if (icon.isNull())
+      if (const auto svg = trestle::findDataFile("icons/trestle.svg"))
+        icon = QIcon(QString::fromStdString(svg->string()));
+    gui->setWindowIcon(icon);
+  }
   // Before any text is made (--help too): --lang, else Preferences, else the system locale.
   trestle::TranslationCatalog::installForApplication(app);
 

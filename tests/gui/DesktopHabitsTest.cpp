@@ -5,6 +5,7 @@
 #include "ImageCompare.h"
 #include "ReviewPanel.h"
 #include "WindowFixture.h"
+#include "translations/TranslationCatalog.h"
 #include "widgets/BrushTool.h"
 
 #include <QAction>
@@ -12,8 +13,12 @@
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
+#include <QPushButton>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTableWidget>
+#include <QTranslator>
 #include <map>
 
 namespace trestle
@@ -159,6 +164,60 @@ TEST_F(DesktopHabitsTest, StatusBarShowsPointsBrushClassAndLevel)
   EXPECT_TRUE(all.contains(QLocale().toString(5000) + " points")) << all.toStdString();
   EXPECT_TRUE(all.contains("superstructure")) << all.toStdString();
   EXPECT_TRUE(all.contains("raw points")) << all.toStdString();
+}
+
+/// The window built after the Korean catalogue is installed, as `trestle --lang ko` does.
+class KoreanWindowTest : public WindowFixture
+{
+protected:
+  void SetUp() override
+  {
+    if (!qApp)
+      GTEST_SKIP() << "no X display (run the GUI tests under xvfb-run)";
+    ASSERT_EQ(TranslationCatalog::install(*qApp, "ko"), "ko") << "trestle_ko.qm in the build tree";
+    WindowFixture::SetUp();
+  }
+  void TearDown() override
+  {
+    WindowFixture::TearDown();
+    if (qApp)
+      for (QTranslator* t : qApp->findChildren<QTranslator*>())
+      {
+        QCoreApplication::removeTranslator(t);
+        delete t;
+      }
+  }
+};
+
+TEST_F(KoreanWindowTest, ClassNamesAreKoreanAndLabelsCarryNoStrayAccelerators)
+{
+  ASSERT_TRUE(openAndWait(writeSyntheticPly("bridge.ply", 20'000)));
+  const QString substructure = QString::fromUtf8("하부구조");
+  QStringList brush;
+  for (QAction* a : window_->brushTool()->actions())
+    brush << a->text();
+  EXPECT_TRUE(brush.join('|').contains(substructure)) << brush.join('|').toStdString();
+
+  QStringList status;
+  for (QLabel* label : window_->statusBar()->findChildren<QLabel*>())
+    status << label->text();
+  const QString bar = status.join('|');
+  EXPECT_TRUE(bar.contains(QString::fromUtf8("배경"))) << "brush class in the status bar: "
+                                                       << bar.toStdString();
+  // Korean menu titles end in "(&C)"; a label made from one must not keep "클래스(C)". A key
+  // shown after a space ("(B)", "(N)") is meant.
+  const QRegularExpression strayAccelerator(QStringLiteral("\\S\\([A-Za-z]\\)"));
+  EXPECT_FALSE(bar.contains(strayAccelerator)) << bar.toStdString();
+  auto* next = window_->findChild<QPushButton*>("nextUncertainButton");
+  ASSERT_NE(next, nullptr);
+  EXPECT_FALSE(next->text().contains(strayAccelerator)) << next->text().toStdString();
+
+  QStringList matrixRows;
+  if (auto* matrix = window_->findChild<QTableWidget*>())
+    for (int r = 0; r < matrix->rowCount(); ++r)
+      if (QTableWidgetItem* item = matrix->verticalHeaderItem(r))
+        matrixRows << item->text();
+  EXPECT_TRUE(matrixRows.join('|').contains(substructure)) << matrixRows.join('|').toStdString();
 }
 
 } // namespace
