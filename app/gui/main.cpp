@@ -61,11 +61,14 @@ int main(int argc, char** argv)
   {
     // Lets the desktop match windows to org.trestle.Trestle.desktop (its icon, its name).
     QGuiApplication::setDesktopFileName(QStringLiteral("org.trestle.Trestle"));
-    // The installed hicolor icon, else the one of the source tree (a build not installed).
-    QIcon icon = QIcon::fromTheme(QStringLiteral("trestle"));
+    // The PNG sizes of the source tree (a build not installed), else the installed hicolor icon.
+    // Not the SVG: Qt's SVG Tiny renderer has no <pattern> and warns about the icon's dots.
+    QIcon icon;
+    for (int size : { 16, 32, 48, 64, 128, 256 })
+      if (const auto png = trestle::findDataFile("icons/trestle-" + std::to_string(size) + ".png"))
+        icon.addFile(QString::fromStdString(png->string()), QSize(size, size));
     if (icon.isNull())
-      if (const auto svg = trestle::findDataFile("icons/trestle.svg"))
-        icon = QIcon(QString::fromStdString(svg->string()));
+      icon = QIcon::fromTheme(QStringLiteral("trestle"));
     gui->setWindowIcon(icon);
   }
   // Before any text is made (--help too): --lang, else Preferences, else the system locale.
