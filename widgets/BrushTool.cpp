@@ -478,23 +478,15 @@ bool BrushTool::paintAt(const QPointF& position)
 
 void BrushTool::undo()
 {
-  if (!d_->history)
-    return;
-  if (d_->locked)
-  {
-    Q_EMIT strokeRefused(d_->lockReason);
-    return;
-  }
-  cancelStroke();
-  if (const LabelEdit* edit = d_->history->undo())
-  {
-    d_->view->updateColors(edit->points.data(), edit->points.size());
-    Q_EMIT editUndone(*edit);
-    Q_EMIT labelsChanged();
-  }
+  stepHistory(false);
 }
 
 void BrushTool::redo()
+{
+  stepHistory(true);
+}
+
+void BrushTool::stepHistory(bool forward)
 {
   if (!d_->history)
     return;
@@ -504,10 +496,13 @@ void BrushTool::redo()
     return;
   }
   cancelStroke();
-  if (const LabelEdit* edit = d_->history->redo())
+  if (const LabelEdit* edit = forward ? d_->history->redo() : d_->history->undo())
   {
     d_->view->updateColors(edit->points.data(), edit->points.size());
-    Q_EMIT editRedone(*edit);
+    if (forward)
+      Q_EMIT editRedone(*edit);
+    else
+      Q_EMIT editUndone(*edit);
     Q_EMIT labelsChanged();
   }
 }

@@ -150,6 +150,8 @@ protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
+  /// Undo (forward = false) or redo through the history, recolouring the edit's points.
+  void stepHistory(bool forward);
   bool beginStroke(const QPointF& position);
   void dabAt(const QPointF& position);
   void appendPreview(const std::vector<std::uint32_t>& joined, const std::uint8_t* labels);

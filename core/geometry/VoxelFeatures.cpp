@@ -35,7 +35,9 @@ using VoxelTree = nanoflann::KDTreeSingleIndexAdaptor<
   nanoflann::L2_Simple_Adaptor<float, VoxelCloudAdaptor, float, std::uint32_t>, VoxelCloudAdaptor, 3,
   std::uint32_t>;
 
-void shapeFeatures(const float* xyz, const std::uint32_t* nbr, std::size_t found, float* out)
+/// Sum of the outer products of the neighbours' offsets from their mean (the covariance times
+/// `found`).
+Eigen::Matrix3d scatterMatrix(const float* xyz, const std::uint32_t* nbr, std::size_t found)
 {
   double mean[3] = { 0, 0, 0 };
   for (std::size_t j = 0; j < found; ++j)
@@ -50,6 +52,12 @@ void shapeFeatures(const float* xyz, const std::uint32_t* nbr, std::size_t found
     const Eigen::Vector3d d(p[0] - mean[0], p[1] - mean[1], p[2] - mean[2]);
     cov.noalias() += d * d.transpose();
   }
+  return cov;
+}
+
+void shapeFeatures(const float* xyz, const std::uint32_t* nbr, std::size_t found, float* out)
+{
+  Eigen::Matrix3d cov = scatterMatrix(xyz, nbr, found);
   cov /= double(found);
   float* f = out;
   f[int(VoxelFeature::NormalX)] = 0;
@@ -88,19 +96,7 @@ void quantisedNormal(const float* xyz, const std::uint32_t* nbr, std::size_t fou
   out[2] = 127;
   if (found < 3)
     return;
-  double mean[3] = { 0, 0, 0 };
-  for (std::size_t j = 0; j < found; ++j)
-    for (int a = 0; a < 3; ++a)
-      mean[a] += xyz[3 * std::size_t(nbr[j]) + a];
-  for (double& m : mean)
-    m /= double(found);
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (std::size_t j = 0; j < found; ++j)
-  {
-    const float* p = xyz + 3 * std::size_t(nbr[j]);
-    const Eigen::Vector3d d(p[0] - mean[0], p[1] - mean[1], p[2] - mean[2]);
-    cov.noalias() += d * d.transpose();
-  }
+  Eigen::Matrix3d cov = scatterMatrix(xyz, nbr, found);
   const double scale = cov.trace();
   if (!(scale > 1e-14))
     return;

@@ -280,18 +280,7 @@ SceneFeatures assembleScene(const Partition& partition, const ClassSchema& schem
     level->radius.assign(level->count, static_cast<float>(0.5 * voxels.voxelSize));
   }
   // Radii: farthest voxel from the centroid, at every level (one pass over the voxels).
-  double cloudWeight = 0, cx = 0, cy = 0, cz = 0;
-  for (std::uint32_t q = 0; q < l2.count; ++q)
-  {
-    const double w = l2.pointCount[q];
-    cloudWeight += w;
-    cx += w * l2.centroid[3 * q];
-    cy += w * l2.centroid[3 * q + 1];
-    cz += w * l2.centroid[3 * q + 2];
-  }
-  cloudWeight = std::max(cloudWeight, 1.0);
-  std::array<double, 4> cloudSphere{ cx / cloudWeight, cy / cloudWeight, cz / cloudWeight,
-    0.5 * voxels.voxelSize };
+  std::array<double, 4> cloudSphere = cloudSphereCentre(partition);
   for (std::uint32_t v = 0; v < voxels.count; ++v)
   {
     const float* x = &voxels.xyz[3 * static_cast<std::size_t>(v)];
@@ -399,6 +388,22 @@ void assembleVoxelInputs(const Partition& partition, const SceneFeatures& scene,
       for (int k = 0; k < kVoxelInputCount - 1; ++k)
         row[k] += static_cast<float>(aug.jitter) * gaussianNoise(aug.seed, v, k);
   }
+}
+
+std::array<double, 4> cloudSphereCentre(const Partition& partition)
+{
+  const PartitionLevel& l2 = partition.levels.at(1);
+  double weight = 0, cx = 0, cy = 0, cz = 0;
+  for (std::uint32_t q = 0; q < l2.count; ++q)
+  {
+    const double w = l2.pointCount[q];
+    weight += w;
+    cx += w * l2.centroid[3 * q];
+    cy += w * l2.centroid[3 * q + 1];
+    cz += w * l2.centroid[3 * q + 2];
+  }
+  weight = std::max(weight, 1.0);
+  return { cx / weight, cy / weight, cz / weight, 0.5 * partition.voxels.voxelSize };
 }
 
 } // namespace trestle

@@ -91,6 +91,10 @@ SceneFeatures assembleScene(const Partition& partition, const ClassSchema& schem
 /// uses it where training draws a random sample of the same size.
 std::vector<std::uint32_t> spreadVoxelSample(const SceneFeatures& scene, int cap);
 
+/// The centre of the cloud's sphere (the point-weighted centroid of level 2) with a radius of half
+/// a voxel, to be grown to the farthest voxel by the caller (assembleScene, cloudSphereOf).
+std::array<double, 4> cloudSphereCentre(const Partition& partition);
+
 /// Writes kVoxelInputCount floats per voxel for `n` voxels (ids into the partition's VoxelSet)
 /// to `out`. Cheap and streaming: callers assemble voxel rows chunk by chunk.
 void assembleVoxelInputs(const Partition& partition, const SceneFeatures& scene,

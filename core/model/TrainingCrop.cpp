@@ -1,5 +1,7 @@
 #include "core/model/TrainingCrop.h"
 
+#include "core/model/SceneFeatures.h"
+
 #include "core/partition/Partition.h"
 
 #include <algorithm>
@@ -64,19 +66,7 @@ PartitionLevel cropLevel(const PartitionLevel& level, const std::vector<std::uin
 std::array<double, 4> cloudSphereOf(const Partition& partition)
 {
   // The same definition as SceneFeatures: point-weighted centroid of level 2, farthest voxel.
-  const PartitionLevel& l2 = partition.levels.at(1);
-  double weight = 0, cx = 0, cy = 0, cz = 0;
-  for (std::uint32_t q = 0; q < l2.count; ++q)
-  {
-    const double w = l2.pointCount[q];
-    weight += w;
-    cx += w * l2.centroid[3 * q];
-    cy += w * l2.centroid[3 * q + 1];
-    cz += w * l2.centroid[3 * q + 2];
-  }
-  weight = std::max(weight, 1.0);
-  std::array<double, 4> sphere{ cx / weight, cy / weight, cz / weight,
-    0.5 * partition.voxels.voxelSize };
+  std::array<double, 4> sphere = cloudSphereCentre(partition);
   const std::vector<float>& xyz = partition.voxels.xyz;
   for (std::size_t v = 0; v < partition.voxels.count; ++v)
   {
