@@ -12,6 +12,7 @@
 #include "core/util/Error.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 namespace trestle::cli
@@ -58,6 +59,19 @@ int printPartitionInfo(const std::string& file, bool quiet)
   }
   if (!labels)
     std::printf("purity / oracle mIoU: the cloud had no labels when it was partitioned\n");
+  else
+  {
+    std::printf("oracle IoU per class id:\n");
+    for (int l = 1; l <= int(p.levelCount()); ++l)
+    {
+      const LevelQuality q = evaluateLevel(p, l);
+      std::printf("  level %d:", l);
+      for (std::size_t c = 0; c < q.oracleIou.size(); ++c)
+        if (std::isfinite(q.oracleIou[c]))
+          std::printf("  %zu %6.2f%%", c, 100 * q.oracleIou[c]);
+      std::printf("\n");
+    }
+  }
   return 0;
 }
 

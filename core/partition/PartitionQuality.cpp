@@ -3,6 +3,7 @@
 #include "core/util/Error.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace trestle
 {
@@ -118,10 +119,12 @@ LevelQuality evaluateLevel(const Partition& p, int level)
   q.purity = pure / labelled;
   double iouSum = 0;
   int present = 0;
+  q.oracleIou.assign(classes, std::numeric_limits<double>::quiet_NaN());
   for (int c = 0; c < classes; ++c)
     if (tp[c] + fn[c] > 0)
     {
-      iouSum += tp[c] / (tp[c] + fp[c] + fn[c]);
+      q.oracleIou[c] = tp[c] / (tp[c] + fp[c] + fn[c]);
+      iouSum += q.oracleIou[c];
       ++present;
     }
   q.oracleMiou = present ? iouSum / present : 0.0;

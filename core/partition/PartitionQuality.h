@@ -29,6 +29,8 @@ struct LevelQuality
   bool hasLabels = false;
   double purity = 0;
   double oracleMiou = 0;
+  /// Oracle IoU of each class id (NaN where the class has no labelled point).
+  std::vector<double> oracleIou;
 };
 
 /// Quality of level `level` (0 = voxels) from the voxels' label histograms.

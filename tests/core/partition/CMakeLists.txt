@@ -1,6 +1,6 @@
 trestle_add_gtest(partition_tests
   SOURCES CutPursuitTest.cpp HierarchicalPartitionTest.cpp PartitionFileTest.cpp
-    PartitionParametersJsonTest.cpp
+    PartitionParametersJsonTest.cpp PartitionQualityTest.cpp
   LIBS trestle::core_partition
   LABELS core)
 trestle_add_gtest(oracle_tests
