@@ -34,6 +34,10 @@ int printPartitionInfo(const std::string& file, bool quiet)
   std::printf("cloud digest %s\n", p.cloudChecksum.c_str());
   std::printf("voxels:      %u (%.3g m), knn %d, adjacency k %d\n", p.voxels.count,
     p.voxels.voxelSize, p.parameters.knn, p.parameters.adjacencyK);
+  std::printf("spatial:     weight");
+  for (double w : p.parameters.spatialWeights)
+    std::printf(" %g", w);
+  std::printf(" per level, z x %g\n", p.parameters.verticalSpatialFactor);
   if (p.parameters.groundMethod == GroundMethod::Ransac)
     std::printf("ground:      ransac plane (threshold %.3g m, cells %.3g m)\n",
       p.parameters.groundRansacThreshold, p.parameters.groundCellSize);
@@ -94,6 +98,10 @@ public:
     app.add_option("--lambda", params_.lambdas, "Regularisation per level, comma separated")
       ->delimiter(',');
     app.add_option("--spatial-weight", params_.spatialWeights, "Weight of xyz per level")->delimiter(',');
+    app.add_option("--vertical-factor", params_.verticalSpatialFactor,
+         "z counts this many times x and y in the spatial term (1 = isotropic, as SPT)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
     app.add_option("--min-size", params_.minSizes, "Minimum superpoint size per level, voxels")
       ->delimiter(',');
     app.add_option("--elevation-scale", params_.elevationScale, "Weight of the elevation (per metre)");

@@ -99,7 +99,7 @@ std::vector<float> voxelSignal(const VoxelSet& voxels, const std::vector<float>&
 
 /// The raw signal scaled for one level's cut pursuit.
 std::vector<float> scaledSignal(const std::vector<float>& raw, double spatialWeight,
-  double elevationScale, double fineWeight)
+  double verticalFactor, double elevationScale, double fineWeight)
 {
   std::vector<float> out(raw.size());
   const std::size_t n = raw.size() / kSignalDimension;
@@ -110,8 +110,9 @@ std::vector<float> scaledSignal(const std::vector<float>& raw, double spatialWei
       {
         const float* r = &raw[v * kSignalDimension];
         float* o = &out[v * kSignalDimension];
-        for (int a = 0; a < 3; ++a)
-          o[a] = float(r[a] * spatialWeight);
+        o[0] = float(r[0] * spatialWeight);
+        o[1] = float(r[1] * spatialWeight);
+        o[2] = float(r[2] * spatialWeight * verticalFactor);
         for (int a = 3; a < 7; ++a)
           o[a] = r[a];
         o[7] = float(r[7] * elevationScale);
@@ -223,6 +224,8 @@ void validatePartitionParameters(const PartitionParameters& p)
     throw Error("crease k must be between 0 and 1000 and the crease floor between 0 and 1");
   if (!(p.fineVerticalityWeight >= 0) || !std::isfinite(p.fineVerticalityWeight))
     throw Error("the fine verticality weight must be >= 0");
+  if (!(p.verticalSpatialFactor > 0) || !std::isfinite(p.verticalSpatialFactor))
+    throw Error("the vertical spatial factor must be a positive number");
   if (!(p.groundRansacThreshold > 0) || !std::isfinite(p.groundRansacThreshold))
     throw Error("the RANSAC ground threshold must be a positive number of metres");
 }
@@ -303,7 +306,7 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
     ProgressSpan s = span(begin, end);
 
     const std::vector<float> signal = scaledSignal(raw, levelValue(parameters.spatialWeights, l),
-      parameters.elevationScale, parameters.fineVerticalityWeight);
+      parameters.verticalSpatialFactor, parameters.elevationScale, parameters.fineVerticalityWeight);
     CutPursuitProblem problem;
     problem.vertexCount = graph.vertexCount;
     problem.dimension = kSignalDimension;

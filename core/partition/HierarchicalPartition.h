@@ -4,7 +4,7 @@
 //
 // Cut-pursuit signal, per voxel (level 1) or per superpoint (levels >= 2, the voxel-count
 // weighted mean of its voxels' signal), 9 values:
-//   [ (x, y, z) - centre ] * spatialWeight[l],  linearity, planarity, scattering, verticality,
+//   [ (x, y, verticalSpatialFactor * z) - centre ] * spatialWeight[l],  linearity, planarity, scattering, verticality,
 //   elevation * elevationScale,  fine verticality * fineVerticalityWeight
 // with vertex weights 1 per voxel (level 1) or the voxel count (levels >= 2), edge weights
 // 1 / (1 + d / mean d) times the crease factor (VoxelFeatureParameters) on the voxel graph and

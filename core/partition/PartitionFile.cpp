@@ -4,6 +4,7 @@
 #include "core/util/Error.h"
 #include "core/util/Progress.h"
 
+#include <cmath>
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -179,6 +180,8 @@ void writePayload(PayloadWriter& w, const Partition& p, std::uint32_t version)
     w.value(q.creaseFloor);
     w.value(q.fineVerticalityWeight);
   }
+  if (version >= 4)
+    w.value(q.verticalSpatialFactor);
   w.value(p.cloudPointCount);
   w.text(p.cloudChecksum);
   const VoxelSet& v = p.voxels;
@@ -243,6 +246,14 @@ void readPayload(PayloadReader& r, Partition& p, const std::filesystem::path& fi
     q.creaseK = r.value<std::int32_t>();
     q.creaseFloor = r.value<double>();
     q.fineVerticalityWeight = r.value<double>();
+  }
+  q.verticalSpatialFactor = 1.0;
+  if (version >= 4)
+  {
+    q.verticalSpatialFactor = r.value<double>();
+    if (!(q.verticalSpatialFactor > 0) || !std::isfinite(q.verticalSpatialFactor))
+      throw FileError(file, "is corrupted: vertical spatial factor " +
+        std::to_string(q.verticalSpatialFactor));
   }
   p.cloudPointCount = r.value<std::uint64_t>();
   p.cloudChecksum = r.text();
@@ -323,6 +334,9 @@ void writePartition(const Partition& partition, const std::filesystem::path& fil
   if (formatVersion < 3 && partition.parameters.creaseK >= 2)
     throw Error("partition format versions before 3 cannot record crease-weighted edges or the "
                 "fine verticality");
+  if (formatVersion < 4 && partition.parameters.verticalSpatialFactor != 1.0)
+    throw Error("partition format versions before 4 cannot record a vertical spatial factor "
+                "other than 1");
   std::filesystem::path temp = file;
   temp += ".tmp-" + std::to_string(::getpid());
   try

@@ -17,7 +17,7 @@ class Progress;
 /// edge crease k and floor and the fine verticality weight after them. Older files are still
 /// read: version 1 had the terrain ground, versions 1 and 2 plain distance edge weights and no
 /// fine verticality (crease k 0, weight 0).
-inline constexpr std::uint32_t kPartitionFileVersion = 3;
+inline constexpr std::uint32_t kPartitionFileVersion = 4;
 
 /// Writes atomically; throws FileError (or Cancelled, leaving no file behind). An older
 /// `formatVersion` writes that format for older readers; a partition it cannot describe (a RANSAC

@@ -24,7 +24,8 @@ std::string writePartitionParametersJson(const PartitionParameters& p)
                           { "ground_ransac_threshold", p.groundRansacThreshold },
                           { "crease_k", p.creaseK },
                           { "crease_floor", p.creaseFloor },
-                          { "fine_verticality_weight", p.fineVerticalityWeight } };
+                          { "fine_verticality_weight", p.fineVerticalityWeight },
+                          { "vertical_spatial_factor", p.verticalSpatialFactor } };
   return j.dump();
 }
 
@@ -57,6 +58,8 @@ PartitionParameters readPartitionParametersJson(const std::string& text)
     p.creaseK = j.value("crease_k", 0);
     p.creaseFloor = j.value("crease_floor", p.creaseFloor);
     p.fineVerticalityWeight = j.value("fine_verticality_weight", 0.0);
+    // Absent: written before the factor existed, so an isotropic spatial term.
+    p.verticalSpatialFactor = j.value("vertical_spatial_factor", 1.0);
   }
   catch (const nlohmann::json::exception& e)
   {

@@ -40,6 +40,8 @@ public:
     app.add_option("--voxel", params_.voxelSize, "Voxel size, metres");
     app.add_option("--lambda", params_.lambdas, "Regularisation per level")->delimiter(',');
     app.add_option("--spatial-weight", params_.spatialWeights, "Spatial weight per level")->delimiter(',');
+    app.add_option("--vertical-factor", params_.verticalSpatialFactor,
+      "z weight relative to x and y in the spatial term");
     app.add_option("--min-size", params_.minSizes, "Minimum superpoint size per level, voxels")->delimiter(',');
     app.add_option("--elevation-scale", params_.elevationScale, "Elevation scale in the signal");
     app.add_option("--density", density_, "Points per square metre of the generated bridges");

@@ -195,6 +195,26 @@ TEST(HierarchicalPartition, CreaseWeightsAndFineVerticalityReduceStrays)
     << after.strayVoxels << " vs " << before.strayVoxels;
 }
 
+TEST(HierarchicalPartition, VerticalFactorKeepsACurbOffTheDeck)
+{
+  // With an isotropic spatial term, superpoints of the deck reach 25 cm up into the curb (its
+  // top is as flat as the deck and its outer face continues the slab's edge face). Measured
+  // stray points with the vertical factor 1 / 3 / 6 / 10 / 20: 5225 / 4975 / 3815 / 1818 / 1588
+  // of 163,360, for 20 % more superpoints at 6.
+  const PointCloud cloud = scenes::curbScene();
+  PartitionParameters isotropic;
+  isotropic.verticalSpatialFactor = 1;
+  const Partition flat = computePartition(cloud, isotropic);
+  const Partition layered = computePartition(cloud, PartitionParameters{});
+  const PieceMixing before = pieceMixing(flat);
+  const PieceMixing after = pieceMixing(layered);
+  std::printf("curb: stray points %zu -> %zu of %zu, superpoints %u -> %u\n", before.strayPoints,
+    after.strayPoints, cloud.size(), flat.levels[0].count, layered.levels[0].count);
+  ASSERT_GT(PartitionParameters{}.verticalSpatialFactor, 1.0);
+  EXPECT_LT(after.strayPoints * 5, before.strayPoints * 4);
+  EXPECT_GE(double(layered.voxels.count) / layered.levels[0].count, 20.0);
+}
+
 TEST(HierarchicalPartition, BridgeLevelOneIsPureAndCompact)
 {
   // A 20 m span at 300 points / m2 and the default 5 cm voxels (~470 k voxels).

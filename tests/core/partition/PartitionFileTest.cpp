@@ -96,6 +96,7 @@ TEST_F(PartitionFileTest, RecordsGroundAndCreaseAndReadsVersionOne)
   Partition terrain = partition_;
   terrain.parameters.creaseK = 0; // plain distance weights: describable by version 1
   terrain.parameters.fineVerticalityWeight = 0;
+  terrain.parameters.verticalSpatialFactor = 1; // isotropic: describable before version 4
   terrain.parameters.groundRansacThreshold = 0.25; // not in version 1: back to the default
   const fs::path old = dir_ / "v1.tpart";
   writePartition(terrain, old, nullptr, 1);
@@ -107,10 +108,15 @@ TEST_F(PartitionFileTest, RecordsGroundAndCreaseAndReadsVersionOne)
   EXPECT_EQ(v1.parameters.groundRansacThreshold, PartitionParameters{}.groundRansacThreshold);
   EXPECT_EQ(v1.parameters.creaseK, 0);
   EXPECT_EQ(v1.parameters.fineVerticalityWeight, 0);
+  EXPECT_EQ(v1.parameters.verticalSpatialFactor, 1.0);
   EXPECT_EQ(v1.levels.back().parent, partition_.levels.back().parent);
   EXPECT_EQ(v1.voxels.features, partition_.voxels.features);
 
   EXPECT_EQ(readPartition(file).parameters.creaseK, partition_.parameters.creaseK);
+  EXPECT_EQ(readPartition(file).parameters.verticalSpatialFactor,
+    partition_.parameters.verticalSpatialFactor);
+  if (partition_.parameters.verticalSpatialFactor != 1.0)
+    EXPECT_THROW(writePartition(partition_, dir_ / "bad.tpart", nullptr, 3), Error);
   if (partition_.parameters.creaseK >= 2)
     EXPECT_THROW(writePartition(partition_, dir_ / "bad.tpart", nullptr, 2), Error);
   // Version 1 cannot say "RANSAC": refused, nothing written.

@@ -140,6 +140,19 @@ inline PointCloud piecesScene(double density = 150, std::uint64_t seed = 1)
   return samplePatches(patches, density, 0.004, seed);
 }
 
+/// A deck edge with a curb, each its own piece: a 30 x 6 m deck slab top at z = 0 with its
+/// 0.3 m edge face at y = 3 (0), and a 0.25 m high, 0.4 m wide curb on the edge (1) whose outer
+/// face continues the slab's edge face: the curb differs from the deck only by standing 25 cm
+/// higher (the case of a steel railing's curb on a simulated bridge).
+inline PointCloud curbScene(double density = 800, std::uint64_t seed = 5)
+{
+  std::vector<SurfacePatch> patches;
+  patches.push_back(rectangle(0, -3, 0, 30, 0, 0, 0, 5.6, 0, 0));
+  patches.push_back(rectangle(0, 3, -0.3, 30, 0, 0, 0, 0, 0.3, 0));
+  addBox(patches, 0, 2.6, 0, 30, 3, 0.25, 1, true);
+  return samplePatches(patches, density, 0.004, seed);
+}
+
 /// A girder bridge over rolling terrain with the paper's classes: 0 background (terrain),
 /// 1 substructure (pier columns and caps), 2 superstructure (deck slab and girders), 3 parapet.
 /// The bridge gets longer with `targetPoints` at a fixed density, so the point count grows
