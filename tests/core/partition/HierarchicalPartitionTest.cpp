@@ -90,6 +90,9 @@ struct PieceMixing
   /// The largest distance from a stray voxel to the nearest voxel of its superpoint's majority
   /// piece, metres: how far from a contact superpoints cross over.
   double farthestStray = 0;
+  /// Raw points that are not of their voxel's majority piece: the fewest stray points any
+  /// partition of whole voxels can have.
+  std::size_t mixedVoxelMinority = 0;
 };
 
 PieceMixing pieceMixing(const Partition& p)
@@ -108,6 +111,11 @@ PieceMixing pieceMixing(const Partition& p)
   }
   std::vector<int> majority(level.count);
   PieceMixing m;
+  for (std::uint32_t v = 0; v < n; ++v)
+  {
+    const std::uint32_t* h = &p.voxels.labelHistogram[std::size_t(v) * bins];
+    m.mixedVoxelMinority += std::accumulate(h, h + bins, 0u) - *std::max_element(h, h + bins);
+  }
   for (std::uint32_t s = 0; s < level.count; ++s)
   {
     const std::uint64_t* h = &spPoints[std::size_t(s) * bins];
@@ -160,25 +168,28 @@ PieceMixing pieceMixing(const Partition& p)
 
 TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
 {
-  // Every voxel and raw point counts, contacts included (no band is left out). A superpoint
-  // may cross a contact only by the voxels that touch it: where a wall stands on a floor, the
-  // voxels of the wall's lowest few centimetres are wall or floor by the noise of the points
-  // alone, and every neighbourhood of them holds both surfaces, so no partition of whole voxels
-  // is exact there. Checked: every stray voxel lies within 2.5 voxels of a voxel of its
-  // superpoint's own piece, strays are under 1 % of the raw points, and no superpoint is more
-  // than 40 % another piece (measured: 0.21 m, 0.6 %, 29 %, the worst a 10-voxel contact strip).
+  // Every voxel and raw point counts, contacts included (no band is left out). Where a wall
+  // stands on a floor, the voxels of its lowest centimetres hold points of both, so no
+  // partition of whole voxels is exact there: the test measures that floor (the mixed voxels'
+  // minority points, 260 here) and bounds the partition against it. Checked: stray points at
+  // most 1.5 times that floor, every stray voxel within 2.5 voxels of a voxel of its
+  // superpoint's own piece, no superpoint more than 40 % another piece. Measured: 372 stray
+  // points (1.43 x the floor, 0.5 % of the cloud), 86 stray voxels of 37,751, farthest 0.18 m,
+  // worst 33 %. With the isotropic spatial term
+  // (vertical factor 1) it was 421 points and 122 voxels.
   const PointCloud cloud = scenes::piecesScene();
   const PartitionParameters params = testParameters();
   const Partition p = computePartition(cloud, params);
   expectConsistentHierarchy(p);
   const PieceMixing m = pieceMixing(p);
   EXPECT_LE(m.farthestStray, 2.5 * params.voxelSize) << m.strayVoxels << " stray voxels";
-  EXPECT_LT(m.strayPoints, cloud.size() / 100) << m.strayPoints << " of " << cloud.size();
+  EXPECT_LE(m.strayPoints * 2, m.mixedVoxelMinority * 3)
+    << m.strayPoints << " stray points, " << m.mixedVoxelMinority << " in mixed voxels";
   EXPECT_LT(m.worstForeignShare, 0.4);
   EXPECT_GT(p.levels[0].count, 5u);
-  std::printf("pieces: %zu stray voxels of %u, %zu stray points of %zu, worst share %.3f, "
-              "farthest %.3f m\n", m.strayVoxels, p.voxels.count, m.strayPoints, cloud.size(),
-    m.worstForeignShare, m.farthestStray);
+  std::printf("pieces: %zu stray voxels of %u, %zu stray points of %zu (mixed voxels' minority "
+              "%zu), worst share %.3f, farthest %.3f m\n", m.strayVoxels, p.voxels.count,
+    m.strayPoints, cloud.size(), m.mixedVoxelMinority, m.worstForeignShare, m.farthestStray);
 }
 
 TEST(HierarchicalPartition, CreaseWeightsAndFineVerticalityReduceStrays)
