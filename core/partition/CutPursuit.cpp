@@ -34,19 +34,20 @@ struct ComponentLists
   const std::uint32_t* begin(std::uint32_t c) const { return vertices.data() + start[c]; }
 };
 
-ComponentLists groupComponents(const std::vector<std::uint32_t>& comp, std::uint32_t count)
+/// Fills `lists` (reusing its buffers: on millions of vertices a fresh vertex list per call is
+/// a fresh mmap'd block that the kernel has to fault in and zero every time).
+void groupComponents(const std::vector<std::uint32_t>& comp, std::uint32_t count,
+  ComponentLists& lists, std::vector<std::uint64_t>& cursor)
 {
-  ComponentLists lists;
   lists.start.assign(std::size_t(count) + 1, 0);
   for (std::uint32_t c : comp)
     ++lists.start[c + 1];
   for (std::uint32_t c = 0; c < count; ++c)
     lists.start[c + 1] += lists.start[c];
   lists.vertices.resize(comp.size());
-  std::vector<std::uint64_t> cursor(lists.start.begin(), lists.start.end() - 1);
+  cursor.assign(lists.start.begin(), lists.start.end() - 1);
   for (std::uint32_t v = 0; v < comp.size(); ++v)
     lists.vertices[cursor[comp[v]]++] = v;
-  return lists;
 }
 
 std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t v)
@@ -100,7 +101,8 @@ public:
   void componentStats(const std::vector<std::uint32_t>& comp, std::uint32_t count,
     std::vector<double>& w, std::vector<double>& mean) const
   {
-    const ComponentLists lists = groupComponents(comp, count);
+    groupComponents(comp, count, lists_, cursor_);
+    const ComponentLists& lists = lists_;
     w.assign(count, 0.0);
     mean.assign(std::size_t(count) * d_, 0.0);
     tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, count, 256),
@@ -314,7 +316,8 @@ private:
   /// Splits every unsaturated component; returns how many were split.
   std::size_t splitStep()
   {
-    const ComponentLists lists = groupComponents(comp_, count_);
+    groupComponents(comp_, count_, lists_, cursor_);
+    const ComponentLists& lists = lists_;
     local_.resize(n_);
     std::vector<double> centre0(std::size_t(count_) * d_), centre1(std::size_t(count_) * d_);
     std::vector<std::uint8_t> active(count_, 0);
@@ -636,6 +639,9 @@ private:
   std::vector<std::uint8_t> saturated_;
   std::vector<std::uint8_t> label_;
   std::vector<std::uint32_t> local_;
+  // Scratch of groupComponents, kept between calls (splitStep and componentStats never nest).
+  mutable ComponentLists lists_;
+  mutable std::vector<std::uint64_t> cursor_;
 };
 
 void checkProblem(const CutPursuitProblem& p)
