@@ -12,9 +12,10 @@ BIN=${BIN:-$(cd "$(dirname "$0")/../.." && pwd)/build/bin}
 DATA=${DATA:-/work/data/model}
 CLI="$BIN/trestle-cli"
 VOXEL=0.1
-# The shipped model's partition recipe: plain distance edge weights, no fine verticality (what
-# partitions were before crease weights became the default; the model header records it).
-RECIPE=(--voxel $VOXEL --crease-k 0 --fine-verticality 0)
+# The shipped model's partition recipe: plain distance edge weights, no fine verticality, an
+# isotropic spatial term (what partitions were before crease weights and the vertical factor
+# became the defaults; the model header records it).
+RECIPE=(--voxel $VOXEL --crease-k 0 --fine-verticality 0 --vertical-factor 1)
 mkdir -p "$DATA" && cd "$DATA"
 step=${1:-all}
 
