@@ -710,38 +710,52 @@ AdjacencyGraph reduceGraph(const AdjacencyGraph& graph, const std::uint32_t* com
     std::uint64_t key;
     float weight;
   };
-  tbb::enumerable_thread_specific<std::vector<Link>> local;
-  parallelForBlocks(graph.vertexCount,
-    [&](std::size_t b, std::size_t e)
-    {
-      std::vector<Link>& out = local.local();
-      for (std::size_t v = b; v < e; ++v)
-        for (std::uint64_t k = graph.offsets[v]; k < graph.offsets[v + 1]; ++k)
-        {
-          std::uint64_t a = component[v], c = component[graph.targets[k]];
-          if (a == c)
-            continue;
-          if (a > c)
-            std::swap(a, c);
-          out.push_back({ a << 32 | c, graph.weights[k] });
-        }
-    },
-    1 << 14);
-  std::vector<Link> links;
-  std::size_t total = 0;
-  for (const auto& l : local)
-    total += l.size();
-  links.reserve(total);
-  for (auto& l : local)
+  // Two passes over fixed blocks of vertices: count the links between components, then write
+  // them in place, in block order (no growing per-thread lists to copy together).
+  constexpr std::size_t kBlock = 1 << 14;
+  const std::size_t n = graph.vertexCount;
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  std::vector<std::size_t> start(blocks + 1, 0);
+  auto forEachLink = [&](std::size_t block, auto&& emit)
   {
-    links.insert(links.end(), l.begin(), l.end());
-    std::vector<Link>().swap(l);
-  }
+    const std::size_t end = std::min(n, (block + 1) * kBlock);
+    for (std::size_t v = block * kBlock; v < end; ++v)
+      for (std::uint64_t k = graph.offsets[v]; k < graph.offsets[v + 1]; ++k)
+      {
+        std::uint64_t a = component[v], c = component[graph.targets[k]];
+        if (a == c)
+          continue;
+        if (a > c)
+          std::swap(a, c);
+        emit(a << 32 | c, graph.weights[k]);
+      }
+  };
+  tbb::parallel_for(std::size_t(0), blocks,
+    [&](std::size_t block)
+    {
+      std::size_t count = 0;
+      forEachLink(block, [&](std::uint64_t, float) { ++count; });
+      start[block + 1] = count;
+    });
+  for (std::size_t b = 0; b < blocks; ++b)
+    start[b + 1] += start[b];
+  std::vector<Link> links(start[blocks]);
+  tbb::parallel_for(std::size_t(0), blocks,
+    [&](std::size_t block)
+    {
+      Link* out = links.data() + start[block];
+      forEachLink(block, [&](std::uint64_t key, float weight) { *out++ = { key, weight }; });
+    });
   tbb::parallel_sort(links.begin(), links.end(),
     [](const Link& x, const Link& y) { return x.key < y.key; });
   AdjacencyGraph reduced;
   reduced.vertexCount = componentCount;
   reduced.offsets.assign(std::size_t(componentCount) + 1, 0);
+  std::size_t distinct = 0;
+  for (std::size_t i = 0; i < links.size(); ++i)
+    distinct += i == 0 || links[i].key != links[i - 1].key;
+  reduced.targets.reserve(distinct);
+  reduced.weights.reserve(distinct);
   for (std::size_t i = 0; i < links.size();)
   {
     std::size_t j = i;
