@@ -15,7 +15,7 @@
 
 namespace trestle::cli
 {
-int printPartitionInfo(const std::string& file, bool quiet); // PartitionCommand.cpp
+int printPartitionInfo(const std::string& file, bool quiet, const ClassSchema& schema); // PartitionCommand.cpp
 
 namespace
 {
@@ -51,10 +51,10 @@ public:
 
   int run() override
   {
-    if (isPartitionFile(file_))
-      return printPartitionInfo(file_, quiet_);
     const ClassSchema schema =
       schemaFile_.empty() ? ClassSchema::bridge4() : ClassSchema::fromFile(schemaFile_);
+    if (isPartitionFile(file_))
+      return printPartitionInfo(file_, quiet_, schema);
     ReadOptions options;
     if (!format_.empty())
     {

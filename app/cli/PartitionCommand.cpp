@@ -5,6 +5,7 @@
 #include "CliCommand.h"
 #include "TerminalProgress.h"
 
+#include "core/cloud/ClassSchema.h"
 #include "core/io/CloudIO.h"
 #include "core/partition/HierarchicalPartition.h"
 #include "core/partition/PartitionFile.h"
@@ -18,8 +19,8 @@
 namespace trestle::cli
 {
 
-/// Prints what a partition file holds; used by `trestle-cli info`.
-int printPartitionInfo(const std::string& file, bool quiet)
+/// Prints what a partition file holds; used by `trestle-cli info` (class names from `schema`).
+int printPartitionInfo(const std::string& file, bool quiet, const ClassSchema& schema)
 {
   Partition p;
   {
@@ -65,14 +66,15 @@ int printPartitionInfo(const std::string& file, bool quiet)
     std::printf("purity / oracle mIoU: the cloud had no labels when it was partitioned\n");
   else
   {
-    std::printf("oracle IoU per class id:\n");
+    std::printf("oracle IoU per class:\n");
     for (int l = 1; l <= int(p.levelCount()); ++l)
     {
       const LevelQuality q = evaluateLevel(p, l);
       std::printf("  level %d:", l);
       for (std::size_t c = 0; c < q.oracleIou.size(); ++c)
         if (std::isfinite(q.oracleIou[c]))
-          std::printf("  %zu %6.2f%%", c, 100 * q.oracleIou[c]);
+          std::printf("  %s %.2f%%", schema.label(static_cast<std::uint8_t>(c)).c_str(),
+            100 * q.oracleIou[c]);
       std::printf("\n");
     }
   }
