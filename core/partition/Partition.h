@@ -151,11 +151,10 @@ struct PartitionParameters
   /// The spatial term weighs z this many times more than x and y. Bridge components are layered
   /// (ground, caps, girders, deck, curbs, parapets), and an isotropic term lets a superpoint of
   /// the deck reach 25 cm up into a curb as cheaply as 25 cm sideways. On three held-out
-  /// simulated UAV bridges (5 cm voxels), 10 raised level-1 oracle mIoU from 96.66 / 95.91 /
-  /// 96.51 % to 98.32 / 98.86 / 98.62 % (6: 97.76 / 98.75 / 98.03 %), and on two validation
-  /// bridges not used to choose it from 95.08 / 94.71 % to 98.24 / 97.54 %, for 45-60 % more
-  /// superpoints. 1 = isotropic, as SPT.
-  double verticalSpatialFactor = 10.0;
+  /// simulated UAV bridges (5 cm voxels), 6 raised level-1 oracle mIoU from 96.66 / 95.91 /
+  /// 96.51 % to 97.76 / 98.75 / 98.03 % (parapet IoU 90.4 / 87.7 / 90.1 -> 94.1 / 97.7 / 95.1 %)
+  /// for 15-35 % more superpoints; 10 gave 98.32 / 98.86 / 98.62 %. 1 = isotropic, as SPT.
+  double verticalSpatialFactor = 6.0;
 };
 
 /// The whole hierarchy of one cloud.

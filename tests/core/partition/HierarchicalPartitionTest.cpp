@@ -172,18 +172,18 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
   // stands on a floor, the voxels of its lowest centimetres hold points of both, so no
   // partition of whole voxels is exact there: the test measures that floor (the mixed voxels'
   // minority points, 260 here) and bounds the partition against it. Checked: stray points at
-  // most 1.6 times that floor, every stray voxel within 2.5 voxels of a voxel of its
-  // superpoint's own piece, no superpoint more than 40 % another piece. Measured with the
-  // default vertical factor 10: 395 stray points (1.52 x the floor, 0.55 % of the cloud), 100
-  // stray voxels of 37,751, farthest 0.20 m, worst 38.5 %. Factor 6 gave 372 points and 86
-  // voxels, the isotropic term (factor 1) 421 and 122.
+  // most 1.5 times that floor, every stray voxel within 2.5 voxels of a voxel of its
+  // superpoint's own piece, no superpoint more than 40 % another piece. Measured: 372 stray
+  // points (1.43 x the floor, 0.5 % of the cloud), 86 stray voxels of 37,751, farthest 0.18 m,
+  // worst 33 %. With the isotropic spatial term
+  // (vertical factor 1) it was 421 points and 122 voxels.
   const PointCloud cloud = scenes::piecesScene();
   const PartitionParameters params = testParameters();
   const Partition p = computePartition(cloud, params);
   expectConsistentHierarchy(p);
   const PieceMixing m = pieceMixing(p);
   EXPECT_LE(m.farthestStray, 2.5 * params.voxelSize) << m.strayVoxels << " stray voxels";
-  EXPECT_LE(m.strayPoints * 5, m.mixedVoxelMinority * 8)
+  EXPECT_LE(m.strayPoints * 2, m.mixedVoxelMinority * 3)
     << m.strayPoints << " stray points, " << m.mixedVoxelMinority << " in mixed voxels";
   EXPECT_LT(m.worstForeignShare, 0.4);
   EXPECT_GT(p.levels[0].count, 5u);
@@ -211,7 +211,7 @@ TEST(HierarchicalPartition, VerticalFactorKeepsACurbOffTheDeck)
   // With an isotropic spatial term, superpoints of the deck reach 25 cm up into the curb (its
   // top is as flat as the deck and its outer face continues the slab's edge face). Measured
   // stray points with the vertical factor 1 / 3 / 6 / 10 / 20: 5225 / 4975 / 3815 / 1818 / 1588
-  // of 163,360, for 15 % more superpoints at 10.
+  // of 163,360, for 20 % more superpoints at 6.
   const PointCloud cloud = scenes::curbScene();
   PartitionParameters isotropic;
   isotropic.verticalSpatialFactor = 1;
@@ -222,7 +222,7 @@ TEST(HierarchicalPartition, VerticalFactorKeepsACurbOffTheDeck)
   std::printf("curb: stray points %zu -> %zu of %zu, superpoints %u -> %u\n", before.strayPoints,
     after.strayPoints, cloud.size(), flat.levels[0].count, layered.levels[0].count);
   ASSERT_GT(PartitionParameters{}.verticalSpatialFactor, 1.0);
-  EXPECT_LT(after.strayPoints * 2, before.strayPoints);
+  EXPECT_LT(after.strayPoints * 5, before.strayPoints * 4);
   EXPECT_GE(double(layered.voxels.count) / layered.levels[0].count, 20.0);
 }
 
