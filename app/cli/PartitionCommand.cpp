@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace trestle::cli
 {
@@ -48,9 +49,10 @@ int printPartitionInfo(const std::string& file, bool quiet, const ClassSchema& s
   const bool labels = !p.voxels.labelHistogram.empty();
   std::printf("%-6s %10s %9s %9s %9s %9s %8s %8s %12s %5s\n", "level", "count", "min pts",
     "median", "mean", "max pts", "purity", "oracle", "energy", "iter");
+  std::vector<LevelQuality> quality;
   for (int l = 0; l <= int(p.levelCount()); ++l)
   {
-    const LevelQuality q = evaluateLevel(p, l);
+    const LevelQuality& q = quality.emplace_back(evaluateLevel(p, l));
     std::printf("%-6d %10u %9u %9.0f %9.1f %9u", l, q.count, q.minPoints, q.medianPoints,
       q.meanPoints, q.maxPoints);
     if (q.hasLabels)
@@ -69,7 +71,7 @@ int printPartitionInfo(const std::string& file, bool quiet, const ClassSchema& s
     std::printf("oracle IoU per class:\n");
     for (int l = 1; l <= int(p.levelCount()); ++l)
     {
-      const LevelQuality q = evaluateLevel(p, l);
+      const LevelQuality& q = quality[l];
       std::printf("  level %d:", l);
       for (std::size_t c = 0; c < q.oracleIou.size(); ++c)
         if (std::isfinite(q.oracleIou[c]))

@@ -10,11 +10,24 @@
 #include <gtest/gtest.h>
 #include <map>
 #include <random>
+#include <vector>
 
 namespace trestle
 {
 namespace
 {
+
+/// A cloud of labels.size() points at (3i, 3i + 1, 3i + 2) carrying these labels.
+PointCloud labelledCloud(const std::vector<std::uint8_t>& labels)
+{
+  PointCloud cloud;
+  cloud.resize(labels.size());
+  for (std::size_t i = 0; i < 3 * labels.size(); ++i)
+    cloud.xyz()[i] = static_cast<float>(i);
+  cloud.ensureLabels();
+  std::copy(labels.begin(), labels.end(), cloud.labels());
+  return cloud;
+}
 struct StandardColumn
 {
   const char* name;
@@ -182,13 +195,8 @@ TEST(LasRoundTrip, LasToLasKeepsScaleOffsetAndExactIntegers)
 TEST(LasRoundTrip, UnlabelledPointsChooseAFormatThatHoldsClass255)
 {
   test::TempDir dir;
-  PointCloud cloud;
-  cloud.resize(4);
-  for (int i = 0; i < 12; ++i)
-    cloud.xyz()[i] = static_cast<float>(i);
-  cloud.ensureLabels();
   const std::uint8_t labels[4] = { 0, 3, kUnlabelled, 2 };
-  std::copy(labels, labels + 4, cloud.labels());
+  const PointCloud cloud = labelledCloud({ labels, labels + 4 });
   writeCloud(cloud, dir / "l.las");
   const PointCloud back = readCloud(dir / "l.las");
   EXPECT_EQ(back.metadata().at("las.point_format"), "6");
@@ -270,14 +278,11 @@ TEST(LasRoundTrip, SchemaLasCodesComeBackAsClassIds)
   // What the GUI's LAS export writes: bridge4's codes (1, 64, 17, 65; 0 = unlabelled).
   test::TempDir dir;
   const ClassSchema& schema = ClassSchema::bridge4();
-  PointCloud cloud;
-  cloud.resize(5);
-  for (int i = 0; i < 15; ++i)
-    cloud.xyz()[i] = static_cast<float>(i);
-  cloud.ensureLabels();
   const std::uint8_t ids[5] = { 0, 1, 2, 3, kUnlabelled };
-  for (int i = 0; i < 5; ++i)
-    cloud.labels()[i] = schema.lasCode(ids[i]);
+  std::vector<std::uint8_t> codes;
+  for (std::uint8_t id : ids)
+    codes.push_back(schema.lasCode(id));
+  const PointCloud cloud = labelledCloud(codes);
   writeCloud(cloud, dir / "codes.las");
   const PointCloud back = readCloud(dir / "codes.las");
   for (int i = 0; i < 5; ++i)
@@ -291,18 +296,12 @@ TEST(LasRoundTrip, SchemaLasCodesComeBackAsClassIds)
 TEST(LasRoundTrip, RawAsprsCodesAndClassIdsAreNotRemapped)
 {
   test::TempDir dir;
-  PointCloud cloud;
-  cloud.resize(4);
-  for (int i = 0; i < 12; ++i)
-    cloud.xyz()[i] = static_cast<float>(i);
-  cloud.ensureLabels();
   // Ground 2 and vegetation 5 are not bridge4 codes; {0, 1} alone could be ids or codes, and
   // stays as ids.
   for (const std::vector<std::uint8_t>& labels :
     { std::vector<std::uint8_t>{ 1, 2, 5, 17 }, std::vector<std::uint8_t>{ 0, 1, 1, 0 } })
   {
-    std::copy(labels.begin(), labels.end(), cloud.labels());
-    writeCloud(cloud, dir / "raw.las");
+    writeCloud(labelledCloud(labels), dir / "raw.las");
     const PointCloud back = readCloud(dir / "raw.las");
     for (int i = 0; i < 4; ++i)
       EXPECT_EQ(back.labels()[i], labels[i]);
