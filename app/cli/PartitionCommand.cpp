@@ -40,6 +40,9 @@ int printPartitionInfo(const std::string& file, bool quiet, const ClassSchema& s
   for (double w : p.parameters.spatialWeights)
     std::printf(" %g", w);
   std::printf(" per level, z x %g\n", p.parameters.verticalSpatialFactor);
+  if (p.parameters.refineContacts)
+    std::printf("contacts:    border voxels split point by point (margin %g voxel)\n",
+      p.parameters.contactMargin);
   if (p.parameters.groundMethod == GroundMethod::Ransac)
     std::printf("ground:      ransac plane (threshold %.3g m, cells %.3g m)\n",
       p.parameters.groundRansacThreshold, p.parameters.groundCellSize);
@@ -108,6 +111,13 @@ public:
       ->capture_default_str();
     app.add_option("--min-size", params_.minSizes, "Minimum superpoint size per level, voxels")
       ->delimiter(',');
+    app.add_option("--refine-contacts", params_.refineContacts,
+         "Split level-1 border voxels point by point where two surfaces meet (true/false)")
+      ->capture_default_str();
+    app.add_option("--contact-margin", params_.contactMargin,
+         "Voxel sizes another superpoint's surface must be closer by to take a point")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
     app.add_option("--elevation-scale", params_.elevationScale, "Weight of the elevation (per metre)");
     app.add_option("--ground", ground_,
          "Ground under the elevation feature: terrain (follows rolling ground) or ransac (one "
@@ -164,6 +174,13 @@ public:
       for (const PartitionLevel& l : partition.levels)
         std::fprintf(stderr, " -> %u", l.count);
       std::fprintf(stderr, " superpoints\n");
+      if (params_.refineContacts)
+      {
+        const ContactRefinementStats& c = partition.contactRefinement;
+        std::fprintf(stderr, "contact refinement: %zu border voxels of 2+ points, %zu split, %zu "
+                     "moved whole, %zu raw points changed superpoint\n",
+          c.examinedVoxels, c.splitVoxels, c.movedVoxels, c.movedPoints);
+      }
       for (std::size_t l = 0; l < partition.levelCount(); ++l)
         std::fprintf(stderr, "level %zu: lambda %g, energy %.6g after %d iterations\n", l + 1,
           partition.levels[l].lambda, partition.levels[l].energy, partition.levels[l].iterations);

@@ -1,11 +1,11 @@
 #include "core/geometry/VoxelFeatures.h"
 
+#include "core/geometry/VoxelTree.h"
 #include "core/util/Error.h"
 #include "core/util/Parallel.h"
 #include "core/util/Progress.h"
 
 #include <Eigen/Eigenvalues>
-#include <nanoflann.hpp>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_reduce.h>
 
@@ -17,23 +17,6 @@ namespace trestle
 {
 namespace
 {
-
-struct VoxelCloudAdaptor
-{
-  const float* xyz;
-  std::size_t count;
-  std::size_t kdtree_get_point_count() const { return count; }
-  float kdtree_get_pt(std::uint32_t i, std::size_t dim) const { return xyz[3 * std::size_t(i) + dim]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const
-  {
-    return false;
-  }
-};
-
-using VoxelTree = nanoflann::KDTreeSingleIndexAdaptor<
-  nanoflann::L2_Simple_Adaptor<float, VoxelCloudAdaptor, float, std::uint32_t>, VoxelCloudAdaptor, 3,
-  std::uint32_t>;
 
 /// Sum of the outer products of the neighbours' offsets from their mean (the covariance times
 /// `found`).

@@ -4,6 +4,7 @@
 #include "core/geometry/VoxelFeatures.h"
 #include "core/geometry/VoxelGrid.h"
 #include "core/util/Hash.h"
+#include "core/partition/ContactRefinement.h"
 #include "core/partition/CutPursuit.h"
 #include "core/util/Error.h"
 #include "core/util/Parallel.h"
@@ -15,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 namespace trestle
@@ -226,6 +228,8 @@ void validatePartitionParameters(const PartitionParameters& p)
     throw Error("the fine verticality weight must be >= 0");
   if (!(p.verticalSpatialFactor > 0) || !std::isfinite(p.verticalSpatialFactor))
     throw Error("the vertical spatial factor must be a positive number");
+  if (!(p.contactMargin >= 0) || !std::isfinite(p.contactMargin))
+    throw Error("the contact margin must be a number of voxel sizes >= 0");
   if (!(p.groundRansacThreshold > 0) || !std::isfinite(p.groundRansacThreshold))
     throw Error("the RANSAC ground threshold must be a positive number of metres");
 }
@@ -286,7 +290,7 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
   }
   clock.lap("features and adjacency");
 
-  const VoxelSet& voxels = partition.voxels;
+  VoxelSet& voxels = partition.voxels;
   double centre[3];
   std::vector<float> raw = voxelSignal(voxels, fineVerticality, centre);
   std::vector<float>().swap(fineVerticality);
@@ -319,6 +323,31 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
     CutPursuitResult result = solveCutPursuit(problem, cp, &s);
     mergeSmallComponents(problem, cp.lambda, levelValue(parameters.minSizes, l), result);
     throwIfCancelled(progress);
+    if (l == 0 && parameters.refineContacts)
+    {
+      clock.lap("cut pursuit level 1");
+      const std::uint32_t before = voxels.count;
+      ContactRefinementParameters rp;
+      rp.neighbours = parameters.knn;
+      rp.margin = parameters.contactMargin * voxels.voxelSize;
+      const ContactRefinementResult r =
+        refineContacts(cloud, voxels, graph, result.component, result.componentCount, rp);
+      // A split voxel keeps its parent's signal at its own position; the parent's moved too.
+      raw.resize(std::size_t(voxels.count) * kSignalDimension);
+      voxelToSp.resize(voxels.count);
+      for (std::uint32_t j = 0; j < voxels.count - before; ++j)
+      {
+        const std::uint32_t v = before + j, from = r.splitFrom[j];
+        voxelToSp[v] = v;
+        std::copy_n(&raw[std::size_t(from) * kSignalDimension], kSignalDimension,
+          &raw[std::size_t(v) * kSignalDimension]);
+        for (std::uint32_t u : { from, v })
+          for (int a = 0; a < 3; ++a)
+            raw[std::size_t(u) * kSignalDimension + a] = float(voxels.xyz[3 * std::size_t(u) + a] - centre[a]);
+      }
+      partition.contactRefinement = { r.borderVoxels, r.movedPoints, r.splitVoxels, r.movedVoxels };
+      clock.lap("contact refinement");
+    }
 
     PartitionLevel level;
     level.lambda = cp.lambda;
@@ -336,7 +365,7 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
     describeGraph(reduced, level);
     std::vector<double> sum(std::size_t(level.count) * kSignalDimension, 0.0);
     std::vector<double> w(level.count, 0.0);
-    for (std::uint32_t v = 0; v < graph.vertexCount; ++v)
+    for (std::uint32_t v = 0; v < std::uint32_t(result.component.size()); ++v) // split voxels too
     {
       const std::uint32_t c = result.component[v];
       const double wv = weights.empty() ? 1.0 : weights[v];
@@ -350,7 +379,8 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
     weights.assign(w.begin(), w.end());
     graph = std::move(reduced);
     partition.levels.push_back(std::move(level));
-    clock.lap(std::string("cut pursuit level ") + std::to_string(l + 1));
+    clock.lap(l == 0 && parameters.refineContacts ? std::string("superpoint graph level 1")
+                                                  : std::string("cut pursuit level ") + std::to_string(l + 1));
   }
   reportProgress(progress, 1.0);
   return partition;

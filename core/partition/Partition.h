@@ -150,11 +150,28 @@ struct PartitionParameters
   double fineVerticalityWeight = 1.0;
   /// The spatial term weighs z this many times more than x and y. Bridge components are layered
   /// (ground, caps, girders, deck, curbs, parapets), and an isotropic term lets a superpoint of
-  /// the deck reach 25 cm up into a curb as cheaply as 25 cm sideways. On three held-out
-  /// simulated UAV bridges (5 cm voxels), 6 raised level-1 oracle mIoU from 96.66 / 95.91 /
-  /// 96.51 % to 97.76 / 98.75 / 98.03 % (parapet IoU 90.4 / 87.7 / 90.1 -> 94.1 / 97.7 / 95.1 %)
-  /// for 15-35 % more superpoints; 10 gave 98.32 / 98.86 / 98.62 %. 1 = isotropic, as SPT.
-  double verticalSpatialFactor = 6.0;
+  /// the deck reach 25 cm up into a curb as cheaply as 25 cm sideways. Level-1 oracle mIoU on
+  /// simulated UAV bridges (5 cm voxels), factor 1 / 6 / 8: test bridges 96.66 / 97.76 / 98.02,
+  /// 95.91 / 98.75 / 98.85, 96.51 / 98.03 / 98.35 %; validation 95.08 / 97.87 / 98.08, 94.71 /
+  /// 96.70 / 97.18 %, for 30-50 % more (smaller) superpoints. 10 breaks the oracle annotator's
+  /// one-stroke test (deck superpoints take the parapets' lowest voxels). 1 = isotropic, as SPT.
+  double verticalSpatialFactor = 8.0;
+  /// Split level-1 superpoints' border voxels point by point (ContactRefinement.h): a voxel
+  /// where two surfaces meet holds raw points of both, which no partition of whole voxels
+  /// separates.
+  bool refineContacts = true;
+  /// Voxel sizes by which another superpoint's local surface must pass closer to a raw point
+  /// for the point to leave its voxel's superpoint.
+  double contactMargin = 0.1;
+};
+
+/// What the contact refinement did (not stored in the partition file).
+struct ContactRefinementStats
+{
+  std::size_t examinedVoxels = 0; ///< border voxels of two or more raw points
+  std::size_t movedPoints = 0;
+  std::size_t splitVoxels = 0;
+  std::size_t movedVoxels = 0; ///< voxels whose every point changed superpoint
 };
 
 /// The whole hierarchy of one cloud.
@@ -166,6 +183,7 @@ struct Partition
   std::string cloudChecksum;
   VoxelSet voxels;
   std::vector<PartitionLevel> levels; ///< levels[0] is level 1
+  ContactRefinementStats contactRefinement;
 
   std::size_t levelCount() const noexcept { return levels.size(); }
 };

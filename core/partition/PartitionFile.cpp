@@ -182,6 +182,11 @@ void writePayload(PayloadWriter& w, const Partition& p, std::uint32_t version)
   }
   if (version >= 4)
     w.value(q.verticalSpatialFactor);
+  if (version >= 5)
+  {
+    w.value(std::int32_t(q.refineContacts ? 1 : 0));
+    w.value(q.contactMargin);
+  }
   w.value(p.cloudPointCount);
   w.text(p.cloudChecksum);
   const VoxelSet& v = p.voxels;
@@ -254,6 +259,14 @@ void readPayload(PayloadReader& r, Partition& p, const std::filesystem::path& fi
     if (!(q.verticalSpatialFactor > 0) || !std::isfinite(q.verticalSpatialFactor))
       throw FileError(file, "is corrupted: vertical spatial factor " +
         std::to_string(q.verticalSpatialFactor));
+  }
+  q.refineContacts = false;
+  if (version >= 5)
+  {
+    q.refineContacts = r.value<std::int32_t>() != 0;
+    q.contactMargin = r.value<double>();
+    if (!(q.contactMargin >= 0) || !std::isfinite(q.contactMargin))
+      throw FileError(file, "is corrupted: contact margin " + std::to_string(q.contactMargin));
   }
   p.cloudPointCount = r.value<std::uint64_t>();
   p.cloudChecksum = r.text();
@@ -337,6 +350,8 @@ void writePartition(const Partition& partition, const std::filesystem::path& fil
   if (formatVersion < 4 && partition.parameters.verticalSpatialFactor != 1.0)
     throw Error("partition format versions before 4 cannot record a vertical spatial factor "
                 "other than 1");
+  if (formatVersion < 5 && partition.parameters.refineContacts)
+    throw Error("partition format versions before 5 cannot record the contact refinement");
   std::filesystem::path temp = file;
   temp += ".tmp-" + std::to_string(::getpid());
   try

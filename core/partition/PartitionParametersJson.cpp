@@ -25,7 +25,9 @@ std::string writePartitionParametersJson(const PartitionParameters& p)
                           { "crease_k", p.creaseK },
                           { "crease_floor", p.creaseFloor },
                           { "fine_verticality_weight", p.fineVerticalityWeight },
-                          { "vertical_spatial_factor", p.verticalSpatialFactor } };
+                          { "vertical_spatial_factor", p.verticalSpatialFactor },
+                          { "refine_contacts", p.refineContacts },
+                          { "contact_margin", p.contactMargin } };
   return j.dump();
 }
 
@@ -60,6 +62,9 @@ PartitionParameters readPartitionParametersJson(const std::string& text)
     p.fineVerticalityWeight = j.value("fine_verticality_weight", 0.0);
     // Absent: written before the factor existed, so an isotropic spatial term.
     p.verticalSpatialFactor = j.value("vertical_spatial_factor", 1.0);
+    // Absent: written before the contact refinement existed.
+    p.refineContacts = j.value("refine_contacts", false);
+    p.contactMargin = j.value("contact_margin", p.contactMargin);
   }
   catch (const nlohmann::json::exception& e)
   {

@@ -43,6 +43,7 @@ public:
     app.add_option("--vertical-factor", params_.verticalSpatialFactor,
       "z weight relative to x and y in the spatial term");
     app.add_option("--min-size", params_.minSizes, "Minimum superpoint size per level, voxels")->delimiter(',');
+    app.add_option("--refine-contacts", params_.refineContacts, "Point-level split of border voxels");
     app.add_option("--elevation-scale", params_.elevationScale, "Elevation scale in the signal");
     app.add_option("--density", density_, "Points per square metre of the generated bridges");
     app.add_option("--crease-k", params_.creaseK, "Crease normals' neighbours (< 2 = off)");

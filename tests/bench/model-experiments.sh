@@ -14,8 +14,8 @@ CLI="$BIN/trestle-cli"
 VOXEL=0.1
 # The shipped model's partition recipe: plain distance edge weights, no fine verticality, an
 # isotropic spatial term (what partitions were before crease weights and the vertical factor
-# became the defaults; the model header records it).
-RECIPE=(--voxel $VOXEL --crease-k 0 --fine-verticality 0 --vertical-factor 1)
+# became the defaults; the model header records it), whole voxels (no contact refinement).
+RECIPE=(--voxel $VOXEL --crease-k 0 --fine-verticality 0 --vertical-factor 1 --refine-contacts false)
 mkdir -p "$DATA" && cd "$DATA"
 step=${1:-all}
 

@@ -168,28 +168,42 @@ PieceMixing pieceMixing(const Partition& p)
 
 TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
 {
-  // Every voxel and raw point counts, contacts included (no band is left out). Where a wall
-  // stands on a floor, the voxels of its lowest centimetres hold points of both, so no
-  // partition of whole voxels is exact there: the test measures that floor (the mixed voxels'
-  // minority points, 260 here) and bounds the partition against it. Checked: stray points at
-  // most 1.5 times that floor, every stray voxel within 2.5 voxels of a voxel of its
-  // superpoint's own piece, no superpoint more than 40 % another piece. Measured: 372 stray
-  // points (1.43 x the floor, 0.5 % of the cloud), 86 stray voxels of 37,751, farthest 0.18 m,
-  // worst 33 %. With the isotropic spatial term
-  // (vertical factor 1) it was 421 points and 122 voxels.
+  // Every voxel and raw point counts, contacts included (no band is left out). Two floors:
+  //  - where a wall stands on a floor, the voxels of its lowest centimetres hold points of
+  //    both, so no partition of whole voxels is exact there: the mixed voxels' minority points
+  //    of the voxel grid (260 here) bound every partition of whole voxels;
+  //  - the 4 mm noise carries some points nearer another piece's surface than their own (35
+  //    here): no method that sees positions only can place them.
+  // The contact refinement (point-level split of border voxels) must take the partition below
+  // the first floor and at least 40 % below the same partition of whole voxels; every stray
+  // voxel lies within 3 voxels of a voxel of its superpoint's own piece (measured 0.25 m).
+  // Measured (vertical factor 8): whole voxels 401 stray points, refined 167 (35 nearer another
+  // piece), worst superpoint 47.5 % another piece: a 40-point strip along the contact of the
+  // two boxes.
   const PointCloud cloud = scenes::piecesScene();
+  PartitionParameters whole = testParameters();
+  whole.refineContacts = false;
+  const Partition w = computePartition(cloud, whole);
   const PartitionParameters params = testParameters();
+  ASSERT_TRUE(params.refineContacts);
   const Partition p = computePartition(cloud, params);
   expectConsistentHierarchy(p);
+  const PieceMixing before = pieceMixing(w);
   const PieceMixing m = pieceMixing(p);
-  EXPECT_LE(m.farthestStray, 2.5 * params.voxelSize) << m.strayVoxels << " stray voxels";
-  EXPECT_LE(m.strayPoints * 2, m.mixedVoxelMinority * 3)
-    << m.strayPoints << " stray points, " << m.mixedVoxelMinority << " in mixed voxels";
-  EXPECT_LT(m.worstForeignShare, 0.4);
+  const std::size_t unplaceable = scenes::pointsNearerAnotherPiece(cloud, scenes::piecesPatches());
+  EXPECT_GT(p.voxels.count, w.voxels.count); // voxels were split
+  EXPECT_LE(m.farthestStray, 3 * params.voxelSize) << m.strayVoxels << " stray voxels";
+  EXPECT_LT(m.strayPoints, before.mixedVoxelMinority);
+  EXPECT_LE(m.strayPoints * 10, before.strayPoints * 6);
+  EXPECT_GE(m.strayPoints, unplaceable / 2); // the floor is a floor
+  EXPECT_LT(m.worstForeignShare, 0.5);
   EXPECT_GT(p.levels[0].count, 5u);
-  std::printf("pieces: %zu stray voxels of %u, %zu stray points of %zu (mixed voxels' minority "
-              "%zu), worst share %.3f, farthest %.3f m\n", m.strayVoxels, p.voxels.count,
-    m.strayPoints, cloud.size(), m.mixedVoxelMinority, m.worstForeignShare, m.farthestStray);
+  std::printf("pieces: whole voxels %zu stray points (%zu stray voxels, mixed voxels' minority "
+              "%zu, worst share %.3f); refined %zu stray points of %zu (%zu stray voxels of %u), "
+              "%zu nearer another piece's surface, worst share %.3f, farthest %.3f m\n",
+    before.strayPoints, before.strayVoxels, before.mixedVoxelMinority, before.worstForeignShare,
+    m.strayPoints, cloud.size(), m.strayVoxels, p.voxels.count, unplaceable,
+    m.worstForeignShare, m.farthestStray);
 }
 
 TEST(HierarchicalPartition, CreaseWeightsAndFineVerticalityReduceStrays)

@@ -97,6 +97,7 @@ TEST_F(PartitionFileTest, RecordsGroundAndCreaseAndReadsVersionOne)
   terrain.parameters.creaseK = 0; // plain distance weights: describable by version 1
   terrain.parameters.fineVerticalityWeight = 0;
   terrain.parameters.verticalSpatialFactor = 1; // isotropic: describable before version 4
+  terrain.parameters.refineContacts = false; // whole voxels: describable before version 5
   terrain.parameters.groundRansacThreshold = 0.25; // not in version 1: back to the default
   const fs::path old = dir_ / "v1.tpart";
   writePartition(terrain, old, nullptr, 1);
@@ -109,16 +110,27 @@ TEST_F(PartitionFileTest, RecordsGroundAndCreaseAndReadsVersionOne)
   EXPECT_EQ(v1.parameters.creaseK, 0);
   EXPECT_EQ(v1.parameters.fineVerticalityWeight, 0);
   EXPECT_EQ(v1.parameters.verticalSpatialFactor, 1.0);
+  EXPECT_FALSE(v1.parameters.refineContacts);
   EXPECT_EQ(v1.levels.back().parent, partition_.levels.back().parent);
   EXPECT_EQ(v1.voxels.features, partition_.voxels.features);
 
   EXPECT_EQ(readPartition(file).parameters.creaseK, partition_.parameters.creaseK);
   EXPECT_EQ(readPartition(file).parameters.verticalSpatialFactor,
     partition_.parameters.verticalSpatialFactor);
+  EXPECT_EQ(readPartition(file).parameters.refineContacts, partition_.parameters.refineContacts);
+  EXPECT_EQ(readPartition(file).parameters.contactMargin, partition_.parameters.contactMargin);
   if (partition_.parameters.verticalSpatialFactor != 1.0)
+  {
     EXPECT_THROW(writePartition(partition_, dir_ / "bad.tpart", nullptr, 3), Error);
+  }
   if (partition_.parameters.creaseK >= 2)
+  {
     EXPECT_THROW(writePartition(partition_, dir_ / "bad.tpart", nullptr, 2), Error);
+  }
+  if (partition_.parameters.refineContacts)
+  {
+    EXPECT_THROW(writePartition(partition_, dir_ / "bad.tpart", nullptr, 4), Error);
+  }
   // Version 1 cannot say "RANSAC": refused, nothing written.
   EXPECT_THROW(writePartition(ransac, dir_ / "bad.tpart", nullptr, 1), Error);
   EXPECT_FALSE(fs::exists(dir_ / "bad.tpart"));

@@ -26,6 +26,8 @@ TEST(PartitionParametersJson, EveryFieldSurvivesARoundTrip)
   p.creaseFloor = 0.3;
   p.fineVerticalityWeight = 0.7;
   p.verticalSpatialFactor = 2.5;
+  p.refineContacts = !PartitionParameters{}.refineContacts;
+  p.contactMargin = 0.3;
   const PartitionParameters q = readPartitionParametersJson(writePartitionParametersJson(p));
   EXPECT_EQ(q.voxelSize, p.voxelSize);
   EXPECT_EQ(q.knn, p.knn);
@@ -44,6 +46,8 @@ TEST(PartitionParametersJson, EveryFieldSurvivesARoundTrip)
   EXPECT_EQ(q.creaseFloor, p.creaseFloor);
   EXPECT_EQ(q.fineVerticalityWeight, p.fineVerticalityWeight);
   EXPECT_EQ(q.verticalSpatialFactor, p.verticalSpatialFactor);
+  EXPECT_EQ(q.refineContacts, p.refineContacts);
+  EXPECT_EQ(q.contactMargin, p.contactMargin);
   EXPECT_NE(writePartitionParametersJson(p).find("\"ground_method\":\"ransac\""),
             std::string::npos);
 }
@@ -58,6 +62,7 @@ TEST(PartitionParametersJson, TextsFromBeforeNewFieldsReadAsTheyWereComputed)
   EXPECT_EQ(q.creaseK, 0);
   EXPECT_EQ(q.fineVerticalityWeight, 0);
   EXPECT_EQ(q.verticalSpatialFactor, 1.0); // the shipped model's recipe was written before it
+  EXPECT_FALSE(q.refineContacts); // and before this
   EXPECT_EQ(readPartitionParametersJson("").knn, PartitionParameters{}.knn);
   EXPECT_THROW(readPartitionParametersJson(R"({"ground_method":"plane"})"), Error);
   EXPECT_THROW(readPartitionParametersJson(R"({"knn":"many"})"), Error);

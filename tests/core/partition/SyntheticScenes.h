@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -127,9 +128,61 @@ inline PointCloud samplePatches(const std::vector<SurfacePatch>& patches, double
   return cloud;
 }
 
-/// Planes, boxes and cylinders, each its own piece (label = piece id): a ground plane, a box
-/// standing on it, a cylinder standing on it, a free-standing wall, a box lying on the box.
-inline PointCloud piecesScene(double density = 150, std::uint64_t seed = 1)
+/// Distance from p to a rectangle (with perpendicular edges) or a cylinder's side; a terrain
+/// patch counts as its flat rectangle.
+inline double distanceToPatch(const SurfacePatch& patch, const float* p)
+{
+  if (patch.kind == SurfacePatch::Cylinder)
+  {
+    const double r = std::hypot(p[0] - patch.origin[0], p[1] - patch.origin[1]);
+    const double z = std::clamp(double(p[2]), patch.origin[2], patch.origin[2] + patch.edgeA[2]);
+    return std::hypot(r - patch.edgeA[0], p[2] - z);
+  }
+  double d[3], aa = 0, bb = 0, da = 0, db = 0;
+  for (int c = 0; c < 3; ++c)
+  {
+    d[c] = p[c] - patch.origin[c];
+    aa += patch.edgeA[c] * patch.edgeA[c];
+    bb += patch.edgeB[c] * patch.edgeB[c];
+    da += d[c] * patch.edgeA[c];
+    db += d[c] * patch.edgeB[c];
+  }
+  const double s = std::clamp(da / aa, 0.0, 1.0), t = std::clamp(db / bb, 0.0, 1.0);
+  double e = 0;
+  for (int c = 0; c < 3; ++c)
+    e += std::pow(d[c] - s * patch.edgeA[c] - t * patch.edgeB[c], 2);
+  return std::sqrt(e);
+}
+
+/// The points whose nearest true surface belongs to another piece than the one they were
+/// sampled from: sensor noise carried them across a contact, and no method that sees only
+/// positions can give them their own piece.
+inline std::size_t pointsNearerAnotherPiece(const PointCloud& cloud,
+  const std::vector<SurfacePatch>& patches)
+{
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+  {
+    double best = std::numeric_limits<double>::infinity();
+    std::uint8_t label = cloud.labels()[i];
+    for (const SurfacePatch& patch : patches)
+    {
+      const double d = distanceToPatch(patch, cloud.xyz() + 3 * i);
+      if (d < best)
+      {
+        best = d;
+        label = patch.label;
+      }
+    }
+    count += label != cloud.labels()[i];
+  }
+  return count;
+}
+
+/// The surfaces of piecesScene: planes, boxes and cylinders, each its own piece (label = piece
+/// id): a ground plane, a box standing on it, a cylinder standing on it, a free-standing wall,
+/// a box lying on the box.
+inline std::vector<SurfacePatch> piecesPatches()
 {
   std::vector<SurfacePatch> patches;
   patches.push_back(rectangle(-10, -10, 0, 20, 0, 0, 0, 20, 0, 0));
@@ -137,7 +190,13 @@ inline PointCloud piecesScene(double density = 150, std::uint64_t seed = 1)
   patches.push_back(cylinder(4, 4, 0, 0.6, 4, 2));
   patches.push_back(rectangle(2, -6, 0, 5, 0, 0, 0, 0, 3, 3));
   addBox(patches, -5.5, -5.5, 1.5, -4, -3, 2.5, 4, true);
-  return samplePatches(patches, density, 0.004, seed);
+  return patches;
+}
+
+/// piecesPatches sampled with 4 mm of noise.
+inline PointCloud piecesScene(double density = 150, std::uint64_t seed = 1)
+{
+  return samplePatches(piecesPatches(), density, 0.004, seed);
 }
 
 /// A deck edge with a curb, each its own piece: a 30 x 6 m deck slab top at z = 0 with its

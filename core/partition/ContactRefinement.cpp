@@ -1,0 +1,391 @@
+#include "core/partition/ContactRefinement.h"
+
+#include "core/cloud/PointCloud.h"
+#include "core/geometry/VoxelTree.h"
+#include "core/util/Parallel.h"
+
+#include <Eigen/Eigenvalues>
+#include <tbb/enumerable_thread_specific.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace trestle
+{
+namespace
+{
+
+constexpr std::uint32_t kNone = 0xffffffffu;
+/// A point leaves its voxel's superpoint only for a surface closer by this many times the
+/// RMS distance of that superpoint's own centroids from its surface (and by the margin): on a
+/// noisy surface split between two superpoints, points do not dither across the border.
+constexpr double kSpreadMargin = 2.5;
+
+/// A plane or a line through a centre, fitted to one superpoint's centroids near a voxel.
+struct LocalSurface
+{
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ(); ///< plane normal or line direction
+  bool line = false;
+  double spread = 0; ///< RMS distance of the fitted centroids from the surface
+
+  double distance(const Eigen::Vector3d& p) const
+  {
+    const Eigen::Vector3d d = p - centre;
+    return line ? (d - d.dot(axis) * axis).norm() : std::abs(d.dot(axis));
+  }
+};
+
+/// Centroids of one superpoint's voxels near a border voxel, with their voxels' normals and
+/// linearity (the features, from wider neighbourhoods).
+struct Sample
+{
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<Eigen::Vector3d> normals;
+  std::vector<float> linearity;
+  void clear()
+  {
+    positions.clear();
+    normals.clear();
+    linearity.clear();
+  }
+};
+
+/// PCA of the flagged positions: a plane. Where the positions lie along a line (the spread
+/// across under 5 % of the spread along), a line if the voxels' own features say linear (a
+/// railing, a cable), else the plane through that line whose normal is closest to the voxels'
+/// mean normal (a narrow band of a wall).
+LocalSurface fit(const Sample& sample, const std::vector<char>& keep)
+{
+  LocalSurface s;
+  std::size_t n = 0;
+  double linear = 0;
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < sample.positions.size(); ++i)
+    if (keep[i])
+    {
+      s.centre += sample.positions[i];
+      linear += sample.linearity[i];
+      const Eigen::Vector3d& m = sample.normals[i];
+      normal += normal.dot(m) < 0 ? -m : m;
+      ++n;
+    }
+  s.centre /= double(n);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < sample.positions.size(); ++i)
+    if (keep[i])
+    {
+      const Eigen::Vector3d d = sample.positions[i] - s.centre;
+      cov.noalias() += d * d.transpose();
+    }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  const Eigen::Vector3d l = eig.eigenvalues(); // ascending
+  s.axis = eig.eigenvectors().col(0);
+  if (l[1] < 0.05 * l[2])
+  {
+    const Eigen::Vector3d along = eig.eigenvectors().col(2);
+    const Eigen::Vector3d across = normal - normal.dot(along) * along;
+    if (linear / double(n) > 0.6 || across.norm() < 1e-3 * std::max(normal.norm(), 1e-12))
+    {
+      s.line = true;
+      s.axis = along;
+    }
+    else
+      s.axis = across.normalized();
+  }
+  return s;
+}
+
+/// fit, then once more without the positions farther than three times the median distance
+/// (centroids of voxels that blend two surfaces pull a plane off either).
+LocalSurface robustFit(const Sample& sample)
+{
+  const std::size_t n = sample.positions.size();
+  std::vector<char> keep(n, 1);
+  LocalSurface s = fit(sample, keep);
+  std::vector<double> d(n);
+  for (std::size_t i = 0; i < n; ++i)
+    d[i] = s.distance(sample.positions[i]);
+  std::vector<double> sorted = d;
+  std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+  const double limit = 3 * sorted[n / 2];
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    kept += keep[i] = d[i] <= limit;
+  if (kept >= 3 && kept < n)
+    s = fit(sample, keep);
+  else
+  {
+    std::fill(keep.begin(), keep.end(), 1);
+    kept = n;
+  }
+  double sum = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (keep[i])
+      sum += std::pow(s.distance(sample.positions[i]), 2);
+  s.spread = std::sqrt(sum / double(kept));
+  return s;
+}
+
+/// One pass over the border voxels of the graph's vertices (voxels split by an earlier pass
+/// are not examined again), adding to `result`.
+void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph& graph,
+  std::vector<std::uint32_t>& component, std::uint32_t& componentCount,
+  const ContactRefinementParameters& parameters, ContactRefinementResult& result)
+{
+  const std::uint32_t n = voxels.count;
+
+  // Voxels with a graph neighbour in another superpoint (the graph stores each edge once).
+  std::vector<char> border(n, 0);
+  for (std::uint32_t u = 0; u < graph.vertexCount; ++u)
+    for (std::uint64_t k = graph.offsets[u]; k < graph.offsets[u + 1]; ++k)
+    {
+      const std::uint32_t t = graph.targets[k];
+      if (component[u] != component[t])
+        border[u] = border[t] = 1;
+    }
+  // The examined voxels, and their raw points grouped by voxel.
+  std::vector<std::uint32_t> examined;
+  std::vector<std::uint32_t> slot(n, kNone);
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (border[v] && voxels.pointCount[v] >= 2)
+    {
+      slot[v] = std::uint32_t(examined.size());
+      examined.push_back(v);
+    }
+  std::vector<char>().swap(border);
+  result.borderVoxels = std::max(result.borderVoxels, examined.size());
+  if (examined.empty())
+    return;
+  std::vector<std::uint64_t> first(examined.size() + 1, 0);
+  for (std::size_t j = 0; j < examined.size(); ++j)
+    first[j + 1] = first[j] + voxels.pointCount[examined[j]];
+  std::vector<std::uint32_t> points(first.back());
+  {
+    std::vector<std::uint64_t> at(first.begin(), first.end() - 1);
+    for (std::size_t i = 0; i < voxels.pointToVoxel.size(); ++i)
+    {
+      const std::uint32_t s = slot[voxels.pointToVoxel[i]];
+      if (s != kNone)
+        points[at[s]++] = std::uint32_t(i);
+    }
+  }
+  std::vector<std::uint32_t>().swap(slot);
+
+  // Each examined point's superpoint (decided on the partition before the pass).
+  const float* xyz = cloud.xyz();
+  std::vector<std::uint32_t> target(points.size());
+  {
+    const VoxelCloudAdaptor adaptor{ voxels.xyz.data(), n };
+    VoxelTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+    const std::size_t query = std::min<std::size_t>(std::size_t(parameters.neighbours) + 1, n);
+    struct Scratch
+    {
+      std::vector<std::uint32_t> index;
+      std::vector<float> dist;
+      std::vector<std::pair<std::uint32_t, std::uint32_t>> byComponent; // (component, voxel)
+      Sample sample;
+      std::vector<std::pair<std::uint32_t, LocalSurface>> surfaces;
+    };
+    tbb::enumerable_thread_specific<Scratch> scratch;
+    parallelForBlocks(examined.size(),
+      [&](std::size_t b, std::size_t e)
+      {
+        Scratch& s = scratch.local();
+        s.index.resize(query);
+        s.dist.resize(query);
+        for (std::size_t j = b; j < e; ++j)
+        {
+          const std::uint32_t v = examined[j];
+          const std::size_t found =
+            tree.knnSearch(&voxels.xyz[3 * std::size_t(v)], query, s.index.data(), s.dist.data());
+          s.byComponent.clear();
+          for (std::size_t q = 0; q < found; ++q)
+            if (s.index[q] != v)
+              s.byComponent.emplace_back(component[s.index[q]], s.index[q]);
+          std::sort(s.byComponent.begin(), s.byComponent.end());
+          s.surfaces.clear();
+          for (std::size_t a = 0; a < s.byComponent.size();)
+          {
+            std::size_t z = a;
+            s.sample.clear();
+            for (; z < s.byComponent.size() && s.byComponent[z].first == s.byComponent[a].first; ++z)
+            {
+              const std::size_t u = s.byComponent[z].second;
+              const float* c = &voxels.xyz[3 * u];
+              const float* f = &voxels.features[u * kVoxelFeatureCount];
+              s.sample.positions.emplace_back(c[0], c[1], c[2]);
+              s.sample.normals.emplace_back(f[int(VoxelFeature::NormalX)],
+                f[int(VoxelFeature::NormalY)], f[int(VoxelFeature::NormalZ)]);
+              s.sample.linearity.push_back(f[int(VoxelFeature::Linearity)]);
+            }
+            if (s.sample.positions.size() >= 3)
+              s.surfaces.emplace_back(s.byComponent[a].first, robustFit(s.sample));
+            a = z;
+          }
+          const std::uint32_t own = component[v];
+          for (std::uint64_t k = first[j]; k < first[j + 1]; ++k)
+          {
+            const float* q = xyz + 3 * std::size_t(points[k]);
+            const Eigen::Vector3d p(q[0], q[1], q[2]);
+            double ownDistance = std::numeric_limits<double>::infinity(), ownSpread = 0;
+            double best = std::numeric_limits<double>::infinity();
+            std::uint32_t bestComponent = own;
+            for (const auto& [c, surface] : s.surfaces)
+            {
+              const double d = surface.distance(p);
+              if (c == own)
+              {
+                ownDistance = d;
+                ownSpread = surface.spread;
+              }
+              else if (d < best)
+              {
+                best = d;
+                bestComponent = c;
+              }
+            }
+            const double margin = std::max(parameters.margin, kSpreadMargin * ownSpread);
+            target[k] = best + margin < ownDistance ? bestComponent : own;
+          }
+        }
+      },
+      256);
+  }
+
+  // Apply: the points that leave become new voxels, one per superpoint they go to.
+  const std::uint8_t* labels = cloud.hasLabels() ? cloud.labels() : nullptr;
+  const bool histograms = labels && !voxels.labelHistogram.empty();
+  const int bins = voxels.classCount + 1;
+  auto recount = [&](std::uint32_t v, const std::uint32_t* pts, std::size_t count)
+  {
+    double sum[3] = { 0, 0, 0 };
+    for (std::size_t i = 0; i < count; ++i)
+      for (int a = 0; a < 3; ++a)
+        sum[a] += xyz[3 * std::size_t(pts[i]) + a];
+    for (int a = 0; a < 3; ++a)
+      voxels.xyz[3 * std::size_t(v) + a] = float(sum[a] / double(count));
+    voxels.pointCount[v] = std::uint32_t(count);
+    if (histograms)
+    {
+      std::uint32_t* h = &voxels.labelHistogram[std::size_t(v) * bins];
+      std::fill(h, h + bins, 0u);
+      for (std::size_t i = 0; i < count; ++i)
+      {
+        const int l = labels[pts[i]];
+        ++h[l < voxels.classCount ? l : bins - 1];
+      }
+    }
+    for (std::size_t i = 0; i < count; ++i)
+      voxels.pointToVoxel[pts[i]] = v;
+  };
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> groups; // (superpoint, point)
+  for (std::size_t j = 0; j < examined.size(); ++j)
+  {
+    const std::uint32_t v = examined[j];
+    const std::uint32_t own = component[v];
+    bool changed = false;
+    for (std::uint64_t k = first[j]; k < first[j + 1]; ++k)
+      changed = changed || target[k] != own;
+    if (!changed)
+      continue;
+    groups.clear();
+    for (std::uint64_t k = first[j]; k < first[j + 1]; ++k)
+    {
+      groups.emplace_back(target[k], points[k]);
+      result.movedPoints += target[k] != own;
+    }
+    std::sort(groups.begin(), groups.end());
+    // The voxel keeps the points that stay; when none does, the largest group.
+    std::uint32_t keep = own;
+    if (std::none_of(groups.begin(), groups.end(), [&](const auto& g) { return g.first == own; }))
+    {
+      std::size_t bestSize = 0;
+      for (std::size_t a = 0; a < groups.size();)
+      {
+        std::size_t z = a;
+        while (z < groups.size() && groups[z].first == groups[a].first)
+          ++z;
+        if (z - a > bestSize)
+        {
+          bestSize = z - a;
+          keep = groups[a].first;
+        }
+        a = z;
+      }
+    }
+    std::vector<std::uint32_t> pts;
+    std::size_t pieces = 0;
+    for (std::size_t a = 0; a < groups.size();)
+    {
+      std::size_t z = a;
+      pts.clear();
+      for (; z < groups.size() && groups[z].first == groups[a].first; ++z)
+        pts.push_back(groups[z].second);
+      const std::uint32_t c = groups[a].first;
+      a = z;
+      ++pieces;
+      if (c == keep)
+      {
+        recount(v, pts.data(), pts.size());
+        component[v] = c;
+        continue;
+      }
+      const std::uint32_t nv = voxels.count++;
+      voxels.pointCount.push_back(0);
+      voxels.xyz.insert(voxels.xyz.end(), 3, 0.f);
+      voxels.intensity.push_back(voxels.intensity[v]);
+      for (int f = 0; f < kVoxelFeatureCount; ++f)
+        voxels.features.push_back(voxels.features[std::size_t(v) * kVoxelFeatureCount + f]);
+      if (histograms)
+        voxels.labelHistogram.insert(voxels.labelHistogram.end(), bins, 0u);
+      recount(nv, pts.data(), pts.size());
+      component.push_back(c);
+      result.splitFrom.push_back(v);
+    }
+    if (pieces > 1)
+      ++result.splitVoxels;
+    else
+      ++result.movedVoxels;
+  }
+
+  // Superpoints left without voxels are dropped.
+  std::vector<std::uint32_t> size(componentCount, 0);
+  for (std::uint32_t c : component)
+    ++size[c];
+  std::vector<std::uint32_t> renumber(componentCount, kNone);
+  std::uint32_t next = 0;
+  for (std::uint32_t c = 0; c < componentCount; ++c)
+    if (size[c])
+      renumber[c] = next++;
+  result.droppedSuperpoints += componentCount - next;
+  if (next != componentCount)
+  {
+    for (std::uint32_t& c : component)
+      c = renumber[c];
+    componentCount = next;
+  }
+}
+
+} // namespace
+
+ContactRefinementResult refineContacts(const PointCloud& cloud, VoxelSet& voxels,
+  const AdjacencyGraph& graph, std::vector<std::uint32_t>& component,
+  std::uint32_t& componentCount, const ContactRefinementParameters& parameters)
+{
+  ContactRefinementResult result;
+  if (voxels.count < 4 || componentCount < 2)
+    return result;
+  for (int pass = 0; pass < parameters.passes; ++pass)
+  {
+    const std::size_t moved = result.movedPoints;
+    refineOnce(cloud, voxels, graph, component, componentCount, parameters, result);
+    if (result.movedPoints == moved)
+      break;
+  }
+  return result;
+}
+
+} // namespace trestle
