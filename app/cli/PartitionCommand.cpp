@@ -41,8 +41,8 @@ int printPartitionInfo(const std::string& file, bool quiet, const ClassSchema& s
     std::printf(" %g", w);
   std::printf(" per level, z x %g\n", p.parameters.verticalSpatialFactor);
   if (p.parameters.refineContacts)
-    std::printf("contacts:    border voxels split point by point (margin %g voxel)\n",
-      p.parameters.contactMargin);
+    std::printf("contacts:    border voxels split point by point (margin %g voxel, %d pass%s)\n",
+      p.parameters.contactMargin, p.parameters.contactPasses, p.parameters.contactPasses > 1 ? "es" : "");
   if (p.parameters.groundMethod == GroundMethod::Ransac)
     std::printf("ground:      ransac plane (threshold %.3g m, cells %.3g m)\n",
       p.parameters.groundRansacThreshold, p.parameters.groundCellSize);
@@ -117,6 +117,10 @@ public:
     app.add_option("--contact-margin", params_.contactMargin,
          "Voxel sizes another superpoint's surface must be closer by to take a point")
       ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+    app.add_option("--contact-passes", params_.contactPasses,
+         "Contact refinement passes (each after the first looks again near the changes)")
+      ->check(CLI::Range(1, 10))
       ->capture_default_str();
     app.add_option("--elevation-scale", params_.elevationScale, "Weight of the elevation (per metre)");
     app.add_option("--ground", ground_,

@@ -130,12 +130,18 @@ LocalSurface robustFit(const Sample& sample)
 }
 
 /// One pass over the border voxels of the graph's vertices (voxels split by an earlier pass
-/// are not examined again), adding to `result`.
+/// are not examined again), adding to `result`. With `near`, only voxels among the nearest
+/// neighbours of those voxels are examined (a later pass: elsewhere nothing changed). The
+/// voxels whose points changed superpoint, and the voxels split off, go to `changed`.
 void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph& graph,
   std::vector<std::uint32_t>& component, std::uint32_t& componentCount,
-  const ContactRefinementParameters& parameters, ContactRefinementResult& result)
+  const ContactRefinementParameters& parameters, const std::vector<std::uint32_t>* near,
+  std::vector<std::uint32_t>& changed, ContactRefinementResult& result)
 {
   const std::uint32_t n = voxels.count;
+  const VoxelCloudAdaptor adaptor{ voxels.xyz.data(), n };
+  const VoxelTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  const std::size_t query = std::min<std::size_t>(std::size_t(parameters.neighbours) + 1, n);
 
   // Voxels with a graph neighbour in another superpoint (the graph stores each edge once).
   std::vector<char> border(n, 0);
@@ -146,11 +152,30 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
       if (component[u] != component[t])
         border[u] = border[t] = 1;
     }
+  if (near)
+  {
+    // Keep the border voxels near a change only (2 = border and near).
+    std::vector<std::uint32_t> found(near->size() * query, kNone);
+    tbb::enumerable_thread_specific<std::vector<float>> distances;
+    parallelForBlocks(near->size(),
+      [&](std::size_t b, std::size_t e)
+      {
+        std::vector<float>& dist = distances.local();
+        dist.resize(query);
+        for (std::size_t j = b; j < e; ++j)
+          tree.knnSearch(&voxels.xyz[3 * std::size_t((*near)[j])], query, &found[j * query], dist.data());
+      },
+      256);
+    for (std::uint32_t u : found)
+      if (u != kNone && border[u])
+        border[u] = 2;
+  }
+  const char wanted = near ? 2 : 1;
   // The examined voxels, and their raw points grouped by voxel.
   std::vector<std::uint32_t> examined;
   std::vector<std::uint32_t> slot(n, kNone);
   for (std::uint32_t v = 0; v < n; ++v)
-    if (border[v] && voxels.pointCount[v] >= 2)
+    if (border[v] == wanted && voxels.pointCount[v] >= 2)
     {
       slot[v] = std::uint32_t(examined.size());
       examined.push_back(v);
@@ -178,9 +203,6 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
   const float* xyz = cloud.xyz();
   std::vector<std::uint32_t> target(points.size());
   {
-    const VoxelCloudAdaptor adaptor{ voxels.xyz.data(), n };
-    VoxelTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-    const std::size_t query = std::min<std::size_t>(std::size_t(parameters.neighbours) + 1, n);
     struct Scratch
     {
       std::vector<std::uint32_t> index;
@@ -206,14 +228,13 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
             if (s.index[q] != v)
               s.byComponent.emplace_back(component[s.index[q]], s.index[q]);
           std::sort(s.byComponent.begin(), s.byComponent.end());
-          s.surfaces.clear();
-          for (std::size_t a = 0; a < s.byComponent.size();)
+          // The neighbours of one superpoint: byComponent[a, z).
+          auto surfaceOf = [&](std::size_t a, std::size_t z)
           {
-            std::size_t z = a;
             s.sample.clear();
-            for (; z < s.byComponent.size() && s.byComponent[z].first == s.byComponent[a].first; ++z)
+            for (; a < z; ++a)
             {
-              const std::size_t u = s.byComponent[z].second;
+              const std::size_t u = s.byComponent[a].second;
               const float* c = &voxels.xyz[3 * u];
               const float* f = &voxels.features[u * kVoxelFeatureCount];
               s.sample.positions.emplace_back(c[0], c[1], c[2]);
@@ -221,33 +242,69 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
                 f[int(VoxelFeature::NormalY)], f[int(VoxelFeature::NormalZ)]);
               s.sample.linearity.push_back(f[int(VoxelFeature::Linearity)]);
             }
-            if (s.sample.positions.size() >= 3)
-              s.surfaces.emplace_back(s.byComponent[a].first, robustFit(s.sample));
-            a = z;
-          }
+            return robustFit(s.sample);
+          };
+          auto groupEnd = [&](std::size_t a)
+          {
+            std::size_t z = a;
+            while (z < s.byComponent.size() && s.byComponent[z].first == s.byComponent[a].first)
+              ++z;
+            return z;
+          };
           const std::uint32_t own = component[v];
-          for (std::uint64_t k = first[j]; k < first[j + 1]; ++k)
+          const auto point = [&](std::uint64_t k)
           {
             const float* q = xyz + 3 * std::size_t(points[k]);
-            const Eigen::Vector3d p(q[0], q[1], q[2]);
-            double ownDistance = std::numeric_limits<double>::infinity(), ownSpread = 0;
+            return Eigen::Vector3d(q[0], q[1], q[2]);
+          };
+          // The voxel's own superpoint first: when every point lies within the margin of its
+          // surface, no other surface can be closer by more than the margin.
+          bool ownFitted = false;
+          LocalSurface ownSurface;
+          for (std::size_t a = 0; a < s.byComponent.size();)
+          {
+            const std::size_t z = groupEnd(a);
+            if (s.byComponent[a].first == own && z - a >= 3)
+            {
+              ownSurface = surfaceOf(a, z);
+              ownFitted = true;
+            }
+            a = z;
+          }
+          const double margin =
+            std::max(parameters.margin, ownFitted ? kSpreadMargin * ownSurface.spread : 0.0);
+          bool settled = ownFitted;
+          for (std::uint64_t k = first[j]; k < first[j + 1] && settled; ++k)
+            settled = ownSurface.distance(point(k)) <= margin;
+          if (settled)
+          {
+            std::fill(target.begin() + first[j], target.begin() + first[j + 1], own);
+            continue;
+          }
+          s.surfaces.clear();
+          for (std::size_t a = 0; a < s.byComponent.size();)
+          {
+            const std::size_t z = groupEnd(a);
+            if (s.byComponent[a].first != own && z - a >= 3)
+              s.surfaces.emplace_back(s.byComponent[a].first, surfaceOf(a, z));
+            a = z;
+          }
+          for (std::uint64_t k = first[j]; k < first[j + 1]; ++k)
+          {
+            const Eigen::Vector3d p = point(k);
+            const double ownDistance =
+              ownFitted ? ownSurface.distance(p) : std::numeric_limits<double>::infinity();
             double best = std::numeric_limits<double>::infinity();
             std::uint32_t bestComponent = own;
             for (const auto& [c, surface] : s.surfaces)
             {
               const double d = surface.distance(p);
-              if (c == own)
-              {
-                ownDistance = d;
-                ownSpread = surface.spread;
-              }
-              else if (d < best)
+              if (d < best)
               {
                 best = d;
                 bestComponent = c;
               }
             }
-            const double margin = std::max(parameters.margin, kSpreadMargin * ownSpread);
             target[k] = best + margin < ownDistance ? bestComponent : own;
           }
         }
@@ -281,16 +338,38 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
     for (std::size_t i = 0; i < count; ++i)
       voxels.pointToVoxel[pts[i]] = v;
   };
+  // The voxels to append, counted first so that each array grows once (exactly): the arrays
+  // are as large as the cloud's voxels, and doubling them would raise the peak memory.
+  std::size_t added = 0;
+  {
+    std::vector<std::uint32_t> distinct;
+    for (std::size_t j = 0; j < examined.size(); ++j)
+    {
+      distinct.assign(target.begin() + first[j], target.begin() + first[j + 1]);
+      std::sort(distinct.begin(), distinct.end());
+      added += std::size_t(std::unique(distinct.begin(), distinct.end()) - distinct.begin()) - 1;
+    }
+  }
+  const std::size_t total = std::size_t(voxels.count) + added;
+  voxels.pointCount.reserve(total);
+  voxels.xyz.reserve(3 * total);
+  voxels.intensity.reserve(total);
+  voxels.features.reserve(total * kVoxelFeatureCount);
+  if (histograms)
+    voxels.labelHistogram.reserve(total * bins);
+  component.reserve(total);
+  result.splitFrom.reserve(result.splitFrom.size() + added);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> groups; // (superpoint, point)
   for (std::size_t j = 0; j < examined.size(); ++j)
   {
     const std::uint32_t v = examined[j];
     const std::uint32_t own = component[v];
-    bool changed = false;
+    bool moved = false;
     for (std::uint64_t k = first[j]; k < first[j + 1]; ++k)
-      changed = changed || target[k] != own;
-    if (!changed)
+      moved = moved || target[k] != own;
+    if (!moved)
       continue;
+    changed.push_back(v);
     groups.clear();
     for (std::uint64_t k = first[j]; k < first[j + 1]; ++k)
     {
@@ -344,6 +423,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
       recount(nv, pts.data(), pts.size());
       component.push_back(c);
       result.splitFrom.push_back(v);
+      changed.push_back(nv);
     }
     if (pieces > 1)
       ++result.splitVoxels;
@@ -378,11 +458,14 @@ ContactRefinementResult refineContacts(const PointCloud& cloud, VoxelSet& voxels
   ContactRefinementResult result;
   if (voxels.count < 4 || componentCount < 2)
     return result;
+  std::vector<std::uint32_t> changed, before;
   for (int pass = 0; pass < parameters.passes; ++pass)
   {
-    const std::size_t moved = result.movedPoints;
-    refineOnce(cloud, voxels, graph, component, componentCount, parameters, result);
-    if (result.movedPoints == moved)
+    before.swap(changed);
+    changed.clear();
+    refineOnce(cloud, voxels, graph, component, componentCount, parameters,
+      pass == 0 ? nullptr : &before, changed, result);
+    if (changed.empty())
       break;
   }
   return result;

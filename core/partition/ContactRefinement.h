@@ -39,9 +39,9 @@ struct ContactRefinementParameters
 {
   int neighbours = 25; ///< nearest voxels searched around a border voxel
   double margin = 0.005; ///< metres a new superpoint's surface must be closer by (at least)
-  /// Passes; each decides on the superpoints the one before left (on the pieces scene of the
-  /// tests a second pass takes stray points from 159 to 130, a third to 127).
-  int passes = 2;
+  /// Passes; each later one decides on the superpoints the one before left, for the border
+  /// voxels among the nearest neighbours of the voxels it changed.
+  int passes = 1;
 };
 
 struct ContactRefinementResult

@@ -16,7 +16,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
 
 namespace trestle
@@ -230,6 +229,8 @@ void validatePartitionParameters(const PartitionParameters& p)
     throw Error("the vertical spatial factor must be a positive number");
   if (!(p.contactMargin >= 0) || !std::isfinite(p.contactMargin))
     throw Error("the contact margin must be a number of voxel sizes >= 0");
+  if (p.contactPasses < 1 || p.contactPasses > 10)
+    throw Error("contact refinement passes must be between 1 and 10");
   if (!(p.groundRansacThreshold > 0) || !std::isfinite(p.groundRansacThreshold))
     throw Error("the RANSAC ground threshold must be a positive number of metres");
 }
@@ -309,19 +310,23 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
     const double end = 0.4 + 0.6 * (l == 0 ? 0.8 : 0.8 + 0.2 * double(l) / double(levels));
     ProgressSpan s = span(begin, end);
 
-    const std::vector<float> signal = scaledSignal(raw, levelValue(parameters.spatialWeights, l),
-      parameters.verticalSpatialFactor, parameters.elevationScale, parameters.fineVerticalityWeight);
-    CutPursuitProblem problem;
-    problem.vertexCount = graph.vertexCount;
-    problem.dimension = kSignalDimension;
-    problem.values = signal.data();
-    problem.vertexWeights = weights.empty() ? nullptr : weights.data();
-    problem.graph = &graph;
     CutPursuitParameters cp;
     cp.lambda = parameters.lambdas[l];
     cp.maxIterations = parameters.maxIterations;
-    CutPursuitResult result = solveCutPursuit(problem, cp, &s);
-    mergeSmallComponents(problem, cp.lambda, levelValue(parameters.minSizes, l), result);
+    CutPursuitResult result;
+    {
+      // The scaled signal lives only as long as the solve (it is as large as `raw`).
+      const std::vector<float> signal = scaledSignal(raw, levelValue(parameters.spatialWeights, l),
+        parameters.verticalSpatialFactor, parameters.elevationScale, parameters.fineVerticalityWeight);
+      CutPursuitProblem problem;
+      problem.vertexCount = graph.vertexCount;
+      problem.dimension = kSignalDimension;
+      problem.values = signal.data();
+      problem.vertexWeights = weights.empty() ? nullptr : weights.data();
+      problem.graph = &graph;
+      result = solveCutPursuit(problem, cp, &s);
+      mergeSmallComponents(problem, cp.lambda, levelValue(parameters.minSizes, l), result);
+    }
     throwIfCancelled(progress);
     if (l == 0 && parameters.refineContacts)
     {
@@ -329,6 +334,7 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
       const std::uint32_t before = voxels.count;
       ContactRefinementParameters rp;
       rp.neighbours = parameters.knn;
+      rp.passes = parameters.contactPasses;
       rp.margin = parameters.contactMargin * voxels.voxelSize;
       const ContactRefinementResult r =
         refineContacts(cloud, voxels, graph, result.component, result.componentCount, rp);

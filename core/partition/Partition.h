@@ -163,6 +163,10 @@ struct PartitionParameters
   /// Voxel sizes by which another superpoint's local surface must pass closer to a raw point
   /// for the point to leave its voxel's superpoint.
   double contactMargin = 0.1;
+  /// Refinement passes; each later one examines the border voxels near the last one's changes.
+  /// On the pieces scene of the tests 1 / 2 / 3 passes leave 206 / 167 / 163 stray points (411
+  /// without refinement); on a 5.45 M-point generated bridge a pass costs about 2 s.
+  int contactPasses = 1;
 };
 
 /// What the contact refinement did (not stored in the partition file).

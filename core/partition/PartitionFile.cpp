@@ -186,6 +186,7 @@ void writePayload(PayloadWriter& w, const Partition& p, std::uint32_t version)
   {
     w.value(std::int32_t(q.refineContacts ? 1 : 0));
     w.value(q.contactMargin);
+    w.value(std::int32_t(q.contactPasses));
   }
   w.value(p.cloudPointCount);
   w.text(p.cloudChecksum);
@@ -265,8 +266,11 @@ void readPayload(PayloadReader& r, Partition& p, const std::filesystem::path& fi
   {
     q.refineContacts = r.value<std::int32_t>() != 0;
     q.contactMargin = r.value<double>();
-    if (!(q.contactMargin >= 0) || !std::isfinite(q.contactMargin))
-      throw FileError(file, "is corrupted: contact margin " + std::to_string(q.contactMargin));
+    q.contactPasses = r.value<std::int32_t>();
+    if (!(q.contactMargin >= 0) || !std::isfinite(q.contactMargin) || q.contactPasses < 1 ||
+        q.contactPasses > 10)
+      throw FileError(file, "is corrupted: contact refinement margin " +
+        std::to_string(q.contactMargin) + ", passes " + std::to_string(q.contactPasses));
   }
   p.cloudPointCount = r.value<std::uint64_t>();
   p.cloudChecksum = r.text();

@@ -27,7 +27,8 @@ std::string writePartitionParametersJson(const PartitionParameters& p)
                           { "fine_verticality_weight", p.fineVerticalityWeight },
                           { "vertical_spatial_factor", p.verticalSpatialFactor },
                           { "refine_contacts", p.refineContacts },
-                          { "contact_margin", p.contactMargin } };
+                          { "contact_margin", p.contactMargin },
+                          { "contact_passes", p.contactPasses } };
   return j.dump();
 }
 
@@ -65,6 +66,7 @@ PartitionParameters readPartitionParametersJson(const std::string& text)
     // Absent: written before the contact refinement existed.
     p.refineContacts = j.value("refine_contacts", false);
     p.contactMargin = j.value("contact_margin", p.contactMargin);
+    p.contactPasses = j.value("contact_passes", p.contactPasses);
   }
   catch (const nlohmann::json::exception& e)
   {

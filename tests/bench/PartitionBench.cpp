@@ -44,6 +44,7 @@ public:
       "z weight relative to x and y in the spatial term");
     app.add_option("--min-size", params_.minSizes, "Minimum superpoint size per level, voxels")->delimiter(',');
     app.add_option("--refine-contacts", params_.refineContacts, "Point-level split of border voxels");
+    app.add_option("--contact-passes", params_.contactPasses, "Contact refinement passes");
     app.add_option("--elevation-scale", params_.elevationScale, "Elevation scale in the signal");
     app.add_option("--density", density_, "Points per square metre of the generated bridges");
     app.add_option("--crease-k", params_.creaseK, "Crease normals' neighbours (< 2 = off)");
@@ -131,6 +132,14 @@ private:
     report(prefix + "time.cpu", median(cpus), "s");
     report(prefix + "peak_rss", peak, "MiB");
     report(prefix + "voxels", partition.voxels.count, "voxels");
+    if (params_.refineContacts)
+    {
+      const ContactRefinementStats& c = partition.contactRefinement;
+      report(prefix + "contacts.examined_voxels", double(c.examinedVoxels), "voxels");
+      report(prefix + "contacts.split_voxels", double(c.splitVoxels), "voxels");
+      report(prefix + "contacts.moved_voxels", double(c.movedVoxels), "voxels");
+      report(prefix + "contacts.moved_points", double(c.movedPoints), "points");
+    }
     for (std::size_t l = 0; l < partition.levels.size(); ++l)
     {
       const PartitionLevel& level = partition.levels[l];

@@ -164,6 +164,43 @@ PieceMixing pieceMixing(const Partition& p)
   return m;
 }
 
+/// How far level-1 superpoints reach into pieces not their own, point by point against the
+/// true surfaces: for every raw point not of its superpoint's majority piece, its distance to
+/// the nearest surface of that majority piece. A superpoint that stops at a contact holds only
+/// foreign points close to its own piece; one that spans two pieces holds some far from it.
+struct Reach
+{
+  double farthest = 0; ///< metres
+  std::size_t beyond[3] = { 0, 0, 0 }; ///< stray points farther than 1, 2 and 5 cm
+};
+
+Reach reachIntoOtherPieces(const PointCloud& cloud, const Partition& p,
+  const std::vector<scenes::SurfacePatch>& patches)
+{
+  const std::vector<std::uint32_t> sp = pointSuperpoints(p, 1);
+  const int pieces = p.voxels.classCount;
+  std::vector<std::uint64_t> count(std::size_t(p.levels[0].count) * pieces, 0);
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    ++count[std::size_t(sp[i]) * pieces + cloud.labels()[i]];
+  Reach r;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+  {
+    const std::uint64_t* c = &count[std::size_t(sp[i]) * pieces];
+    const int majority = int(std::max_element(c, c + pieces) - c);
+    if (cloud.labels()[i] == majority)
+      continue;
+    double d = std::numeric_limits<double>::infinity();
+    for (const scenes::SurfacePatch& patch : patches)
+      if (patch.label == majority)
+        d = std::min(d, scenes::distanceToPatch(patch, cloud.xyz() + 3 * i));
+    r.farthest = std::max(r.farthest, d);
+    r.beyond[0] += d > 0.01;
+    r.beyond[1] += d > 0.02;
+    r.beyond[2] += d > 0.05;
+  }
+  return r;
+}
+
 } // namespace
 
 TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
@@ -175,11 +212,12 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
   //  - the 4 mm noise carries some points nearer another piece's surface than their own (35
   //    here): no method that sees positions only can place them.
   // The contact refinement (point-level split of border voxels) must take the partition below
-  // the first floor and at least 40 % below the same partition of whole voxels; every stray
-  // voxel lies within 3 voxels of a voxel of its superpoint's own piece (measured 0.25 m).
-  // Measured (vertical factor 8): whole voxels 401 stray points, refined 167 (35 nearer another
-  // piece), worst superpoint 47.5 % another piece: a 40-point strip along the contact of the
-  // two boxes.
+  // the first floor and at least 40 % below the same partition of whole voxels, and a second
+  // pass lower still; every stray voxel lies within 3 voxels of a voxel of its superpoint's own
+  // piece. Measured (vertical factor 8): whole voxels 411 stray points (171 of them more than
+  // 5 cm from their superpoint's piece), refined 206 (54), with two passes 167 (46); 35 points
+  // are nearer another piece's surface. Worst superpoint 41 % another piece (a 40-point strip
+  // along the contact of the two boxes), farthest stray voxel 0.25 m.
   const PointCloud cloud = scenes::piecesScene();
   PartitionParameters whole = testParameters();
   whole.refineContacts = false;
@@ -198,6 +236,17 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
   EXPECT_GE(m.strayPoints, unplaceable / 2); // the floor is a floor
   EXPECT_LT(m.worstForeignShare, 0.5);
   EXPECT_GT(p.levels[0].count, 5u);
+  const Reach reach = reachIntoOtherPieces(cloud, p, scenes::piecesPatches());
+  const Reach reachWhole = reachIntoOtherPieces(cloud, w, scenes::piecesPatches());
+  EXPECT_LE(reach.beyond[2] * 2, reachWhole.beyond[2]); // half as many reach 5 cm in
+  PartitionParameters twice = params;
+  twice.contactPasses = 2;
+  const PieceMixing m2 = pieceMixing(computePartition(cloud, twice));
+  EXPECT_LT(m2.strayPoints, m.strayPoints);
+  std::printf("reach: whole voxels farthest %.3f m, beyond 1/2/5 cm %zu/%zu/%zu; refined %.3f m, "
+              "%zu/%zu/%zu; two passes %zu stray points\n",
+    reachWhole.farthest, reachWhole.beyond[0], reachWhole.beyond[1], reachWhole.beyond[2],
+    reach.farthest, reach.beyond[0], reach.beyond[1], reach.beyond[2], m2.strayPoints);
   std::printf("pieces: whole voxels %zu stray points (%zu stray voxels, mixed voxels' minority "
               "%zu, worst share %.3f); refined %zu stray points of %zu (%zu stray voxels of %u), "
               "%zu nearer another piece's surface, worst share %.3f, farthest %.3f m\n",

@@ -119,6 +119,7 @@ TEST_F(PartitionFileTest, RecordsGroundAndCreaseAndReadsVersionOne)
     partition_.parameters.verticalSpatialFactor);
   EXPECT_EQ(readPartition(file).parameters.refineContacts, partition_.parameters.refineContacts);
   EXPECT_EQ(readPartition(file).parameters.contactMargin, partition_.parameters.contactMargin);
+  EXPECT_EQ(readPartition(file).parameters.contactPasses, partition_.parameters.contactPasses);
   if (partition_.parameters.verticalSpatialFactor != 1.0)
   {
     EXPECT_THROW(writePartition(partition_, dir_ / "bad.tpart", nullptr, 3), Error);

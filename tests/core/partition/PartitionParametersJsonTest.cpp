@@ -28,6 +28,7 @@ TEST(PartitionParametersJson, EveryFieldSurvivesARoundTrip)
   p.verticalSpatialFactor = 2.5;
   p.refineContacts = !PartitionParameters{}.refineContacts;
   p.contactMargin = 0.3;
+  p.contactPasses = 3;
   const PartitionParameters q = readPartitionParametersJson(writePartitionParametersJson(p));
   EXPECT_EQ(q.voxelSize, p.voxelSize);
   EXPECT_EQ(q.knn, p.knn);
@@ -48,6 +49,7 @@ TEST(PartitionParametersJson, EveryFieldSurvivesARoundTrip)
   EXPECT_EQ(q.verticalSpatialFactor, p.verticalSpatialFactor);
   EXPECT_EQ(q.refineContacts, p.refineContacts);
   EXPECT_EQ(q.contactMargin, p.contactMargin);
+  EXPECT_EQ(q.contactPasses, p.contactPasses);
   EXPECT_NE(writePartitionParametersJson(p).find("\"ground_method\":\"ransac\""),
             std::string::npos);
 }
