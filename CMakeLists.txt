@@ -45,7 +45,7 @@ find_package(nanoflann REQUIRED)
 find_package(OpenMesh REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS graph)
-find_package(PCL 1.13 REQUIRED COMPONENTS common io sample_consensus)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io sample_consensus kdtree)
 find_package(Torch REQUIRED)
 
 if(TRESTLE_BUILD_GUI)

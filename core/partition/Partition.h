@@ -153,8 +153,9 @@ struct PartitionParameters
   /// the deck reach 25 cm up into a curb as cheaply as 25 cm sideways. Level-1 oracle mIoU on
   /// simulated UAV bridges (5 cm voxels), factor 1 / 6 / 8: test bridges 96.66 / 97.76 / 98.02,
   /// 95.91 / 98.75 / 98.85, 96.51 / 98.03 / 98.35 %; validation 95.08 / 97.87 / 98.08, 94.71 /
-  /// 96.70 / 97.18 %, for 30-50 % more (smaller) superpoints. 10 breaks the oracle annotator's
-  /// one-stroke test (deck superpoints take the parapets' lowest voxels). 1 = isotropic, as SPT.
+  /// 96.70 / 97.18 %; 6 made 15-35 % more superpoints than 1, and 8 another 7 % (seed 2001).
+  /// 10 breaks the oracle annotator's one-stroke test (deck superpoints take the lowest voxels
+  /// of the synthetic bridge's parapets). 1 = isotropic, as SPT.
   double verticalSpatialFactor = 8.0;
   /// Split level-1 superpoints' border voxels point by point (ContactRefinement.h): a voxel
   /// where two surfaces meet holds raw points of both, which no partition of whole voxels

@@ -8,10 +8,13 @@ add_executable(trestle-bench
   BenchClouds.cpp LoadBench.cpp SaveBench.cpp
   InferBench.cpp
   PartitionBench.cpp
+  KnnBench.cpp
   OracleBench.cpp
   BrushBench.cpp
   SimBench.cpp)
-target_link_libraries(trestle-bench PRIVATE trestle::core trestle::compile_options CLI11::CLI11)
+target_link_libraries(trestle-bench PRIVATE trestle::core trestle::compile_options CLI11::CLI11
+  ${PCL_KDTREE_LIBRARIES})
+target_include_directories(trestle-bench PRIVATE ${PCL_INCLUDE_DIRS})
 set_target_properties(trestle-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 # render draws through the real CloudView, so it exists only in GUI builds.
 if(TRESTLE_BUILD_GUI)
