@@ -19,8 +19,12 @@ namespace
 
 constexpr std::uint32_t kNone = 0xffffffffu;
 /// A point leaves its voxel's superpoint only for a surface closer by this many times the
-/// RMS distance of that superpoint's own centroids from its surface (and by the margin): on a
-/// noisy surface split between two superpoints, points do not dither across the border.
+/// RMS distance of the centroids from their surface, for the better defined of the two surfaces
+/// (and by the margin): on a noisy surface split between two superpoints, points do not dither
+/// across the border, and a strip that blends two surfaces (a large spread) gives its points
+/// up to a clean neighbour. Against the own spread alone: 206 -> 184 stray points on the pieces
+/// scene (worst superpoint 41 -> 32 % foreign), level-1 purity 99.884 -> 99.894 % on the
+/// 5.45 M-point generated bridge.
 constexpr double kSpreadMargin = 2.5;
 
 /// A plane or a line through a centre, fitted to one superpoint's centroids near a voxel.
@@ -271,11 +275,9 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
             }
             a = z;
           }
-          const double margin =
-            std::max(parameters.margin, ownFitted ? kSpreadMargin * ownSurface.spread : 0.0);
           bool settled = ownFitted;
           for (std::uint64_t k = first[j]; k < first[j + 1] && settled; ++k)
-            settled = ownSurface.distance(point(k)) <= margin;
+            settled = ownSurface.distance(point(k)) <= parameters.margin;
           if (settled)
           {
             std::fill(target.begin() + first[j], target.begin() + first[j + 1], own);
@@ -294,7 +296,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
             const Eigen::Vector3d p = point(k);
             const double ownDistance =
               ownFitted ? ownSurface.distance(p) : std::numeric_limits<double>::infinity();
-            double best = std::numeric_limits<double>::infinity();
+            double best = std::numeric_limits<double>::infinity(), bestSpread = 0;
             std::uint32_t bestComponent = own;
             for (const auto& [c, surface] : s.surfaces)
             {
@@ -303,8 +305,13 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
               {
                 best = d;
                 bestComponent = c;
+                bestSpread = surface.spread;
               }
             }
+            const double ownSpread =
+              ownFitted ? ownSurface.spread : std::numeric_limits<double>::infinity();
+            const double margin =
+              std::max(parameters.margin, kSpreadMargin * std::min(ownSpread, bestSpread));
             target[k] = best + margin < ownDistance ? bestComponent : own;
           }
         }

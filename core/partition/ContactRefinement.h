@@ -9,10 +9,13 @@
 //   1. its `neighbours` nearest voxels are grouped by superpoint, and each group of at least
 //      three (the voxel itself left out: its centroid blends the surfaces) gets a local surface,
 //      a plane fitted by PCA to the group's centroids, refitted once without the centroids
-//      farther than three times the median distance; a line where the group is a thin strip;
+//      farther than three times the median distance. Where the centroids lie along a line, a
+//      line if the voxels' linearity says so (a railing), else the plane through that line
+//      closest to the voxels' mean normal (a narrow band of a wall);
 //   2. each raw point of the voxel goes to the superpoint whose surface passes closest to it,
-//      but leaves its voxel's superpoint only when that is closer by more than `margin`
-//      (a point between two superpoints of one flat surface stays);
+//      but leaves its voxel's superpoint only when that is closer by more than `margin` and
+//      by 2.5 times the centroids' RMS distance from the better defined of the two surfaces
+//      (a point between two superpoints of one noisy surface stays);
 //   3. the points that go elsewhere become new voxels, one per superpoint, appended after the
 //      existing ones with their own mean position and label histogram and their parent voxel's
 //      intensity and features; the parent keeps the rest. When every point leaves, the voxel

@@ -165,8 +165,8 @@ struct PartitionParameters
   /// for the point to leave its voxel's superpoint.
   double contactMargin = 0.1;
   /// Refinement passes; each later one examines the border voxels near the last one's changes.
-  /// On the pieces scene of the tests 1 / 2 / 3 passes leave 206 / 167 / 163 stray points (411
-  /// without refinement); on a 5.45 M-point generated bridge a pass costs about 2 s.
+  /// On the pieces scene of the tests 1 / 2 passes leave 184 / 153 stray points (411 without
+  /// refinement); on a 5.45 M-point generated bridge a pass costs about 3 s.
   int contactPasses = 1;
 };
 

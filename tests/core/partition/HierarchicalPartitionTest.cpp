@@ -215,9 +215,9 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
   // the first floor and at least 40 % below the same partition of whole voxels, and a second
   // pass lower still; every stray voxel lies within 3 voxels of a voxel of its superpoint's own
   // piece. Measured (vertical factor 8): whole voxels 411 stray points (171 of them more than
-  // 5 cm from their superpoint's piece), refined 206 (54), with two passes 167 (46); 35 points
-  // are nearer another piece's surface. Worst superpoint 41 % another piece (a 40-point strip
-  // along the contact of the two boxes), farthest stray voxel 0.25 m.
+  // 5 cm from their superpoint's piece), refined 184 (50), with two passes 153; 35 points are
+  // nearer another piece's surface. Worst superpoint 32 % another piece, farthest stray voxel
+  // 0.25 m.
   const PointCloud cloud = scenes::piecesScene();
   PartitionParameters whole = testParameters();
   whole.refineContacts = false;
