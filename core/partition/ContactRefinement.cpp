@@ -3,6 +3,7 @@
 #include "core/cloud/PointCloud.h"
 #include "core/geometry/VoxelTree.h"
 #include "core/util/Parallel.h"
+#include "core/util/Progress.h"
 
 #include <Eigen/Eigenvalues>
 #include <tbb/enumerable_thread_specific.h>
@@ -140,7 +141,7 @@ LocalSurface robustFit(const Sample& sample)
 void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph& graph,
   std::vector<std::uint32_t>& component, std::uint32_t& componentCount,
   const ContactRefinementParameters& parameters, const std::vector<std::uint32_t>* near,
-  std::vector<std::uint32_t>& changed, ContactRefinementResult& result)
+  std::vector<std::uint32_t>& changed, ContactRefinementResult& result, Progress* progress)
 {
   const std::uint32_t n = voxels.count;
   const VoxelCloudAdaptor adaptor{ voxels.xyz.data(), n };
@@ -164,6 +165,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
     parallelForBlocks(near->size(),
       [&](std::size_t b, std::size_t e)
       {
+        throwIfCancelled(progress);
         std::vector<float>& dist = distances.local();
         dist.resize(query);
         for (std::size_t j = b; j < e; ++j)
@@ -219,6 +221,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
     parallelForBlocks(examined.size(),
       [&](std::size_t b, std::size_t e)
       {
+        throwIfCancelled(progress);
         Scratch& s = scratch.local();
         s.index.resize(query);
         s.dist.resize(query);
@@ -318,6 +321,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
       },
       256);
   }
+  throwIfCancelled(progress);
 
   // Apply: the points that leave become new voxels, one per superpoint they go to.
   const std::uint8_t* labels = cloud.hasLabels() ? cloud.labels() : nullptr;
@@ -460,7 +464,8 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
 
 ContactRefinementResult refineContacts(const PointCloud& cloud, VoxelSet& voxels,
   const AdjacencyGraph& graph, std::vector<std::uint32_t>& component,
-  std::uint32_t& componentCount, const ContactRefinementParameters& parameters)
+  std::uint32_t& componentCount, const ContactRefinementParameters& parameters,
+  Progress* progress)
 {
   ContactRefinementResult result;
   if (voxels.count < 4 || componentCount < 2)
@@ -471,7 +476,7 @@ ContactRefinementResult refineContacts(const PointCloud& cloud, VoxelSet& voxels
     before.swap(changed);
     changed.clear();
     refineOnce(cloud, voxels, graph, component, componentCount, parameters,
-      pass == 0 ? nullptr : &before, changed, result);
+      pass == 0 ? nullptr : &before, changed, result, progress);
     if (changed.empty())
       break;
   }

@@ -37,6 +37,7 @@ namespace trestle
 {
 
 class PointCloud;
+class Progress;
 
 struct ContactRefinementParameters
 {
@@ -61,9 +62,11 @@ struct ContactRefinementResult
 /// Refines `component` (voxel -> level-1 superpoint, `componentCount` of them) as described
 /// above. `voxels` grows by the split voxels (and `component` with them); `graph` is the voxel
 /// graph the components were cut on and is not changed. `cloud` is the cloud `voxels` was built
-/// from.
+/// from. Throws Cancelled when `progress` asks to stop (checked every 256 voxels, before any
+/// change is made in a pass; a cancelled partition is thrown away whole).
 ContactRefinementResult refineContacts(const PointCloud& cloud, VoxelSet& voxels,
   const AdjacencyGraph& graph, std::vector<std::uint32_t>& component,
-  std::uint32_t& componentCount, const ContactRefinementParameters& parameters);
+  std::uint32_t& componentCount, const ContactRefinementParameters& parameters,
+  Progress* progress = nullptr);
 
 } // namespace trestle

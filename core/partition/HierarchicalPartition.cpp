@@ -331,13 +331,15 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
     if (l == 0 && parameters.refineContacts)
     {
       clock.lap("cut pursuit level 1");
+      if (progress)
+        progress->setStage("Contact refinement");
       const std::uint32_t before = voxels.count;
       ContactRefinementParameters rp;
       rp.neighbours = parameters.knn;
       rp.passes = parameters.contactPasses;
       rp.margin = parameters.contactMargin * voxels.voxelSize;
       const ContactRefinementResult r =
-        refineContacts(cloud, voxels, graph, result.component, result.componentCount, rp);
+        refineContacts(cloud, voxels, graph, result.component, result.componentCount, rp, &s);
       // A split voxel keeps its parent's signal at its own position; the parent's moved too.
       raw.resize(std::size_t(voxels.count) * kSignalDimension);
       voxelToSp.resize(voxels.count);

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -366,6 +368,57 @@ TEST(HierarchicalPartition, CollinearCoplanarWideAndNaNIntensity)
       EXPECT_NE(sp[0], sp[1]);
     }
   }
+}
+
+/// Asks to stop as soon as the partition reaches the named stage, and remembers when.
+class CancelAtStage final : public Progress
+{
+public:
+  explicit CancelAtStage(std::string stage)
+    : stage_(std::move(stage))
+  {
+  }
+  void setStage(const std::string& stage) override
+  {
+    if (stage == stage_ && !asked_)
+    {
+      asked_ = true;
+      when_ = std::chrono::steady_clock::now();
+    }
+  }
+  bool isCancelRequested() const override { return asked_; }
+  bool asked() const { return asked_; }
+  std::chrono::steady_clock::time_point when() const { return when_; }
+
+private:
+  std::string stage_;
+  std::atomic<bool> asked_{ false };
+  std::chrono::steady_clock::time_point when_;
+};
+
+TEST(HierarchicalPartition, CancelDuringTheContactRefinementStopsWithinASecond)
+{
+  // The shortest generated bridge (20 m, 1.3 M points) in 10 cm voxels, about eight points
+  // each: the refinement examines every border voxel. Cancelled as it starts, the partition
+  // must stop within 1 s and well before the refinement would have ended.
+  const PointCloud cloud = scenes::bridgeScene(0, 800);
+  PartitionParameters params;
+  params.voxelSize = 0.1;
+  PartitionTimings timings;
+  computePartition(cloud, params, nullptr, &timings);
+  double refinement = 0;
+  for (const auto& [stage, seconds] : timings.stages)
+    if (stage == "contact refinement")
+      refinement = seconds;
+  ASSERT_GT(refinement, 0.0);
+  CancelAtStage cancel("Contact refinement");
+  EXPECT_THROW(computePartition(cloud, params, &cancel), Cancelled);
+  ASSERT_TRUE(cancel.asked());
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - cancel.when()).count();
+  std::printf("refinement %.3f s; cancelled after %.3f s\n", refinement, seconds);
+  EXPECT_LT(seconds, 1.0);
+  EXPECT_LT(seconds, 0.5 * refinement);
 }
 
 TEST(HierarchicalPartition, CancelStopsWithCancelled)
