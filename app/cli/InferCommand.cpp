@@ -68,6 +68,13 @@ public:
         cloud = readCloud(cloud_, {}, &progress);
       }
       partition = readPartition(partition_);
+      const std::string differences = partitionRecipeDifferences(partition.parameters,
+        partitionParametersFromJson(model.partitionParametersJson()));
+      if (!differences.empty())
+        std::fprintf(stderr,
+          "trestle-cli infer: warning: %s was not partitioned the way the model was trained: %s; "
+          "predictions may be poorer. Leave out --partition to partition as the model expects.\n",
+          partition_.c_str(), differences.c_str());
     }
     else
       partition = partitionFor(cloud_,

@@ -235,6 +235,44 @@ void validatePartitionParameters(const PartitionParameters& p)
     throw Error("the RANSAC ground threshold must be a positive number of metres");
 }
 
+std::string partitionRecipeDifferences(const PartitionParameters& used, const PartitionParameters& recipe)
+{
+  std::string out;
+  auto add = [&](const std::string& what, const std::string& a, const std::string& b)
+  {
+    if (a == b)
+      return;
+    out += (out.empty() ? "" : ", ") + what + " " + a + " instead of " + b;
+  };
+  auto number = [](double v)
+  {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return std::string(text);
+  };
+  auto list = [&](const auto& values)
+  {
+    std::string s;
+    for (const auto& v : values)
+      s += (s.empty() ? "" : ",") + number(double(v));
+    return s;
+  };
+  auto onOff = [](bool on) { return std::string(on ? "on" : "off"); };
+  add("voxel", number(used.voxelSize) + " m", number(recipe.voxelSize) + " m");
+  add("knn", number(used.knn), number(recipe.knn));
+  add("adjacency k", number(used.adjacencyK), number(recipe.adjacencyK));
+  add("lambda", list(used.lambdas), list(recipe.lambdas));
+  add("spatial weight", list(used.spatialWeights), list(recipe.spatialWeights));
+  add("min size", list(used.minSizes), list(recipe.minSizes));
+  add("elevation scale", number(used.elevationScale), number(recipe.elevationScale));
+  add("ground", groundMethodName(used.groundMethod), groundMethodName(recipe.groundMethod));
+  add("crease k", number(used.creaseK), number(recipe.creaseK));
+  add("fine verticality", number(used.fineVerticalityWeight), number(recipe.fineVerticalityWeight));
+  add("vertical factor", number(used.verticalSpatialFactor), number(recipe.verticalSpatialFactor));
+  add("contact refinement", onOff(used.refineContacts), onOff(recipe.refineContacts));
+  return out;
+}
+
 std::string cloudPositionChecksum(const PointCloud& cloud)
 {
   StreamHasher sum;

@@ -53,6 +53,11 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
 /// Fails with Error naming the first unusable parameter.
 void validatePartitionParameters(const PartitionParameters& parameters);
 
+/// How a partition's parameters differ from a recipe (a model's), in the terms that change the
+/// superpoints: "voxel 0.05 m instead of 0.1 m", "contact refinement on instead of off" ..., joined
+/// by ", "; empty when they partition alike. Threads and iteration caps are not compared.
+std::string partitionRecipeDifferences(const PartitionParameters& used, const PartitionParameters& recipe);
+
 /// A digest of a cloud's positions and origin (hex), as stored in Partition::cloudChecksum.
 std::string cloudPositionChecksum(const PointCloud& cloud);
 

@@ -1,4 +1,5 @@
 #include "core/partition/PartitionParametersJson.h"
+#include "core/partition/HierarchicalPartition.h"
 
 #include "core/util/Error.h"
 
@@ -70,4 +71,20 @@ TEST(PartitionParametersJson, TextsFromBeforeNewFieldsReadAsTheyWereComputed)
   EXPECT_THROW(readPartitionParametersJson(R"({"knn":"many"})"), Error);
   EXPECT_THROW(readPartitionParametersJson("[1,2]"), Error);
   EXPECT_THROW(readPartitionParametersJson("{"), Error);
+}
+
+TEST(PartitionParametersJson, RecipeDifferencesNameWhatChangesTheSuperpoints)
+{
+  const PartitionParameters recipe = readPartitionParametersJson(R"({"voxel_size":0.1})");
+  PartitionParameters same = recipe;
+  same.threads = 7; // not part of the recipe
+  same.maxIterations = 3;
+  EXPECT_EQ(partitionRecipeDifferences(same, recipe), "");
+  PartitionParameters used; // today's defaults
+  const std::string d = partitionRecipeDifferences(used, recipe);
+  EXPECT_NE(d.find("voxel 0.05 m instead of 0.1 m"), std::string::npos) << d;
+  EXPECT_NE(d.find("vertical factor 8 instead of 1"), std::string::npos) << d;
+  EXPECT_NE(d.find("contact refinement on instead of off"), std::string::npos) << d;
+  EXPECT_NE(d.find("crease k 8 instead of 0"), std::string::npos) << d;
+  EXPECT_EQ(d.find("knn"), std::string::npos) << d;
 }
