@@ -89,6 +89,8 @@ struct PieceMixing
   std::size_t strayPoints = 0;
   /// The largest share of one superpoint's raw points that are not of its majority piece.
   double worstForeignShare = 0;
+  /// Superpoints more than 10 % another piece.
+  std::size_t mixedSuperpoints = 0;
   /// The largest distance from a stray voxel to the nearest voxel of its superpoint's majority
   /// piece, metres: how far from a contact superpoints cross over.
   double farthestStray = 0;
@@ -125,7 +127,10 @@ PieceMixing pieceMixing(const Partition& p)
     const std::uint64_t total = std::accumulate(h, h + bins, std::uint64_t(0));
     m.strayPoints += total - h[majority[s]];
     if (total)
+    {
       m.worstForeignShare = std::max(m.worstForeignShare, double(total - h[majority[s]]) / total);
+      m.mixedSuperpoints += double(total - h[majority[s]]) > 0.1 * double(total);
+    }
   }
   // Voxels per piece on a coarse grid, to find the nearest voxel of a piece quickly.
   const double cell = 4 * p.voxels.voxelSize;
@@ -218,8 +223,8 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
   // pass lower still; every stray voxel lies within 3 voxels of a voxel of its superpoint's own
   // piece. Measured (vertical factor 8): whole voxels 411 stray points (171 of them more than
   // 5 cm from their superpoint's piece), refined 184 (50), with two passes 153; 35 points are
-  // nearer another piece's surface. Worst superpoint 32 % another piece, farthest stray voxel
-  // 0.25 m.
+  // nearer another piece's surface. Superpoints more than 10 % another piece: 27 -> 8 of 665
+  // (more than 20 %: 7 -> 1). Worst superpoint 32 % another piece, farthest stray voxel 0.25 m.
   const PointCloud cloud = scenes::piecesScene();
   PartitionParameters whole = testParameters();
   whole.refineContacts = false;
@@ -237,6 +242,7 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
   EXPECT_LE(m.strayPoints * 10, before.strayPoints * 6);
   EXPECT_GE(m.strayPoints, unplaceable / 2); // the floor is a floor
   EXPECT_LT(m.worstForeignShare, 0.5);
+  EXPECT_LE(m.mixedSuperpoints * 2, before.mixedSuperpoints); // more than 10 % another piece
   EXPECT_GT(p.levels[0].count, 5u);
   const Reach reach = reachIntoOtherPieces(cloud, p, scenes::piecesPatches());
   const Reach reachWhole = reachIntoOtherPieces(cloud, w, scenes::piecesPatches());
@@ -251,10 +257,11 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
     reach.farthest, reach.beyond[0], reach.beyond[1], reach.beyond[2], m2.strayPoints);
   std::printf("pieces: whole voxels %zu stray points (%zu stray voxels, mixed voxels' minority "
               "%zu, worst share %.3f); refined %zu stray points of %zu (%zu stray voxels of %u), "
-              "%zu nearer another piece's surface, worst share %.3f, farthest %.3f m\n",
+              "%zu nearer another piece's surface, worst share %.3f, farthest %.3f m, superpoints "
+              "over 10 %% foreign %zu -> %zu\n",
     before.strayPoints, before.strayVoxels, before.mixedVoxelMinority, before.worstForeignShare,
     m.strayPoints, cloud.size(), m.strayVoxels, p.voxels.count, unplaceable,
-    m.worstForeignShare, m.farthestStray);
+    m.worstForeignShare, m.farthestStray, before.mixedSuperpoints, m.mixedSuperpoints);
 }
 
 TEST(HierarchicalPartition, CreaseWeightsAndFineVerticalityReduceStrays)
