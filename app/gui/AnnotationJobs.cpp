@@ -47,11 +47,7 @@ void recountLabelHistogram(Partition& partition,
   voxels.classCount = classCount;
   voxels.labelHistogram.assign(voxels.count * bins, 0);
   for (std::size_t p = 0; p < labels.size(); ++p)
-  {
-    const int l = labels[p];
-    ++voxels.labelHistogram[voxels.pointToVoxel[p] * bins +
-                            (l < classCount ? static_cast<std::size_t>(l) : bins - 1)];
-  }
+    ++voxels.labelHistogram[voxels.pointToVoxel[p] * bins + voxels.histogramBin(labels[p])];
 }
 } // namespace
 

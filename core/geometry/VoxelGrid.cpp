@@ -212,7 +212,7 @@ VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress)
           if (labels)
           {
             const int l = labels[p];
-            ++voxels.labelHistogram[v * bins + (l < voxels.classCount ? l : bins - 1)];
+            ++voxels.labelHistogram[v * bins + voxels.histogramBin(l)];
           }
           if (iScale > 0)
           {

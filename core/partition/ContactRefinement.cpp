@@ -50,6 +50,9 @@ struct Sample
   std::vector<Eigen::Vector3d> positions;
   std::vector<Eigen::Vector3d> normals;
   std::vector<float> linearity;
+  // Scratch of robustFit, kept with the sample so that no fit allocates.
+  std::vector<char> keep;
+  std::vector<double> distances, sorted;
   void clear()
   {
     positions.clear();
@@ -105,15 +108,18 @@ LocalSurface fit(const Sample& sample, const std::vector<char>& keep)
 
 /// fit, then once more without the positions farther than three times the median distance
 /// (centroids of voxels that blend two surfaces pull a plane off either).
-LocalSurface robustFit(const Sample& sample)
+LocalSurface robustFit(Sample& sample)
 {
   const std::size_t n = sample.positions.size();
-  std::vector<char> keep(n, 1);
+  std::vector<char>& keep = sample.keep;
+  keep.assign(n, 1);
   LocalSurface s = fit(sample, keep);
-  std::vector<double> d(n);
+  std::vector<double>& d = sample.distances;
+  d.resize(n);
   for (std::size_t i = 0; i < n; ++i)
     d[i] = s.distance(sample.positions[i]);
-  std::vector<double> sorted = d;
+  std::vector<double>& sorted = sample.sorted;
+  sorted.assign(d.begin(), d.end());
   std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
   const double limit = 3 * sorted[n / 2];
   std::size_t kept = 0;
@@ -187,7 +193,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
       examined.push_back(v);
     }
   std::vector<char>().swap(border);
-  result.borderVoxels = std::max(result.borderVoxels, examined.size());
+  result.stats.examinedVoxels = std::max(result.stats.examinedVoxels, examined.size());
   if (examined.empty())
     return;
   std::vector<std::uint64_t> first(examined.size() + 1, 0);
@@ -341,10 +347,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
       std::uint32_t* h = &voxels.labelHistogram[std::size_t(v) * bins];
       std::fill(h, h + bins, 0u);
       for (std::size_t i = 0; i < count; ++i)
-      {
-        const int l = labels[pts[i]];
-        ++h[l < voxels.classCount ? l : bins - 1];
-      }
+        ++h[voxels.histogramBin(labels[pts[i]])];
     }
     for (std::size_t i = 0; i < count; ++i)
       voxels.pointToVoxel[pts[i]] = v;
@@ -356,7 +359,10 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
     std::vector<std::uint32_t> distinct;
     for (std::size_t j = 0; j < examined.size(); ++j)
     {
-      distinct.assign(target.begin() + first[j], target.begin() + first[j + 1]);
+      const auto begin = target.begin() + first[j], end = target.begin() + first[j + 1];
+      if (std::all_of(begin, end, [&](std::uint32_t t) { return t == component[examined[j]]; }))
+        continue;
+      distinct.assign(begin, end);
       std::sort(distinct.begin(), distinct.end());
       added += std::size_t(std::unique(distinct.begin(), distinct.end()) - distinct.begin()) - 1;
     }
@@ -371,6 +377,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
   component.reserve(total);
   result.splitFrom.reserve(result.splitFrom.size() + added);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> groups; // (superpoint, point)
+  std::vector<std::uint32_t> pts;
   for (std::size_t j = 0; j < examined.size(); ++j)
   {
     const std::uint32_t v = examined[j];
@@ -385,7 +392,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
     for (std::uint64_t k = first[j]; k < first[j + 1]; ++k)
     {
       groups.emplace_back(target[k], points[k]);
-      result.movedPoints += target[k] != own;
+      result.stats.movedPoints += target[k] != own;
     }
     std::sort(groups.begin(), groups.end());
     // The voxel keeps the points that stay; when none does, the largest group.
@@ -406,7 +413,6 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
         a = z;
       }
     }
-    std::vector<std::uint32_t> pts;
     std::size_t pieces = 0;
     for (std::size_t a = 0; a < groups.size();)
     {
@@ -437,9 +443,9 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
       changed.push_back(nv);
     }
     if (pieces > 1)
-      ++result.splitVoxels;
+      ++result.stats.splitVoxels;
     else
-      ++result.movedVoxels;
+      ++result.stats.movedVoxels;
   }
 
   // Superpoints left without voxels are dropped.

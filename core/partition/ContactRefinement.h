@@ -50,10 +50,7 @@ struct ContactRefinementParameters
 
 struct ContactRefinementResult
 {
-  std::size_t borderVoxels = 0; ///< voxels examined (two or more points, a foreign neighbour)
-  std::size_t movedPoints = 0; ///< raw points whose superpoint changed
-  std::size_t splitVoxels = 0; ///< voxels split between superpoints
-  std::size_t movedVoxels = 0; ///< voxels whose every point changed superpoint
+  ContactRefinementStats stats; ///< what it examined and changed (Partition.h)
   /// For each voxel appended by a split, in order, the voxel it was split from.
   std::vector<std::uint32_t> splitFrom;
   std::uint32_t droppedSuperpoints = 0; ///< superpoints left empty and dropped

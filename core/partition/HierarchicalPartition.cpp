@@ -391,7 +391,7 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
           for (int a = 0; a < 3; ++a)
             raw[std::size_t(u) * kSignalDimension + a] = float(voxels.xyz[3 * std::size_t(u) + a] - centre[a]);
       }
-      partition.contactRefinement = { r.borderVoxels, r.movedPoints, r.splitVoxels, r.movedVoxels };
+      partition.contactRefinement = r.stats;
       clock.lap("contact refinement");
     }
 

@@ -62,6 +62,13 @@ struct VoxelSet
   /// unlabelled / out-of-schema points. Empty when the cloud has no labels.
   std::vector<std::uint32_t> labelHistogram;
   int classCount = 0;
+
+  /// The histogram bin of a raw point's label: the class id, or the last bin for unlabelled
+  /// and out-of-schema labels.
+  std::size_t histogramBin(int label) const noexcept
+  {
+    return std::size_t(label < classCount ? label : classCount);
+  }
 };
 
 /// Adjacent superpoints of one level, each undirected edge stored once with source < target.
@@ -173,9 +180,9 @@ struct PartitionParameters
 /// What the contact refinement did (not stored in the partition file).
 struct ContactRefinementStats
 {
-  std::size_t examinedVoxels = 0; ///< border voxels of two or more raw points
-  std::size_t movedPoints = 0;
-  std::size_t splitVoxels = 0;
+  std::size_t examinedVoxels = 0; ///< border voxels of two or more raw points (largest pass)
+  std::size_t movedPoints = 0; ///< raw points whose superpoint changed
+  std::size_t splitVoxels = 0; ///< voxels split between superpoints
   std::size_t movedVoxels = 0; ///< voxels whose every point changed superpoint
 };
 

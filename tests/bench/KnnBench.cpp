@@ -42,29 +42,45 @@ public:
     report("knn.voxels", double(n), "voxels");
     const int repeats = context.quick ? 1 : std::max(1, std::min(context.repeats, 3));
 
+    // One query per voxel on all cores, median of `repeats`; `check` gets the neighbours found.
+    // Scratch is the per-thread result storage, search(scratch, v) one query.
+    auto timeQueries = [&](auto scratchType, auto search, std::uint64_t& check)
+    {
+      tbb::enumerable_thread_specific<decltype(scratchType)> scratch;
+      std::atomic<std::uint64_t> found{ 0 };
+      const double seconds = medianSeconds(repeats,
+        [&]
+        {
+          found = 0;
+          parallelForBlocks(n,
+            [&](std::size_t b, std::size_t e)
+            {
+              auto& local = scratch.local();
+              std::uint64_t sum = 0;
+              for (std::size_t v = b; v < e; ++v)
+                sum += search(local, v);
+              found += sum;
+            });
+        });
+      check = found;
+      return seconds;
+    };
+    std::uint64_t checkA = 0, checkB = 0;
+
     // nanoflann: the adaptor reads the centroids in place.
-    std::atomic<std::uint64_t> checkA{ 0 }, checkB{ 0 };
     const VoxelCloudAdaptor adaptor{ voxels.xyz.data(), n };
     std::unique_ptr<VoxelTree> tree;
     const double nanoBuild = medianSeconds(repeats,
       [&] { tree = std::make_unique<VoxelTree>(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16)); });
-    tbb::enumerable_thread_specific<std::pair<std::vector<std::uint32_t>, std::vector<float>>> nanoScratch;
-    const double nanoQuery = medianSeconds(repeats,
-      [&]
+    using NanoScratch = std::pair<std::vector<std::uint32_t>, std::vector<float>>;
+    const double nanoQuery = timeQueries(NanoScratch{},
+      [&](NanoScratch& r, std::size_t v)
       {
-        checkA = 0;
-        parallelForBlocks(n,
-          [&](std::size_t b, std::size_t e)
-          {
-            auto& [index, dist] = nanoScratch.local();
-            index.resize(k);
-            dist.resize(k);
-            std::uint64_t sum = 0;
-            for (std::size_t v = b; v < e; ++v)
-              sum += tree->knnSearch(&voxels.xyz[3 * v], k, index.data(), dist.data());
-            checkA += sum;
-          });
-      });
+        r.first.resize(k);
+        r.second.resize(k);
+        return std::uint64_t(tree->knnSearch(&voxels.xyz[3 * v], k, r.first.data(), r.second.data()));
+      },
+      checkA);
 
     // PCL: its own copy of the points (pcl::PointCloud<PointXYZ>), FLANN underneath.
     auto pclCloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
@@ -73,21 +89,11 @@ public:
       (*pclCloud)[v] = pcl::PointXYZ(voxels.xyz[3 * v], voxels.xyz[3 * v + 1], voxels.xyz[3 * v + 2]);
     pcl::KdTreeFLANN<pcl::PointXYZ> flann(false); // unsorted, as nanoflann's result set is sorted anyway
     const double pclBuild = medianSeconds(repeats, [&] { flann.setInputCloud(pclCloud); });
-    tbb::enumerable_thread_specific<std::pair<pcl::Indices, std::vector<float>>> pclScratch;
-    const double pclQuery = medianSeconds(repeats,
-      [&]
-      {
-        checkB = 0;
-        parallelForBlocks(n,
-          [&](std::size_t b, std::size_t e)
-          {
-            auto& [index, dist] = pclScratch.local();
-            std::uint64_t sum = 0;
-            for (std::size_t v = b; v < e; ++v)
-              sum += std::uint64_t(flann.nearestKSearch((*pclCloud)[v], int(k), index, dist));
-            checkB += sum;
-          });
-      });
+    using PclScratch = std::pair<pcl::Indices, std::vector<float>>;
+    const double pclQuery = timeQueries(PclScratch{},
+      [&](PclScratch& r, std::size_t v)
+      { return std::uint64_t(flann.nearestKSearch((*pclCloud)[v], int(k), r.first, r.second)); },
+      checkB);
     report("knn.nanoflann.build", nanoBuild, "s");
     report("knn.nanoflann.query_all", nanoQuery, "s");
     report("knn.pcl_flann.build", pclBuild, "s");
@@ -96,7 +102,7 @@ public:
     if (checkA != checkB)
     {
       std::printf("# error: the two searches returned %llu and %llu neighbours\n",
-        static_cast<unsigned long long>(checkA.load()), static_cast<unsigned long long>(checkB.load()));
+        static_cast<unsigned long long>(checkA), static_cast<unsigned long long>(checkB));
       return 1;
     }
     return 0;
