@@ -181,7 +181,7 @@ public:
       if (params_.refineContacts)
       {
         const ContactRefinementStats& c = partition.contactRefinement;
-        std::fprintf(stderr, "contact refinement: %zu border voxels of 2+ points, %zu split, %zu "
+        std::fprintf(stderr, "contact refinement: %zu border voxels examined, %zu split, %zu "
                      "moved whole, %zu raw points changed superpoint\n",
           c.examinedVoxels, c.splitVoxels, c.movedVoxels, c.movedPoints);
       }

@@ -28,6 +28,16 @@ constexpr std::uint32_t kNone = 0xffffffffu;
 /// 5.45 M-point generated bridge.
 constexpr double kSpreadMargin = 2.5;
 
+/// A superpoint whose voxel centroids all lie within this many voxel sizes (RMS, after the
+/// robust refit) of one plane is planar: that plane stands for it near every one of its voxels,
+/// so the stray voxels cut pursuit gave it at a contact do not pull its surface towards the
+/// neighbour they belong to, and its single-point voxels are examined too. Chosen on the pieces
+/// scene and validation bridge seed 2001 (0.1 / 0.2 / 0.3 / 0.5 / 1 voxel: stray points 138 /
+/// 132 / 129 / 127 / 157, oracle mIoU 97.19 / 97.21 / 97.22 / 97.25 / 97.26 %).
+constexpr double kPlanarSpread = 0.5;
+/// Superpoints with fewer voxels get no plane of their own.
+constexpr std::uint32_t kPlanarMinVoxels = 5;
+
 /// A plane or a line through a centre, fitted to one superpoint's centroids near a voxel.
 struct LocalSurface
 {
@@ -58,6 +68,15 @@ struct Sample
     positions.clear();
     normals.clear();
     linearity.clear();
+  }
+  void add(const VoxelSet& voxels, std::size_t u)
+  {
+    const float* c = &voxels.xyz[3 * u];
+    const float* f = &voxels.features[u * kVoxelFeatureCount];
+    positions.emplace_back(c[0], c[1], c[2]);
+    normals.emplace_back(
+      f[int(VoxelFeature::NormalX)], f[int(VoxelFeature::NormalY)], f[int(VoxelFeature::NormalZ)]);
+    linearity.push_back(f[int(VoxelFeature::Linearity)]);
   }
 };
 
@@ -140,6 +159,53 @@ LocalSurface robustFit(Sample& sample)
   return s;
 }
 
+/// The plane of each superpoint fitted to all its voxels, and whether it is planar
+/// (kPlanarSpread).
+struct SuperpointPlanes
+{
+  std::vector<LocalSurface> surface;
+  std::vector<char> planar;
+};
+
+SuperpointPlanes superpointPlanes(const VoxelSet& voxels, const std::vector<std::uint32_t>& component,
+  std::uint32_t componentCount, Progress* progress)
+{
+  const std::uint32_t n = voxels.count;
+  std::vector<std::uint32_t> start(std::size_t(componentCount) + 1, 0), order(n);
+  for (std::uint32_t v = 0; v < n; ++v)
+    ++start[component[v] + 1];
+  for (std::uint32_t c = 0; c < componentCount; ++c)
+    start[c + 1] += start[c];
+  {
+    std::vector<std::uint32_t> at(start.begin(), start.end() - 1);
+    for (std::uint32_t v = 0; v < n; ++v)
+      order[at[component[v]]++] = v;
+  }
+  SuperpointPlanes planes;
+  planes.surface.resize(componentCount);
+  planes.planar.assign(componentCount, 0);
+  const double limit = kPlanarSpread * voxels.voxelSize;
+  tbb::enumerable_thread_specific<Sample> samples;
+  parallelForBlocks(componentCount,
+    [&](std::size_t b, std::size_t e)
+    {
+      throwIfCancelled(progress);
+      Sample& sample = samples.local();
+      for (std::size_t c = b; c < e; ++c)
+      {
+        if (start[c + 1] - start[c] < kPlanarMinVoxels)
+          continue;
+        sample.clear();
+        for (std::uint32_t k = start[c]; k < start[c + 1]; ++k)
+          sample.add(voxels, order[k]);
+        planes.surface[c] = robustFit(sample);
+        planes.planar[c] = !planes.surface[c].line && planes.surface[c].spread <= limit;
+      }
+    },
+    256);
+  return planes;
+}
+
 /// One pass over the border voxels of the graph's vertices (voxels split by an earlier pass
 /// are not examined again), adding to `result`. With `near`, only voxels among the nearest
 /// neighbours of those voxels are examined (a later pass: elsewhere nothing changed). The
@@ -183,11 +249,12 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
         border[u] = 2;
   }
   const char wanted = near ? 2 : 1;
+  const SuperpointPlanes planes = superpointPlanes(voxels, component, componentCount, progress);
   // The examined voxels, and their raw points grouped by voxel.
   std::vector<std::uint32_t> examined;
   std::vector<std::uint32_t> slot(n, kNone);
   for (std::uint32_t v = 0; v < n; ++v)
-    if (border[v] == wanted && voxels.pointCount[v] >= 2)
+    if (border[v] == wanted && (voxels.pointCount[v] >= 2 || planes.planar[component[v]]))
     {
       slot[v] = std::uint32_t(examined.size());
       examined.push_back(v);
@@ -234,6 +301,24 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
         for (std::size_t j = b; j < e; ++j)
         {
           const std::uint32_t v = examined[j];
+          const std::uint32_t own = component[v];
+          const auto point = [&](std::uint64_t k)
+          {
+            const float* q = xyz + 3 * std::size_t(points[k]);
+            return Eigen::Vector3d(q[0], q[1], q[2]);
+          };
+          // The voxel's own superpoint first: when every point lies within the margin of its
+          // surface, no other surface can be closer by more than the margin.
+          const auto settledOn = [&](const LocalSurface& surface)
+          {
+            for (std::uint64_t k = first[j]; k < first[j + 1]; ++k)
+              if (surface.distance(point(k)) > parameters.margin)
+                return false;
+            std::fill(target.begin() + first[j], target.begin() + first[j + 1], own);
+            return true;
+          };
+          if (planes.planar[own] && settledOn(planes.surface[own]))
+            continue;
           const std::size_t found =
             tree.knnSearch(&voxels.xyz[3 * std::size_t(v)], query, s.index.data(), s.dist.data());
           s.byComponent.clear();
@@ -242,19 +327,17 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
               s.byComponent.emplace_back(component[s.index[q]], s.index[q]);
           std::sort(s.byComponent.begin(), s.byComponent.end());
           // The neighbours of one superpoint: byComponent[a, z).
+          // The surface of one superpoint near the voxel, from its neighbours byComponent[a, z):
+          // its plane when it is planar (one neighbour suffices), else a fit to at least three.
+          const auto fitted = [&](std::size_t a, std::size_t z)
+          { return planes.planar[s.byComponent[a].first] || z - a >= 3; };
           auto surfaceOf = [&](std::size_t a, std::size_t z)
           {
+            if (planes.planar[s.byComponent[a].first])
+              return planes.surface[s.byComponent[a].first];
             s.sample.clear();
             for (; a < z; ++a)
-            {
-              const std::size_t u = s.byComponent[a].second;
-              const float* c = &voxels.xyz[3 * u];
-              const float* f = &voxels.features[u * kVoxelFeatureCount];
-              s.sample.positions.emplace_back(c[0], c[1], c[2]);
-              s.sample.normals.emplace_back(f[int(VoxelFeature::NormalX)],
-                f[int(VoxelFeature::NormalY)], f[int(VoxelFeature::NormalZ)]);
-              s.sample.linearity.push_back(f[int(VoxelFeature::Linearity)]);
-            }
+              s.sample.add(voxels, s.byComponent[a].second);
             return robustFit(s.sample);
           };
           auto groupEnd = [&](std::size_t a)
@@ -264,39 +347,28 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
               ++z;
             return z;
           };
-          const std::uint32_t own = component[v];
-          const auto point = [&](std::uint64_t k)
+          bool ownFitted = planes.planar[own];
+          LocalSurface ownSurface = planes.surface[own];
+          if (!ownFitted)
           {
-            const float* q = xyz + 3 * std::size_t(points[k]);
-            return Eigen::Vector3d(q[0], q[1], q[2]);
-          };
-          // The voxel's own superpoint first: when every point lies within the margin of its
-          // surface, no other surface can be closer by more than the margin.
-          bool ownFitted = false;
-          LocalSurface ownSurface;
-          for (std::size_t a = 0; a < s.byComponent.size();)
-          {
-            const std::size_t z = groupEnd(a);
-            if (s.byComponent[a].first == own && z - a >= 3)
+            for (std::size_t a = 0; a < s.byComponent.size();)
             {
-              ownSurface = surfaceOf(a, z);
-              ownFitted = true;
+              const std::size_t z = groupEnd(a);
+              if (s.byComponent[a].first == own && z - a >= 3)
+              {
+                ownSurface = surfaceOf(a, z);
+                ownFitted = true;
+              }
+              a = z;
             }
-            a = z;
-          }
-          bool settled = ownFitted;
-          for (std::uint64_t k = first[j]; k < first[j + 1] && settled; ++k)
-            settled = ownSurface.distance(point(k)) <= parameters.margin;
-          if (settled)
-          {
-            std::fill(target.begin() + first[j], target.begin() + first[j + 1], own);
-            continue;
+            if (ownFitted && settledOn(ownSurface))
+              continue;
           }
           s.surfaces.clear();
           for (std::size_t a = 0; a < s.byComponent.size();)
           {
             const std::size_t z = groupEnd(a);
-            if (s.byComponent[a].first != own && z - a >= 3)
+            if (s.byComponent[a].first != own && fitted(a, z))
               s.surfaces.emplace_back(s.byComponent[a].first, surfaceOf(a, z));
             a = z;
           }

@@ -3,15 +3,19 @@
 //
 // Cut pursuit assigns whole voxels, and a voxel where two surfaces meet (a wall's foot on a
 // floor, a box on a box) holds raw points of both: no partition of whole voxels can separate
-// them. This pass splits such voxels. For every voxel with at least two raw points and a graph
-// neighbour in another superpoint:
+// them. This pass splits such voxels. First every superpoint gets a plane fitted to all its
+// voxel centroids (PCA, refitted once without the centroids farther than three times the median
+// distance); it is planar when the centroids kept lie within half a voxel (RMS) of that plane.
+// Then, for every voxel with a graph neighbour in another superpoint, and with at least two raw
+// points or a planar superpoint:
 //
-//   1. its `neighbours` nearest voxels are grouped by superpoint, and each group of at least
-//      three (the voxel itself left out: its centroid blends the surfaces) gets a local surface,
-//      a plane fitted by PCA to the group's centroids, refitted once without the centroids
-//      farther than three times the median distance. Where the centroids lie along a line, a
-//      line if the voxels' linearity says so (a railing), else the plane through that line
-//      closest to the voxels' mean normal (a narrow band of a wall);
+//   1. its `neighbours` nearest voxels are grouped by superpoint, and each group gets a surface:
+//      the superpoint's plane when it is planar (so that the stray voxels cut pursuit gave it
+//      at a contact do not pull its surface towards the neighbour they belong to), else, for a
+//      group of at least three (the voxel itself left out: its centroid blends the surfaces), a
+//      plane fitted the same way to the group's centroids. Where the centroids lie along a
+//      line, a line if the voxels' linearity says so (a railing), else the plane through that
+//      line closest to the voxels' mean normal (a narrow band of a wall);
 //   2. each raw point of the voxel goes to the superpoint whose surface passes closest to it,
 //      but leaves its voxel's superpoint only when that is closer by more than `margin` and
 //      by 2.5 times the centroids' RMS distance from the better defined of the two surfaces
@@ -21,11 +25,13 @@
 //      intensity and features; the parent keeps the rest. When every point leaves, the voxel
 //      itself changes superpoint.
 //
-// Voxels with a single raw point are never touched: moving whole voxels is cut pursuit's job,
-// and on sparse clouds (a UAV flight, about one point per 5 cm voxel) this pass then changes
-// little. Decisions read only the partition before the pass (deterministic, parallel); raw
-// labels are read only to recount split voxels' histograms. Superpoints left without voxels
-// are dropped and the ids compacted.
+// A voxel with a single raw point is examined only when its superpoint is planar: then the
+// point's distance to that plane is evidence; against a local fit it is a coin toss. On
+// validation bridge seed 2001 (about one point per voxel), of the points moved between
+// superpoints of different majority classes, 1,470 were right and 1,761 wrong when every
+// single-point voxel was examined; 1,046 right and 455 wrong with this rule. Decisions read only the partition before the pass (deterministic,
+// parallel); raw labels are read only to recount split voxels' histograms. Superpoints left
+// without voxels are dropped and the ids compacted.
 
 #include "core/geometry/AdjacencyGraph.h"
 #include "core/partition/Partition.h"

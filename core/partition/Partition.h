@@ -180,7 +180,7 @@ struct PartitionParameters
 /// What the contact refinement did (not stored in the partition file).
 struct ContactRefinementStats
 {
-  std::size_t examinedVoxels = 0; ///< border voxels of two or more raw points (largest pass)
+  std::size_t examinedVoxels = 0; ///< border voxels examined (largest pass)
   std::size_t movedPoints = 0; ///< raw points whose superpoint changed
   std::size_t splitVoxels = 0; ///< voxels split between superpoints
   std::size_t movedVoxels = 0; ///< voxels whose every point changed superpoint

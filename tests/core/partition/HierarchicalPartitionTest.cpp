@@ -218,13 +218,14 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
   //    of the voxel grid (260 here) bound every partition of whole voxels;
   //  - the 4 mm noise carries some points nearer another piece's surface than their own (35
   //    here): no method that sees positions only can place them.
-  // The contact refinement (point-level split of border voxels) must take the partition below
-  // the first floor and at least 40 % below the same partition of whole voxels, and a second
-  // pass lower still; every stray voxel lies within 3 voxels of a voxel of its superpoint's own
-  // piece. Measured (vertical factor 8): whole voxels 411 stray points (171 of them more than
-  // 5 cm from their superpoint's piece), refined 184 (50), with two passes 153; 35 points are
-  // nearer another piece's surface. Superpoints more than 10 % another piece: 27 -> 8 of 665
-  // (more than 20 %: 7 -> 1). Worst superpoint 32 % another piece, farthest stray voxel 0.25 m.
+  // The contact refinement (point-level split of border voxels, single-point voxels of planar
+  // superpoints moved) must take the partition below the first floor and 60 % below the same
+  // partition of whole voxels, and a second pass lower still; every stray voxel lies within 2
+  // voxels of a voxel of its superpoint's own piece. Measured (vertical factor 8): whole voxels
+  // 411 stray points (171 of them more than 5 cm from their superpoint's piece), refined 127
+  // (19), with two passes 98; 35 points are nearer another piece's surface. Superpoints more
+  // than 10 % another piece: 27 -> 6 of about 660. Worst superpoint 23 % another piece,
+  // farthest stray voxel 0.13 m.
   const PointCloud cloud = scenes::piecesScene();
   PartitionParameters whole = testParameters();
   whole.refineContacts = false;
@@ -237,16 +238,16 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
   const PieceMixing m = pieceMixing(p);
   const std::size_t unplaceable = scenes::pointsNearerAnotherPiece(cloud, scenes::piecesPatches());
   EXPECT_GT(p.voxels.count, w.voxels.count); // voxels were split
-  EXPECT_LE(m.farthestStray, 3 * params.voxelSize) << m.strayVoxels << " stray voxels";
+  EXPECT_LE(m.farthestStray, 2 * params.voxelSize) << m.strayVoxels << " stray voxels";
   EXPECT_LT(m.strayPoints, before.mixedVoxelMinority);
-  EXPECT_LE(m.strayPoints * 10, before.strayPoints * 6);
+  EXPECT_LE(m.strayPoints * 10, before.strayPoints * 4);
   EXPECT_GE(m.strayPoints, unplaceable / 2); // the floor is a floor
-  EXPECT_LT(m.worstForeignShare, 0.5);
-  EXPECT_LE(m.mixedSuperpoints * 2, before.mixedSuperpoints); // more than 10 % another piece
+  EXPECT_LT(m.worstForeignShare, 0.3);
+  EXPECT_LE(m.mixedSuperpoints * 4, before.mixedSuperpoints); // more than 10 % another piece
   EXPECT_GT(p.levels[0].count, 5u);
   const Reach reach = reachIntoOtherPieces(cloud, p, scenes::piecesPatches());
   const Reach reachWhole = reachIntoOtherPieces(cloud, w, scenes::piecesPatches());
-  EXPECT_LE(reach.beyond[2] * 2, reachWhole.beyond[2]); // half as many reach 5 cm in
+  EXPECT_LE(reach.beyond[2] * 5, reachWhole.beyond[2]); // a fifth as many reach 5 cm in
   PartitionParameters twice = params;
   twice.contactPasses = 2;
   const PieceMixing m2 = pieceMixing(computePartition(cloud, twice));
@@ -267,13 +268,16 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
 TEST(HierarchicalPartition, CreaseWeightsAndFineVerticalityReduceStrays)
 {
   // The two measures against blending at contacts (PartitionParameters::creaseK and
-  // fineVerticalityWeight) against plain distance weights and the eight-value signal.
+  // fineVerticalityWeight) against plain distance weights and the eight-value signal, on what
+  // cut pursuit makes of whole voxels (the contact refinement after it would hide the difference).
   const PointCloud cloud = scenes::piecesScene();
-  PartitionParameters plain = testParameters();
+  PartitionParameters measures = testParameters();
+  measures.refineContacts = false;
+  PartitionParameters plain = measures;
   plain.creaseK = 0;
   plain.fineVerticalityWeight = 0;
   const PieceMixing before = pieceMixing(computePartition(cloud, plain));
-  const PieceMixing after = pieceMixing(computePartition(cloud, testParameters()));
+  const PieceMixing after = pieceMixing(computePartition(cloud, measures));
   EXPECT_LT(after.strayVoxels * 20, before.strayVoxels * 17)
     << after.strayVoxels << " vs " << before.strayVoxels;
 }
