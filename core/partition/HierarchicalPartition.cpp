@@ -13,6 +13,7 @@
 #include <sys/resource.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -24,6 +25,8 @@ namespace
 {
 
 constexpr int kSignalDimension = 9;
+
+constexpr std::uint32_t kNoSuperpoint = 0xffffffffu;
 
 template <class T>
 T levelValue(const std::vector<T>& values, std::size_t level)
@@ -393,6 +396,39 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
       }
       partition.contactRefinement = r.stats;
       clock.lap("contact refinement");
+      // The refinement moves voxels out of superpoints: those it left under the minimum size
+      // merge again, as after cut pursuit (Eq. 1 cost, the graph's voxels weighing 1; the
+      // split voxels follow their superpoint). J keeps cut pursuit's figure.
+      const double minSize = levelValue(parameters.minSizes, l);
+      std::vector<std::uint32_t> size(result.componentCount, 0);
+      for (std::uint32_t v = 0; v < graph.vertexCount; ++v)
+        ++size[result.component[v]];
+      if (std::any_of(size.begin(), size.end(), [&](std::uint32_t z) { return z < minSize; }))
+      {
+        const std::vector<float> signal = scaledSignal(raw, levelValue(parameters.spatialWeights, l),
+          parameters.verticalSpatialFactor, parameters.elevationScale, parameters.fineVerticalityWeight);
+        CutPursuitProblem problem;
+        problem.vertexCount = graph.vertexCount;
+        problem.dimension = kSignalDimension;
+        problem.values = signal.data();
+        problem.graph = &graph;
+        CutPursuitResult merged;
+        merged.component.assign(result.component.begin(), result.component.begin() + graph.vertexCount);
+        merged.componentCount = result.componentCount;
+        mergeSmallComponents(problem, cp.lambda, minSize, merged);
+        // Old id -> new id; a superpoint of split voxels only (no graph voxel left) keeps one.
+        std::vector<std::uint32_t> renumber(result.componentCount, kNoSuperpoint);
+        for (std::uint32_t v = 0; v < graph.vertexCount; ++v)
+          renumber[result.component[v]] = merged.component[v];
+        std::uint32_t count = merged.componentCount;
+        for (std::uint32_t& c : renumber)
+          if (c == kNoSuperpoint)
+            c = count++;
+        for (std::uint32_t& c : result.component)
+          c = renumber[c];
+        result.componentCount = count;
+      }
+      clock.lap("minimum size after refinement");
     }
 
     PartitionLevel level;

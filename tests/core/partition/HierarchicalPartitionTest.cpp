@@ -265,6 +265,21 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
     m.worstForeignShare, m.farthestStray, before.mixedSuperpoints, m.mixedSuperpoints);
 }
 
+TEST(HierarchicalPartition, ContactRefinementKeepsTheMinimumSuperpointSize)
+{
+  // The refinement moves voxels out of level-1 superpoints; those left under the minimum size
+  // merge again. The demo-like sparse bridge (about one point per voxel) is where it happens.
+  const PointCloud cloud = scenes::bridgeScene(0, 400);
+  PartitionParameters params;
+  ASSERT_TRUE(params.refineContacts);
+  const Partition p = computePartition(cloud, params);
+  expectConsistentHierarchy(p);
+  ASSERT_GT(p.contactRefinement.movedVoxels + p.contactRefinement.splitVoxels, 0u);
+  const std::uint32_t smallest =
+    *std::min_element(p.levels[0].voxelCount.begin(), p.levels[0].voxelCount.end());
+  EXPECT_GE(smallest, std::uint32_t(params.minSizes[0]));
+}
+
 TEST(HierarchicalPartition, CreaseWeightsAndFineVerticalityReduceStrays)
 {
   // The two measures against blending at contacts (PartitionParameters::creaseK and
