@@ -222,9 +222,9 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
   // superpoints moved) must take the partition below the first floor and 60 % below the same
   // partition of whole voxels, and a second pass lower still; every stray voxel lies within 2
   // voxels of a voxel of its superpoint's own piece. Measured (vertical factor 8): whole voxels
-  // 411 stray points (171 of them more than 5 cm from their superpoint's piece), refined 127
-  // (19), with two passes 98; 35 points are nearer another piece's surface. Superpoints more
-  // than 10 % another piece: 27 -> 6 of about 660. Worst superpoint 23 % another piece,
+  // 411 stray points (171 of them more than 5 cm from their superpoint's piece), refined 124
+  // (16), with two passes 96; 35 points are nearer another piece's surface. Superpoints more
+  // than 10 % another piece: 27 -> 3 of about 660. Worst superpoint 18 % another piece,
   // farthest stray voxel 0.13 m.
   const PointCloud cloud = scenes::piecesScene();
   PartitionParameters whole = testParameters();
@@ -242,8 +242,8 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
   EXPECT_LT(m.strayPoints, before.mixedVoxelMinority);
   EXPECT_LE(m.strayPoints * 10, before.strayPoints * 4);
   EXPECT_GE(m.strayPoints, unplaceable / 2); // the floor is a floor
-  EXPECT_LT(m.worstForeignShare, 0.3);
-  EXPECT_LE(m.mixedSuperpoints * 4, before.mixedSuperpoints); // more than 10 % another piece
+  EXPECT_LT(m.worstForeignShare, 0.25);
+  EXPECT_LE(m.mixedSuperpoints * 8, before.mixedSuperpoints); // more than 10 % another piece
   EXPECT_GT(p.levels[0].count, 5u);
   const Reach reach = reachIntoOtherPieces(cloud, p, scenes::piecesPatches());
   const Reach reachWhole = reachIntoOtherPieces(cloud, w, scenes::piecesPatches());
