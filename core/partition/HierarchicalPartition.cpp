@@ -354,17 +354,27 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
     CutPursuitParameters cp;
     cp.lambda = parameters.lambdas[l];
     cp.maxIterations = parameters.maxIterations;
-    CutPursuitResult result;
+    // This level's scaled signal (as large as `raw`: it lives only as long as a solve) and
+    // cut pursuit's view of it on `graph`.
+    const auto levelSignal = [&]
     {
-      // The scaled signal lives only as long as the solve (it is as large as `raw`).
-      const std::vector<float> signal = scaledSignal(raw, levelValue(parameters.spatialWeights, l),
+      return scaledSignal(raw, levelValue(parameters.spatialWeights, l),
         parameters.verticalSpatialFactor, parameters.elevationScale, parameters.fineVerticalityWeight);
+    };
+    const auto problemOn = [&](const std::vector<float>& signal)
+    {
       CutPursuitProblem problem;
       problem.vertexCount = graph.vertexCount;
       problem.dimension = kSignalDimension;
       problem.values = signal.data();
       problem.vertexWeights = weights.empty() ? nullptr : weights.data();
       problem.graph = &graph;
+      return problem;
+    };
+    CutPursuitResult result;
+    {
+      const std::vector<float> signal = levelSignal();
+      const CutPursuitProblem problem = problemOn(signal);
       result = solveCutPursuit(problem, cp, &s);
       mergeSmallComponents(problem, cp.lambda, levelValue(parameters.minSizes, l), result);
     }
@@ -405,17 +415,11 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
         ++size[result.component[v]];
       if (std::any_of(size.begin(), size.end(), [&](std::uint32_t z) { return z < minSize; }))
       {
-        const std::vector<float> signal = scaledSignal(raw, levelValue(parameters.spatialWeights, l),
-          parameters.verticalSpatialFactor, parameters.elevationScale, parameters.fineVerticalityWeight);
-        CutPursuitProblem problem;
-        problem.vertexCount = graph.vertexCount;
-        problem.dimension = kSignalDimension;
-        problem.values = signal.data();
-        problem.graph = &graph;
+        const std::vector<float> signal = levelSignal();
         CutPursuitResult merged;
         merged.component.assign(result.component.begin(), result.component.begin() + graph.vertexCount);
         merged.componentCount = result.componentCount;
-        mergeSmallComponents(problem, cp.lambda, minSize, merged);
+        mergeSmallComponents(problemOn(signal), cp.lambda, minSize, merged);
         // Old id -> new id; a superpoint of split voxels only (no graph voxel left) keeps one.
         std::vector<std::uint32_t> renumber(result.componentCount, kNoSuperpoint);
         for (std::uint32_t v = 0; v < graph.vertexCount; ++v)
