@@ -410,7 +410,6 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
             if (s.index[q] != v)
               s.byComponent.emplace_back(component[s.index[q]], s.index[q]);
           std::sort(s.byComponent.begin(), s.byComponent.end());
-          // The neighbours of one superpoint: byComponent[a, z).
           // The surface of one superpoint near the voxel, from its neighbours byComponent[a, z):
           // its plane when it is planar (one neighbour suffices), else a fit to at least three.
           const auto fitted = [&](std::size_t a, std::size_t z)
