@@ -2,6 +2,7 @@
 
 #include "core/cloud/PointCloud.h"
 #include "core/geometry/VoxelTree.h"
+#include "core/partition/ComponentLists.h"
 #include "core/util/Parallel.h"
 #include "core/util/Progress.h"
 
@@ -10,8 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <utility>
 
@@ -185,8 +184,8 @@ constexpr double kNarrowInlierDistance = 0.1;
 constexpr double kNarrowInlierShare = 0.6;
 
 void orientNarrowPlanes(const VoxelSet& voxels, const AdjacencyGraph& graph,
-  const std::vector<std::uint32_t>& component, const std::vector<std::uint32_t>& start,
-  const std::vector<std::uint32_t>& order, SuperpointPlanes& planes)
+  const std::vector<std::uint32_t>& component, const ComponentLists& members,
+  SuperpointPlanes& planes)
 {
   const double tolerance = kNarrowInlierDistance * voxels.voxelSize;
   const auto centroid = [&](std::uint32_t v)
@@ -194,21 +193,27 @@ void orientNarrowPlanes(const VoxelSet& voxels, const AdjacencyGraph& graph,
     const float* q = &voxels.xyz[3 * std::size_t(v)];
     return Eigen::Vector3d(q[0], q[1], q[2]);
   };
+  const auto inliers = [&](std::uint32_t c, const LocalSurface& surface)
+  {
+    std::uint32_t count = 0;
+    for (const std::uint32_t* v = members.begin(c); v != members.end(c); ++v)
+      count += surface.distance(centroid(*v)) <= tolerance;
+    return count;
+  };
   const std::uint32_t componentCount = std::uint32_t(planes.surface.size());
   std::vector<std::uint32_t> neighbours;
   for (std::uint32_t c = 0; c < componentCount; ++c)
   {
     LocalSurface& surface = planes.surface[c];
-    const std::uint32_t size = start[c + 1] - start[c];
+    const std::uint32_t size = members.size(c);
     if (!surface.narrow || surface.line || size < kPlanarMinVoxels)
       continue;
     neighbours.clear();
-    for (std::uint32_t k = start[c]; k < start[c + 1]; ++k)
+    for (const std::uint32_t* v = members.begin(c); v != members.end(c); ++v)
     {
-      const std::uint32_t v = order[k];
-      if (v >= graph.vertexCount) // split off by an earlier pass: not in the graph
+      if (*v >= graph.vertexCount) // split off by an earlier pass: not in the graph
         continue;
-      for (std::uint64_t e = graph.offsets[v]; e < graph.offsets[v + 1]; ++e)
+      for (std::uint64_t e = graph.offsets[*v]; e < graph.offsets[*v + 1]; ++e)
       {
         const std::uint32_t d = component[graph.targets[e]];
         if (d != c && planes.planar[d] && !planes.surface[d].narrow)
@@ -218,34 +223,33 @@ void orientNarrowPlanes(const VoxelSet& voxels, const AdjacencyGraph& graph,
     std::sort(neighbours.begin(), neighbours.end());
     neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
     std::uint32_t bestInliers = 0;
-    Eigen::Vector3d bestNormal = surface.axis;
+    LocalSurface best = surface;
     for (std::uint32_t d : neighbours)
     {
       const Eigen::Vector3d& m = planes.surface[d].axis;
-      Eigen::Vector3d normal = m - m.dot(surface.along) * surface.along;
-      if (normal.norm() < 0.3) // that plane nearly crosses the line
+      LocalSurface candidate = surface; // through the same line
+      candidate.axis = m - m.dot(surface.along) * surface.along;
+      if (candidate.axis.norm() < 0.3) // that plane nearly crosses the line
         continue;
-      normal.normalize();
-      std::uint32_t inliers = 0;
-      for (std::uint32_t k = start[c]; k < start[c + 1]; ++k)
-        inliers += std::abs((centroid(order[k]) - surface.centre).dot(normal)) <= tolerance;
-      if (inliers > bestInliers)
+      candidate.axis.normalize();
+      const std::uint32_t count = inliers(c, candidate);
+      if (count > bestInliers)
       {
-        bestInliers = inliers;
-        bestNormal = normal;
+        bestInliers = count;
+        best = candidate;
       }
     }
     if (double(bestInliers) < kNarrowInlierShare * size)
       continue;
-    surface.axis = bestNormal;
     double sum = 0;
-    for (std::uint32_t k = start[c]; k < start[c + 1]; ++k)
+    for (const std::uint32_t* v = members.begin(c); v != members.end(c); ++v)
     {
-      const double d = std::abs((centroid(order[k]) - surface.centre).dot(bestNormal));
+      const double d = best.distance(centroid(*v));
       if (d <= tolerance)
         sum += d * d;
     }
-    surface.spread = std::sqrt(sum / double(bestInliers));
+    best.spread = std::sqrt(sum / double(bestInliers));
+    surface = best;
     planes.planar[c] = 1;
   }
 }
@@ -253,16 +257,10 @@ void orientNarrowPlanes(const VoxelSet& voxels, const AdjacencyGraph& graph,
 SuperpointPlanes superpointPlanes(const VoxelSet& voxels, const AdjacencyGraph& graph,
   const std::vector<std::uint32_t>& component, std::uint32_t componentCount, Progress* progress)
 {
-  const std::uint32_t n = voxels.count;
-  std::vector<std::uint32_t> start(std::size_t(componentCount) + 1, 0), order(n);
-  for (std::uint32_t v = 0; v < n; ++v)
-    ++start[component[v] + 1];
-  for (std::uint32_t c = 0; c < componentCount; ++c)
-    start[c + 1] += start[c];
+  ComponentLists members;
   {
-    std::vector<std::uint32_t> at(start.begin(), start.end() - 1);
-    for (std::uint32_t v = 0; v < n; ++v)
-      order[at[component[v]]++] = v;
+    std::vector<std::uint64_t> cursor;
+    groupComponents(component, componentCount, members, cursor);
   }
   SuperpointPlanes planes;
   planes.surface.resize(componentCount);
@@ -276,17 +274,17 @@ SuperpointPlanes superpointPlanes(const VoxelSet& voxels, const AdjacencyGraph& 
       Sample& sample = samples.local();
       for (std::size_t c = b; c < e; ++c)
       {
-        if (start[c + 1] - start[c] < kPlanarMinVoxels)
+        if (members.size(std::uint32_t(c)) < kPlanarMinVoxels)
           continue;
         sample.clear();
-        for (std::uint32_t k = start[c]; k < start[c + 1]; ++k)
-          sample.add(voxels, order[k]);
+        for (const std::uint32_t* v = members.begin(std::uint32_t(c)); v != members.end(std::uint32_t(c)); ++v)
+          sample.add(voxels, *v);
         planes.surface[c] = robustFit(sample);
         planes.planar[c] = !planes.surface[c].line && planes.surface[c].spread <= limit;
       }
     },
     256);
-  orientNarrowPlanes(voxels, graph, component, start, order, planes);
+  orientNarrowPlanes(voxels, graph, component, members, planes);
   return planes;
 }
 

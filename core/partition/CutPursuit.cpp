@@ -1,6 +1,7 @@
 #include "core/partition/CutPursuit.h"
 
 #include "core/partition/BinaryGraphCut.h"
+#include "core/partition/ComponentLists.h"
 #include "core/util/Error.h"
 #include "core/util/Parallel.h"
 #include "core/util/Progress.h"
@@ -24,31 +25,6 @@ namespace
 {
 
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-
-/// Vertices grouped by component, ascending within each (counting sort).
-struct ComponentLists
-{
-  std::vector<std::uint64_t> start;
-  std::vector<std::uint32_t> vertices;
-  std::uint32_t size(std::uint32_t c) const { return std::uint32_t(start[c + 1] - start[c]); }
-  const std::uint32_t* begin(std::uint32_t c) const { return vertices.data() + start[c]; }
-};
-
-/// Fills `lists` (reusing its buffers: on millions of vertices a fresh vertex list per call is
-/// a fresh mmap'd block that the kernel has to fault in and zero every time).
-void groupComponents(const std::vector<std::uint32_t>& comp, std::uint32_t count,
-  ComponentLists& lists, std::vector<std::uint64_t>& cursor)
-{
-  lists.start.assign(std::size_t(count) + 1, 0);
-  for (std::uint32_t c : comp)
-    ++lists.start[c + 1];
-  for (std::uint32_t c = 0; c < count; ++c)
-    lists.start[c + 1] += lists.start[c];
-  lists.vertices.resize(comp.size());
-  cursor.assign(lists.start.begin(), lists.start.end() - 1);
-  for (std::uint32_t v = 0; v < comp.size(); ++v)
-    lists.vertices[cursor[comp[v]]++] = v;
-}
 
 std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t v)
 {
