@@ -134,6 +134,12 @@ public:
       ->capture_default_str();
     app.add_option("--crease-floor", params_.creaseFloor,
       "Edge weight factor between perpendicular surfaces")->check(CLI::Range(0.0, 1.0));
+    app.add_option("--inlier-noise-factor", params_.inlierNoiseFactor,
+      "Features from the inliers of each voxel's own plane, within this many times the cloud's "
+      "noise (at least 0.2 voxel), so that voxels at a contact do not blend two surfaces "
+      "(0 = from all knn neighbours, as SPT)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
     app.add_option("--fine-verticality", params_.fineVerticalityWeight,
       "Weight of the small-neighbourhood verticality in the signal (0 = off)");
     app.add_option("--ground-threshold", params_.groundRansacThreshold,

@@ -38,6 +38,55 @@ Eigen::Matrix3d scatterMatrix(const float* xyz, const std::uint32_t* nbr, std::s
   return cov;
 }
 
+/// Inlier neighbourhoods (VoxelFeatures.h): of index[0, count) (index[0] the voxel itself),
+/// the ones within `tolerance` of the plane through the voxel and two of its 8 nearest that the
+/// most of them lie on; `inliers` gets all of them when that plane has fewer than
+/// kMinInliers or has them all.
+constexpr std::size_t kPlaneCandidates = 8;
+constexpr double kMinInlierTolerance = 0.2; ///< voxel sizes
+constexpr std::size_t kMinInliers = 6;
+
+void ownSurfaceInliers(const float* xyz, const std::uint32_t* index, std::size_t count,
+  double tolerance, std::vector<std::uint32_t>& inliers)
+{
+  inliers.assign(index, index + count);
+  if (count < kMinInliers)
+    return;
+  const float* p0 = xyz + 3 * std::size_t(index[0]);
+  const auto offset = [&](std::uint32_t q)
+  {
+    const float* p = xyz + 3 * std::size_t(q);
+    return Eigen::Vector3d(p[0] - p0[0], p[1] - p0[1], p[2] - p0[2]);
+  };
+  const std::size_t candidates = std::min(count, kPlaneCandidates + 1);
+  std::size_t best = 0;
+  Eigen::Vector3d bestNormal = Eigen::Vector3d::UnitZ();
+  for (std::size_t a = 1; a < candidates; ++a)
+    for (std::size_t c = a + 1; c < candidates; ++c)
+    {
+      const Eigen::Vector3d da = offset(index[a]), dc = offset(index[c]);
+      Eigen::Vector3d normal = da.cross(dc);
+      const double length = normal.norm();
+      if (!(length > 1e-3 * da.norm() * dc.norm()) || !(length > 1e-12)) // nearly collinear
+        continue;
+      normal /= length;
+      std::size_t within = 0;
+      for (std::size_t q = 0; q < count; ++q)
+        within += std::abs(offset(index[q]).dot(normal)) <= tolerance;
+      if (within > best)
+      {
+        best = within;
+        bestNormal = normal;
+      }
+    }
+  if (best < kMinInliers || best == count)
+    return;
+  inliers.clear();
+  for (std::size_t q = 0; q < count; ++q)
+    if (std::abs(offset(index[q]).dot(bestNormal)) <= tolerance)
+      inliers.push_back(index[q]);
+}
+
 void shapeFeatures(const float* xyz, const std::uint32_t* nbr, std::size_t found, float* out)
 {
   Eigen::Matrix3d cov = scatterMatrix(xyz, nbr, found);
@@ -92,6 +141,51 @@ void quantisedNormal(const float* xyz, const std::uint32_t* nbr, std::size_t fou
 
 } // namespace
 
+double estimateSurfaceNoise(const VoxelSet& voxels, int knn)
+{
+  const std::size_t n = voxels.count;
+  if (n < kMinInliers)
+    return 0;
+  const std::size_t k = std::min<std::size_t>(std::size_t(std::max(knn, 2)), n - 1) + 1;
+  const VoxelCloudAdaptor adaptor{ voxels.xyz.data(), n };
+  const VoxelTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  constexpr std::size_t kSamples = 20000;
+  const std::size_t step = std::max<std::size_t>(1, n / kSamples);
+  const std::size_t samples = (n + step - 1) / step;
+  std::vector<double> thickness(samples, -1);
+  struct Scratch
+  {
+    std::vector<std::uint32_t> index;
+    std::vector<float> dist;
+  };
+  tbb::enumerable_thread_specific<Scratch> scratch;
+  parallelForBlocks(samples,
+    [&](std::size_t b, std::size_t e)
+    {
+      Scratch& s = scratch.local();
+      s.index.resize(k);
+      s.dist.resize(k);
+      for (std::size_t j = b; j < e; ++j)
+      {
+        const std::size_t found =
+          tree.knnSearch(&voxels.xyz[3 * j * step], k, s.index.data(), s.dist.data());
+        if (found < kMinInliers)
+          continue;
+        const Eigen::Matrix3d cov = scatterMatrix(voxels.xyz.data(), s.index.data(), found) /
+          double(found);
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+        solver.computeDirect(cov, Eigen::EigenvaluesOnly);
+        thickness[j] = std::sqrt(std::max(solver.eigenvalues()[0], 0.0));
+      }
+    },
+    256);
+  thickness.erase(std::remove(thickness.begin(), thickness.end(), -1.0), thickness.end());
+  if (thickness.empty())
+    return 0;
+  std::nth_element(thickness.begin(), thickness.begin() + thickness.size() / 2, thickness.end());
+  return thickness[thickness.size() / 2];
+}
+
 void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parameters,
   AdjacencyGraph* graph, Progress* progress, std::vector<float>* fineVerticality)
 {
@@ -118,10 +212,18 @@ void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parame
   // normals blend both.
   const std::size_t fineK = std::min<std::size_t>(std::max(parameters.creaseK, 0), knn);
   std::vector<std::int8_t> fineNormal((graph || fineVerticality) && fineK >= 2 ? 3 * n : 0);
+  if (!(parameters.inlierNoiseFactor >= 0) || !std::isfinite(parameters.inlierNoiseFactor))
+    throw Error("the inlier noise factor must be a number >= 0");
+  const bool inliersOnly = parameters.inlierNoiseFactor > 0;
+  const double tolerance = inliersOnly
+    ? std::max(kMinInlierTolerance * voxels.voxelSize,
+        parameters.inlierNoiseFactor * estimateSurfaceNoise(voxels, parameters.knn))
+    : 0;
   struct Scratch
   {
     std::vector<std::uint32_t> index;
     std::vector<float> dist;
+    std::vector<std::uint32_t> inliers;
   };
   tbb::enumerable_thread_specific<Scratch> scratch;
   std::atomic<std::size_t> done{ 0 };
@@ -145,7 +247,15 @@ void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parame
         }
         std::iter_swap(self, s.index.begin());
         const std::size_t used = std::max<std::size_t>(found, 1);
-        shapeFeatures(xyz, s.index.data(), std::min(used, knn + 1), &voxels.features[v * kVoxelFeatureCount]);
+        const std::size_t count = std::min(used, knn + 1);
+        float* features = &voxels.features[v * kVoxelFeatureCount];
+        if (inliersOnly)
+        {
+          ownSurfaceInliers(xyz, s.index.data(), count, tolerance, s.inliers);
+          shapeFeatures(xyz, s.inliers.data(), s.inliers.size(), features);
+        }
+        else
+          shapeFeatures(xyz, s.index.data(), count, features);
         if (!fineNormal.empty())
           quantisedNormal(xyz, s.index.data(), std::min(used, fineK + 1), &fineNormal[3 * v]);
         if (graph)

@@ -14,6 +14,18 @@
 //   elevation   = z - ground(x, y), metres
 // A neighbourhood of identical positions (s1 = 0) gets 0 for the four shape features and the
 // normal (0, 0, 1).
+//
+// Inlier neighbourhoods (inlierNoiseFactor > 0). Near a contact (a wall's foot on a floor, a
+// box on a box) the k nearest voxels hold both surfaces, and their PCA blends them: the
+// features of the voxels there resemble neither surface, and cut pursuit gives them superpoints
+// of their own that hold points of both pieces. With the option, each voxel's neighbourhood is
+// first reduced to the voxel's own surface: of the planes through the voxel and two of its 8
+// nearest voxels, the one that most of the k nearest lie within a tolerance of; the features
+// are then the PCA of those inliers (all k when the best plane has fewer than 6, or has them
+// all). The tolerance is inlierNoiseFactor times the cloud's noise (the median over a sample of
+// voxels of s3 in metres: a surface's thickness) and at least 0.2 voxel: on dense clean scans
+// it is the voxel term, on sparse noisy ones (simulated UAV bridges: 1.2 cm noise) the noise
+// term. Each voxel tests 28 candidate planes against its k neighbours.
 
 #include "core/geometry/AdjacencyGraph.h"
 #include "core/geometry/GroundModel.h"
@@ -34,8 +46,14 @@ struct VoxelFeatureParameters
   /// stays on one surface next to a contact). creaseK < 2 turns it off.
   int creaseK = 8;
   double creaseFloor = 0.1;
+  /// Features from the inliers of the voxel's own plane (above); 0 = from all k neighbours.
+  double inlierNoiseFactor = 0;
   GroundParameters ground;
 };
+
+/// The cloud's noise as the features see it: the median, over up to 20,000 voxels spread
+/// evenly through the set, of s3 (metres) of the voxel's k-neighbourhood PCA.
+double estimateSurfaceNoise(const VoxelSet& voxels, int knn);
 
 /// Fills voxels.features and, when `graph` is not null, the symmetric adjacency graph with edge
 /// weights 1 / (1 + d / mean d). Every vertex has at least one edge when there are >= 2 voxels.

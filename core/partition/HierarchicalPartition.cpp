@@ -226,6 +226,8 @@ void validatePartitionParameters(const PartitionParameters& p)
     throw Error("unknown ground method (terrain or ransac)");
   if (p.creaseK < 0 || p.creaseK > 1000 || !(p.creaseFloor >= 0 && p.creaseFloor <= 1))
     throw Error("crease k must be between 0 and 1000 and the crease floor between 0 and 1");
+  if (!(p.inlierNoiseFactor >= 0) || !std::isfinite(p.inlierNoiseFactor))
+    throw Error("the inlier noise factor must be a number >= 0 (0 = off)");
   if (!(p.fineVerticalityWeight >= 0) || !std::isfinite(p.fineVerticalityWeight))
     throw Error("the fine verticality weight must be >= 0");
   if (!(p.verticalSpatialFactor > 0) || !std::isfinite(p.verticalSpatialFactor))
@@ -270,6 +272,7 @@ std::string partitionRecipeDifferences(const PartitionParameters& used, const Pa
   add("elevation scale", number(used.elevationScale), number(recipe.elevationScale));
   add("ground", groundMethodName(used.groundMethod), groundMethodName(recipe.groundMethod));
   add("crease k", number(used.creaseK), number(recipe.creaseK));
+  add("inlier noise factor", number(used.inlierNoiseFactor), number(recipe.inlierNoiseFactor));
   add("fine verticality", number(used.fineVerticalityWeight), number(recipe.fineVerticalityWeight));
   add("vertical factor", number(used.verticalSpatialFactor), number(recipe.verticalSpatialFactor));
   add("contact refinement", onOff(used.refineContacts), onOff(recipe.refineContacts));
@@ -325,6 +328,7 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
     fp.ground.openingRadius = parameters.groundOpeningRadius;
     fp.creaseK = parameters.creaseK;
     fp.creaseFloor = parameters.creaseFloor;
+    fp.inlierNoiseFactor = parameters.inlierNoiseFactor;
     fp.ground.method = parameters.groundMethod;
     fp.ground.ransacThreshold = parameters.groundRansacThreshold;
     ProgressSpan s = span(0.1, 0.4);

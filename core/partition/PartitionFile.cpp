@@ -188,6 +188,8 @@ void writePayload(PayloadWriter& w, const Partition& p, std::uint32_t version)
     w.value(q.contactMargin);
     w.value(std::int32_t(q.contactPasses));
   }
+  if (version >= 6)
+    w.value(q.inlierNoiseFactor);
   w.value(p.cloudPointCount);
   w.text(p.cloudChecksum);
   const VoxelSet& v = p.voxels;
@@ -271,6 +273,14 @@ void readPayload(PayloadReader& r, Partition& p, const std::filesystem::path& fi
         q.contactPasses > 10)
       throw FileError(file, "is corrupted: contact refinement margin " +
         std::to_string(q.contactMargin) + ", passes " + std::to_string(q.contactPasses));
+  }
+  q.inlierNoiseFactor = 0;
+  if (version >= 6)
+  {
+    q.inlierNoiseFactor = r.value<double>();
+    if (!(q.inlierNoiseFactor >= 0) || !std::isfinite(q.inlierNoiseFactor))
+      throw FileError(file, "is corrupted: inlier noise factor " +
+        std::to_string(q.inlierNoiseFactor));
   }
   p.cloudPointCount = r.value<std::uint64_t>();
   p.cloudChecksum = r.text();
@@ -356,6 +366,8 @@ void writePartition(const Partition& partition, const std::filesystem::path& fil
                 "other than 1");
   if (formatVersion < 5 && partition.parameters.refineContacts)
     throw Error("partition format versions before 5 cannot record the contact refinement");
+  if (formatVersion < 6 && partition.parameters.inlierNoiseFactor > 0)
+    throw Error("partition format versions before 6 cannot record inlier neighbourhoods");
   std::filesystem::path temp = file;
   temp += ".tmp-" + std::to_string(::getpid());
   try

@@ -24,6 +24,7 @@ std::string writePartitionParametersJson(const PartitionParameters& p)
                           { "ground_ransac_threshold", p.groundRansacThreshold },
                           { "crease_k", p.creaseK },
                           { "crease_floor", p.creaseFloor },
+                          { "inlier_noise_factor", p.inlierNoiseFactor },
                           { "fine_verticality_weight", p.fineVerticalityWeight },
                           { "vertical_spatial_factor", p.verticalSpatialFactor },
                           { "refine_contacts", p.refineContacts },
@@ -60,6 +61,8 @@ PartitionParameters readPartitionParametersJson(const std::string& text)
     // Absent: written before crease weights existed, so plain distance weights.
     p.creaseK = j.value("crease_k", 0);
     p.creaseFloor = j.value("crease_floor", p.creaseFloor);
+    // Absent: written before inlier neighbourhoods existed, so features from all neighbours.
+    p.inlierNoiseFactor = j.value("inlier_noise_factor", 0.0);
     p.fineVerticalityWeight = j.value("fine_verticality_weight", 0.0);
     // Absent: written before the factor existed, so an isotropic spatial term.
     p.verticalSpatialFactor = j.value("vertical_spatial_factor", 1.0);

@@ -49,6 +49,8 @@ public:
     app.add_option("--density", density_, "Points per square metre of the generated bridges");
     app.add_option("--crease-k", params_.creaseK, "Crease normals' neighbours (< 2 = off)");
     app.add_option("--crease-floor", params_.creaseFloor, "Crease factor at a right angle");
+    app.add_option("--inlier-noise-factor", params_.inlierNoiseFactor,
+      "Features from own-plane inliers within this many times the noise (0 = all neighbours)");
     app.add_option("--fine-verticality", params_.fineVerticalityWeight,
       "Weight of the fine verticality in the signal");
     app.add_option("--runs", runs_, "Partitions per size; times are medians, peak RSS the largest")

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <random>
+#include <cstdio>
 #include <set>
 
 using namespace trestle;
@@ -197,4 +198,65 @@ TEST(VoxelFeatures, CreaseFactorWeakensEdgesBetweenPerpendicularSurfaces)
   EXPECT_LT(crease[2], 0.2); // floor next to the wall: horizontal
   EXPECT_GT(crease[3], 0.8); // wall's foot: vertical
   EXPECT_EQ(plain[2], 0.0); // creaseK < 2: no fine normals at all
+}
+
+TEST(VoxelFeatures, InlierNeighbourhoodsGiveAWallsFootTheWallsNormal)
+{
+  // A wall standing on a floor along x = 0 (1 mm noise, 5 cm voxels). Within two voxels of the
+  // contact the 25 nearest voxels hold both surfaces, and their PCA normal leans between them;
+  // the normal of the inliers of each voxel's own plane does not.
+  PointCloud floor = sampled(40000, { -2, 0, 0 }, { 4, 0, 0 }, { 0, 4, 0 }, 1);
+  PointCloud wall = sampled(20000, { 0, 0, 0 }, { 0, 4, 0 }, { 0, 0, 2 }, 2);
+  PointCloud both;
+  both.resize(floor.size() + wall.size());
+  std::copy(floor.xyz(), floor.xyz() + 3 * floor.size(), both.xyz());
+  std::copy(wall.xyz(), wall.xyz() + 3 * wall.size(), both.xyz() + 3 * floor.size());
+  const VoxelSet base = voxelize(both, 0.05);
+  // Noise as the features see it: the voxel centroids' thickness, under the 1 mm of the points.
+  const double noise = estimateSurfaceNoise(base, 25);
+  EXPECT_GT(noise, 0.0001);
+  EXPECT_LT(noise, 0.0015);
+  auto leaning = [&](double factor)
+  {
+    VoxelSet v = base;
+    VoxelFeatureParameters p;
+    p.inlierNoiseFactor = factor;
+    computeVoxelFeatures(v, p, nullptr);
+    // The mean angle (degrees) between a voxel's normal and its surface's, over the wall
+    // voxels 5-10 cm above the floor and the floor voxels 5-10 cm from the wall (the voxels
+    // nearer hold points of both).
+    double wall = 0, floor = 0;
+    std::size_t walls = 0, floors = 0;
+    for (std::uint32_t u = 0; u < v.count; ++u)
+    {
+      const float x = v.xyz[3 * u], y = v.xyz[3 * u + 1], z = v.xyz[3 * u + 2];
+      if (y < 0.5f || y > 3.5f)
+        continue;
+      const float* f = &v.features[std::size_t(u) * kVoxelFeatureCount];
+      const double nx = std::abs(f[int(VoxelFeature::NormalX)]);
+      const double nz = std::abs(f[int(VoxelFeature::NormalZ)]);
+      const double degrees = 180 / M_PI;
+      if (x > -0.01f && z > 0.05f && z < 0.1f)
+        wall += std::acos(std::min(nx, 1.0)) * degrees, ++walls;
+      if (z < 0.01f && x < -0.05f && x > -0.1f)
+        floor += std::acos(std::min(nz, 1.0)) * degrees, ++floors;
+    }
+    EXPECT_GT(walls, 50u);
+    EXPECT_GT(floors, 50u);
+    return std::array<double, 2>{ wall / double(walls), floor / double(floors) };
+  };
+  const auto all = leaning(0);
+  const auto own = leaning(5);
+  std::printf("normals off their surface by: all neighbours wall %.1f floor %.1f degrees; "
+              "inliers %.1f / %.1f\n", all[0], all[1], own[0], own[1]);
+  // Measured: all neighbours 4.4 (wall) and 14.7 (floor) degrees, inliers 2.7 and 2.4.
+  EXPECT_GT(all[1], 10.0); // blended at the contact
+  EXPECT_LT(own[1] * 3, all[1]); // each voxel on its own surface
+  EXPECT_LT(own[0], all[0]);
+  EXPECT_LT(own[0], 3.5);
+  EXPECT_LT(own[1], 3.5);
+  VoxelSet v = base;
+  VoxelFeatureParameters bad;
+  bad.inlierNoiseFactor = -1;
+  EXPECT_THROW(computeVoxelFeatures(v, bad, nullptr), Error);
 }

@@ -221,11 +221,12 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
   // The contact refinement (point-level split of border voxels, single-point voxels of planar
   // superpoints moved) must take the partition below the first floor and 60 % below the same
   // partition of whole voxels, and a second pass lower still; every stray voxel lies within 2
-  // voxels of a voxel of its superpoint's own piece. Measured (vertical factor 8): whole voxels
-  // 411 stray points (171 of them more than 5 cm from their superpoint's piece), refined 124
-  // (16), with two passes 96; 35 points are nearer another piece's surface. Superpoints more
-  // than 10 % another piece: 27 -> 3 of about 660. Worst superpoint 18 % another piece,
-  // farthest stray voxel 0.13 m.
+  // voxels of a voxel of its superpoint's own piece. Measured (shipped parameters, inlier
+  // features): whole voxels 355 stray points (117 of them more than 5 cm from their
+  // superpoint's piece), refined 97 (7), with two passes 79; 35 points are nearer another
+  // piece's surface. Superpoints more than 10 % another piece: 7 -> 0 of about 600. Worst
+  // superpoint 8.3 % another piece, farthest stray point 0.081 m, stray voxel 0.10 m. This is
+  // seed 1; InlierFeaturesKeepSuperpointsToOnePieceOnEverySeed below looks at others.
   const PointCloud cloud = scenes::piecesScene();
   PartitionParameters whole = testParameters();
   whole.refineContacts = false;
@@ -284,10 +285,13 @@ TEST(HierarchicalPartition, CreaseWeightsAndFineVerticalityReduceStrays)
 {
   // The two measures against blending at contacts (PartitionParameters::creaseK and
   // fineVerticalityWeight) against plain distance weights and the eight-value signal, on what
-  // cut pursuit makes of whole voxels (the contact refinement after it would hide the difference).
+  // cut pursuit makes of whole voxels (the contact refinement after it would hide the difference),
+  // with features from all neighbours (inlier neighbourhoods, tested below, do part of their
+  // work: with them, 80 stray voxels with the measures and 90 without).
   const PointCloud cloud = scenes::piecesScene();
   PartitionParameters measures = testParameters();
   measures.refineContacts = false;
+  measures.inlierNoiseFactor = 0;
   PartitionParameters plain = measures;
   plain.creaseK = 0;
   plain.fineVerticalityWeight = 0;
@@ -455,4 +459,41 @@ TEST(HierarchicalPartition, CancelStopsWithCancelled)
     CancelAfter cancel(after);
     EXPECT_THROW(computePartition(cloud, testParameters(), &cancel), Cancelled);
   }
+}
+
+TEST(HierarchicalPartition, InlierFeaturesKeepSuperpointsToOnePieceOnEverySeed)
+{
+  // Features from each voxel's own-plane inliers (PartitionParameters::inlierNoiseFactor)
+  // against features from all k neighbours, on four draws of the pieces scene at the two voxel
+  // sizes, everything else as shipped (contact refinement on). Measured, factor 0 -> 5, summed
+  // over these 4 seeds x 2 voxel sizes: superpoints more than 10 % another piece 55 -> 8, stray
+  // points 963 -> 649, worst superpoint 44 -> 32 % another piece.
+  std::size_t mixedAll = 0, mixedOwn = 0, straysAll = 0, straysOwn = 0;
+  double worstAll = 0, worstOwn = 0;
+  for (double voxel : { 0.1, 0.05 })
+    for (std::uint64_t seed = 1; seed <= 4; ++seed)
+    {
+      const PointCloud cloud = scenes::piecesScene(150, seed);
+      PartitionParameters own = testParameters();
+      own.voxelSize = voxel;
+      ASSERT_GT(own.inlierNoiseFactor, 0);
+      PartitionParameters all = own;
+      all.inlierNoiseFactor = 0;
+      const PieceMixing a = pieceMixing(computePartition(cloud, all));
+      const PieceMixing o = pieceMixing(computePartition(cloud, own));
+      EXPECT_LT(o.strayPoints, a.strayPoints) << "voxel " << voxel << " seed " << seed;
+      EXPECT_LT(o.mixedSuperpoints, a.mixedSuperpoints) << "voxel " << voxel << " seed " << seed;
+      mixedAll += a.mixedSuperpoints;
+      mixedOwn += o.mixedSuperpoints;
+      straysAll += a.strayPoints;
+      straysOwn += o.strayPoints;
+      worstAll = std::max(worstAll, a.worstForeignShare);
+      worstOwn = std::max(worstOwn, o.worstForeignShare);
+    }
+  std::printf("pieces, 4 seeds x 2 voxel sizes, all neighbours -> inliers: superpoints over 10 %% "
+              "foreign %zu -> %zu, stray points %zu -> %zu, worst share %.3f -> %.3f\n",
+    mixedAll, mixedOwn, straysAll, straysOwn, worstAll, worstOwn);
+  EXPECT_LE(mixedOwn * 4, mixedAll);
+  EXPECT_LE(straysOwn * 5, straysAll * 4);
+  EXPECT_LT(worstOwn, worstAll);
 }

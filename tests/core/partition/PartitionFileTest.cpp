@@ -98,6 +98,7 @@ TEST_F(PartitionFileTest, RecordsGroundAndCreaseAndReadsVersionOne)
   terrain.parameters.fineVerticalityWeight = 0;
   terrain.parameters.verticalSpatialFactor = 1; // isotropic: describable before version 4
   terrain.parameters.refineContacts = false; // whole voxels: describable before version 5
+  terrain.parameters.inlierNoiseFactor = 0; // all-neighbour features: describable before 6
   terrain.parameters.groundRansacThreshold = 0.25; // not in version 1: back to the default
   const fs::path old = dir_ / "v1.tpart";
   writePartition(terrain, old, nullptr, 1);
@@ -111,6 +112,7 @@ TEST_F(PartitionFileTest, RecordsGroundAndCreaseAndReadsVersionOne)
   EXPECT_EQ(v1.parameters.fineVerticalityWeight, 0);
   EXPECT_EQ(v1.parameters.verticalSpatialFactor, 1.0);
   EXPECT_FALSE(v1.parameters.refineContacts);
+  EXPECT_EQ(v1.parameters.inlierNoiseFactor, 0.0);
   EXPECT_EQ(v1.levels.back().parent, partition_.levels.back().parent);
   EXPECT_EQ(v1.voxels.features, partition_.voxels.features);
 
@@ -120,6 +122,12 @@ TEST_F(PartitionFileTest, RecordsGroundAndCreaseAndReadsVersionOne)
   EXPECT_EQ(readPartition(file).parameters.refineContacts, partition_.parameters.refineContacts);
   EXPECT_EQ(readPartition(file).parameters.contactMargin, partition_.parameters.contactMargin);
   EXPECT_EQ(readPartition(file).parameters.contactPasses, partition_.parameters.contactPasses);
+  EXPECT_EQ(readPartition(file).parameters.inlierNoiseFactor,
+    partition_.parameters.inlierNoiseFactor);
+  if (partition_.parameters.inlierNoiseFactor > 0)
+  {
+    EXPECT_THROW(writePartition(partition_, dir_ / "bad.tpart", nullptr, 5), Error);
+  }
   if (partition_.parameters.verticalSpatialFactor != 1.0)
   {
     EXPECT_THROW(writePartition(partition_, dir_ / "bad.tpart", nullptr, 3), Error);
