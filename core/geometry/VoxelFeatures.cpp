@@ -40,51 +40,64 @@ Eigen::Matrix3d scatterMatrix(const float* xyz, const std::uint32_t* nbr, std::s
 
 /// Inlier neighbourhoods (VoxelFeatures.h): of index[0, count) (index[0] the voxel itself),
 /// the ones within `tolerance` of the plane through the voxel and two of its 8 nearest that the
-/// most of them lie on; `inliers` gets all of them when that plane has fewer than
-/// kMinInliers or has them all.
+/// most of them lie on. Returns false, leaving `inliers` alone, when the features of all of them
+/// stand: every neighbour lies within the tolerance of the plane through the voxel normal to
+/// `pcaNormal` (the all-neighbour PCA; the case of most voxels, away from contacts and edges),
+/// or the best plane has fewer than kMinInliers or has them all.
 constexpr std::size_t kPlaneCandidates = 8;
 constexpr double kMinInlierTolerance = 0.2; ///< voxel sizes
 constexpr std::size_t kMinInliers = 6;
 
-void ownSurfaceInliers(const float* xyz, const std::uint32_t* index, std::size_t count,
-  double tolerance, std::vector<std::uint32_t>& inliers)
+struct InlierScratch
 {
-  inliers.assign(index, index + count);
+  std::vector<Eigen::Vector3f> offsets;
+};
+
+bool ownSurfaceInliers(const float* xyz, const std::uint32_t* index, std::size_t count,
+  const Eigen::Vector3f& pcaNormal, float tolerance, InlierScratch& scratch,
+  std::vector<std::uint32_t>& inliers)
+{
   if (count < kMinInliers)
-    return;
-  const float* p0 = xyz + 3 * std::size_t(index[0]);
-  const auto offset = [&](std::uint32_t q)
+    return false;
+  std::vector<Eigen::Vector3f>& offsets = scratch.offsets;
+  offsets.resize(count);
+  const Eigen::Map<const Eigen::Vector3f> p0(xyz + 3 * std::size_t(index[0]));
+  for (std::size_t q = 0; q < count; ++q)
+    offsets[q] = Eigen::Map<const Eigen::Vector3f>(xyz + 3 * std::size_t(index[q])) - p0;
+  const auto within = [&](const Eigen::Vector3f& normal)
   {
-    const float* p = xyz + 3 * std::size_t(q);
-    return Eigen::Vector3d(p[0] - p0[0], p[1] - p0[1], p[2] - p0[2]);
+    std::size_t n = 0;
+    for (const Eigen::Vector3f& d : offsets)
+      n += std::abs(d.dot(normal)) <= tolerance;
+    return n;
   };
+  if (within(pcaNormal) == count)
+    return false;
   const std::size_t candidates = std::min(count, kPlaneCandidates + 1);
   std::size_t best = 0;
-  Eigen::Vector3d bestNormal = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3f bestNormal = pcaNormal;
   for (std::size_t a = 1; a < candidates; ++a)
     for (std::size_t c = a + 1; c < candidates; ++c)
     {
-      const Eigen::Vector3d da = offset(index[a]), dc = offset(index[c]);
-      Eigen::Vector3d normal = da.cross(dc);
-      const double length = normal.norm();
-      if (!(length > 1e-3 * da.norm() * dc.norm()) || !(length > 1e-12)) // nearly collinear
-        continue;
+      Eigen::Vector3f normal = offsets[a].cross(offsets[c]);
+      const float length = normal.norm();
+      if (!(length > 1e-3f * offsets[a].norm() * offsets[c].norm()) || !(length > 1e-12f))
+        continue; // nearly collinear
       normal /= length;
-      std::size_t within = 0;
-      for (std::size_t q = 0; q < count; ++q)
-        within += std::abs(offset(index[q]).dot(normal)) <= tolerance;
-      if (within > best)
+      const std::size_t n = within(normal);
+      if (n > best)
       {
-        best = within;
+        best = n;
         bestNormal = normal;
       }
     }
   if (best < kMinInliers || best == count)
-    return;
+    return false;
   inliers.clear();
   for (std::size_t q = 0; q < count; ++q)
-    if (std::abs(offset(index[q]).dot(bestNormal)) <= tolerance)
+    if (std::abs(offsets[q].dot(bestNormal)) <= tolerance)
       inliers.push_back(index[q]);
+  return true;
 }
 
 void shapeFeatures(const float* xyz, const std::uint32_t* nbr, std::size_t found, float* out)
@@ -215,15 +228,16 @@ void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parame
   if (!(parameters.inlierNoiseFactor >= 0) || !std::isfinite(parameters.inlierNoiseFactor))
     throw Error("the inlier noise factor must be a number >= 0");
   const bool inliersOnly = parameters.inlierNoiseFactor > 0;
-  const double tolerance = inliersOnly
-    ? std::max(kMinInlierTolerance * voxels.voxelSize,
-        parameters.inlierNoiseFactor * estimateSurfaceNoise(voxels, parameters.knn))
-    : 0;
+  const float tolerance = inliersOnly
+    ? float(std::max(kMinInlierTolerance * voxels.voxelSize,
+        parameters.inlierNoiseFactor * estimateSurfaceNoise(voxels, parameters.knn)))
+    : 0.f;
   struct Scratch
   {
     std::vector<std::uint32_t> index;
     std::vector<float> dist;
     std::vector<std::uint32_t> inliers;
+    InlierScratch planes;
   };
   tbb::enumerable_thread_specific<Scratch> scratch;
   std::atomic<std::size_t> done{ 0 };
@@ -249,13 +263,14 @@ void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parame
         const std::size_t used = std::max<std::size_t>(found, 1);
         const std::size_t count = std::min(used, knn + 1);
         float* features = &voxels.features[v * kVoxelFeatureCount];
+        shapeFeatures(xyz, s.index.data(), count, features);
         if (inliersOnly)
         {
-          ownSurfaceInliers(xyz, s.index.data(), count, tolerance, s.inliers);
-          shapeFeatures(xyz, s.inliers.data(), s.inliers.size(), features);
+          const Eigen::Vector3f pcaNormal(features[int(VoxelFeature::NormalX)],
+            features[int(VoxelFeature::NormalY)], features[int(VoxelFeature::NormalZ)]);
+          if (ownSurfaceInliers(xyz, s.index.data(), count, pcaNormal, tolerance, s.planes, s.inliers))
+            shapeFeatures(xyz, s.inliers.data(), s.inliers.size(), features);
         }
-        else
-          shapeFeatures(xyz, s.index.data(), count, features);
         if (!fineNormal.empty())
           quantisedNormal(xyz, s.index.data(), std::min(used, fineK + 1), &fineNormal[3 * v]);
         if (graph)

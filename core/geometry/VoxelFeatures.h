@@ -25,7 +25,10 @@
 // all). The tolerance is inlierNoiseFactor times the cloud's noise (the median over a sample of
 // voxels of s3 in metres: a surface's thickness) and at least 0.2 voxel: on dense clean scans
 // it is the voxel term, on sparse noisy ones (simulated UAV bridges: 1.2 cm noise) the noise
-// term. Each voxel tests 28 candidate planes against its k neighbours.
+// term. A voxel whose k neighbours all lie within the tolerance of the plane through it normal
+// to their PCA keeps the all-neighbour features without a search (most voxels: on the 5.45 M
+// point generated bridge the features take 5.0 s instead of 4.2 s, 13.9 s without this test);
+// the others test 28 candidate planes against their k neighbours.
 
 #include "core/geometry/AdjacencyGraph.h"
 #include "core/geometry/GroundModel.h"

@@ -156,10 +156,10 @@ struct PartitionParameters
   /// cloud's estimated noise (at least 0.2 voxel): a voxel at a contact then describes its own
   /// surface rather than a blend of both (VoxelFeatures.h). 0 = from all knn neighbours, as SPT.
   /// Pieces scene of the tests, 4 seeds x 2 voxel sizes, factor 0 -> 5: superpoints more than
-  /// 10 % another piece 55 -> 8, stray points 963 -> 649 (factor 4 / 6 were measured close to
-  /// 5 on 6 seeds: 12 / 11 superpoints over 10 % against 10). Seven simulated UAV bridges:
-  /// level-1 oracle mIoU 97.99 % mean (97.19-98.91) against 98.01 % (97.24-98.87), with 5-10 %
-  /// fewer superpoints. The cloud's noise sets the tolerance: 1.2 cm on the UAV bridges.
+  /// 10 % another piece 55 -> 11, stray points 963 -> 650 (an early version measured factors
+  /// 4 / 5 / 6 on 6 seeds: 12 / 10 / 11 superpoints over 10 %, against 89 at 0). The cloud's
+  /// noise sets the tolerance: 1.2 cm on simulated UAV bridges, whose level-1 oracle mIoU it
+  /// leaves within 0.2 point (README).
   double inlierNoiseFactor = 5.0;
   /// Weight in the cut-pursuit signal of 1 - |n_z| of the same small-neighbourhood normals (a
   /// verticality that does not blend a wall's foot with the floor it stands on). 0 = left out.
