@@ -53,6 +53,18 @@ struct InlierScratch
   std::vector<Eigen::Vector3f> offsets;
 };
 
+/// One thread's k-NN results, sized once.
+struct KnnScratch
+{
+  std::vector<std::uint32_t> index;
+  std::vector<float> dist;
+  void size(std::size_t k)
+  {
+    index.resize(k);
+    dist.resize(k);
+  }
+};
+
 bool ownSurfaceInliers(const float* xyz, const std::uint32_t* index, std::size_t count,
   const Eigen::Vector3f& pcaNormal, float tolerance, InlierScratch& scratch,
   std::vector<std::uint32_t>& inliers)
@@ -166,18 +178,12 @@ double estimateSurfaceNoise(const VoxelSet& voxels, int knn)
   const std::size_t step = std::max<std::size_t>(1, n / kSamples);
   const std::size_t samples = (n + step - 1) / step;
   std::vector<double> thickness(samples, -1);
-  struct Scratch
-  {
-    std::vector<std::uint32_t> index;
-    std::vector<float> dist;
-  };
-  tbb::enumerable_thread_specific<Scratch> scratch;
+  tbb::enumerable_thread_specific<KnnScratch> scratch;
   parallelForBlocks(samples,
     [&](std::size_t b, std::size_t e)
     {
-      Scratch& s = scratch.local();
-      s.index.resize(k);
-      s.dist.resize(k);
+      KnnScratch& s = scratch.local();
+      s.size(k);
       for (std::size_t j = b; j < e; ++j)
       {
         const std::size_t found =
@@ -232,10 +238,8 @@ void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parame
     ? float(std::max(kMinInlierTolerance * voxels.voxelSize,
         parameters.inlierNoiseFactor * estimateSurfaceNoise(voxels, parameters.knn)))
     : 0.f;
-  struct Scratch
+  struct Scratch : KnnScratch
   {
-    std::vector<std::uint32_t> index;
-    std::vector<float> dist;
     std::vector<std::uint32_t> inliers;
     InlierScratch planes;
   };
@@ -245,8 +249,7 @@ void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parame
     [&](std::size_t b, std::size_t e)
     {
       Scratch& s = scratch.local();
-      s.index.resize(query);
-      s.dist.resize(query);
+      s.size(query);
       for (std::size_t v = b; v < e; ++v)
       {
         std::size_t found = tree.knnSearch(xyz + 3 * v, query, s.index.data(), s.dist.data());

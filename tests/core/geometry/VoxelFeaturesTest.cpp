@@ -34,6 +34,18 @@ PointCloud sampled(std::size_t n, std::array<float, 3> o, std::array<float, 3> a
   return c;
 }
 
+/// A 4 x 4 m floor (z = 0, x from -2 to 2) and a 2 m wall standing on it along x = 0.
+PointCloud floorAndWall()
+{
+  PointCloud floor = sampled(40000, { -2, 0, 0 }, { 4, 0, 0 }, { 0, 4, 0 }, 1);
+  PointCloud wall = sampled(20000, { 0, 0, 0 }, { 0, 4, 0 }, { 0, 0, 2 }, 2);
+  PointCloud both;
+  both.resize(floor.size() + wall.size());
+  std::copy(floor.xyz(), floor.xyz() + 3 * floor.size(), both.xyz());
+  std::copy(wall.xyz(), wall.xyz() + 3 * wall.size(), both.xyz() + 3 * floor.size());
+  return both;
+}
+
 float meanFeature(const VoxelSet& v, VoxelFeature f)
 {
   double s = 0;
@@ -138,13 +150,7 @@ TEST(VoxelFeatures, CreaseFactorWeakensEdgesBetweenPerpendicularSurfaces)
 {
   // A floor and a wall standing on it along x = 0: edges between a floor voxel and a wall voxel
   // get the crease factor, edges within either surface keep ~1 / (1 + d / mean d).
-  PointCloud floor = sampled(40000, { -2, 0, 0 }, { 4, 0, 0 }, { 0, 4, 0 }, 1);
-  PointCloud wall = sampled(20000, { 0, 0, 0 }, { 0, 4, 0 }, { 0, 0, 2 }, 2);
-  PointCloud both;
-  both.resize(floor.size() + wall.size());
-  std::copy(floor.xyz(), floor.xyz() + 3 * floor.size(), both.xyz());
-  std::copy(wall.xyz(), wall.xyz() + 3 * wall.size(), both.xyz() + 3 * floor.size());
-  const VoxelSet base = voxelize(both, 0.05);
+  const VoxelSet base = voxelize(floorAndWall(), 0.05);
   auto meanWeights = [&](int creaseK)
   {
     VoxelSet v = base;
@@ -205,13 +211,7 @@ TEST(VoxelFeatures, InlierNeighbourhoodsGiveAWallsFootTheWallsNormal)
   // A wall standing on a floor along x = 0 (1 mm noise, 5 cm voxels). Within two voxels of the
   // contact the 25 nearest voxels hold both surfaces, and their PCA normal leans between them;
   // the normal of the inliers of each voxel's own plane does not.
-  PointCloud floor = sampled(40000, { -2, 0, 0 }, { 4, 0, 0 }, { 0, 4, 0 }, 1);
-  PointCloud wall = sampled(20000, { 0, 0, 0 }, { 0, 4, 0 }, { 0, 0, 2 }, 2);
-  PointCloud both;
-  both.resize(floor.size() + wall.size());
-  std::copy(floor.xyz(), floor.xyz() + 3 * floor.size(), both.xyz());
-  std::copy(wall.xyz(), wall.xyz() + 3 * wall.size(), both.xyz() + 3 * floor.size());
-  const VoxelSet base = voxelize(both, 0.05);
+  const VoxelSet base = voxelize(floorAndWall(), 0.05);
   // Noise as the features see it: the voxel centroids' thickness, under the 1 mm of the points.
   const double noise = estimateSurfaceNoise(base, 25);
   EXPECT_GT(noise, 0.0001);
