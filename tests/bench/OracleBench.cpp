@@ -68,6 +68,9 @@ public:
     app.add_flag("--no-model", noModel_, "Only the run from no labels");
     app.add_option("--target", settings_.targetAccuracy, "Point accuracy to reach");
     app.add_option("--radius", settings_.strokeRadius, "Footprint of one stroke, metres");
+    app.add_option("--inlier-noise-factor", partitionParameters_.inlierNoiseFactor,
+      "Partition of the run from no labels: features from own-plane inliers within this many "
+      "times the noise (0 = all neighbours)");
   }
 
   int run(const BenchContext& context) override
@@ -103,7 +106,7 @@ public:
     int failures = 0;
 
     {
-      const Partition partition = computePartition(cloud, PartitionParameters{});
+      const Partition partition = computePartition(cloud, partitionParameters_);
       failures += measure("oracle.none.", partition, truth, {});
     }
 
@@ -152,6 +155,7 @@ private:
   std::uint64_t seed_ = 101;
   double flight_ = 0;
   double outputVoxel_ = 0.05;
+  PartitionParameters partitionParameters_; ///< of the run from no labels (defaults)
   std::string input_, model_;
   bool noModel_ = false;
   OracleSettings settings_;
