@@ -38,12 +38,6 @@ Eigen::Matrix3d scatterMatrix(const float* xyz, const std::uint32_t* nbr, std::s
   return cov;
 }
 
-/// Inlier neighbourhoods (VoxelFeatures.h): of index[0, count) (index[0] the voxel itself),
-/// the ones within `tolerance` of the plane through the voxel and two of its 8 nearest that the
-/// most of them lie on. Returns false, leaving `inliers` alone, when the features of all of them
-/// stand: every neighbour lies within the tolerance of the plane through the voxel normal to
-/// `pcaNormal` (the all-neighbour PCA; the case of most voxels, away from contacts and edges),
-/// or the best plane has fewer than kMinInliers or has them all.
 constexpr std::size_t kPlaneCandidates = 8;
 constexpr double kMinInlierTolerance = 0.2; ///< voxel sizes
 constexpr std::size_t kMinInliers = 6;
@@ -65,6 +59,12 @@ struct KnnScratch
   }
 };
 
+/// Inlier neighbourhoods (VoxelFeatures.h): of index[0, count) (index[0] the voxel itself),
+/// the ones within `tolerance` of the plane through the voxel and two of its 8 nearest that the
+/// most of them lie on. Returns false, leaving `inliers` alone, when the features of all of them
+/// stand: every neighbour lies within the tolerance of the plane through the voxel normal to
+/// `pcaNormal` (the all-neighbour PCA; the case of most voxels, away from contacts and edges),
+/// or the best plane has fewer than kMinInliers or has them all.
 bool ownSurfaceInliers(const float* xyz, const std::uint32_t* index, std::size_t count,
   const Eigen::Vector3f& pcaNormal, float tolerance, InlierScratch& scratch,
   std::vector<std::uint32_t>& inliers)
@@ -166,14 +166,16 @@ void quantisedNormal(const float* xyz, const std::uint32_t* nbr, std::size_t fou
 
 } // namespace
 
-double estimateSurfaceNoise(const VoxelSet& voxels, int knn)
+namespace
+{
+
+/// estimateSurfaceNoise on a k-d tree of the voxels already built.
+double surfaceNoise(const VoxelSet& voxels, const VoxelTree& tree, int knn)
 {
   const std::size_t n = voxels.count;
   if (n < kMinInliers)
     return 0;
   const std::size_t k = std::min<std::size_t>(std::size_t(std::max(knn, 2)), n - 1) + 1;
-  const VoxelCloudAdaptor adaptor{ voxels.xyz.data(), n };
-  const VoxelTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   constexpr std::size_t kSamples = 20000;
   const std::size_t step = std::max<std::size_t>(1, n / kSamples);
   const std::size_t samples = (n + step - 1) / step;
@@ -203,6 +205,17 @@ double estimateSurfaceNoise(const VoxelSet& voxels, int knn)
     return 0;
   std::nth_element(thickness.begin(), thickness.begin() + thickness.size() / 2, thickness.end());
   return thickness[thickness.size() / 2];
+}
+
+} // namespace
+
+double estimateSurfaceNoise(const VoxelSet& voxels, int knn)
+{
+  if (voxels.count < kMinInliers)
+    return 0;
+  const VoxelCloudAdaptor adaptor{ voxels.xyz.data(), voxels.count };
+  const VoxelTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  return surfaceNoise(voxels, tree, knn);
 }
 
 void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parameters,
@@ -236,7 +249,7 @@ void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parame
   const bool inliersOnly = parameters.inlierNoiseFactor > 0;
   const float tolerance = inliersOnly
     ? float(std::max(kMinInlierTolerance * voxels.voxelSize,
-        parameters.inlierNoiseFactor * estimateSurfaceNoise(voxels, parameters.knn)))
+        parameters.inlierNoiseFactor * surfaceNoise(voxels, tree, parameters.knn)))
     : 0.f;
   struct Scratch : KnnScratch
   {
