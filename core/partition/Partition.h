@@ -155,9 +155,10 @@ struct PartitionParameters
   /// Shape features from the inliers of each voxel's own plane, within this many times the
   /// cloud's estimated noise (at least 0.2 voxel): a voxel at a contact then describes its own
   /// surface rather than a blend of both (VoxelFeatures.h). 0 = from all knn neighbours, as SPT.
-  /// Pieces scene of the tests, 4 seeds x 2 voxel sizes, factor 0 -> 5: superpoints more than
-  /// 10 % another piece 55 -> 11, stray points 963 -> 650 (an early version measured factors
-  /// 4 / 5 / 6 on 6 seeds: 12 / 10 / 11 superpoints over 10 %, against 89 at 0). The cloud's
+  /// Pieces scene of the tests, 6 seeds x 2 voxel sizes, factor 0 -> 5: superpoints more than
+  /// 10 % another piece 89 -> 15, stray points 1,527 -> 1,032, stray points more than a voxel
+  /// from their superpoint's piece 144 -> 12 (an early version measured factors 4 / 5 / 6:
+  /// 12 / 10 / 11 superpoints over 10 %). The cloud's
   /// noise sets the tolerance: 1.2 cm on simulated UAV bridges, whose level-1 oracle mIoU it
   /// leaves within 0.2 point (README).
   double inlierNoiseFactor = 5.0;

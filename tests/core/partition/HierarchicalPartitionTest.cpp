@@ -179,6 +179,7 @@ struct Reach
 {
   double farthest = 0; ///< metres
   std::size_t beyond[3] = { 0, 0, 0 }; ///< stray points farther than 1, 2 and 5 cm
+  std::size_t beyondVoxel = 0; ///< stray points farther than one voxel size
 };
 
 Reach reachIntoOtherPieces(const PointCloud& cloud, const Partition& p,
@@ -204,6 +205,7 @@ Reach reachIntoOtherPieces(const PointCloud& cloud, const Partition& p,
     r.beyond[0] += d > 0.01;
     r.beyond[1] += d > 0.02;
     r.beyond[2] += d > 0.05;
+    r.beyondVoxel += d > p.parameters.voxelSize;
   }
   return r;
 }
@@ -465,14 +467,15 @@ TEST(HierarchicalPartition, CancelStopsWithCancelled)
 TEST(HierarchicalPartition, InlierFeaturesKeepSuperpointsToOnePieceOnEverySeed)
 {
   // Features from each voxel's own-plane inliers (PartitionParameters::inlierNoiseFactor)
-  // against features from all k neighbours, on four draws of the pieces scene at the two voxel
+  // against features from all k neighbours, on six draws of the pieces scene at the two voxel
   // sizes, everything else as shipped (contact refinement on). Measured, factor 0 -> 5, summed
-  // over these 4 seeds x 2 voxel sizes: superpoints more than 10 % another piece 55 -> 11, stray
-  // points 963 -> 650, worst superpoint 44 -> 33 % another piece.
-  std::size_t mixedAll = 0, mixedOwn = 0, straysAll = 0, straysOwn = 0;
+  // over these 6 seeds x 2 voxel sizes: superpoints more than 10 % another piece 89 -> 15, stray
+  // points 1,527 -> 1,032, stray points more than a voxel from their superpoint's piece
+  // 144 -> 12, worst superpoint 50 -> 33 % another piece.
+  std::size_t mixedAll = 0, mixedOwn = 0, straysAll = 0, straysOwn = 0, farAll = 0, farOwn = 0;
   double worstAll = 0, worstOwn = 0;
   for (double voxel : { 0.1, 0.05 })
-    for (std::uint64_t seed = 1; seed <= 4; ++seed)
+    for (std::uint64_t seed = 1; seed <= 6; ++seed)
     {
       const PointCloud cloud = scenes::piecesScene(150, seed);
       PartitionParameters own = testParameters();
@@ -480,21 +483,27 @@ TEST(HierarchicalPartition, InlierFeaturesKeepSuperpointsToOnePieceOnEverySeed)
       ASSERT_GT(own.inlierNoiseFactor, 0);
       PartitionParameters all = own;
       all.inlierNoiseFactor = 0;
-      const PieceMixing a = pieceMixing(computePartition(cloud, all));
-      const PieceMixing o = pieceMixing(computePartition(cloud, own));
+      const Partition pa = computePartition(cloud, all);
+      const Partition po = computePartition(cloud, own);
+      const PieceMixing a = pieceMixing(pa);
+      const PieceMixing o = pieceMixing(po);
       EXPECT_LT(o.strayPoints, a.strayPoints) << "voxel " << voxel << " seed " << seed;
       EXPECT_LT(o.mixedSuperpoints, a.mixedSuperpoints) << "voxel " << voxel << " seed " << seed;
       mixedAll += a.mixedSuperpoints;
       mixedOwn += o.mixedSuperpoints;
       straysAll += a.strayPoints;
       straysOwn += o.strayPoints;
+      farAll += reachIntoOtherPieces(cloud, pa, scenes::piecesPatches()).beyondVoxel;
+      farOwn += reachIntoOtherPieces(cloud, po, scenes::piecesPatches()).beyondVoxel;
       worstAll = std::max(worstAll, a.worstForeignShare);
       worstOwn = std::max(worstOwn, o.worstForeignShare);
     }
-  std::printf("pieces, 4 seeds x 2 voxel sizes, all neighbours -> inliers: superpoints over 10 %% "
-              "foreign %zu -> %zu, stray points %zu -> %zu, worst share %.3f -> %.3f\n",
-    mixedAll, mixedOwn, straysAll, straysOwn, worstAll, worstOwn);
+  std::printf("pieces, 6 seeds x 2 voxel sizes, all neighbours -> inliers: superpoints over 10 %% "
+              "foreign %zu -> %zu, stray points %zu -> %zu, more than a voxel from their "
+              "superpoint's piece %zu -> %zu, worst share %.3f -> %.3f\n",
+    mixedAll, mixedOwn, straysAll, straysOwn, farAll, farOwn, worstAll, worstOwn);
   EXPECT_LE(mixedOwn * 4, mixedAll);
   EXPECT_LE(straysOwn * 5, straysAll * 4);
+  EXPECT_LE(farOwn * 4, farAll);
   EXPECT_LT(worstOwn, worstAll);
 }
