@@ -42,36 +42,18 @@ constexpr std::size_t kPlaneCandidates = 8;
 constexpr double kMinInlierTolerance = 0.2; ///< voxel sizes
 constexpr std::size_t kMinInliers = 6;
 
-struct InlierScratch
-{
-  std::vector<Eigen::Vector3f> offsets;
-};
-
-/// One thread's k-NN results, sized once.
-struct KnnScratch
-{
-  std::vector<std::uint32_t> index;
-  std::vector<float> dist;
-  void size(std::size_t k)
-  {
-    index.resize(k);
-    dist.resize(k);
-  }
-};
-
 /// Inlier neighbourhoods (VoxelFeatures.h): of index[0, count) (index[0] the voxel itself),
 /// the ones within `tolerance` of the plane through the voxel and two of its 8 nearest that the
 /// most of them lie on. Returns false, leaving `inliers` alone, when the features of all of them
 /// stand: every neighbour lies within the tolerance of the plane through the voxel normal to
 /// `pcaNormal` (the all-neighbour PCA; the case of most voxels, away from contacts and edges),
-/// or the best plane has fewer than kMinInliers or has them all.
+/// or the best plane has fewer than kMinInliers or has them all. `offsets` is scratch.
 bool ownSurfaceInliers(const float* xyz, const std::uint32_t* index, std::size_t count,
-  const Eigen::Vector3f& pcaNormal, float tolerance, InlierScratch& scratch,
+  const Eigen::Vector3f& pcaNormal, float tolerance, std::vector<Eigen::Vector3f>& offsets,
   std::vector<std::uint32_t>& inliers)
 {
   if (count < kMinInliers)
     return false;
-  std::vector<Eigen::Vector3f>& offsets = scratch.offsets;
   offsets.resize(count);
   const Eigen::Map<const Eigen::Vector3f> p0(xyz + 3 * std::size_t(index[0]));
   for (std::size_t q = 0; q < count; ++q)
@@ -180,11 +162,11 @@ double surfaceNoise(const VoxelSet& voxels, const VoxelTree& tree, int knn)
   const std::size_t step = std::max<std::size_t>(1, n / kSamples);
   const std::size_t samples = (n + step - 1) / step;
   std::vector<double> thickness(samples, -1);
-  tbb::enumerable_thread_specific<KnnScratch> scratch;
+  tbb::enumerable_thread_specific<VoxelNeighbours> scratch;
   parallelForBlocks(samples,
     [&](std::size_t b, std::size_t e)
     {
-      KnnScratch& s = scratch.local();
+      VoxelNeighbours& s = scratch.local();
       s.size(k);
       for (std::size_t j = b; j < e; ++j)
       {
@@ -251,10 +233,10 @@ void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parame
     ? float(std::max(kMinInlierTolerance * voxels.voxelSize,
         parameters.inlierNoiseFactor * surfaceNoise(voxels, tree, parameters.knn)))
     : 0.f;
-  struct Scratch : KnnScratch
+  struct Scratch : VoxelNeighbours
   {
     std::vector<std::uint32_t> inliers;
-    InlierScratch planes;
+    std::vector<Eigen::Vector3f> offsets;
   };
   tbb::enumerable_thread_specific<Scratch> scratch;
   std::atomic<std::size_t> done{ 0 };
@@ -284,7 +266,7 @@ void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parame
         {
           const Eigen::Vector3f pcaNormal(features[int(VoxelFeature::NormalX)],
             features[int(VoxelFeature::NormalY)], features[int(VoxelFeature::NormalZ)]);
-          if (ownSurfaceInliers(xyz, s.index.data(), count, pcaNormal, tolerance, s.planes, s.inliers))
+          if (ownSurfaceInliers(xyz, s.index.data(), count, pcaNormal, tolerance, s.offsets, s.inliers))
             shapeFeatures(xyz, s.inliers.data(), s.inliers.size(), features);
         }
         if (!fineNormal.empty())

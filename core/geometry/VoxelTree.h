@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace trestle
 {
@@ -26,5 +27,18 @@ struct VoxelCloudAdaptor
 using VoxelTree = nanoflann::KDTreeSingleIndexAdaptor<
   nanoflann::L2_Simple_Adaptor<float, VoxelCloudAdaptor, float, std::uint32_t>, VoxelCloudAdaptor, 3,
   std::uint32_t>;
+
+/// One thread's k-nearest-neighbour results (indices and squared distances), sized once per
+/// parallel block and reused for every query in it.
+struct VoxelNeighbours
+{
+  std::vector<std::uint32_t> index;
+  std::vector<float> dist;
+  void size(std::size_t k)
+  {
+    index.resize(k);
+    dist.resize(k);
+  }
+};
 
 } // namespace trestle

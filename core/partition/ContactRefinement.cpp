@@ -364,10 +364,8 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
   const float* xyz = cloud.xyz();
   std::vector<std::uint32_t> target(points.size());
   {
-    struct Scratch
+    struct Scratch : VoxelNeighbours
     {
-      std::vector<std::uint32_t> index;
-      std::vector<float> dist;
       std::vector<std::pair<std::uint32_t, std::uint32_t>> byComponent; // (component, voxel)
       Sample sample;
       std::vector<std::pair<std::uint32_t, LocalSurface>> surfaces;
@@ -378,8 +376,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
       {
         throwIfCancelled(progress);
         Scratch& s = scratch.local();
-        s.index.resize(query);
-        s.dist.resize(query);
+        s.size(query);
         for (std::size_t j = b; j < e; ++j)
         {
           const std::uint32_t v = examined[j];

@@ -29,9 +29,11 @@
 // point's distance to that plane is evidence; against a local fit it is a coin toss. On
 // validation bridge seed 2001 (about one point per voxel), of the points moved between
 // superpoints of different majority classes, 1,470 were right and 1,761 wrong when every
-// single-point voxel was examined; 1,046 right and 455 wrong with this rule. Decisions read only the partition before the pass (deterministic,
-// parallel); raw labels are read only to recount split voxels' histograms. Superpoints left
-// without voxels are dropped and the ids compacted.
+// single-point voxel was examined; 1,046 right and 455 wrong with this rule.
+//
+// Decisions read only the partition before the pass (deterministic, parallel); raw labels are
+// read only to recount split voxels' histograms. Superpoints left without voxels are dropped
+// and the ids compacted.
 
 #include "core/geometry/AdjacencyGraph.h"
 #include "core/partition/Partition.h"

@@ -158,9 +158,8 @@ struct PartitionParameters
   /// Pieces scene of the tests, 6 seeds x 2 voxel sizes, factor 0 -> 5: superpoints more than
   /// 10 % another piece 89 -> 15, stray points 1,527 -> 1,032, stray points more than a voxel
   /// from their superpoint's piece 144 -> 12 (an early version measured factors 4 / 5 / 6:
-  /// 12 / 10 / 11 superpoints over 10 %). The cloud's
-  /// noise sets the tolerance: 1.2 cm on simulated UAV bridges, whose level-1 oracle mIoU it
-  /// leaves within 0.2 point (README).
+  /// 12 / 10 / 11 superpoints over 10 %). The cloud's noise sets the tolerance: 1.2 cm on
+  /// simulated UAV bridges, whose level-1 oracle mIoU it leaves within 0.2 point (README).
   double inlierNoiseFactor = 5.0;
   /// Weight in the cut-pursuit signal of 1 - |n_z| of the same small-neighbourhood normals (a
   /// verticality that does not blend a wall's foot with the floor it stands on). 0 = left out.
