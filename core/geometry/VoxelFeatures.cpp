@@ -208,6 +208,7 @@ void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parame
     throw Error("no voxels to compute features on");
   if (parameters.knn < 1 || parameters.adjacencyK < 1)
     throw Error("the neighbour counts (knn, adjacency k) must be at least 1");
+  voxels.features.reserve(VoxelSet::capacityFor(n) * kVoxelFeatureCount);
   voxels.features.resize(n * kVoxelFeatureCount); // every entry is written below
   const float* xyz = voxels.xyz.data();
 

@@ -160,8 +160,12 @@ VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress)
   voxels.voxelSize = voxelSize;
   voxels.count = count;
   voxels.pointToVoxel.resize(n);
+  const std::size_t capacity = VoxelSet::capacityFor(count);
+  voxels.pointCount.reserve(capacity);
   voxels.pointCount.resize(count);
+  voxels.xyz.reserve(3 * capacity);
   voxels.xyz.resize(3 * std::size_t(count));
+  voxels.intensity.reserve(capacity);
   voxels.intensity.assign(count, 0.f);
 
   const std::uint8_t* labels = cloud.hasLabels() ? cloud.labels() : nullptr;
@@ -179,6 +183,7 @@ VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress)
       },
       [](int a, int b) { return std::max(a, b); });
     voxels.classCount = maxLabel + 1;
+    voxels.labelHistogram.reserve(capacity * (voxels.classCount + 1));
     voxels.labelHistogram.assign(std::size_t(count) * (voxels.classCount + 1), 0);
   }
 

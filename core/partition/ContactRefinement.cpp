@@ -1,6 +1,7 @@
 #include "core/partition/ContactRefinement.h"
 
 #include "core/cloud/PointCloud.h"
+#include "core/geometry/TangentBlend.h"
 #include "core/geometry/VoxelTree.h"
 #include "core/partition/ComponentLists.h"
 #include "core/util/Parallel.h"
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <utility>
 
 namespace trestle
@@ -38,8 +40,12 @@ constexpr double kSpreadMargin = 2.5;
 constexpr double kPlanarSpread = 0.5;
 /// Superpoints with fewer voxels get no plane of their own.
 constexpr std::uint32_t kPlanarMinVoxels = 5;
+/// Near a border voxel, a superpoint's voxels whose mean linearity exceeds this (a railing, a
+/// cable) get a fitted line rather than a blend of tangent planes (fit, below).
+constexpr double kLinearVoxels = 0.6;
 
-/// A plane or a line through a centre, fitted to one superpoint's centroids near a voxel.
+/// A plane or a line through a centre, fitted to one superpoint's centroids near a voxel, or a
+/// blend of its voxels' tangent planes there.
 struct LocalSurface
 {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
@@ -49,12 +55,23 @@ struct LocalSurface
   /// the voxels' normals.
   bool narrow = false;
   Eigen::Vector3d along = Eigen::Vector3d::UnitX();
-  double spread = 0; ///< RMS distance of the fitted centroids from the surface
+  /// RMS distance of the fitted centroids from the surface (of a blend: computed on demand,
+  /// negative until then).
+  double spread = 0;
+  TangentBlend blend; ///< used when blend.count > 0
 
   double distance(const Eigen::Vector3d& p) const
   {
+    if (blend.count)
+      return blend.distance(p);
     const Eigen::Vector3d d = p - centre;
     return line ? (d - d.dot(axis) * axis).norm() : std::abs(d.dot(axis));
+  }
+  double spreadOnDemand()
+  {
+    if (spread < 0)
+      spread = blend.spread();
+    return spread;
   }
 };
 
@@ -121,7 +138,7 @@ LocalSurface fit(const Sample& sample, const std::vector<char>& keep)
     s.narrow = true;
     s.along = along;
     const Eigen::Vector3d across = normal - normal.dot(along) * along;
-    if (linear / double(n) > 0.6 || across.norm() < 1e-3 * std::max(normal.norm(), 1e-12))
+    if (linear / double(n) > kLinearVoxels || across.norm() < 1e-3 * std::max(normal.norm(), 1e-12))
     {
       s.line = true;
       s.axis = along;
@@ -369,14 +386,20 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
       std::vector<std::pair<std::uint32_t, std::uint32_t>> byComponent; // (component, voxel)
       Sample sample;
       std::vector<std::pair<std::uint32_t, LocalSurface>> surfaces;
+      // The tangents of every blend of one examined voxel (at most `query`: the buffers never
+      // grow while the blends point into them).
+      std::vector<Eigen::Vector3d> tangentPositions, tangentNormals;
     };
     tbb::enumerable_thread_specific<Scratch> scratch;
+    const double bandwidth = voxels.voxelSize;
     parallelForBlocks(examined.size(),
       [&](std::size_t b, std::size_t e)
       {
         throwIfCancelled(progress);
         Scratch& s = scratch.local();
         s.size(query);
+        s.tangentPositions.reserve(query);
+        s.tangentNormals.reserve(query);
         for (std::size_t j = b; j < e; ++j)
         {
           const std::uint32_t v = examined[j];
@@ -405,18 +428,35 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
             if (s.index[q] != v)
               s.byComponent.emplace_back(component[s.index[q]], s.index[q]);
           std::sort(s.byComponent.begin(), s.byComponent.end());
+          s.tangentPositions.clear();
+          s.tangentNormals.clear();
           // The surface of one superpoint near the voxel, from its neighbours byComponent[a, z):
-          // its plane when it is planar (one neighbour suffices), else a fit to at least three.
-          const auto fitted = [&](std::size_t a, std::size_t z)
-          { return planes.planar[s.byComponent[a].first] || z - a >= 3; };
+          // its plane when it is planar; a line fitted to three or more linear voxels (a
+          // railing); else the blend of their tangent planes.
           auto surfaceOf = [&](std::size_t a, std::size_t z)
           {
-            if (planes.planar[s.byComponent[a].first])
-              return planes.surface[s.byComponent[a].first];
+            const std::uint32_t c = s.byComponent[a].first;
+            if (planes.planar[c])
+              return planes.surface[c];
             s.sample.clear();
-            for (; a < z; ++a)
-              s.sample.add(voxels, s.byComponent[a].second);
-            return robustFit(s.sample);
+            for (std::size_t i = a; i < z; ++i)
+              s.sample.add(voxels, s.byComponent[i].second);
+            const double linearity =
+              std::accumulate(s.sample.linearity.begin(), s.sample.linearity.end(), 0.0) /
+              double(z - a);
+            if (z - a >= 3 && linearity > kLinearVoxels)
+              return robustFit(s.sample);
+            LocalSurface surface;
+            surface.blend.positions = s.tangentPositions.data() + s.tangentPositions.size();
+            surface.blend.normals = s.tangentNormals.data() + s.tangentNormals.size();
+            surface.blend.count = std::uint32_t(z - a);
+            surface.blend.bandwidth = bandwidth;
+            surface.spread = -1;
+            s.tangentPositions.insert(
+              s.tangentPositions.end(), s.sample.positions.begin(), s.sample.positions.end());
+            s.tangentNormals.insert(
+              s.tangentNormals.end(), s.sample.normals.begin(), s.sample.normals.end());
+            return surface;
           };
           auto groupEnd = [&](std::size_t a)
           {
@@ -432,7 +472,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
             for (std::size_t a = 0; a < s.byComponent.size();)
             {
               const std::size_t z = groupEnd(a);
-              if (s.byComponent[a].first == own && z - a >= 3)
+              if (s.byComponent[a].first == own)
               {
                 ownSurface = surfaceOf(a, z);
                 ownFitted = true;
@@ -446,7 +486,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
           for (std::size_t a = 0; a < s.byComponent.size();)
           {
             const std::size_t z = groupEnd(a);
-            if (s.byComponent[a].first != own && fitted(a, z))
+            if (s.byComponent[a].first != own)
               s.surfaces.emplace_back(s.byComponent[a].first, surfaceOf(a, z));
             a = z;
           }
@@ -455,23 +495,26 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
             const Eigen::Vector3d p = point(k);
             const double ownDistance =
               ownFitted ? ownSurface.distance(p) : std::numeric_limits<double>::infinity();
-            double best = std::numeric_limits<double>::infinity(), bestSpread = 0;
-            std::uint32_t bestComponent = own;
-            for (const auto& [c, surface] : s.surfaces)
+            double best = std::numeric_limits<double>::infinity();
+            std::size_t bestSurface = 0;
+            for (std::size_t i = 0; i < s.surfaces.size(); ++i)
             {
-              const double d = surface.distance(p);
+              const double d = s.surfaces[i].second.distance(p);
               if (d < best)
               {
                 best = d;
-                bestComponent = c;
-                bestSpread = surface.spread;
+                bestSurface = i;
               }
             }
+            target[k] = own;
+            if (!(best + parameters.margin < ownDistance))
+              continue; // the spreads only widen the margin
             const double ownSpread =
-              ownFitted ? ownSurface.spread : std::numeric_limits<double>::infinity();
-            const double margin =
-              std::max(parameters.margin, kSpreadMargin * std::min(ownSpread, bestSpread));
-            target[k] = best + margin < ownDistance ? bestComponent : own;
+              ownFitted ? ownSurface.spreadOnDemand() : std::numeric_limits<double>::infinity();
+            const double margin = std::max(parameters.margin,
+              kSpreadMargin * std::min(ownSpread, s.surfaces[bestSurface].second.spreadOnDemand()));
+            if (best + margin < ownDistance)
+              target[k] = s.surfaces[bestSurface].first;
           }
         }
       },
@@ -517,14 +560,22 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
       added += std::size_t(std::unique(distinct.begin(), distinct.end()) - distinct.begin()) - 1;
     }
   }
+  // Within the capacity the voxel grid reserved (VoxelSet::capacityFor) nothing moves; past it
+  // the arrays grow with that headroom again, for the next pass.
   const std::size_t total = std::size_t(voxels.count) + added;
-  voxels.pointCount.reserve(total);
-  voxels.xyz.reserve(3 * total);
-  voxels.intensity.reserve(total);
-  voxels.features.reserve(total * kVoxelFeatureCount);
+  const std::size_t capacity = VoxelSet::capacityFor(total);
+  const auto grow = [&](auto& array, std::size_t perVoxel)
+  {
+    if (array.capacity() < total * perVoxel)
+      array.reserve(capacity * perVoxel);
+  };
+  grow(voxels.pointCount, 1);
+  grow(voxels.xyz, 3);
+  grow(voxels.intensity, 1);
+  grow(voxels.features, kVoxelFeatureCount);
   if (histograms)
-    voxels.labelHistogram.reserve(total * bins);
-  component.reserve(total);
+    grow(voxels.labelHistogram, bins);
+  grow(component, 1);
   result.splitFrom.reserve(result.splitFrom.size() + added);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> groups; // (superpoint, point)
   std::vector<std::uint32_t> pts;

@@ -9,17 +9,19 @@
 // Then, for every voxel with a graph neighbour in another superpoint, and with at least two raw
 // points or a planar superpoint:
 //
-//   1. its `neighbours` nearest voxels are grouped by superpoint, and each group gets a surface:
-//      the superpoint's plane when it is planar (so that the stray voxels cut pursuit gave it
-//      at a contact do not pull its surface towards the neighbour they belong to), else, for a
-//      group of at least three (the voxel itself left out: its centroid blends the surfaces), a
-//      plane fitted the same way to the group's centroids. Where the centroids lie along a
-//      line, a line if the voxels' linearity says so (a railing), else the plane through that
-//      line closest to the voxels' mean normal (a narrow band of a wall);
+//   1. its `neighbours` nearest voxels (the voxel itself left out: its centroid blends the
+//      surfaces) are grouped by superpoint, and each group gets a surface: the superpoint's
+//      plane when it is planar (so that the stray voxels cut pursuit gave it at a contact do
+//      not pull its surface towards the neighbour they belong to); for three or more voxels
+//      whose mean linearity is over 0.6 (a railing), a line or plane fitted to their centroids
+//      as above; else the blend of the group's voxels' tangent planes (centroid and normal,
+//      core/geometry/TangentBlend.h, h = one voxel), which follows a pier's curve or a box's
+//      corner where one plane through the centroids misses it by centimetres;
 //   2. each raw point of the voxel goes to the superpoint whose surface passes closest to it,
 //      but leaves its voxel's superpoint only when that is closer by more than `margin` and
-//      by 2.5 times the centroids' RMS distance from the better defined of the two surfaces
-//      (a point between two superpoints of one noisy surface stays);
+//      by 2.5 times the RMS distance of the centroids from the better defined of the two
+//      surfaces (for a blend: of each centroid from the blend of the others), so that a point
+//      between two superpoints of one noisy surface stays;
 //   3. the points that go elsewhere become new voxels, one per superpoint, appended after the
 //      existing ones with their own mean position and label histogram and their parent voxel's
 //      intensity and features; the parent keeps the rest. When every point leaves, the voxel
@@ -50,10 +52,10 @@ class Progress;
 struct ContactRefinementParameters
 {
   int neighbours = 25; ///< nearest voxels searched around a border voxel
-  double margin = 0.005; ///< metres a new superpoint's surface must be closer by (at least)
+  double margin = 0.0025; ///< metres a new superpoint's surface must be closer by (at least)
   /// Passes; each later one decides on the superpoints the one before left, for the border
   /// voxels among the nearest neighbours of the voxels it changed.
-  int passes = 1;
+  int passes = 2;
 };
 
 struct ContactRefinementResult

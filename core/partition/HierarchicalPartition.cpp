@@ -80,7 +80,9 @@ std::vector<float> voxelSignal(const VoxelSet& voxels, const std::vector<float>&
       sum[a] += voxels.xyz[3 * v + a];
   for (int a = 0; a < 3; ++a)
     centre[a] = sum[a] / double(n);
-  std::vector<float> signal(n * kSignalDimension);
+  std::vector<float> signal;
+  signal.reserve(VoxelSet::capacityFor(n) * kSignalDimension); // split voxels follow
+  signal.resize(n * kSignalDimension);
   parallelForBlocks(n,
     [&](std::size_t b, std::size_t e)
     {

@@ -46,6 +46,12 @@ inline constexpr int kEdgeFeatureCount = static_cast<int>(EdgeFeature::Count);
 /// The voxel grid (level 0).
 struct VoxelSet
 {
+  /// Capacity to reserve for the per-voxel arrays of `count` voxels: the contact refinement
+  /// appends the voxels it splits (1.3 % more on the 21 M-point generated bridge), and
+  /// reallocating arrays of ten million voxels took seconds. Reserved pages stay off the
+  /// resident set until written.
+  static std::size_t capacityFor(std::size_t count) { return count + count / 32; }
+
   double voxelSize = 0.05;
   std::uint32_t count = 0;
   /// For each raw point, its voxel (size = number of raw points).
@@ -179,11 +185,16 @@ struct PartitionParameters
   bool refineContacts = true;
   /// Voxel sizes by which another superpoint's local surface must pass closer to a raw point
   /// for the point to leave its voxel's superpoint.
-  double contactMargin = 0.1;
+  double contactMargin = 0.05;
   /// Refinement passes; each later one examines the border voxels near the last one's changes.
-  /// On the pieces scene of the tests 1 / 2 passes leave 184 / 153 stray points (411 without
-  /// refinement); on a 5.45 M-point generated bridge a pass costs about 3 s.
-  int contactPasses = 1;
+  ///
+  /// Pieces scene, seeds 1-6 x voxels 0.1 / 0.05 m, summed at 150 and 400 points / m2
+  /// (superpoints more than 10 % another piece / stray points): one pass with margin 0.1 and
+  /// fitted planes 15 / 1,032 and 9 / 2,621; two passes 11 / 869 and 6 / 2,096; margin 0.05
+  /// 14 / 972 and 9 / 2,380; tangent blends 10 / 973 and 9 / 2,350; the three together (these
+  /// defaults) 8 / 726 and 7 / 1,757. Simulated UAV bridges' level-1 oracle mIoU moves by at
+  /// most 0.02 point. The 21 M-point generated bridge's refinement takes 10.5 s with two passes.
+  int contactPasses = 2;
 };
 
 /// What the contact refinement did (not stored in the partition file).

@@ -1,4 +1,4 @@
 trestle_add_gtest(geometry_tests
-  SOURCES VoxelGridTest.cpp VoxelFeaturesTest.cpp RansacGroundTest.cpp
-  LIBS trestle::core_geometry
+  SOURCES VoxelGridTest.cpp VoxelFeaturesTest.cpp RansacGroundTest.cpp TangentBlendTest.cpp
+  LIBS trestle::core_geometry Eigen3::Eigen
   LABELS core)

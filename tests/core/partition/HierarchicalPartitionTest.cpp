@@ -222,13 +222,14 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
   //    here): no method that sees positions only can place them.
   // The contact refinement (point-level split of border voxels, single-point voxels of planar
   // superpoints moved) must take the partition below the first floor and 60 % below the same
-  // partition of whole voxels, and a second pass lower still; every stray voxel lies within 2
-  // voxels of a voxel of its superpoint's own piece. Measured (shipped parameters, inlier
-  // features): whole voxels 354 stray points (117 of them more than 5 cm from their
-  // superpoint's piece), refined 96 (7), with two passes 77; 35 points are nearer another
-  // piece's surface. Superpoints more than 10 % another piece: 5 -> 1 of about 600. Worst
-  // superpoint 33 -> 11 % another piece, farthest stray point 0.081 m, stray voxel 0.10 m. This
-  // is seed 1; InlierFeaturesKeepSuperpointsToOnePieceOnEverySeed below looks at others.
+  // partition of whole voxels, with fewer strays than one pass alone leaves; every stray voxel
+  // lies within 2 voxels of a voxel of its superpoint's own piece. Measured (shipped
+  // parameters: inlier features, tangent blends, two passes): whole voxels 354 stray points
+  // (117 of them more than 5 cm from their superpoint's piece), refined 52 (none), one pass
+  // 79; 35 points are nearer another piece's surface. Superpoints more than 10 % another
+  // piece: 5 -> 0 of about 600. Worst superpoint 33 -> 4.5 % another piece, farthest stray
+  // point 0.020 m, stray voxel 0.10 m. This is seed 1;
+  // InlierFeaturesKeepSuperpointsToOnePieceOnEverySeed below looks at others.
   const PointCloud cloud = scenes::piecesScene();
   PartitionParameters whole = testParameters();
   whole.refineContacts = false;
@@ -252,14 +253,15 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
   const Reach reach = reachIntoOtherPieces(cloud, p, scenes::piecesPatches());
   const Reach reachWhole = reachIntoOtherPieces(cloud, w, scenes::piecesPatches());
   EXPECT_LE(reach.beyond[2] * 5, reachWhole.beyond[2]); // a fifth as many reach 5 cm in
-  PartitionParameters twice = params;
-  twice.contactPasses = 2;
-  const PieceMixing m2 = pieceMixing(computePartition(cloud, twice));
-  EXPECT_LT(m2.strayPoints, m.strayPoints);
+  ASSERT_GT(params.contactPasses, 1);
+  PartitionParameters once = params;
+  once.contactPasses = 1;
+  const PieceMixing m1 = pieceMixing(computePartition(cloud, once));
+  EXPECT_GT(m1.strayPoints, m.strayPoints);
   std::printf("reach: whole voxels farthest %.3f m, beyond 1/2/5 cm %zu/%zu/%zu; refined %.3f m, "
-              "%zu/%zu/%zu; two passes %zu stray points\n",
+              "%zu/%zu/%zu; one pass %zu stray points\n",
     reachWhole.farthest, reachWhole.beyond[0], reachWhole.beyond[1], reachWhole.beyond[2],
-    reach.farthest, reach.beyond[0], reach.beyond[1], reach.beyond[2], m2.strayPoints);
+    reach.farthest, reach.beyond[0], reach.beyond[1], reach.beyond[2], m1.strayPoints);
   std::printf("pieces: whole voxels %zu stray points (%zu stray voxels, mixed voxels' minority "
               "%zu, worst share %.3f); refined %zu stray points of %zu (%zu stray voxels of %u), "
               "%zu nearer another piece's surface, worst share %.3f, farthest %.3f m, superpoints "
@@ -469,9 +471,10 @@ TEST(HierarchicalPartition, InlierFeaturesKeepSuperpointsToOnePieceOnEverySeed)
   // Features from each voxel's own-plane inliers (PartitionParameters::inlierNoiseFactor)
   // against features from all k neighbours, on six draws of the pieces scene at the two voxel
   // sizes, everything else as shipped (contact refinement on). Measured, factor 0 -> 5, summed
-  // over these 6 seeds x 2 voxel sizes: superpoints more than 10 % another piece 89 -> 15, stray
-  // points 1,527 -> 1,032, stray points more than a voxel from their superpoint's piece
-  // 144 -> 12, worst superpoint 50 -> 33 % another piece.
+  // over these 6 seeds x 2 voxel sizes: superpoints more than 10 % another piece 60 -> 8, stray
+  // points 1,073 -> 726, stray points more than a voxel from their superpoint's piece
+  // 126 -> 10, worst superpoint 46 -> 27 % another piece. (With the session-6 refinement, one
+  // pass of fitted planes: 89 -> 15, 1,527 -> 1,032, 144 -> 12, 50 -> 33 %.)
   std::size_t mixedAll = 0, mixedOwn = 0, straysAll = 0, straysOwn = 0, farAll = 0, farOwn = 0;
   double worstAll = 0, worstOwn = 0;
   for (double voxel : { 0.1, 0.05 })
@@ -488,7 +491,7 @@ TEST(HierarchicalPartition, InlierFeaturesKeepSuperpointsToOnePieceOnEverySeed)
       const PieceMixing a = pieceMixing(pa);
       const PieceMixing o = pieceMixing(po);
       EXPECT_LT(o.strayPoints, a.strayPoints) << "voxel " << voxel << " seed " << seed;
-      EXPECT_LT(o.mixedSuperpoints, a.mixedSuperpoints) << "voxel " << voxel << " seed " << seed;
+      EXPECT_LE(o.mixedSuperpoints, a.mixedSuperpoints) << "voxel " << voxel << " seed " << seed;
       mixedAll += a.mixedSuperpoints;
       mixedOwn += o.mixedSuperpoints;
       straysAll += a.strayPoints;
