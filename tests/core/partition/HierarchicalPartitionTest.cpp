@@ -210,6 +210,44 @@ Reach reachIntoOtherPieces(const PointCloud& cloud, const Partition& p,
   return r;
 }
 
+/// Superpoints of level 1 more than 10 % another piece when the points that the noise carried
+/// nearer another piece's true surface than their own are not counted as foreign (no method
+/// that sees positions only can place them).
+std::size_t mixedSuperpointsOfPlaceablePoints(const PointCloud& cloud, const Partition& p,
+  const std::vector<scenes::SurfacePatch>& patches)
+{
+  const std::vector<std::uint32_t> sp = pointSuperpoints(p, 1);
+  const int pieces = p.voxels.classCount;
+  std::vector<std::uint64_t> count(std::size_t(p.levels[0].count) * pieces, 0);
+  std::vector<int> nearest(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+  {
+    ++count[std::size_t(sp[i]) * pieces + cloud.labels()[i]];
+    double best = std::numeric_limits<double>::infinity();
+    for (const scenes::SurfacePatch& patch : patches)
+    {
+      const double d = scenes::distanceToPatch(patch, cloud.xyz() + 3 * i);
+      if (d < best)
+      {
+        best = d;
+        nearest[i] = patch.label;
+      }
+    }
+  }
+  std::vector<std::uint64_t> total(p.levels[0].count, 0), foreign(p.levels[0].count, 0);
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+  {
+    const std::uint64_t* c = &count[std::size_t(sp[i]) * pieces];
+    const int majority = int(std::max_element(c, c + pieces) - c);
+    ++total[sp[i]];
+    foreign[sp[i]] += cloud.labels()[i] != majority && nearest[i] != majority;
+  }
+  std::size_t mixed = 0;
+  for (std::uint32_t s = 0; s < p.levels[0].count; ++s)
+    mixed += double(foreign[s]) > 0.1 * double(total[s]);
+  return mixed;
+}
+
 } // namespace
 
 TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
@@ -475,7 +513,8 @@ TEST(HierarchicalPartition, InlierFeaturesKeepSuperpointsToOnePieceOnEverySeed)
   // points 1,073 -> 726, stray points more than a voxel from their superpoint's piece
   // 126 -> 10, worst superpoint 46 -> 27 % another piece. (With the session-6 refinement, one
   // pass of fitted planes: 89 -> 15, 1,527 -> 1,032, 144 -> 12, 50 -> 33 %.)
-  std::size_t mixedAll = 0, mixedOwn = 0, straysAll = 0, straysOwn = 0, farAll = 0, farOwn = 0;
+  std::size_t mixedAll = 0, mixedOwn = 0, straysAll = 0, straysOwn = 0, farAll = 0, farOwn = 0,
+              placeableOwn = 0;
   double worstAll = 0, worstOwn = 0;
   for (double voxel : { 0.1, 0.05 })
     for (std::uint64_t seed = 1; seed <= 6; ++seed)
@@ -498,13 +537,17 @@ TEST(HierarchicalPartition, InlierFeaturesKeepSuperpointsToOnePieceOnEverySeed)
       straysOwn += o.strayPoints;
       farAll += reachIntoOtherPieces(cloud, pa, scenes::piecesPatches()).beyondVoxel;
       farOwn += reachIntoOtherPieces(cloud, po, scenes::piecesPatches()).beyondVoxel;
+      const std::size_t placeable = mixedSuperpointsOfPlaceablePoints(cloud, po, scenes::piecesPatches());
+      EXPECT_LE(placeable, o.mixedSuperpoints);
+      placeableOwn += placeable;
       worstAll = std::max(worstAll, a.worstForeignShare);
       worstOwn = std::max(worstOwn, o.worstForeignShare);
     }
   std::printf("pieces, 6 seeds x 2 voxel sizes, all neighbours -> inliers: superpoints over 10 %% "
               "foreign %zu -> %zu, stray points %zu -> %zu, more than a voxel from their "
-              "superpoint's piece %zu -> %zu, worst share %.3f -> %.3f\n",
-    mixedAll, mixedOwn, straysAll, straysOwn, farAll, farOwn, worstAll, worstOwn);
+              "superpoint's piece %zu -> %zu, worst share %.3f -> %.3f; with inliers, %zu over "
+              "10 %% not counting points nearer another piece's surface\n",
+    mixedAll, mixedOwn, straysAll, straysOwn, farAll, farOwn, worstAll, worstOwn, placeableOwn);
   EXPECT_LE(mixedOwn * 4, mixedAll);
   EXPECT_LE(straysOwn * 5, straysAll * 4);
   EXPECT_LE(farOwn * 4, farAll);
