@@ -27,7 +27,8 @@
 // it is the voxel term, on sparse noisy ones (simulated UAV bridges: 1.2 cm noise) the noise
 // term. A voxel whose k neighbours all lie within the tolerance of the plane through it normal
 // to their PCA keeps the all-neighbour features without a search (most voxels: on the 5.45 M
-// point generated bridge the features take 5.0 s instead of 4.2 s, 13.9 s without this test);
+// point generated bridge the features take 4.25 s, against 4.19 s with the option off and
+// 13.9 s without this test);
 // the others test 28 candidate planes against their k neighbours.
 
 #include "core/geometry/AdjacencyGraph.h"

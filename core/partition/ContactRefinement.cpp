@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <utility>
 
 namespace trestle
@@ -438,24 +437,35 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
             const std::uint32_t c = s.byComponent[a].first;
             if (planes.planar[c])
               return planes.surface[c];
-            s.sample.clear();
-            for (std::size_t i = a; i < z; ++i)
-              s.sample.add(voxels, s.byComponent[i].second);
-            const double linearity =
-              std::accumulate(s.sample.linearity.begin(), s.sample.linearity.end(), 0.0) /
-              double(z - a);
-            if (z - a >= 3 && linearity > kLinearVoxels)
-              return robustFit(s.sample);
+            if (z - a >= 3)
+            {
+              double linearity = 0;
+              for (std::size_t i = a; i < z; ++i)
+                linearity += voxels.features[std::size_t(s.byComponent[i].second) * kVoxelFeatureCount +
+                  int(VoxelFeature::Linearity)];
+              if (linearity / double(z - a) > kLinearVoxels)
+              {
+                s.sample.clear();
+                for (std::size_t i = a; i < z; ++i)
+                  s.sample.add(voxels, s.byComponent[i].second);
+                return robustFit(s.sample);
+              }
+            }
             LocalSurface surface;
             surface.blend.positions = s.tangentPositions.data() + s.tangentPositions.size();
             surface.blend.normals = s.tangentNormals.data() + s.tangentNormals.size();
             surface.blend.count = std::uint32_t(z - a);
             surface.blend.bandwidth = bandwidth;
             surface.spread = -1;
-            s.tangentPositions.insert(
-              s.tangentPositions.end(), s.sample.positions.begin(), s.sample.positions.end());
-            s.tangentNormals.insert(
-              s.tangentNormals.end(), s.sample.normals.begin(), s.sample.normals.end());
+            for (std::size_t i = a; i < z; ++i)
+            {
+              const std::size_t u = s.byComponent[i].second;
+              const float* q = &voxels.xyz[3 * u];
+              const float* f = &voxels.features[u * kVoxelFeatureCount];
+              s.tangentPositions.emplace_back(q[0], q[1], q[2]);
+              s.tangentNormals.emplace_back(f[int(VoxelFeature::NormalX)],
+                f[int(VoxelFeature::NormalY)], f[int(VoxelFeature::NormalZ)]);
+            }
             return surface;
           };
           auto groupEnd = [&](std::size_t a)

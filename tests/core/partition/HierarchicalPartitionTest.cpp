@@ -182,19 +182,38 @@ struct Reach
   std::size_t beyondVoxel = 0; ///< stray points farther than one voxel size
 };
 
-Reach reachIntoOtherPieces(const PointCloud& cloud, const Partition& p,
-  const std::vector<scenes::SurfacePatch>& patches)
+/// Each raw point's level-1 superpoint, and each superpoint's majority piece by raw points.
+struct PointPieces
 {
-  const std::vector<std::uint32_t> sp = pointSuperpoints(p, 1);
+  std::vector<std::uint32_t> superpoint;
+  std::vector<int> majority;
+};
+
+PointPieces pointPieces(const PointCloud& cloud, const Partition& p)
+{
+  PointPieces r;
+  r.superpoint = pointSuperpoints(p, 1);
   const int pieces = p.voxels.classCount;
   std::vector<std::uint64_t> count(std::size_t(p.levels[0].count) * pieces, 0);
   for (std::size_t i = 0; i < cloud.size(); ++i)
-    ++count[std::size_t(sp[i]) * pieces + cloud.labels()[i]];
+    ++count[std::size_t(r.superpoint[i]) * pieces + cloud.labels()[i]];
+  r.majority.resize(p.levels[0].count);
+  for (std::uint32_t s = 0; s < p.levels[0].count; ++s)
+  {
+    const std::uint64_t* c = &count[std::size_t(s) * pieces];
+    r.majority[s] = int(std::max_element(c, c + pieces) - c);
+  }
+  return r;
+}
+
+Reach reachIntoOtherPieces(const PointCloud& cloud, const Partition& p,
+  const std::vector<scenes::SurfacePatch>& patches)
+{
+  const PointPieces pp = pointPieces(cloud, p);
   Reach r;
   for (std::size_t i = 0; i < cloud.size(); ++i)
   {
-    const std::uint64_t* c = &count[std::size_t(sp[i]) * pieces];
-    const int majority = int(std::max_element(c, c + pieces) - c);
+    const int majority = pp.majority[pp.superpoint[i]];
     if (cloud.labels()[i] == majority)
       continue;
     double d = std::numeric_limits<double>::infinity();
@@ -216,31 +235,15 @@ Reach reachIntoOtherPieces(const PointCloud& cloud, const Partition& p,
 std::size_t mixedSuperpointsOfPlaceablePoints(const PointCloud& cloud, const Partition& p,
   const std::vector<scenes::SurfacePatch>& patches)
 {
-  const std::vector<std::uint32_t> sp = pointSuperpoints(p, 1);
-  const int pieces = p.voxels.classCount;
-  std::vector<std::uint64_t> count(std::size_t(p.levels[0].count) * pieces, 0);
-  std::vector<int> nearest(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i)
-  {
-    ++count[std::size_t(sp[i]) * pieces + cloud.labels()[i]];
-    double best = std::numeric_limits<double>::infinity();
-    for (const scenes::SurfacePatch& patch : patches)
-    {
-      const double d = scenes::distanceToPatch(patch, cloud.xyz() + 3 * i);
-      if (d < best)
-      {
-        best = d;
-        nearest[i] = patch.label;
-      }
-    }
-  }
+  const PointPieces pp = pointPieces(cloud, p);
   std::vector<std::uint64_t> total(p.levels[0].count, 0), foreign(p.levels[0].count, 0);
   for (std::size_t i = 0; i < cloud.size(); ++i)
   {
-    const std::uint64_t* c = &count[std::size_t(sp[i]) * pieces];
-    const int majority = int(std::max_element(c, c + pieces) - c);
-    ++total[sp[i]];
-    foreign[sp[i]] += cloud.labels()[i] != majority && nearest[i] != majority;
+    const std::uint32_t s = pp.superpoint[i];
+    const std::uint8_t label = cloud.labels()[i];
+    ++total[s];
+    foreign[s] += label != pp.majority[s] &&
+      scenes::nearestPiece(patches, cloud.xyz() + 3 * i, label) != pp.majority[s];
   }
   std::size_t mixed = 0;
   for (std::uint32_t s = 0; s < p.levels[0].count; ++s)

@@ -154,6 +154,24 @@ inline double distanceToPatch(const SurfacePatch& patch, const float* p)
   return std::sqrt(e);
 }
 
+/// The label of the patch nearest p (`fallback` when there is none).
+inline std::uint8_t nearestPiece(const std::vector<SurfacePatch>& patches, const float* p,
+  std::uint8_t fallback)
+{
+  double best = std::numeric_limits<double>::infinity();
+  std::uint8_t label = fallback;
+  for (const SurfacePatch& patch : patches)
+  {
+    const double d = distanceToPatch(patch, p);
+    if (d < best)
+    {
+      best = d;
+      label = patch.label;
+    }
+  }
+  return label;
+}
+
 /// The points whose nearest true surface belongs to another piece than the one they were
 /// sampled from: sensor noise carried them across a contact, and no method that sees only
 /// positions can give them their own piece.
@@ -162,20 +180,7 @@ inline std::size_t pointsNearerAnotherPiece(const PointCloud& cloud,
 {
   std::size_t count = 0;
   for (std::size_t i = 0; i < cloud.size(); ++i)
-  {
-    double best = std::numeric_limits<double>::infinity();
-    std::uint8_t label = cloud.labels()[i];
-    for (const SurfacePatch& patch : patches)
-    {
-      const double d = distanceToPatch(patch, cloud.xyz() + 3 * i);
-      if (d < best)
-      {
-        best = d;
-        label = patch.label;
-      }
-    }
-    count += label != cloud.labels()[i];
-  }
+    count += nearestPiece(patches, cloud.xyz() + 3 * i, cloud.labels()[i]) != cloud.labels()[i];
   return count;
 }
 
