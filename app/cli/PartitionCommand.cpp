@@ -41,8 +41,10 @@ int printPartitionInfo(const std::string& file, bool quiet, const ClassSchema& s
     std::printf(" %g", w);
   std::printf(" per level, z x %g\n", p.parameters.verticalSpatialFactor);
   if (p.parameters.refineContacts)
-    std::printf("contacts:    border voxels split point by point (margin %g voxel, %d pass%s)\n",
-      p.parameters.contactMargin, p.parameters.contactPasses, p.parameters.contactPasses > 1 ? "es" : "");
+    std::printf("contacts:    border voxels split point by point (margin %g voxel, %d pass%s, "
+                "strips up to %g x the minimum size dissolved)\n",
+      p.parameters.contactMargin, p.parameters.contactPasses, p.parameters.contactPasses > 1 ? "es" : "",
+      p.parameters.contactStrips);
   if (p.parameters.groundMethod == GroundMethod::Ransac)
     std::printf("ground:      ransac plane (threshold %.3g m, cells %.3g m)\n",
       p.parameters.groundRansacThreshold, p.parameters.groundCellSize);
@@ -122,6 +124,11 @@ public:
          "Contact refinement passes (each after the first looks again near the changes)")
       ->check(CLI::Range(1, 10))
       ->capture_default_str();
+    app.add_option("--contact-strips", params_.contactStrips,
+         "Dissolve level-1 superpoints of at most this many times the minimum size into their "
+         "neighbours when those explain every point (strips along a contact; 0 = off)")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
     app.add_option("--elevation-scale", params_.elevationScale, "Weight of the elevation (per metre)");
     app.add_option("--ground", ground_,
          "Ground under the elevation feature: terrain (follows rolling ground) or ransac (one "
@@ -188,8 +195,8 @@ public:
       {
         const ContactRefinementStats& c = partition.contactRefinement;
         std::fprintf(stderr, "contact refinement: %zu border voxels examined, %zu split, %zu "
-                     "moved whole, %zu raw points changed superpoint\n",
-          c.examinedVoxels, c.splitVoxels, c.movedVoxels, c.movedPoints);
+                     "moved whole, %zu raw points changed superpoint, %zu strips dissolved\n",
+          c.examinedVoxels, c.splitVoxels, c.movedVoxels, c.movedPoints, c.dissolvedStrips);
       }
       for (std::size_t l = 0; l < partition.levelCount(); ++l)
         std::fprintf(stderr, "level %zu: lambda %g, energy %.6g after %d iterations\n", l + 1,

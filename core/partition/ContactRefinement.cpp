@@ -11,6 +11,7 @@
 #include <tbb/enumerable_thread_specific.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -42,6 +43,27 @@ constexpr std::uint32_t kPlanarMinVoxels = 5;
 /// Near a border voxel, a superpoint's voxels whose mean linearity exceeds this (a railing, a
 /// cable) get a fitted line rather than a blend of tangent planes (fit, below).
 constexpr double kLinearVoxels = 0.6;
+
+/// A strip superpoint (ContactRefinementParameters::stripVoxels) is dissolved only when each of
+/// its points lies within this many voxel sizes of the surface of a neighbour that is not
+/// dissolved,
+constexpr double kStripReach = 0.5;
+/// at least this share of its points within the spread margin of their nearest such surface
+/// (kSpreadMargin times its spread, at least the margin),
+constexpr double kStripExplainedShare = 0.7;
+/// and its points' nearest surfaces belong to at least this many superpoints.
+constexpr std::uint32_t kStripTargets = 2;
+/// Nearest other surfaces kept per point of a strip candidate.
+constexpr int kStripChoices = 4;
+
+/// One of the nearest other superpoints' surfaces to a point of a strip candidate.
+struct StripChoice
+{
+  std::uint32_t superpoint = kNone;
+  float distance = 0;
+  bool explained = false; ///< within the spread margin of that surface
+};
+using StripChoices = std::array<StripChoice, kStripChoices>; // nearest first
 
 /// A plane or a line through a centre, fitted to one superpoint's centroids near a voxel, or a
 /// blend of its voxels' tangent planes there.
@@ -304,6 +326,90 @@ SuperpointPlanes superpointPlanes(const VoxelSet& voxels, const AdjacencyGraph& 
   return planes;
 }
 
+/// Decides which strip candidates dissolve and sends their points to the nearest surface of a
+/// superpoint that does not (a point that was to join one stays where it was); returns how
+/// many dissolved. `examined`, `first`: the examined voxels and their points' ranges in
+/// `target` and `choices`.
+std::size_t dissolveStrips(const std::vector<std::uint32_t>& examined,
+  const std::vector<std::uint64_t>& first, const std::vector<std::uint32_t>& component,
+  std::uint32_t componentCount, const std::vector<std::uint32_t>& superpointVoxels,
+  const std::vector<char>& candidate, const std::vector<StripChoices>& choices, double reach,
+  std::vector<std::uint32_t>& target)
+{
+  // Per candidate: its examined voxels (all of them, or it is not a strip), points, points its
+  // nearest other surface explains, and the distinct superpoints of those surfaces.
+  std::vector<std::uint32_t> examinedVoxels(componentCount, 0), points(componentCount, 0),
+    explained(componentCount, 0);
+  std::vector<char> alone(componentCount, 0); // a point with no other surface near
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> goes; // (candidate, nearest superpoint)
+  for (std::size_t j = 0; j < examined.size(); ++j)
+  {
+    const std::uint32_t c = component[examined[j]];
+    if (!candidate[c])
+      continue;
+    ++examinedVoxels[c];
+    for (std::uint64_t k = first[j]; k < first[j + 1]; ++k)
+    {
+      const StripChoice& nearest = choices[k][0];
+      ++points[c];
+      explained[c] += nearest.explained;
+      if (nearest.superpoint == kNone)
+        alone[c] = 1;
+      else
+        goes.emplace_back(c, nearest.superpoint);
+    }
+  }
+  std::sort(goes.begin(), goes.end());
+  goes.erase(std::unique(goes.begin(), goes.end()), goes.end());
+  std::vector<std::uint32_t> targets(componentCount, 0);
+  for (const auto& g : goes)
+    ++targets[g.first];
+  std::vector<char> dissolve(componentCount, 0);
+  std::size_t dissolved = 0;
+  for (std::uint32_t c = 0; c < componentCount; ++c)
+    if (candidate[c] && !alone[c] && points[c] && examinedVoxels[c] == superpointVoxels[c] &&
+        double(explained[c]) >= kStripExplainedShare * double(points[c]) &&
+        targets[c] >= kStripTargets)
+    {
+      dissolve[c] = 1;
+      ++dissolved;
+    }
+  // The nearest surface of a superpoint that is not dissolved, if within reach.
+  const auto destination = [&](std::uint64_t k)
+  {
+    for (const StripChoice& choice : choices[k])
+      if (choice.superpoint != kNone && !dissolve[choice.superpoint])
+        return choice.explained || choice.distance <= reach ? choice.superpoint : kNone;
+    return kNone;
+  };
+  // A candidate with a point that has no destination stays; that may give others one.
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    for (std::size_t j = 0; j < examined.size(); ++j)
+    {
+      const std::uint32_t c = component[examined[j]];
+      for (std::uint64_t k = first[j]; k < first[j + 1] && dissolve[c]; ++k)
+        if (destination(k) == kNone)
+        {
+          dissolve[c] = 0;
+          --dissolved;
+          changed = true;
+        }
+    }
+  }
+  for (std::size_t j = 0; j < examined.size(); ++j)
+  {
+    const std::uint32_t c = component[examined[j]];
+    for (std::uint64_t k = first[j]; k < first[j + 1]; ++k)
+      if (dissolve[c])
+        target[k] = destination(k);
+      else if (dissolve[target[k]])
+        target[k] = c;
+  }
+  return dissolved;
+}
+
 /// One pass over the border voxels of the graph's vertices (voxels split by an earlier pass
 /// are not examined again), adding to `result`. With `near`, only voxels among the nearest
 /// neighbours of those voxels are examined (a later pass: elsewhere nothing changed). The
@@ -348,11 +454,19 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
   }
   const char wanted = near ? 2 : 1;
   const SuperpointPlanes planes = superpointPlanes(voxels, graph, component, componentCount, progress);
+  // Strip candidates: small superpoints, all of whose voxels are examined.
+  std::vector<std::uint32_t> superpointVoxels(componentCount, 0);
+  for (std::uint32_t v = 0; v < n; ++v)
+    ++superpointVoxels[component[v]];
+  std::vector<char> candidate(componentCount, 0);
+  for (std::uint32_t c = 0; c < componentCount; ++c)
+    candidate[c] = superpointVoxels[c] <= parameters.stripVoxels;
   // The examined voxels, and their raw points grouped by voxel.
   std::vector<std::uint32_t> examined;
   std::vector<std::uint32_t> slot(n, kNone);
   for (std::uint32_t v = 0; v < n; ++v)
-    if (border[v] == wanted && (voxels.pointCount[v] >= 2 || planes.planar[component[v]]))
+    if ((border[v] == wanted && (voxels.pointCount[v] >= 2 || planes.planar[component[v]])) ||
+        candidate[component[v]])
     {
       slot[v] = std::uint32_t(examined.size());
       examined.push_back(v);
@@ -379,6 +493,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
   // Each examined point's superpoint (decided on the partition before the pass).
   const float* xyz = cloud.xyz();
   std::vector<std::uint32_t> target(points.size());
+  std::vector<StripChoices> choices(points.size()); // filled for strip candidates' points
   {
     struct Scratch : VoxelNeighbours
     {
@@ -418,7 +533,8 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
             std::fill(target.begin() + first[j], target.begin() + first[j + 1], own);
             return true;
           };
-          if (planes.planar[own] && settledOn(planes.surface[own]))
+          const bool strip = candidate[own]; // every point needs the other surfaces
+          if (!strip && planes.planar[own] && settledOn(planes.surface[own]))
             continue;
           const std::size_t found =
             tree.knnSearch(&voxels.xyz[3 * std::size_t(v)], query, s.index.data(), s.dist.data());
@@ -489,7 +605,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
               }
               a = z;
             }
-            if (ownFitted && settledOn(ownSurface))
+            if (!strip && ownFitted && settledOn(ownSurface))
               continue;
           }
           s.surfaces.clear();
@@ -517,6 +633,24 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
               }
             }
             target[k] = own;
+            if (strip)
+            {
+              StripChoices& choice = choices[k];
+              for (std::size_t i = 0; i < s.surfaces.size(); ++i)
+              {
+                const float d = float(s.surfaces[i].second.distance(p));
+                int at = kStripChoices;
+                while (at > 0 && (choice[at - 1].superpoint == kNone || choice[at - 1].distance > d))
+                  --at;
+                if (at == kStripChoices)
+                  continue;
+                std::copy_backward(choice.begin() + at, choice.end() - 1, choice.end());
+                choice[at].superpoint = s.surfaces[i].first;
+                choice[at].distance = d;
+                choice[at].explained = d <= std::max(parameters.margin,
+                  kSpreadMargin * s.surfaces[i].second.spreadOnDemand());
+              }
+            }
             if (!(best + parameters.margin < ownDistance))
               continue; // the spreads only widen the margin
             const double ownSpread =
@@ -531,6 +665,9 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
       256);
   }
   throwIfCancelled(progress);
+  if (parameters.stripVoxels > 0)
+    result.stats.dissolvedStrips += dissolveStrips(examined, first, component, componentCount,
+      superpointVoxels, candidate, choices, kStripReach * voxels.voxelSize, target);
 
   // Apply: the points that leave become new voxels, one per superpoint they go to.
   const std::uint8_t* labels = cloud.hasLabels() ? cloud.labels() : nullptr;

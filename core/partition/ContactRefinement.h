@@ -27,6 +27,18 @@
 //      intensity and features; the parent keeps the rest. When every point leaves, the voxel
 //      itself changes superpoint.
 //
+// Strips. Cut pursuit leaves small superpoints along a contact (a box's or a pier's foot on
+// the ground) whose voxels blend the two surfaces; one plane or blend through them lies between
+// the two, so the points keep to them and the strip holds points of both pieces. A superpoint of
+// at most `stripVoxels` voxels, all of whose points are examined, is dissolved when its
+// neighbours' surfaces explain it: every point within half a voxel of the surface of a
+// neighbouring superpoint that is not dissolved itself, at least 70 % of them within that
+// surface's spread margin (below), and the points' nearest surfaces belonging to at least two
+// superpoints (a strip between two surfaces, not a piece of one). Each point then goes to that
+// nearest surface, and points that were to join a dissolved superpoint stay. On the pieces
+// scene (seeds 1-12 x voxels 0.1 / 0.05 m), superpoints more than 10 % another piece: 18 -> 2
+// at 150 points / m2, 8 -> 1 at 400.
+//
 // A voxel with a single raw point is examined only when its superpoint is planar: then the
 // point's distance to that plane is evidence; against a local fit it is a coin toss. On
 // validation bridge seed 2001 (about one point per voxel), of the points moved between
@@ -56,6 +68,8 @@ struct ContactRefinementParameters
   /// Passes; each later one decides on the superpoints the one before left, for the border
   /// voxels among the nearest neighbours of the voxels it changed.
   int passes = 2;
+  /// Superpoints of at most this many voxels are strip candidates (above); 0: none.
+  std::uint32_t stripVoxels = 0;
 };
 
 struct ContactRefinementResult

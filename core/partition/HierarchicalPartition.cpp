@@ -238,6 +238,8 @@ void validatePartitionParameters(const PartitionParameters& p)
     throw Error("the contact margin must be a number of voxel sizes >= 0");
   if (p.contactPasses < 1 || p.contactPasses > 10)
     throw Error("contact refinement passes must be between 1 and 10");
+  if (!(p.contactStrips >= 0 && p.contactStrips <= 100))
+    throw Error("the contact strip size must be between 0 and 100 times the minimum size");
   if (!(p.groundRansacThreshold > 0) || !std::isfinite(p.groundRansacThreshold))
     throw Error("the RANSAC ground threshold must be a positive number of metres");
 }
@@ -395,6 +397,8 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
       rp.neighbours = parameters.knn;
       rp.passes = parameters.contactPasses;
       rp.margin = parameters.contactMargin * voxels.voxelSize;
+      rp.stripVoxels =
+        std::uint32_t(std::floor(parameters.contactStrips * levelValue(parameters.minSizes, l)));
       const ContactRefinementResult r =
         refineContacts(cloud, voxels, graph, result.component, result.componentCount, rp, &s);
       // A split voxel keeps its parent's signal at its own position; the parent's moved too.

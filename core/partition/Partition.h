@@ -195,6 +195,10 @@ struct PartitionParameters
   /// defaults) 8 / 726 and 7 / 1,757. Simulated UAV bridges' level-1 oracle mIoU moves by at
   /// most 0.02 point. The 21 M-point generated bridge's refinement takes 10.5 s with two passes.
   int contactPasses = 2;
+  /// Level-1 superpoints of at most this many times the level-1 minimum size (in voxels) are
+  /// dissolved into their neighbours when those explain them (contact strips,
+  /// ContactRefinement.h); 0 = off.
+  double contactStrips = 2.0;
 };
 
 /// What the contact refinement did (not stored in the partition file).
@@ -204,6 +208,7 @@ struct ContactRefinementStats
   std::size_t movedPoints = 0; ///< raw points whose superpoint changed
   std::size_t splitVoxels = 0; ///< voxels split between superpoints
   std::size_t movedVoxels = 0; ///< voxels whose every point changed superpoint
+  std::size_t dissolvedStrips = 0; ///< small superpoints dissolved into their neighbours
 };
 
 /// The whole hierarchy of one cloud.

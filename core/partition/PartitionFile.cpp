@@ -190,6 +190,8 @@ void writePayload(PayloadWriter& w, const Partition& p, std::uint32_t version)
   }
   if (version >= 6)
     w.value(q.inlierNoiseFactor);
+  if (version >= 7)
+    w.value(q.contactStrips);
   w.value(p.cloudPointCount);
   w.text(p.cloudChecksum);
   const VoxelSet& v = p.voxels;
@@ -282,6 +284,13 @@ void readPayload(PayloadReader& r, Partition& p, const std::filesystem::path& fi
       throw FileError(file, "is corrupted: inlier noise factor " +
         std::to_string(q.inlierNoiseFactor));
   }
+  q.contactStrips = 0;
+  if (version >= 7)
+  {
+    q.contactStrips = r.value<double>();
+    if (!(q.contactStrips >= 0 && q.contactStrips <= 100))
+      throw FileError(file, "is corrupted: contact strip size " + std::to_string(q.contactStrips));
+  }
   p.cloudPointCount = r.value<std::uint64_t>();
   p.cloudChecksum = r.text();
   VoxelSet& v = p.voxels;
@@ -368,6 +377,8 @@ void writePartition(const Partition& partition, const std::filesystem::path& fil
     throw Error("partition format versions before 5 cannot record the contact refinement");
   if (formatVersion < 6 && partition.parameters.inlierNoiseFactor > 0)
     throw Error("partition format versions before 6 cannot record inlier neighbourhoods");
+  if (formatVersion < 7 && partition.parameters.refineContacts && partition.parameters.contactStrips > 0)
+    throw Error("partition format versions before 7 cannot record dissolved contact strips");
   std::filesystem::path temp = file;
   temp += ".tmp-" + std::to_string(::getpid());
   try

@@ -18,8 +18,9 @@ class Progress;
 /// factor; 5: the contact refinement and its margin; 6: the inlier noise factor. Older files are still
 /// read: version 1 had the terrain ground, versions 1 and 2 plain distance edge weights and no
 /// fine verticality (crease k 0, weight 0), versions before 4 factor 1, before 5 no contact
-/// refinement, before 6 features from all neighbours (inlier noise factor 0).
-inline constexpr std::uint32_t kPartitionFileVersion = 6;
+/// refinement, before 6 features from all neighbours (inlier noise factor 0), before 7 no
+/// dissolved contact strips (contact strips 0).
+inline constexpr std::uint32_t kPartitionFileVersion = 7;
 
 /// Writes atomically; throws FileError (or Cancelled, leaving no file behind). An older
 /// `formatVersion` writes that format for older readers; a partition it cannot describe (a RANSAC

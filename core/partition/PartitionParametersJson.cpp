@@ -29,7 +29,8 @@ std::string writePartitionParametersJson(const PartitionParameters& p)
                           { "vertical_spatial_factor", p.verticalSpatialFactor },
                           { "refine_contacts", p.refineContacts },
                           { "contact_margin", p.contactMargin },
-                          { "contact_passes", p.contactPasses } };
+                          { "contact_passes", p.contactPasses },
+                          { "contact_strips", p.contactStrips } };
   return j.dump();
 }
 
@@ -70,6 +71,7 @@ PartitionParameters readPartitionParametersJson(const std::string& text)
     p.refineContacts = j.value("refine_contacts", false);
     p.contactMargin = j.value("contact_margin", p.contactMargin);
     p.contactPasses = j.value("contact_passes", p.contactPasses);
+    p.contactStrips = j.value("contact_strips", 0.0); // absent: written before strips existed
   }
   catch (const nlohmann::json::exception& e)
   {

@@ -71,6 +71,9 @@ public:
     app.add_option("--inlier-noise-factor", partitionParameters_.inlierNoiseFactor,
       "Partition of the run from no labels: features from own-plane inliers within this many "
       "times the noise (0 = all neighbours)");
+    app.add_option("--contact-strips", partitionParameters_.contactStrips,
+      "Partition of the run from no labels: strips dissolved up to this many times the minimum "
+      "size (0 = off)");
   }
 
   int run(const BenchContext& context) override

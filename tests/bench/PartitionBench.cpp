@@ -45,6 +45,8 @@ public:
     app.add_option("--min-size", params_.minSizes, "Minimum superpoint size per level, voxels")->delimiter(',');
     app.add_option("--refine-contacts", params_.refineContacts, "Point-level split of border voxels");
     app.add_option("--contact-passes", params_.contactPasses, "Contact refinement passes");
+    app.add_option("--contact-strips", params_.contactStrips,
+      "Strips dissolved up to this many times the minimum size (0 = off)");
     app.add_option("--elevation-scale", params_.elevationScale, "Elevation scale in the signal");
     app.add_option("--density", density_, "Points per square metre of the generated bridges");
     app.add_option("--crease-k", params_.creaseK, "Crease normals' neighbours (< 2 = off)");
@@ -141,6 +143,7 @@ private:
       report(prefix + "contacts.split_voxels", double(c.splitVoxels), "voxels");
       report(prefix + "contacts.moved_voxels", double(c.movedVoxels), "voxels");
       report(prefix + "contacts.moved_points", double(c.movedPoints), "points");
+      report(prefix + "contacts.dissolved_strips", double(c.dissolvedStrips), "superpoints");
     }
     for (std::size_t l = 0; l < partition.levels.size(); ++l)
     {

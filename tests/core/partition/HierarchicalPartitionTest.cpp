@@ -265,12 +265,12 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPieces)
   // superpoints moved) must take the partition below the first floor and 60 % below the same
   // partition of whole voxels, with fewer strays than one pass alone leaves; every stray voxel
   // lies within 2 voxels of a voxel of its superpoint's own piece. Measured (shipped
-  // parameters: inlier features, tangent blends, two passes): whole voxels 354 stray points
-  // (117 of them more than 5 cm from their superpoint's piece), refined 52 (none), one pass
-  // 79; 35 points are nearer another piece's surface. Superpoints more than 10 % another
-  // piece: 5 -> 0 of about 600. Worst superpoint 33 -> 4.5 % another piece, farthest stray
-  // point 0.020 m, stray voxel 0.10 m. This is seed 1;
-  // InlierFeaturesKeepSuperpointsToOnePieceOnEverySeed below looks at others.
+  // parameters: inlier features, tangent blends, two passes, contact strips dissolved): whole
+  // voxels 354 stray points (117 of them more than 5 cm from their superpoint's piece), refined
+  // 48 (none), one pass 103; 35 points are nearer another piece's surface. Superpoints more
+  // than 10 % another piece: 5 -> 0 of about 550. Worst superpoint 33 -> 4.3 % another piece,
+  // farthest stray point 0.041 m, stray voxel 0.10 m. This is seed 1;
+  // NoLevelOneSuperpointSpansTwoPiecesOnEverySeed below looks at others.
   const PointCloud cloud = scenes::piecesScene();
   PartitionParameters whole = testParameters();
   whole.refineContacts = false;
@@ -512,10 +512,11 @@ TEST(HierarchicalPartition, InlierFeaturesKeepSuperpointsToOnePieceOnEverySeed)
   // Features from each voxel's own-plane inliers (PartitionParameters::inlierNoiseFactor)
   // against features from all k neighbours, on six draws of the pieces scene at the two voxel
   // sizes, everything else as shipped (contact refinement on). Measured, factor 0 -> 5, summed
-  // over these 6 seeds x 2 voxel sizes: superpoints more than 10 % another piece 60 -> 8, stray
-  // points 1,073 -> 726, stray points more than a voxel from their superpoint's piece
-  // 126 -> 10, worst superpoint 46 -> 27 % another piece. (With the session-6 refinement, one
-  // pass of fitted planes: 89 -> 15, 1,527 -> 1,032, 144 -> 12, 50 -> 33 %.)
+  // over these 6 seeds x 2 voxel sizes: superpoints more than 10 % another piece 28 -> 0, stray
+  // points 982 -> 707, stray points more than a voxel from their superpoint's piece 88 -> 9,
+  // worst superpoint 49 -> 8.5 % another piece. (Before contact strips were dissolved:
+  // 60 -> 8, 1,073 -> 726, 126 -> 10, 46 -> 27 %; with the session-6 refinement, one pass of
+  // fitted planes: 89 -> 15, 1,527 -> 1,032, 144 -> 12, 50 -> 33 %.)
   std::size_t mixedAll = 0, mixedOwn = 0, straysAll = 0, straysOwn = 0, farAll = 0, farOwn = 0,
               placeableOwn = 0;
   double worstAll = 0, worstOwn = 0;
@@ -555,4 +556,55 @@ TEST(HierarchicalPartition, InlierFeaturesKeepSuperpointsToOnePieceOnEverySeed)
   EXPECT_LE(straysOwn * 5, straysAll * 4);
   EXPECT_LE(farOwn * 4, farAll);
   EXPECT_LT(worstOwn, worstAll);
+}
+
+TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPiecesOnEverySeed)
+{
+  // The criterion on twelve draws of the pieces scene (seeds 1-6 x voxels 0.1 / 0.05 m,
+  // 150 points / m2, 4 mm noise), with the shipped parameters: no level-1 superpoint more than
+  // 10 % another piece on any draw. Against the same partitions without dissolving contact
+  // strips (PartitionParameters::contactStrips 0), measured, summed (1,135 strips dissolved):
+  // superpoints more than 10 % another piece 8 -> 0, stray points 726 -> 707, stray points more
+  // than a voxel from their superpoint's piece 10 -> 9, worst superpoint 27 -> 8.5 % another
+  // piece. On seeds 7-12 the same rule leaves 2 superpoints over 10 % (12 %), and at 400
+  // points / m2 on seeds 1-6, 1 (15 %, from 7 and 40 %).
+  std::size_t mixedWith = 0, mixedWithout = 0, straysWith = 0, straysWithout = 0, farWith = 0,
+              farWithout = 0, dissolved = 0;
+  double worstWith = 0, worstWithout = 0;
+  for (double voxel : { 0.1, 0.05 })
+    for (std::uint64_t seed = 1; seed <= 6; ++seed)
+    {
+      const PointCloud cloud = scenes::piecesScene(150, seed);
+      PartitionParameters with = testParameters();
+      with.voxelSize = voxel;
+      ASSERT_GT(with.contactStrips, 0);
+      PartitionParameters without = with;
+      without.contactStrips = 0;
+      const Partition pw = computePartition(cloud, with);
+      const Partition po = computePartition(cloud, without);
+      expectConsistentHierarchy(pw);
+      const PieceMixing w = pieceMixing(pw);
+      const PieceMixing o = pieceMixing(po);
+      EXPECT_EQ(w.mixedSuperpoints, 0u) << "voxel " << voxel << " seed " << seed;
+      EXPECT_LT(w.worstForeignShare, 0.1) << "voxel " << voxel << " seed " << seed;
+      EXPECT_EQ(po.contactRefinement.dissolvedStrips, 0u);
+      dissolved += pw.contactRefinement.dissolvedStrips;
+      mixedWith += w.mixedSuperpoints;
+      mixedWithout += o.mixedSuperpoints;
+      straysWith += w.strayPoints;
+      straysWithout += o.strayPoints;
+      farWith += reachIntoOtherPieces(cloud, pw, scenes::piecesPatches()).beyondVoxel;
+      farWithout += reachIntoOtherPieces(cloud, po, scenes::piecesPatches()).beyondVoxel;
+      worstWith = std::max(worstWith, w.worstForeignShare);
+      worstWithout = std::max(worstWithout, o.worstForeignShare);
+    }
+  std::printf("pieces, 6 seeds x 2 voxel sizes, contact strips kept -> dissolved (%zu): "
+              "superpoints over 10 %% foreign %zu -> %zu, stray points %zu -> %zu, more than a "
+              "voxel from their superpoint's piece %zu -> %zu, worst share %.3f -> %.3f\n",
+    dissolved, mixedWithout, mixedWith, straysWithout, straysWith, farWithout, farWith,
+    worstWithout, worstWith);
+  EXPECT_GT(dissolved, 0u);
+  EXPECT_GT(mixedWithout, mixedWith); // the strips were what was left
+  EXPECT_LE(straysWith, straysWithout); // and dissolving them sends no point astray
+  EXPECT_LE(farWith, farWithout);
 }

@@ -113,6 +113,7 @@ TEST_F(PartitionFileTest, RecordsGroundAndCreaseAndReadsVersionOne)
   EXPECT_EQ(v1.parameters.verticalSpatialFactor, 1.0);
   EXPECT_FALSE(v1.parameters.refineContacts);
   EXPECT_EQ(v1.parameters.inlierNoiseFactor, 0.0);
+  EXPECT_EQ(v1.parameters.contactStrips, 0.0);
   EXPECT_EQ(v1.levels.back().parent, partition_.levels.back().parent);
   EXPECT_EQ(v1.voxels.features, partition_.voxels.features);
 
@@ -124,6 +125,11 @@ TEST_F(PartitionFileTest, RecordsGroundAndCreaseAndReadsVersionOne)
   EXPECT_EQ(readPartition(file).parameters.contactPasses, partition_.parameters.contactPasses);
   EXPECT_EQ(readPartition(file).parameters.inlierNoiseFactor,
     partition_.parameters.inlierNoiseFactor);
+  EXPECT_EQ(readPartition(file).parameters.contactStrips, partition_.parameters.contactStrips);
+  if (partition_.parameters.refineContacts && partition_.parameters.contactStrips > 0)
+  {
+    EXPECT_THROW(writePartition(partition_, dir_ / "bad.tpart", nullptr, 6), Error);
+  }
   if (partition_.parameters.inlierNoiseFactor > 0)
   {
     EXPECT_THROW(writePartition(partition_, dir_ / "bad.tpart", nullptr, 5), Error);

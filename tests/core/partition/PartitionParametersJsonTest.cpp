@@ -31,6 +31,7 @@ TEST(PartitionParametersJson, EveryFieldSurvivesARoundTrip)
   p.contactMargin = 0.3;
   p.contactPasses = 3;
   p.inlierNoiseFactor = 3.5;
+  p.contactStrips = 1.5;
   const PartitionParameters q = readPartitionParametersJson(writePartitionParametersJson(p));
   EXPECT_EQ(q.voxelSize, p.voxelSize);
   EXPECT_EQ(q.knn, p.knn);
@@ -53,6 +54,7 @@ TEST(PartitionParametersJson, EveryFieldSurvivesARoundTrip)
   EXPECT_EQ(q.contactMargin, p.contactMargin);
   EXPECT_EQ(q.contactPasses, p.contactPasses);
   EXPECT_EQ(q.inlierNoiseFactor, p.inlierNoiseFactor);
+  EXPECT_EQ(q.contactStrips, p.contactStrips);
   EXPECT_NE(writePartitionParametersJson(p).find("\"ground_method\":\"ransac\""),
             std::string::npos);
 }
@@ -69,6 +71,7 @@ TEST(PartitionParametersJson, TextsFromBeforeNewFieldsReadAsTheyWereComputed)
   EXPECT_EQ(q.verticalSpatialFactor, 1.0); // the shipped model's recipe was written before it
   EXPECT_FALSE(q.refineContacts); // and before this
   EXPECT_EQ(q.inlierNoiseFactor, 0.0); // and this
+  EXPECT_EQ(q.contactStrips, 0.0); // and this
   EXPECT_EQ(readPartitionParametersJson("").knn, PartitionParameters{}.knn);
   EXPECT_THROW(readPartitionParametersJson(R"({"ground_method":"plane"})"), Error);
   EXPECT_THROW(readPartitionParametersJson(R"({"knn":"many"})"), Error);
