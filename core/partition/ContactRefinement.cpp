@@ -329,13 +329,15 @@ SuperpointPlanes superpointPlanes(const VoxelSet& voxels, const AdjacencyGraph& 
 /// Decides which strip candidates dissolve and sends their points to the nearest surface of a
 /// superpoint that does not (a point that was to join one stays where it was); returns how
 /// many dissolved. `examined`, `first`: the examined voxels and their points' ranges in
-/// `target` and `choices`.
+/// `target`; the points of a candidate's voxel j have their choices from `stripFirst[j]`.
 std::size_t dissolveStrips(const std::vector<std::uint32_t>& examined,
   const std::vector<std::uint64_t>& first, const std::vector<std::uint32_t>& component,
   std::uint32_t componentCount, const std::vector<std::uint32_t>& superpointVoxels,
-  const std::vector<char>& candidate, const std::vector<StripChoices>& choices, double reach,
-  std::vector<std::uint32_t>& target)
+  const std::vector<char>& candidate, const std::vector<StripChoices>& choices,
+  const std::vector<std::uint64_t>& stripFirst, double reach, std::vector<std::uint32_t>& target)
 {
+  const auto choicesOf = [&](std::size_t j, std::uint64_t k) -> const StripChoices&
+  { return choices[stripFirst[j] + (k - first[j])]; };
   // Per candidate: its examined voxels (all of them, or it is not a strip), points, points its
   // nearest other surface explains, and the distinct superpoints of those surfaces.
   std::vector<std::uint32_t> examinedVoxels(componentCount, 0), points(componentCount, 0),
@@ -350,7 +352,7 @@ std::size_t dissolveStrips(const std::vector<std::uint32_t>& examined,
     ++examinedVoxels[c];
     for (std::uint64_t k = first[j]; k < first[j + 1]; ++k)
     {
-      const StripChoice& nearest = choices[k][0];
+      const StripChoice& nearest = choicesOf(j, k)[0];
       ++points[c];
       explained[c] += nearest.explained;
       if (nearest.superpoint == kNone)
@@ -375,9 +377,9 @@ std::size_t dissolveStrips(const std::vector<std::uint32_t>& examined,
       ++dissolved;
     }
   // The nearest surface of a superpoint that is not dissolved, if within reach.
-  const auto destination = [&](std::uint64_t k)
+  const auto destination = [&](std::size_t j, std::uint64_t k)
   {
-    for (const StripChoice& choice : choices[k])
+    for (const StripChoice& choice : choicesOf(j, k))
       if (choice.superpoint != kNone && !dissolve[choice.superpoint])
         return choice.explained || choice.distance <= reach ? choice.superpoint : kNone;
     return kNone;
@@ -390,7 +392,7 @@ std::size_t dissolveStrips(const std::vector<std::uint32_t>& examined,
     {
       const std::uint32_t c = component[examined[j]];
       for (std::uint64_t k = first[j]; k < first[j + 1] && dissolve[c]; ++k)
-        if (destination(k) == kNone)
+        if (destination(j, k) == kNone)
         {
           dissolve[c] = 0;
           --dissolved;
@@ -403,7 +405,7 @@ std::size_t dissolveStrips(const std::vector<std::uint32_t>& examined,
     const std::uint32_t c = component[examined[j]];
     for (std::uint64_t k = first[j]; k < first[j + 1]; ++k)
       if (dissolve[c])
-        target[k] = destination(k);
+        target[k] = destination(j, k);
       else if (dissolve[target[k]])
         target[k] = c;
   }
@@ -433,6 +435,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
       if (component[u] != component[t])
         border[u] = border[t] = 1;
     }
+  std::vector<char> nearChange(near ? n : 0, 0);
   if (near)
   {
     // Keep the border voxels near a change only (2 = border and near).
@@ -449,18 +452,30 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
       },
       256);
     for (std::uint32_t u : found)
-      if (u != kNone && border[u])
-        border[u] = 2;
+      if (u != kNone)
+      {
+        if (border[u])
+          border[u] = 2;
+        nearChange[u] = 1;
+      }
   }
   const char wanted = near ? 2 : 1;
   const SuperpointPlanes planes = superpointPlanes(voxels, graph, component, componentCount, progress);
-  // Strip candidates: small superpoints, all of whose voxels are examined.
+  // Strip candidates: small superpoints, all of whose voxels are examined; in a later pass,
+  // only those with a voxel near a change (elsewhere the decision would be the same).
   std::vector<std::uint32_t> superpointVoxels(componentCount, 0);
+  std::vector<char> touched(componentCount, near ? 0 : 1);
   for (std::uint32_t v = 0; v < n; ++v)
+  {
     ++superpointVoxels[component[v]];
+    if (near && nearChange[v])
+      touched[component[v]] = 1;
+  }
+  std::vector<char>().swap(nearChange);
   std::vector<char> candidate(componentCount, 0);
   for (std::uint32_t c = 0; c < componentCount; ++c)
-    candidate[c] = superpointVoxels[c] <= parameters.stripVoxels;
+    candidate[c] = touched[c] && superpointVoxels[c] <= parameters.stripVoxels;
+  std::vector<char>().swap(touched);
   // The examined voxels, and their raw points grouped by voxel.
   std::vector<std::uint32_t> examined;
   std::vector<std::uint32_t> slot(n, kNone);
@@ -493,7 +508,11 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
   // Each examined point's superpoint (decided on the partition before the pass).
   const float* xyz = cloud.xyz();
   std::vector<std::uint32_t> target(points.size());
-  std::vector<StripChoices> choices(points.size()); // filled for strip candidates' points
+  // The strip candidates' points' choices: those of examined voxel j from stripFirst[j].
+  std::vector<std::uint64_t> stripFirst(examined.size() + 1, 0);
+  for (std::size_t j = 0; j < examined.size(); ++j)
+    stripFirst[j + 1] = stripFirst[j] + (candidate[component[examined[j]]] ? first[j + 1] - first[j] : 0);
+  std::vector<StripChoices> choices(stripFirst.back());
   {
     struct Scratch : VoxelNeighbours
     {
@@ -635,7 +654,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
             target[k] = own;
             if (strip)
             {
-              StripChoices& choice = choices[k];
+              StripChoices& choice = choices[stripFirst[j] + (k - first[j])];
               for (std::size_t i = 0; i < s.surfaces.size(); ++i)
               {
                 const float d = float(s.surfaces[i].second.distance(p));
@@ -667,7 +686,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
   throwIfCancelled(progress);
   if (parameters.stripVoxels > 0)
     result.stats.dissolvedStrips += dissolveStrips(examined, first, component, componentCount,
-      superpointVoxels, candidate, choices, kStripReach * voxels.voxelSize, target);
+      superpointVoxels, candidate, choices, stripFirst, kStripReach * voxels.voxelSize, target);
 
   // Apply: the points that leave become new voxels, one per superpoint they go to.
   const std::uint8_t* labels = cloud.hasLabels() ? cloud.labels() : nullptr;
