@@ -507,6 +507,40 @@ TEST(HierarchicalPartition, CancelStopsWithCancelled)
   }
 }
 
+namespace
+{
+
+/// Sums of pieceMixing and reachIntoOtherPieces over several partitions of the pieces scene.
+struct MixingSums
+{
+  std::size_t mixed = 0, strays = 0, beyondVoxel = 0;
+  double worst = 0;
+  void add(const PointCloud& cloud, const Partition& p, const PieceMixing& m)
+  {
+    mixed += m.mixedSuperpoints;
+    strays += m.strayPoints;
+    beyondVoxel += reachIntoOtherPieces(cloud, p, scenes::piecesPatches()).beyondVoxel;
+    worst = std::max(worst, m.worstForeignShare);
+  }
+};
+
+/// Calls f(cloud, parameters, draw) for twelve draws of the pieces scene: seeds 1-6 x voxels
+/// 0.1 / 0.05 m at 150 points / m2, with testParameters at that voxel size.
+template <typename F>
+void forTwelveDraws(F f)
+{
+  for (double voxel : { 0.1, 0.05 })
+    for (std::uint64_t seed = 1; seed <= 6; ++seed)
+    {
+      PartitionParameters parameters = testParameters();
+      parameters.voxelSize = voxel;
+      f(scenes::piecesScene(150, seed), parameters,
+        "voxel " + std::to_string(voxel) + " seed " + std::to_string(seed));
+    }
+}
+
+} // namespace
+
 TEST(HierarchicalPartition, InlierFeaturesKeepSuperpointsToOnePieceOnEverySeed)
 {
   // Features from each voxel's own-plane inliers (PartitionParameters::inlierNoiseFactor)
@@ -517,45 +551,36 @@ TEST(HierarchicalPartition, InlierFeaturesKeepSuperpointsToOnePieceOnEverySeed)
   // worst superpoint 49 -> 8.5 % another piece. (Before contact strips were dissolved:
   // 60 -> 8, 1,073 -> 726, 126 -> 10, 46 -> 27 %; with the session-6 refinement, one pass of
   // fitted planes: 89 -> 15, 1,527 -> 1,032, 144 -> 12, 50 -> 33 %.)
-  std::size_t mixedAll = 0, mixedOwn = 0, straysAll = 0, straysOwn = 0, farAll = 0, farOwn = 0,
-              placeableOwn = 0;
-  double worstAll = 0, worstOwn = 0;
-  for (double voxel : { 0.1, 0.05 })
-    for (std::uint64_t seed = 1; seed <= 6; ++seed)
-    {
-      const PointCloud cloud = scenes::piecesScene(150, seed);
-      PartitionParameters own = testParameters();
-      own.voxelSize = voxel;
-      ASSERT_GT(own.inlierNoiseFactor, 0);
-      PartitionParameters all = own;
-      all.inlierNoiseFactor = 0;
-      const Partition pa = computePartition(cloud, all);
-      const Partition po = computePartition(cloud, own);
-      const PieceMixing a = pieceMixing(pa);
-      const PieceMixing o = pieceMixing(po);
-      EXPECT_LT(o.strayPoints, a.strayPoints) << "voxel " << voxel << " seed " << seed;
-      EXPECT_LE(o.mixedSuperpoints, a.mixedSuperpoints) << "voxel " << voxel << " seed " << seed;
-      mixedAll += a.mixedSuperpoints;
-      mixedOwn += o.mixedSuperpoints;
-      straysAll += a.strayPoints;
-      straysOwn += o.strayPoints;
-      farAll += reachIntoOtherPieces(cloud, pa, scenes::piecesPatches()).beyondVoxel;
-      farOwn += reachIntoOtherPieces(cloud, po, scenes::piecesPatches()).beyondVoxel;
-      const std::size_t placeable = mixedSuperpointsOfPlaceablePoints(cloud, po, scenes::piecesPatches());
-      EXPECT_LE(placeable, o.mixedSuperpoints);
-      placeableOwn += placeable;
-      worstAll = std::max(worstAll, a.worstForeignShare);
-      worstOwn = std::max(worstOwn, o.worstForeignShare);
-    }
+  MixingSums all, own;
+  std::size_t placeableOwn = 0;
+  forTwelveDraws([&](const PointCloud& cloud, const PartitionParameters& parameters,
+                   const std::string& draw)
+  {
+    ASSERT_GT(parameters.inlierNoiseFactor, 0);
+    PartitionParameters allNeighbours = parameters;
+    allNeighbours.inlierNoiseFactor = 0;
+    const Partition pa = computePartition(cloud, allNeighbours);
+    const Partition po = computePartition(cloud, parameters);
+    const PieceMixing a = pieceMixing(pa);
+    const PieceMixing o = pieceMixing(po);
+    EXPECT_LT(o.strayPoints, a.strayPoints) << draw;
+    EXPECT_LE(o.mixedSuperpoints, a.mixedSuperpoints) << draw;
+    all.add(cloud, pa, a);
+    own.add(cloud, po, o);
+    const std::size_t placeable = mixedSuperpointsOfPlaceablePoints(cloud, po, scenes::piecesPatches());
+    EXPECT_LE(placeable, o.mixedSuperpoints);
+    placeableOwn += placeable;
+  });
   std::printf("pieces, 6 seeds x 2 voxel sizes, all neighbours -> inliers: superpoints over 10 %% "
               "foreign %zu -> %zu, stray points %zu -> %zu, more than a voxel from their "
               "superpoint's piece %zu -> %zu, worst share %.3f -> %.3f; with inliers, %zu over "
               "10 %% not counting points nearer another piece's surface\n",
-    mixedAll, mixedOwn, straysAll, straysOwn, farAll, farOwn, worstAll, worstOwn, placeableOwn);
-  EXPECT_LE(mixedOwn * 4, mixedAll);
-  EXPECT_LE(straysOwn * 5, straysAll * 4);
-  EXPECT_LE(farOwn * 4, farAll);
-  EXPECT_LT(worstOwn, worstAll);
+    all.mixed, own.mixed, all.strays, own.strays, all.beyondVoxel, own.beyondVoxel, all.worst,
+    own.worst, placeableOwn);
+  EXPECT_LE(own.mixed * 4, all.mixed);
+  EXPECT_LE(own.strays * 5, all.strays * 4);
+  EXPECT_LE(own.beyondVoxel * 4, all.beyondVoxel);
+  EXPECT_LT(own.worst, all.worst);
 }
 
 TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPiecesOnEverySeed)
@@ -568,43 +593,32 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPiecesOnEverySeed)
   // than a voxel from their superpoint's piece 10 -> 9, worst superpoint 27 -> 8.5 % another
   // piece. On seeds 7-12 the same rule leaves 2 superpoints over 10 % (12 %), and at 400
   // points / m2 on seeds 1-6, 1 (15 %, from 7 and 40 %).
-  std::size_t mixedWith = 0, mixedWithout = 0, straysWith = 0, straysWithout = 0, farWith = 0,
-              farWithout = 0, dissolved = 0;
-  double worstWith = 0, worstWithout = 0;
-  for (double voxel : { 0.1, 0.05 })
-    for (std::uint64_t seed = 1; seed <= 6; ++seed)
-    {
-      const PointCloud cloud = scenes::piecesScene(150, seed);
-      PartitionParameters with = testParameters();
-      with.voxelSize = voxel;
-      ASSERT_GT(with.contactStrips, 0);
-      PartitionParameters without = with;
-      without.contactStrips = 0;
-      const Partition pw = computePartition(cloud, with);
-      const Partition po = computePartition(cloud, without);
-      expectConsistentHierarchy(pw);
-      const PieceMixing w = pieceMixing(pw);
-      const PieceMixing o = pieceMixing(po);
-      EXPECT_EQ(w.mixedSuperpoints, 0u) << "voxel " << voxel << " seed " << seed;
-      EXPECT_LT(w.worstForeignShare, 0.1) << "voxel " << voxel << " seed " << seed;
-      EXPECT_EQ(po.contactRefinement.dissolvedStrips, 0u);
-      dissolved += pw.contactRefinement.dissolvedStrips;
-      mixedWith += w.mixedSuperpoints;
-      mixedWithout += o.mixedSuperpoints;
-      straysWith += w.strayPoints;
-      straysWithout += o.strayPoints;
-      farWith += reachIntoOtherPieces(cloud, pw, scenes::piecesPatches()).beyondVoxel;
-      farWithout += reachIntoOtherPieces(cloud, po, scenes::piecesPatches()).beyondVoxel;
-      worstWith = std::max(worstWith, w.worstForeignShare);
-      worstWithout = std::max(worstWithout, o.worstForeignShare);
-    }
+  MixingSums with, without;
+  std::size_t dissolved = 0;
+  forTwelveDraws([&](const PointCloud& cloud, const PartitionParameters& parameters,
+                   const std::string& draw)
+  {
+    ASSERT_GT(parameters.contactStrips, 0);
+    PartitionParameters kept = parameters;
+    kept.contactStrips = 0;
+    const Partition pw = computePartition(cloud, parameters);
+    const Partition pk = computePartition(cloud, kept);
+    expectConsistentHierarchy(pw);
+    const PieceMixing w = pieceMixing(pw);
+    EXPECT_EQ(w.mixedSuperpoints, 0u) << draw;
+    EXPECT_LT(w.worstForeignShare, 0.1) << draw;
+    EXPECT_EQ(pk.contactRefinement.dissolvedStrips, 0u);
+    dissolved += pw.contactRefinement.dissolvedStrips;
+    with.add(cloud, pw, w);
+    without.add(cloud, pk, pieceMixing(pk));
+  });
   std::printf("pieces, 6 seeds x 2 voxel sizes, contact strips kept -> dissolved (%zu): "
               "superpoints over 10 %% foreign %zu -> %zu, stray points %zu -> %zu, more than a "
               "voxel from their superpoint's piece %zu -> %zu, worst share %.3f -> %.3f\n",
-    dissolved, mixedWithout, mixedWith, straysWithout, straysWith, farWithout, farWith,
-    worstWithout, worstWith);
+    dissolved, without.mixed, with.mixed, without.strays, with.strays, without.beyondVoxel,
+    with.beyondVoxel, without.worst, with.worst);
   EXPECT_GT(dissolved, 0u);
-  EXPECT_GT(mixedWithout, mixedWith); // the strips were what was left
-  EXPECT_LE(straysWith, straysWithout); // and dissolving them sends no point astray
-  EXPECT_LE(farWith, farWithout);
+  EXPECT_GT(without.mixed, with.mixed); // the strips were what was left
+  EXPECT_LE(with.strays, without.strays); // and dissolving them sends no point astray
+  EXPECT_LE(with.beyondVoxel, without.beyondVoxel);
 }
