@@ -524,19 +524,34 @@ struct MixingSums
   }
 };
 
-/// Calls f(cloud, parameters, draw) for twelve draws of the pieces scene: seeds 1-6 x voxels
-/// 0.1 / 0.05 m at 150 points / m2, with testParameters at that voxel size.
-template <typename F>
-void forTwelveDraws(F f)
+/// The shipped parameters (testParameters at each voxel size) against the same with `field` set
+/// to `value`, on twelve draws of the pieces scene: seeds 1-6 x voxels 0.1 / 0.05 m at
+/// 150 points / m2. Sums both; `check(cloud, shipped partition, other partition, draw)` runs
+/// for each draw.
+struct TwelveDraws
 {
+  MixingSums shipped, other;
+};
+
+template <typename Field, typename Check>
+TwelveDraws compareOnTwelveDraws(Field PartitionParameters::*field, Field value, Check check)
+{
+  TwelveDraws sums;
   for (double voxel : { 0.1, 0.05 })
     for (std::uint64_t seed = 1; seed <= 6; ++seed)
     {
+      const PointCloud cloud = scenes::piecesScene(150, seed);
       PartitionParameters parameters = testParameters();
       parameters.voxelSize = voxel;
-      f(scenes::piecesScene(150, seed), parameters,
-        "voxel " + std::to_string(voxel) + " seed " + std::to_string(seed));
+      const Partition ps = computePartition(cloud, parameters);
+      PartitionParameters other = parameters;
+      other.*field = value;
+      const Partition po = computePartition(cloud, other);
+      sums.shipped.add(cloud, ps, pieceMixing(ps));
+      sums.other.add(cloud, po, pieceMixing(po));
+      check(cloud, ps, po, "voxel " + std::to_string(voxel) + " seed " + std::to_string(seed));
     }
+  return sums;
 }
 
 } // namespace
@@ -551,26 +566,21 @@ TEST(HierarchicalPartition, InlierFeaturesKeepSuperpointsToOnePieceOnEverySeed)
   // worst superpoint 49 -> 8.5 % another piece. (Before contact strips were dissolved:
   // 60 -> 8, 1,073 -> 726, 126 -> 10, 46 -> 27 %; with the session-6 refinement, one pass of
   // fitted planes: 89 -> 15, 1,527 -> 1,032, 144 -> 12, 50 -> 33 %.)
-  MixingSums all, own;
   std::size_t placeableOwn = 0;
-  forTwelveDraws([&](const PointCloud& cloud, const PartitionParameters& parameters,
-                   const std::string& draw)
-  {
-    ASSERT_GT(parameters.inlierNoiseFactor, 0);
-    PartitionParameters allNeighbours = parameters;
-    allNeighbours.inlierNoiseFactor = 0;
-    const Partition pa = computePartition(cloud, allNeighbours);
-    const Partition po = computePartition(cloud, parameters);
-    const PieceMixing a = pieceMixing(pa);
-    const PieceMixing o = pieceMixing(po);
-    EXPECT_LT(o.strayPoints, a.strayPoints) << draw;
-    EXPECT_LE(o.mixedSuperpoints, a.mixedSuperpoints) << draw;
-    all.add(cloud, pa, a);
-    own.add(cloud, po, o);
-    const std::size_t placeable = mixedSuperpointsOfPlaceablePoints(cloud, po, scenes::piecesPatches());
-    EXPECT_LE(placeable, o.mixedSuperpoints);
-    placeableOwn += placeable;
-  });
+  const TwelveDraws sums = compareOnTwelveDraws(&PartitionParameters::inlierNoiseFactor, 0.0,
+    [&](const PointCloud& cloud, const Partition& po, const Partition& pa, const std::string& draw)
+    {
+      ASSERT_GT(po.parameters.inlierNoiseFactor, 0);
+      const PieceMixing a = pieceMixing(pa);
+      const PieceMixing o = pieceMixing(po);
+      EXPECT_LT(o.strayPoints, a.strayPoints) << draw;
+      EXPECT_LE(o.mixedSuperpoints, a.mixedSuperpoints) << draw;
+      const std::size_t placeable =
+        mixedSuperpointsOfPlaceablePoints(cloud, po, scenes::piecesPatches());
+      EXPECT_LE(placeable, o.mixedSuperpoints);
+      placeableOwn += placeable;
+    });
+  const MixingSums &own = sums.shipped, &all = sums.other;
   std::printf("pieces, 6 seeds x 2 voxel sizes, all neighbours -> inliers: superpoints over 10 %% "
               "foreign %zu -> %zu, stray points %zu -> %zu, more than a voxel from their "
               "superpoint's piece %zu -> %zu, worst share %.3f -> %.3f; with inliers, %zu over "
@@ -593,25 +603,19 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPiecesOnEverySeed)
   // than a voxel from their superpoint's piece 10 -> 9, worst superpoint 27 -> 8.5 % another
   // piece. On seeds 7-12 the same rule leaves 2 superpoints over 10 % (12 %), and at 400
   // points / m2 on seeds 1-6, 1 (15 %, from 7 and 40 %).
-  MixingSums with, without;
   std::size_t dissolved = 0;
-  forTwelveDraws([&](const PointCloud& cloud, const PartitionParameters& parameters,
-                   const std::string& draw)
-  {
-    ASSERT_GT(parameters.contactStrips, 0);
-    PartitionParameters kept = parameters;
-    kept.contactStrips = 0;
-    const Partition pw = computePartition(cloud, parameters);
-    const Partition pk = computePartition(cloud, kept);
-    expectConsistentHierarchy(pw);
-    const PieceMixing w = pieceMixing(pw);
-    EXPECT_EQ(w.mixedSuperpoints, 0u) << draw;
-    EXPECT_LT(w.worstForeignShare, 0.1) << draw;
-    EXPECT_EQ(pk.contactRefinement.dissolvedStrips, 0u);
-    dissolved += pw.contactRefinement.dissolvedStrips;
-    with.add(cloud, pw, w);
-    without.add(cloud, pk, pieceMixing(pk));
-  });
+  const TwelveDraws sums = compareOnTwelveDraws(&PartitionParameters::contactStrips, 0.0,
+    [&](const PointCloud&, const Partition& pw, const Partition& pk, const std::string& draw)
+    {
+      ASSERT_GT(pw.parameters.contactStrips, 0);
+      expectConsistentHierarchy(pw);
+      const PieceMixing w = pieceMixing(pw);
+      EXPECT_EQ(w.mixedSuperpoints, 0u) << draw;
+      EXPECT_LT(w.worstForeignShare, 0.1) << draw;
+      EXPECT_EQ(pk.contactRefinement.dissolvedStrips, 0u);
+      dissolved += pw.contactRefinement.dissolvedStrips;
+    });
+  const MixingSums &with = sums.shipped, &without = sums.other;
   std::printf("pieces, 6 seeds x 2 voxel sizes, contact strips kept -> dissolved (%zu): "
               "superpoints over 10 %% foreign %zu -> %zu, stray points %zu -> %zu, more than a "
               "voxel from their superpoint's piece %zu -> %zu, worst share %.3f -> %.3f\n",
