@@ -384,11 +384,16 @@ std::size_t dissolveStrips(const std::vector<std::uint32_t>& examined,
         return choice.explained || choice.distance <= reach ? choice.superpoint : kNone;
     return kNone;
   };
-  // A candidate with a point that has no destination stays; that may give others one.
+  // A candidate with a point that has no destination stays; that may give others one. Each
+  // round scans the voxels of the candidates still dissolving only.
+  std::vector<std::size_t> dissolving;
+  for (std::size_t j = 0; j < examined.size(); ++j)
+    if (dissolve[component[examined[j]]])
+      dissolving.push_back(j);
   for (bool changed = true; changed;)
   {
     changed = false;
-    for (std::size_t j = 0; j < examined.size(); ++j)
+    for (std::size_t j : dissolving)
     {
       const std::uint32_t c = component[examined[j]];
       for (std::uint64_t k = first[j]; k < first[j + 1] && dissolve[c]; ++k)
@@ -399,6 +404,9 @@ std::size_t dissolveStrips(const std::vector<std::uint32_t>& examined,
           changed = true;
         }
     }
+    dissolving.erase(std::remove_if(dissolving.begin(), dissolving.end(),
+                       [&](std::size_t j) { return !dissolve[component[examined[j]]]; }),
+      dissolving.end());
   }
   for (std::size_t j = 0; j < examined.size(); ++j)
   {
