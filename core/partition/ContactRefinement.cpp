@@ -53,6 +53,13 @@ constexpr double kStripReach = 0.5;
 constexpr double kStripExplainedShare = 0.7;
 /// and its points' nearest surfaces belong to at least this many superpoints.
 constexpr std::uint32_t kStripTargets = 2;
+/// A point of a dissolved strip goes only to a superpoint whose voxels' bounding box, widened by
+/// this many voxel sizes, holds it: a strip is not dissolved into a surface that it continues
+/// past that surface's end (the demo bridge's deck edge face, in the plane of the barriers'
+/// outer faces above it: level-1 oracle mIoU 95.23 -> 95.67 %, 10,582 -> 11,891 superpoints;
+/// with 3 / 4 voxels 96.01 / 95.91 %, but 4 / 1 superpoints over 10 % another piece on the
+/// pieces scene's twelve draws, against 0 with 5).
+constexpr double kStripExtent = 5;
 /// Nearest other surfaces kept per point of a strip candidate.
 constexpr int kStripChoices = 4;
 
@@ -330,11 +337,14 @@ SuperpointPlanes superpointPlanes(const VoxelSet& voxels, const AdjacencyGraph& 
 /// superpoint that does not (a point that was to join one stays where it was); returns how
 /// many dissolved. `examined`, `first`: the examined voxels and their points' ranges in
 /// `target`; the points of a candidate's voxel j have their choices from `stripFirst[j]`.
+/// `within(k, s)`: whether point k lies within superpoint s's widened extent.
+template <typename Within>
 std::size_t dissolveStrips(const std::vector<std::uint32_t>& examined,
   const std::vector<std::uint64_t>& first, const std::vector<std::uint32_t>& component,
   std::uint32_t componentCount, const std::vector<std::uint32_t>& superpointVoxels,
   const std::vector<char>& candidate, const std::vector<StripChoices>& choices,
-  const std::vector<std::uint64_t>& stripFirst, double reach, std::vector<std::uint32_t>& target)
+  const std::vector<std::uint64_t>& stripFirst, double reach, Within within,
+  std::vector<std::uint32_t>& target)
 {
   const auto choicesOf = [&](std::size_t j, std::uint64_t k) -> const StripChoices&
   { return choices[stripFirst[j] + (k - first[j])]; };
@@ -381,7 +391,9 @@ std::size_t dissolveStrips(const std::vector<std::uint32_t>& examined,
   {
     for (const StripChoice& choice : choicesOf(j, k))
       if (choice.superpoint != kNone && !dissolve[choice.superpoint])
-        return choice.explained || choice.distance <= reach ? choice.superpoint : kNone;
+        return (choice.explained || choice.distance <= reach) && within(k, choice.superpoint)
+          ? choice.superpoint
+          : kNone;
     return kNone;
   };
   // A candidate with a point that has no destination stays; that may give others one. Each
@@ -693,8 +705,38 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
   }
   throwIfCancelled(progress);
   if (parameters.stripVoxels > 0)
+  {
+    // Each superpoint's voxel bounding box (min xyz, max xyz), widened by kStripExtent voxels.
+    std::vector<float> box(std::size_t(componentCount) * 6);
+    for (std::uint32_t c = 0; c < componentCount; ++c)
+      for (int a = 0; a < 3; ++a)
+      {
+        box[6 * std::size_t(c) + a] = std::numeric_limits<float>::max();
+        box[6 * std::size_t(c) + 3 + a] = std::numeric_limits<float>::lowest();
+      }
+    for (std::uint32_t v = 0; v < n; ++v)
+    {
+      float* b = &box[6 * std::size_t(component[v])];
+      for (int a = 0; a < 3; ++a)
+      {
+        b[a] = std::min(b[a], voxels.xyz[3 * std::size_t(v) + a]);
+        b[3 + a] = std::max(b[3 + a], voxels.xyz[3 * std::size_t(v) + a]);
+      }
+    }
+    const float widen = float(kStripExtent * voxels.voxelSize);
+    const auto within = [&](std::uint64_t k, std::uint32_t c)
+    {
+      const float* q = xyz + 3 * std::size_t(points[k]);
+      const float* b = &box[6 * std::size_t(c)];
+      for (int a = 0; a < 3; ++a)
+        if (q[a] < b[a] - widen || q[a] > b[3 + a] + widen)
+          return false;
+      return true;
+    };
     result.stats.dissolvedStrips += dissolveStrips(examined, first, component, componentCount,
-      superpointVoxels, candidate, choices, stripFirst, kStripReach * voxels.voxelSize, target);
+      superpointVoxels, candidate, choices, stripFirst, kStripReach * voxels.voxelSize, within,
+      target);
+  }
 
   // Apply: the points that leave become new voxels, one per superpoint they go to.
   const std::uint8_t* labels = cloud.hasLabels() ? cloud.labels() : nullptr;

@@ -34,8 +34,10 @@
 // neighbours' surfaces explain it: every point within half a voxel of the surface of a
 // neighbouring superpoint that is not dissolved itself, at least 70 % of them within that
 // surface's spread margin (below), and the points' nearest surfaces belonging to at least two
-// superpoints (a strip between two surfaces, not a piece of one). Each point then goes to that
-// nearest surface, and points that were to join a dissolved superpoint stay. On the pieces
+// superpoints (a strip between two surfaces, not a piece of one), and every point within 5
+// voxels of that superpoint's bounding box (a strip does not continue a surface past its end).
+// Each point then goes to that nearest surface, and points that were to join a dissolved
+// superpoint stay. On the pieces
 // scene (seeds 1-12 x voxels 0.1 / 0.05 m), superpoints more than 10 % another piece: 18 -> 2
 // at 150 points / m2, 8 -> 1 at 400.
 //
