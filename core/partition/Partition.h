@@ -199,8 +199,8 @@ struct PartitionParameters
   /// dissolved into their neighbours when those explain them (contact strips,
   /// ContactRefinement.h); 0 = off. On the pieces scene (seeds 1-6 x voxels 0.1 / 0.05 m),
   /// superpoints more than 10 % another piece: 8 -> 0 at 150 points / m2, 7 -> 1 at 400; UAV
-  /// bridges 11-14 % fewer level-1 superpoints, oracle mIoU 0.03-0.10 point lower; the demo
-  /// bridge (0.16 m thinning) 0.93 point lower (ContactRefinement.h, README).
+  /// bridges 7-12 % fewer level-1 superpoints, oracle mIoU within 0.1 point; the demo bridge
+  /// (0.16 m thinning) 0.49 point lower (ContactRefinement.h, README).
   double contactStrips = 2.0;
 };
 
