@@ -217,6 +217,7 @@ struct SuperpointPlanes
 {
   std::vector<LocalSurface> surface;
   std::vector<char> planar;
+  std::vector<std::uint32_t> voxelCount; ///< voxels of each superpoint
 };
 
 /// A superpoint whose centroids lie along a line (a strip cut pursuit left along the foot of a
@@ -310,6 +311,9 @@ SuperpointPlanes superpointPlanes(const VoxelSet& voxels, const AdjacencyGraph& 
   SuperpointPlanes planes;
   planes.surface.resize(componentCount);
   planes.planar.assign(componentCount, 0);
+  planes.voxelCount.resize(componentCount);
+  for (std::uint32_t c = 0; c < componentCount; ++c)
+    planes.voxelCount[c] = members.size(c);
   const double limit = kPlanarSpread * voxels.voxelSize;
   tbb::enumerable_thread_specific<Sample> samples;
   parallelForBlocks(componentCount,
@@ -483,18 +487,15 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
   const SuperpointPlanes planes = superpointPlanes(voxels, graph, component, componentCount, progress);
   // Strip candidates: small superpoints, all of whose voxels are examined; in a later pass,
   // only those with a voxel near a change (elsewhere the decision would be the same).
-  std::vector<std::uint32_t> superpointVoxels(componentCount, 0);
   std::vector<char> touched(componentCount, near ? 0 : 1);
-  for (std::uint32_t v = 0; v < n; ++v)
-  {
-    ++superpointVoxels[component[v]];
-    if (near && nearChange[v])
-      touched[component[v]] = 1;
-  }
+  if (near)
+    for (std::uint32_t v = 0; v < n; ++v)
+      if (nearChange[v])
+        touched[component[v]] = 1;
   std::vector<char>().swap(nearChange);
   std::vector<char> candidate(componentCount, 0);
   for (std::uint32_t c = 0; c < componentCount; ++c)
-    candidate[c] = touched[c] && superpointVoxels[c] <= parameters.stripVoxels;
+    candidate[c] = touched[c] && planes.voxelCount[c] <= parameters.stripVoxels;
   std::vector<char>().swap(touched);
   // The examined voxels, and their raw points grouped by voxel.
   std::vector<std::uint32_t> examined;
@@ -539,6 +540,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
       std::vector<std::pair<std::uint32_t, std::uint32_t>> byComponent; // (component, voxel)
       Sample sample;
       std::vector<std::pair<std::uint32_t, LocalSurface>> surfaces;
+      std::vector<double> distances; // of one point from each of `surfaces`
       // The tangents of every blend of one examined voxel (at most `query`: the buffers never
       // grow while the blends point into them).
       std::vector<Eigen::Vector3d> tangentPositions, tangentNormals;
@@ -662,9 +664,10 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
               ownFitted ? ownSurface.distance(p) : std::numeric_limits<double>::infinity();
             double best = std::numeric_limits<double>::infinity();
             std::size_t bestSurface = 0;
+            s.distances.resize(s.surfaces.size());
             for (std::size_t i = 0; i < s.surfaces.size(); ++i)
             {
-              const double d = s.surfaces[i].second.distance(p);
+              const double d = s.distances[i] = s.surfaces[i].second.distance(p);
               if (d < best)
               {
                 best = d;
@@ -677,7 +680,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
               StripChoices& choice = choices[stripFirst[j] + (k - first[j])];
               for (std::size_t i = 0; i < s.surfaces.size(); ++i)
               {
-                const float d = float(s.surfaces[i].second.distance(p));
+                const float d = float(s.distances[i]);
                 int at = kStripChoices;
                 while (at > 0 && (choice[at - 1].superpoint == kNone || choice[at - 1].distance > d))
                   --at;
@@ -734,7 +737,7 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
       return true;
     };
     result.stats.dissolvedStrips += dissolveStrips(examined, first, component, componentCount,
-      superpointVoxels, candidate, choices, stripFirst, kStripReach * voxels.voxelSize, within,
+      planes.voxelCount, candidate, choices, stripFirst, kStripReach * voxels.voxelSize, within,
       target);
   }
 
