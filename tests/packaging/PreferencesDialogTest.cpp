@@ -16,6 +16,7 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QTemporaryDir>
 
 #include <gtest/gtest.h>
 
@@ -34,6 +35,11 @@ QApplication& application()
     auto* created = new QApplication(argc, argv);
     QCoreApplication::setOrganizationName("TrestlePreferencesTest");
     QCoreApplication::setApplicationName("preferences_tests");
+    // ctest runs each test as its own process, two at a time: each process keeps its settings
+    // in a folder of its own (as GuiTestMain does), or one test's clear() wipes another's values.
+    static QTemporaryDir settingsDir;
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
     return created;
   }();
   return *app;

@@ -9,6 +9,7 @@
 #include <QFileInfo>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QTemporaryDir>
 #include <QTranslator>
 
 #include <gtest/gtest.h>
@@ -29,6 +30,11 @@ QCoreApplication& application()
     auto* created = new QCoreApplication(argc, argv);
     QCoreApplication::setOrganizationName("TrestleTranslationTest");
     QCoreApplication::setApplicationName("translation_tests");
+    // ctest runs each test as its own process, two at a time: each process keeps its settings
+    // in a folder of its own (as GuiTestMain does), or one test's clear() wipes another's values.
+    static QTemporaryDir settingsDir;
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir.path());
     return created;
   }();
   return *app;
