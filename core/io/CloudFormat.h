@@ -12,7 +12,7 @@ enum class CloudFormat
 {
   Ply,
   Las,
-  Laz, ///< recognised only to say clearly that it is not supported
+  Laz, ///< LASzip-compressed LAS, read by the LAS reader
   Pcd,
   Ascii ///< xyz, txt, csv, asc, pts
 };

@@ -74,10 +74,9 @@ PointCloud readCloud(const std::filesystem::path& file, const ReadOptions& optio
       cloud = readPly(file, progress);
       break;
     case CloudFormat::Las:
+    case CloudFormat::Laz:
       cloud = readLas(file, progress);
       break;
-    case CloudFormat::Laz:
-      throw FileError(file, lazNotSupportedMessage());
     case CloudFormat::Pcd:
       cloud = readPcd(file, progress);
       break;
@@ -87,7 +86,7 @@ PointCloud readCloud(const std::filesystem::path& file, const ReadOptions& optio
   }
   checkFinite(cloud, file);
   adoptLabelColumns(cloud);
-  if (format == CloudFormat::Las)
+  if (format == CloudFormat::Las || format == CloudFormat::Laz)
     mapLasCodesToClasses(cloud, ClassSchema::bridge4());
   return cloud;
 }

@@ -127,8 +127,6 @@ Header parseHeader(const std::uint8_t* b, std::size_t available, std::uint64_t f
       h.pointsByReturn[i] = load<std::uint64_t>(b + 255 + 8 * i);
   }
 
-  if (h.compressed())
-    return h; // the caller refuses LAZ with its own message before looking at the rest
   const int format = h.pointFormat();
   const std::size_t standard = standardRecordLength(format);
   if (standard == 0)
@@ -145,6 +143,8 @@ Header parseHeader(const std::uint8_t* b, std::size_t available, std::uint64_t f
     if (!std::isfinite(h.offset[k]))
       throw Invalid("has an invalid coordinate offset (" + number(h.offset[k]) + ")");
   }
+  if (h.compressed())
+    return h; // LAZ: the chunk table, not the record length, says where the points end
   const std::uint64_t pointBytesAvailable = fileSize - h.pointDataOffset;
   // Overflow-safe form of pointCount * recordLength > available.
   if (h.pointCount > pointBytesAvailable / h.recordLength)

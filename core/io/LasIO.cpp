@@ -1,10 +1,12 @@
-// LAS reading: header and VLRs are checked first, then the point records are streamed in chunks of
-// a few MB (pread into a per-thread buffer, never the whole file) and decoded in parallel straight
-// into the cloud's columns. The writer is in LasWriter.cpp.
+// LAS and LAZ reading: header and VLRs are checked first, then the point records are streamed in
+// chunks of a few MB (pread into a per-thread buffer, never the whole file) and decoded in parallel
+// straight into the cloud's columns. LAZ chunks are decoded (LazChunk.cpp) into a per-thread
+// buffer of records first, then take the same path. The writer is in LasWriter.cpp.
 #include "core/io/LasIO.h"
 
 #include "core/io/LasHeader.h"
 #include "core/io/LasRecordLayout.h"
+#include "core/io/LazLayout.h"
 #include "core/util/Error.h"
 #include "core/util/Progress.h"
 
@@ -15,6 +17,8 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
+#include <memory>
+#include <optional>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <tbb/blocked_range.h>
@@ -150,6 +154,9 @@ struct VlrScan
   /// Coordinate-system records (GeoTIFF keys, WKT) as metadata key -> hex payload, so that the
   /// writer can give them back: "las.vlr.LASF_Projection.<record id>".
   std::vector<std::pair<std::string, std::string>> projection;
+  /// The LASzip record's payload (LAZ files only).
+  std::vector<std::uint8_t> laszip;
+  bool foundLaszip = false;
 };
 
 void takeRecord(VlrScan& scan,
@@ -202,22 +209,28 @@ VlrScan scanVlrs(const ByteSource& src, const las::Header& h)
     std::uint16_t recordId, length;
     std::memcpy(&recordId, v + 18, 2);
     std::memcpy(&length, v + 20, 2);
-    if (isLaszipVlr(userId, recordId))
-      throw las::Invalid(lazNotSupportedMessage());
     at += las::kVlrHeaderSize;
     if (at + length > h.pointDataOffset)
       throw las::Invalid("has a variable-length record (" + userId + " " +
                          std::to_string(recordId) + ") of " + std::to_string(length) +
                          " bytes that runs into the point data");
-    if (length > 0)
+    if (isLaszipVlr(userId, recordId))
+    {
+      const std::uint8_t* payload = src.view(at, length, scratch);
+      scan.laszip.assign(payload, payload + length);
+      scan.foundLaszip = true;
+    }
+    else if (length > 0)
       takeRecord(scan, userId, recordId, src.view(at, length, scratch), length);
     at += length;
   }
   // LAS 1.4 may put the extra-bytes record (or the WKT) in an extended VLR after the points.
   if (h.versionMinor >= 4 && h.evlrCount > 0)
   {
+    // LAZ: the chunks and their table come before the EVLRs, at no size the header gives.
     const std::uint64_t pointsEnd =
-      static_cast<std::uint64_t>(h.pointDataOffset) + h.pointCount * h.recordLength;
+      h.compressed() ? h.pointDataOffset
+                     : static_cast<std::uint64_t>(h.pointDataOffset) + h.pointCount * h.recordLength;
     at = h.evlrStart;
     if (at < pointsEnd || at > src.size())
       throw las::Invalid("has its extended variable-length records at byte " + std::to_string(at) +
@@ -328,11 +341,14 @@ bool boundsUsable(const las::Header& h, const std::array<double, 3>& firstPoint)
 }
 
 /// The double origin: the centre of the header's bounding box (or, when the header's box is
-/// wrong, the first point), rounded to whole units so that origins read nicely.
-std::array<double, 3> chooseOrigin(const ByteSource& src, const las::Header& h)
+/// wrong, the first point, whose record starts at `firstRecord`), rounded to whole units so that
+/// origins read nicely.
+std::array<double, 3> chooseOrigin(const ByteSource& src,
+                                   const las::Header& h,
+                                   std::uint64_t firstRecord)
 {
   std::vector<std::uint8_t> scratch;
-  const std::uint8_t* r = src.view(h.pointDataOffset, 12, scratch);
+  const std::uint8_t* r = src.view(firstRecord, 12, scratch);
   std::array<double, 3> first;
   for (int k = 0; k < 3; ++k)
   {
@@ -345,6 +361,107 @@ std::array<double, 3> chooseOrigin(const ByteSource& src, const las::Header& h)
   for (int k = 0; k < 3; ++k)
     origin[k] = std::round(useHeader ? 0.5 * (h.min[k] + h.max[k]) : first[k]);
   return origin;
+}
+
+/// Where the point records come from: plain records in the file, or LAZ chunks.
+struct PointLayout
+{
+  std::optional<laz::LaszipVlr> laszip;
+  std::vector<laz::Chunk> chunks;
+};
+
+/// A LAZ point can take well under a byte, but not this little: a header claiming more points
+/// than this per compressed byte is damaged, and is refused before any memory is set aside.
+constexpr std::uint64_t kMaxPointsPerLazByte = 256;
+
+PointLayout planLaz(const ByteSource& src, const las::Header& h, const VlrScan& scan)
+{
+  if (!scan.foundLaszip)
+    throw las::Invalid("is marked as compressed (LAZ) but has no LASzip record describing how");
+  PointLayout layout;
+  layout.laszip = laz::parseLaszipVlr(scan.laszip.data(), scan.laszip.size(), h.recordLength);
+  // The chunk table ends where the EVLRs begin, or at the end of the file.
+  std::uint64_t dataEnd = src.size();
+  if (h.versionMinor >= 4 && h.evlrCount > 0 && h.evlrStart > h.pointDataOffset &&
+      h.evlrStart < dataEnd)
+    dataEnd = h.evlrStart;
+  const std::uint64_t available = dataEnd - std::min<std::uint64_t>(dataEnd, h.pointDataOffset);
+  if (h.pointCount / kMaxPointsPerLazByte > available)
+    throw las::Invalid("claims " + std::to_string(h.pointCount) + " points in " +
+                       std::to_string(available) +
+                       " bytes of compressed points (the file is truncated or its header is "
+                       "wrong)");
+  layout.chunks = laz::readChunkTable(
+    *layout.laszip, h.pointDataOffset, dataEnd, src.size(), h.pointCount,
+    [&src](std::uint64_t offset, std::size_t n, std::vector<std::uint8_t>& scratch)
+    { return src.view(offset, n, scratch); });
+  return layout;
+}
+
+/// Decodes every LAZ chunk, in parallel, into a per-thread buffer of records and from there into
+/// the columns; no record of the whole file is ever held.
+void decodeLaz(const ByteSource& src,
+               const las::Header& h,
+               const PointLayout& layout,
+               const las::CoordinateMapping& mapping,
+               float* xyz,
+               const std::vector<las::DecodeTarget>& targets,
+               Progress* progress)
+{
+  struct Worker
+  {
+    explicit Worker(const std::vector<laz::Item>& items)
+      : decoder(items)
+    {
+    }
+    laz::ChunkDecoder decoder;
+    std::vector<std::uint8_t> input, records;
+  };
+  tbb::enumerable_thread_specific<std::unique_ptr<Worker>> workers;
+  const std::size_t chunks = layout.chunks.size();
+  const std::size_t stride = h.recordLength;
+  std::atomic<std::size_t> chunksDone{ 0 };
+  if (progress)
+    progress->setStage("Reading LAZ");
+  tbb::parallel_for(
+    tbb::blocked_range<std::size_t>(0, chunks, 1),
+    [&](const tbb::blocked_range<std::size_t>& range)
+    {
+      auto& worker = workers.local();
+      if (!worker)
+        worker = std::make_unique<Worker>(layout.laszip->items);
+      for (std::size_t c = range.begin(); c != range.end(); ++c)
+      {
+        const laz::Chunk& chunk = layout.chunks[c];
+        const auto count = static_cast<std::size_t>(chunk.points);
+        const auto bytes = static_cast<std::size_t>(chunk.bytes);
+        if (worker->records.size() < count * stride)
+          worker->records.resize(count * stride);
+        try
+        {
+          const std::uint8_t* input = src.view(chunk.offset, bytes, worker->input);
+          worker->decoder.decode(input, bytes, count, worker->records.data(), stride);
+        }
+        catch (const las::Invalid& e)
+        {
+          throw las::Invalid("has a damaged chunk " + std::to_string(c + 1) + " of " +
+                             std::to_string(chunks) + " (at byte " + std::to_string(chunk.offset) +
+                             ", " + std::to_string(bytes) + " bytes): it " + e.what());
+        }
+        const std::size_t block = std::max<std::size_t>(1, kDecodeBlockBytes / stride);
+        for (std::size_t b = 0; b < count; b += block)
+          las::decodeRecords(worker->records.data() + b * stride,
+                             std::min(block, count - b),
+                             stride,
+                             static_cast<std::size_t>(chunk.firstPoint) + b,
+                             mapping,
+                             xyz,
+                             targets);
+        const std::size_t done = ++chunksDone;
+        if (progress && (done % 4 == 0 || done == chunks))
+          reportProgress(progress, static_cast<double>(done) / static_cast<double>(chunks));
+      }
+    });
 }
 
 void fillMetadata(PointCloud& cloud, const las::Header& h, const VlrScan& scan)
@@ -378,16 +495,18 @@ PointCloud readFromSource(const ByteSource& src, Progress* progress)
     static_cast<std::size_t>(std::min<std::uint64_t>(src.size(), las::kHeaderSize14));
   const std::uint8_t* head = src.view(0, headBytes, scratch);
   const las::Header h = las::parseHeader(head, headBytes, src.size());
-  if (h.compressed())
-    throw las::Invalid(lazNotSupportedMessage());
   const VlrScan scan = scanVlrs(src, h);
   if (h.pointCount == 0)
     throw las::Invalid("holds no points (its header gives a point count of 0)");
+  PointLayout layout;
+  if (h.compressed())
+    layout = planLaz(src, h, scan);
 
   PointCloud cloud;
   const std::size_t n = static_cast<std::size_t>(h.pointCount);
   const std::vector<las::RecordField> fields = recordFields(h, scan, cloud);
-  const std::array<double, 3> origin = chooseOrigin(src, h);
+  const std::array<double, 3> origin =
+    chooseOrigin(src, h, layout.laszip ? layout.chunks.front().offset : h.pointDataOffset);
   cloud.setOrigin(origin);
   cloud.resize(n);
   adviseHugePages(cloud.xyz(), 3 * n * sizeof(float));
@@ -409,12 +528,20 @@ PointCloud readFromSource(const ByteSource& src, Progress* progress)
     mapping.shift[k] = h.offset[k] - origin[k];
   }
 
+  float* xyz = cloud.xyz();
+  if (layout.laszip)
+  {
+    decodeLaz(src, h, layout, mapping, xyz, targets, progress);
+    fillMetadata(cloud, h, scan);
+    cloud.metadata()["laz.compressor"] =
+      layout.laszip->version() + (h.pointFormat() >= 6 ? ", layered chunks" : ", chunks");
+    return cloud;
+  }
   const std::size_t stride = h.recordLength;
   const std::size_t chunkPoints = std::max<std::size_t>(1, kChunkBytes / stride);
   const std::size_t chunks = (n + chunkPoints - 1) / chunkPoints;
   tbb::enumerable_thread_specific<std::vector<std::uint8_t>> buffers;
   std::atomic<std::size_t> chunksDone{ 0 };
-  float* xyz = cloud.xyz();
   if (progress)
     progress->setStage("Reading LAS");
   tbb::parallel_for(
@@ -447,13 +574,6 @@ PointCloud readFromSource(const ByteSource& src, Progress* progress)
   return cloud;
 }
 } // namespace
-
-std::string lazNotSupportedMessage()
-{
-  return "is compressed LAS (LAZ), which Trestle cannot read: Debian 12 ships no LAZ library. "
-         "Decompress it to plain LAS first, e.g. with LAStools: `laszip -i in.laz -o out.las`, "
-         "or with PDAL: `pdal translate in.laz out.las`, and open the .las file";
-}
 
 PointCloud readLas(const std::filesystem::path& file, Progress* progress)
 {

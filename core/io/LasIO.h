@@ -1,7 +1,7 @@
 #pragma once
-// LAS 1.2-1.4, point formats 0-3 and 6-8, extra bytes kept as columns. Integer coordinates are
-// scaled and offset into double world coordinates and stored as float around a double origin.
-// LAZ is recognised and refused with a message that says how to decompress it.
+// LAS 1.2-1.4, point formats 0-3 and 6-8, extra bytes kept as columns; LAZ (LASzip-compressed
+// LAS, the same formats) read through the same path. Integer coordinates are scaled and offset into
+// double world coordinates and stored as float around a double origin.
 
 #include "core/cloud/PointCloud.h"
 #include "core/io/CloudIO.h"
@@ -13,11 +13,10 @@
 namespace trestle
 {
 
+/// Reads LAS or LAZ (told apart by the header, not the name).
 PointCloud readLas(const std::filesystem::path& file, Progress* progress = nullptr);
 PointCloud readLasBuffer(const void* data, std::size_t size, const std::string& name);
 void writeLas(const PointCloud& cloud, const std::filesystem::path& file,
   Progress* progress = nullptr);
-/// The message given for a LAZ file.
-std::string lazNotSupportedMessage();
 
 } // namespace trestle

@@ -1,5 +1,5 @@
-// The LAS reader on real files from PDAL's test data (../shared/data/real/pdal) and the LAZ
-// refusal.
+// The LAS and LAZ reader on real files: PDAL's test data (../shared/data/real/pdal) and LAZ files
+// with their decoded LAS beside them (../shared/data/real/laz, airborne-bridges).
 #include "LasTestUtil.h"
 #include "core/io/CloudFormat.h"
 #include "core/io/CloudIO.h"
@@ -7,6 +7,7 @@
 #include "core/util/Error.h"
 
 #include <algorithm>
+#include <cstring>
 #include <gtest/gtest.h>
 #include <set>
 #include <tuple>
@@ -189,44 +190,59 @@ TEST(LasRealData, EveryPdalSampleLoadsWithItsHeaderPointCount)
   EXPECT_GE(files, 10);
 }
 
-TEST(LasRealData, LazIsRefusedWithHowToDecompress)
+/// Every column, the origin and the interleaved coordinates, byte for byte.
+void expectSameCloud(const PointCloud& a, const PointCloud& b)
 {
-  REQUIRE_SHARED("laz/autzen_trim.laz");
-  const auto file = kShared / "laz/autzen_trim.laz";
-  EXPECT_EQ(detectFormat(file), CloudFormat::Laz);
-  try
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.origin(), b.origin());
+  EXPECT_EQ(std::memcmp(a.xyz(), b.xyz(), 3 * a.size() * sizeof(float)), 0) << "coordinates differ";
+  ASSERT_EQ(a.columns().size(), b.columns().size());
+  for (std::size_t c = 0; c < a.columns().size(); ++c)
   {
-    readCloud(file);
-    FAIL() << "LAZ was read";
-  }
-  catch (const FileError& e)
-  {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("autzen_trim.laz"), std::string::npos) << m;
-    EXPECT_NE(m.find("LAZ"), std::string::npos) << m;
-    EXPECT_NE(m.find("laszip -i in.laz -o out.las"), std::string::npos) << m;
-    EXPECT_NE(m.find("pdal translate"), std::string::npos) << m;
+    const Column& x = a.columns()[c];
+    const Column* y = b.findColumn(x.name());
+    ASSERT_NE(y, nullptr) << x.name();
+    ASSERT_EQ(x.type(), y->type()) << x.name();
+    EXPECT_EQ(std::memcmp(x.data(), y->data(), x.bytes()), 0) << "column " << x.name() << " differs";
   }
 }
 
-TEST(LasRealData, LazNamedLasIsStillRecognised)
+TEST(LasRealData, LazDecodesToExactlyThePointsOfThePlainLas)
+{
+  // Each .laz as published, and its points decoded once by a reference decoder into the .las.
+  const std::pair<const char*, const char*> pairs[] = {
+    { "laz/autzen_trim.laz", "pdal/autzen_trim.las" },                     // LAS 1.2, format 3
+    { "airborne-bridges/ahn3-delft-1.laz", "airborne-bridges/ahn3-delft-1.las" }, // 1.2, format 1
+    { "airborne-bridges/ahn3-delft-2.laz", "airborne-bridges/ahn3-delft-2.las" },
+    { "airborne-bridges/ign-0299.laz", "airborne-bridges/ign-0299.las" }, // LAS 1.4, format 6
+  };
+  int compared = 0;
+  for (const auto& [laz, las] : pairs)
+  {
+    if (!std::filesystem::exists(kShared / laz) || !std::filesystem::exists(kShared / las))
+      continue;
+    SCOPED_TRACE(laz);
+    EXPECT_EQ(detectFormat(kShared / laz), CloudFormat::Laz);
+    const PointCloud a = readCloud(kShared / laz);
+    const PointCloud b = readCloud(kShared / las);
+    EXPECT_EQ(a.metadata().at("las.point_format"), b.metadata().at("las.point_format"));
+    EXPECT_NE(a.metadata().at("laz.compressor").find("LASzip"), std::string::npos);
+    expectSameCloud(a, b);
+    ++compared;
+  }
+  if (compared == 0)
+    GTEST_SKIP() << "shared LAZ data not found under " << kShared;
+}
+
+TEST(LasRealData, LazNamedLasIsStillDecoded)
 {
   REQUIRE_SHARED("laz/autzen_trim.laz");
   test::TempDir dir;
   const auto copy = dir / "looks_plain.las";
   std::filesystem::copy_file(kShared / "laz/autzen_trim.laz", copy);
   EXPECT_EQ(detectFormat(copy), CloudFormat::Laz);
-  EXPECT_THROW(readCloud(copy), FileError);
-  // Forcing the LAS reader must not decode compressed bytes as points either.
-  try
-  {
-    readLas(copy);
-    FAIL() << "LAZ was read as LAS";
-  }
-  catch (const FileError& e)
-  {
-    EXPECT_NE(std::string(e.what()).find(lazNotSupportedMessage()), std::string::npos);
-  }
+  // The header's compression bit decides, not the name: compressed bytes are never read as points.
+  expectSameCloud(readLas(copy), readLas(kShared / "pdal/autzen_trim.las"));
 }
 
 } // namespace

@@ -20,12 +20,17 @@ PointCloud makeCloud(std::size_t n, std::array<double, 3> origin)
   cloud.setOrigin(origin);
   for (std::size_t i = 0; i < 3 * n; ++i)
     cloud.xyz()[i] = static_cast<float>(i % 977) * 0.37f - 100.0f;
-  Column& intensity = cloud.addColumn("intensity", ScalarType::Float32);
-  Column& ring = cloud.addColumn("ring", ScalarType::UInt16);
-  Column& time = cloud.addColumn("timestamp", ScalarType::Float64);
-  Column& id = cloud.addColumn("segment", ScalarType::Int32);
+  // Add every column first: a reference taken earlier dies when the column list grows.
+  cloud.addColumn("intensity", ScalarType::Float32);
+  cloud.addColumn("ring", ScalarType::UInt16);
+  cloud.addColumn("timestamp", ScalarType::Float64);
+  cloud.addColumn("segment", ScalarType::Int32);
   for (const char* c : { "red", "green", "blue" })
     cloud.addColumn(c, ScalarType::UInt8);
+  Column& intensity = *cloud.findColumn("intensity");
+  Column& ring = *cloud.findColumn("ring");
+  Column& time = *cloud.findColumn("timestamp");
+  Column& id = *cloud.findColumn("segment");
   for (std::size_t i = 0; i < n; ++i)
   {
     intensity.set(i, 0.125 * static_cast<double>(i));

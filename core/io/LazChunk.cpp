@@ -1,0 +1,1077 @@
+// LAZ item decoders, written from the LAZ specification's description of LASzip's point models.
+// Each item keeps the last decoded value and predicts the next from it; what it predicts with
+// (return-number contexts, running medians of coordinate differences, GPS-time sequences,
+// scanner-channel contexts for LAS 1.4) is what the encoder used, so every choice here must
+// follow the format exactly, including the quirks of LASzip's version-3 layered items.
+#include "core/io/LazChunk.h"
+
+#include "core/io/LasHeader.h"
+#include "core/io/LazEntropy.h"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+
+namespace trestle::laz
+{
+namespace
+{
+
+template <class T>
+T load(const std::uint8_t* p)
+{
+  T v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+template <class T>
+void store(std::uint8_t* p, T v)
+{
+  std::memcpy(p, &v, sizeof v);
+}
+
+std::int32_t wrapAdd(std::int32_t a, std::int32_t b)
+{
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) + static_cast<std::uint32_t>(b));
+}
+
+std::int32_t wrapMul(std::int32_t a, std::int32_t b)
+{
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) * static_cast<std::uint32_t>(b));
+}
+
+std::uint8_t clampByte(std::int32_t v)
+{
+  return static_cast<std::uint8_t>(v <= 0 ? 0 : (v >= 255 ? 255 : v));
+}
+
+std::uint32_t clearBit0(std::uint32_t v)
+{
+  return v & ~1u;
+}
+
+/// Context maps of the point models, indexed [number of returns][return number].
+constexpr std::uint8_t kReturnMap8[8][8] = {
+  { 15, 14, 13, 12, 11, 10, 9, 8 }, { 14, 0, 1, 3, 6, 10, 10, 9 },
+  { 13, 1, 2, 4, 7, 11, 11, 10 },   { 12, 3, 4, 5, 8, 12, 12, 11 },
+  { 11, 6, 7, 8, 9, 13, 13, 12 },   { 10, 10, 11, 12, 13, 14, 14, 13 },
+  { 9, 10, 11, 12, 13, 14, 15, 14 }, { 8, 9, 10, 11, 12, 13, 14, 15 },
+};
+constexpr std::uint8_t kReturnMap6[16][16] = {
+  { 0, 1, 2, 3, 4, 5, 3, 4, 4, 5, 5, 5, 5, 5, 5, 5 }, { 1, 0, 1, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3 },
+  { 2, 1, 2, 4, 4, 4, 4, 4, 4, 4, 4, 3, 3, 3, 3, 3 }, { 3, 3, 4, 5, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4 },
+  { 4, 3, 4, 4, 5, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4 }, { 5, 3, 4, 4, 4, 5, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4 },
+  { 3, 3, 4, 4, 4, 4, 5, 4, 4, 4, 4, 4, 4, 4, 4, 4 }, { 4, 3, 4, 4, 4, 4, 4, 5, 4, 4, 4, 4, 4, 4, 4, 4 },
+  { 4, 3, 4, 4, 4, 4, 4, 4, 5, 4, 4, 4, 4, 4, 4, 4 }, { 5, 3, 4, 4, 4, 4, 4, 4, 4, 5, 4, 4, 4, 4, 4, 4 },
+  { 5, 3, 4, 4, 4, 4, 4, 4, 4, 4, 5, 4, 4, 4, 4, 4 }, { 5, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 4, 4, 4 },
+  { 5, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5, 4, 4 }, { 5, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5, 4 },
+  { 5, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5 }, { 5, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5 },
+};
+/// |n - r|, capped at 7 for LAS 1.4 (the 8-context return level).
+std::uint32_t returnLevel(std::uint32_t n, std::uint32_t r, std::uint32_t cap)
+{
+  const std::uint32_t d = n > r ? n - r : r - n;
+  return d < cap ? d : cap;
+}
+
+/// Models created on first use in a chunk (LASzip creates them lazily and resets them with the
+/// chunk): a model is valid when its epoch is the current one.
+class ModelBank
+{
+public:
+  ModelBank(std::size_t count, std::uint32_t symbols)
+    : models_(count)
+    , epoch_(count, 0)
+    , symbols_(symbols)
+  {
+  }
+  SymbolModel& get(std::size_t i, std::uint32_t epoch)
+  {
+    SymbolModel& m = models_[i];
+    if (epoch_[i] != epoch)
+    {
+      if (m.symbols() != symbols_)
+        m.setSymbols(symbols_);
+      m.init();
+      epoch_[i] = epoch;
+    }
+    return m;
+  }
+
+private:
+  std::vector<SymbolModel> models_;
+  std::vector<std::uint32_t> epoch_;
+  std::uint32_t symbols_;
+};
+
+// --- GPS time: sequences of equally spaced times, up to four interleaved ---------------------
+
+struct GpsTimeState
+{
+  bool v2; ///< gpstime11 v2 codes "unchanged"; the LAS 1.4 model knows from a flag instead
+  SymbolModel multi, zeroDiff;
+  IntegerCoder ic{ 32, 9 };
+  std::uint32_t last = 0, next = 0;
+  std::array<std::uint64_t, 4> time{};
+  std::array<std::int32_t, 4> diff{};
+  std::array<std::int32_t, 4> extreme{};
+
+  explicit GpsTimeState(bool isV2)
+    : v2(isV2)
+    , multi(isV2 ? 516 : 515)
+    , zeroDiff(isV2 ? 6 : 5)
+  {
+  }
+
+  void init(std::uint64_t first)
+  {
+    last = next = 0;
+    diff = {};
+    extreme = {};
+    time = { first, 0, 0, 0 };
+    multi.init();
+    zeroDiff.init();
+    ic.init();
+  }
+
+  void newSequence(ArithmeticDecoder& dec)
+  {
+    next = (next + 1) & 3;
+    const auto high = static_cast<std::uint32_t>(
+      ic.decompress(dec, static_cast<std::int32_t>(time[last] >> 32), 8));
+    time[next] = (std::uint64_t{ high } << 32) | dec.readInt();
+    last = next;
+    diff[last] = 0;
+    extreme[last] = 0;
+  }
+
+  void countExtreme(std::int32_t d)
+  {
+    if (++extreme[last] > 3)
+    {
+      diff[last] = d;
+      extreme[last] = 0;
+    }
+  }
+
+  void read(ArithmeticDecoder& dec)
+  {
+    constexpr std::int32_t kMulti = 500, kMinus = -10;
+    constexpr std::uint32_t kDiffCodes = kMulti - kMinus + 1; // 0..510: a multiple of the diff
+    const std::uint32_t full = v2 ? kDiffCodes + 1 : kDiffCodes;
+    // A switch to another sequence re-reads; a valid stream switches once, a corrupt one is
+    // stopped after a few.
+    for (int guard = 0; guard < 8; ++guard)
+    {
+      if (diff[last] == 0)
+      {
+        std::uint32_t code = dec.decodeSymbol(zeroDiff);
+        if (v2)
+        {
+          if (code == 0)
+            return; // unchanged
+          --code;
+        }
+        if (code == 0)
+        {
+          diff[last] = ic.decompress(dec, 0, 0);
+          time[last] += static_cast<std::uint64_t>(static_cast<std::int64_t>(diff[last]));
+          extreme[last] = 0;
+        }
+        else if (code == 1)
+          newSequence(dec);
+        else
+        {
+          last = (last + code - 1) & 3;
+          continue;
+        }
+        return;
+      }
+      const std::uint32_t code = dec.decodeSymbol(multi);
+      if (code == 1)
+      {
+        time[last] += static_cast<std::uint64_t>(
+          static_cast<std::int64_t>(ic.decompress(dec, diff[last], 1)));
+        extreme[last] = 0;
+        return;
+      }
+      if (code < kDiffCodes)
+      {
+        std::int32_t d;
+        if (code == 0)
+        {
+          d = ic.decompress(dec, 0, 7);
+          countExtreme(d);
+        }
+        else if (code < static_cast<std::uint32_t>(kMulti))
+          d = ic.decompress(dec, wrapMul(static_cast<std::int32_t>(code), diff[last]),
+                            code < 10 ? 2 : 3);
+        else if (code == static_cast<std::uint32_t>(kMulti))
+        {
+          d = ic.decompress(dec, wrapMul(kMulti, diff[last]), 4);
+          countExtreme(d);
+        }
+        else
+        {
+          const std::int32_t m = kMulti - static_cast<std::int32_t>(code);
+          if (m > kMinus)
+            d = ic.decompress(dec, wrapMul(m, diff[last]), 5);
+          else
+          {
+            d = ic.decompress(dec, wrapMul(kMinus, diff[last]), 6);
+            countExtreme(d);
+          }
+        }
+        time[last] += static_cast<std::uint64_t>(static_cast<std::int64_t>(d));
+        return;
+      }
+      if (v2 && code == kDiffCodes)
+        return; // unchanged
+      if (code == full)
+      {
+        newSequence(dec);
+        return;
+      }
+      last = (last + code - full) & 3;
+    }
+  }
+};
+
+// --- RGB: byte-wise differences, green and blue predicted from red's change -------------------
+
+struct RgbModels
+{
+  SymbolModel used{ 128 };
+  std::array<SymbolModel, 6> diff{ SymbolModel(256), SymbolModel(256), SymbolModel(256),
+                                   SymbolModel(256), SymbolModel(256), SymbolModel(256) };
+  void init()
+  {
+    used.init();
+    for (auto& m : diff)
+      m.init();
+  }
+};
+
+void readRgb(ArithmeticDecoder& dec, RgbModels& m, const std::uint16_t* last, std::uint16_t* out)
+{
+  const std::uint32_t sym = dec.decodeSymbol(m.used);
+  auto low = [](std::uint16_t v) { return static_cast<std::int32_t>(v & 0xff); };
+  auto high = [](std::uint16_t v) { return static_cast<std::int32_t>(v >> 8); };
+  auto fold = [&](int model, std::int32_t pred)
+  { return static_cast<std::uint16_t>((dec.decodeSymbol(m.diff[model]) + pred) & 0xff); };
+
+  std::uint16_t r = (sym & 1) ? fold(0, low(last[0])) : static_cast<std::uint16_t>(low(last[0]));
+  r |= (sym & 2) ? static_cast<std::uint16_t>(fold(1, high(last[0])) << 8) : (last[0] & 0xff00);
+  std::uint16_t g, b;
+  if (sym & (1 << 6))
+  {
+    std::int32_t d = low(r) - low(last[0]);
+    g = (sym & 4) ? fold(2, clampByte(d + low(last[1]))) : static_cast<std::uint16_t>(low(last[1]));
+    if (sym & 16)
+    {
+      d = (d + (low(g) - low(last[1]))) / 2;
+      b = fold(4, clampByte(d + low(last[2])));
+    }
+    else
+      b = static_cast<std::uint16_t>(low(last[2]));
+    d = high(r) - high(last[0]);
+    g |= (sym & 8) ? static_cast<std::uint16_t>(fold(3, clampByte(d + high(last[1]))) << 8)
+                   : (last[1] & 0xff00);
+    if (sym & 32)
+    {
+      d = (d + (high(g) - high(last[1]))) / 2;
+      b |= static_cast<std::uint16_t>(fold(5, clampByte(d + high(last[2]))) << 8);
+    }
+    else
+      b |= (last[2] & 0xff00);
+  }
+  else
+    g = b = r; // grey: all three the same
+  out[0] = r;
+  out[1] = g;
+  out[2] = b;
+}
+
+// --- LAS 1.0-1.3 items, one arithmetic stream per chunk ---------------------------------------
+
+class Point10
+{
+public:
+  void init(const std::uint8_t* item)
+  {
+    for (int i = 0; i < 16; ++i)
+    {
+      dx_[i].init();
+      dy_[i].init();
+      lastIntensity_[i] = 0;
+    }
+    lastHeight_.fill(0);
+    changed_.init();
+    icIntensity_.init();
+    scanAngle_[0].init();
+    scanAngle_[1].init();
+    icPsid_.init();
+    icDx_.init();
+    icDy_.init();
+    icZ_.init();
+    std::memcpy(last_, item, 20);
+    last_[12] = last_[13] = 0; // the intensity prediction starts from 0
+  }
+
+  void read(ArithmeticDecoder& dec, std::uint32_t epoch, std::uint8_t* item)
+  {
+    const std::uint32_t changed = dec.decodeSymbol(changed_);
+    if (changed & 32)
+      last_[14] = static_cast<std::uint8_t>(dec.decodeSymbol(bitByte_.get(last_[14], epoch)));
+    const std::uint32_t r = last_[14] & 7, n = (last_[14] >> 3) & 7;
+    const std::uint32_t m = kReturnMap8[n][r], l = returnLevel(n, r, 7);
+    if (changed)
+    {
+      if (changed & 16)
+      {
+        lastIntensity_[m] =
+          static_cast<std::uint16_t>(icIntensity_.decompress(dec, lastIntensity_[m], m < 3 ? m : 3));
+        store<std::uint16_t>(last_ + 12, lastIntensity_[m]);
+      }
+      else
+        store<std::uint16_t>(last_ + 12, lastIntensity_[m]);
+      if (changed & 8)
+        last_[15] = static_cast<std::uint8_t>(dec.decodeSymbol(classification_.get(last_[15], epoch)));
+      if (changed & 4)
+        last_[16] = static_cast<std::uint8_t>(
+          dec.decodeSymbol(scanAngle_[(last_[14] >> 6) & 1]) + last_[16]);
+      if (changed & 2)
+        last_[17] = static_cast<std::uint8_t>(dec.decodeSymbol(userData_.get(last_[17], epoch)));
+      if (changed & 1)
+        store<std::uint16_t>(last_ + 18,
+                             static_cast<std::uint16_t>(
+                               icPsid_.decompress(dec, load<std::uint16_t>(last_ + 18))));
+    }
+    const std::uint32_t single = n == 1 ? 1 : 0;
+    std::int32_t diff = icDx_.decompress(dec, dx_[m].get(), single);
+    store<std::int32_t>(last_, wrapAdd(load<std::int32_t>(last_), diff));
+    dx_[m].add(diff);
+    std::uint32_t k = icDx_.k();
+    diff = icDy_.decompress(dec, dy_[m].get(), single + (k < 20 ? clearBit0(k) : 20));
+    store<std::int32_t>(last_ + 4, wrapAdd(load<std::int32_t>(last_ + 4), diff));
+    dy_[m].add(diff);
+    k = (icDx_.k() + icDy_.k()) / 2;
+    lastHeight_[l] = icZ_.decompress(dec, lastHeight_[l], single + (k < 18 ? clearBit0(k) : 18));
+    store<std::int32_t>(last_ + 8, lastHeight_[l]);
+    std::memcpy(item, last_, 20);
+  }
+
+private:
+  std::uint8_t last_[20] = {};
+  std::array<std::uint16_t, 16> lastIntensity_{};
+  std::array<StreamingMedian5, 16> dx_, dy_;
+  std::array<std::int32_t, 8> lastHeight_{};
+  SymbolModel changed_{ 64 };
+  IntegerCoder icIntensity_{ 16, 4 }, icPsid_{ 16, 1 }, icDx_{ 32, 2 }, icDy_{ 32, 22 },
+    icZ_{ 32, 20 };
+  std::array<SymbolModel, 2> scanAngle_{ SymbolModel(256), SymbolModel(256) };
+  ModelBank bitByte_{ 256, 256 }, classification_{ 256, 256 }, userData_{ 256, 256 };
+};
+
+class Bytes
+{
+public:
+  explicit Bytes(std::size_t n)
+    : last_(n)
+    , models_(n, SymbolModel(256))
+  {
+  }
+  void init(const std::uint8_t* item)
+  {
+    std::memcpy(last_.data(), item, last_.size());
+    for (auto& m : models_)
+      m.init();
+  }
+  void read(ArithmeticDecoder& dec, std::uint8_t* item)
+  {
+    for (std::size_t i = 0; i < last_.size(); ++i)
+      item[i] = last_[i] = static_cast<std::uint8_t>(last_[i] + dec.decodeSymbol(models_[i]));
+  }
+
+private:
+  std::vector<std::uint8_t> last_;
+  std::vector<SymbolModel> models_;
+};
+
+/// Items 6 (point10), 7 (gpstime11), 8 (rgb12) and 0 (extra bytes), version 2, in record order.
+class PointwiseChunk
+{
+public:
+  explicit PointwiseChunk(const std::vector<Item>& items)
+  {
+    std::uint16_t at = 0;
+    for (const auto& it : items)
+    {
+      parts_.push_back({ it.type, at });
+      if (it.type == kByte)
+        bytes_ = std::make_unique<Bytes>(it.size);
+      at = static_cast<std::uint16_t>(at + it.size);
+    }
+    recordBytes_ = at;
+  }
+
+  std::size_t recordBytes() const { return recordBytes_; }
+
+  void decode(const std::uint8_t* data, std::size_t size, std::size_t points, std::uint8_t* out,
+              std::size_t stride)
+  {
+    if (size < recordBytes_)
+      throw las::Invalid("is shorter (" + std::to_string(size) + " bytes) than its first point");
+    std::memcpy(out, data, recordBytes_);
+    ++epoch_;
+    for (const auto& p : parts_)
+    {
+      const std::uint8_t* item = out + p.offset;
+      switch (p.type)
+      {
+        case kPoint10: point_.init(item); break;
+        case kGpsTime11: gps_.init(load<std::uint64_t>(item)); break;
+        case kRgb12: std::memcpy(lastRgb_.data(), item, 6), rgb_.init(); break;
+        default: bytes_->init(item); break;
+      }
+    }
+    if (points <= 1)
+      return;
+    ArithmeticDecoder dec;
+    dec.init(data + recordBytes_, size - recordBytes_);
+    for (std::size_t i = 1; i < points; ++i)
+    {
+      std::uint8_t* rec = out + i * stride;
+      for (const auto& p : parts_)
+      {
+        std::uint8_t* item = rec + p.offset;
+        switch (p.type)
+        {
+          case kPoint10: point_.read(dec, epoch_, item); break;
+          case kGpsTime11:
+            gps_.read(dec);
+            store<std::uint64_t>(item, gps_.time[gps_.last]);
+            break;
+          case kRgb12:
+          {
+            std::array<std::uint16_t, 3> v;
+            readRgb(dec, rgb_, lastRgb_.data(), v.data());
+            lastRgb_ = v;
+            std::memcpy(item, v.data(), 6);
+            break;
+          }
+          default: bytes_->read(dec, item); break;
+        }
+      }
+      if (dec.overrun() > 0 || dec.broken())
+        throw las::Invalid("decodes past its end at point " + std::to_string(i + 1) + " of " +
+                           std::to_string(points) + " (the chunk is truncated or corrupt)");
+    }
+  }
+
+private:
+  struct Part
+  {
+    std::uint16_t type, offset;
+  };
+  std::vector<Part> parts_;
+  std::size_t recordBytes_ = 0;
+  std::uint32_t epoch_ = 0;
+  Point10 point_;
+  GpsTimeState gps_{ true };
+  RgbModels rgb_;
+  std::array<std::uint16_t, 3> lastRgb_{};
+  std::unique_ptr<Bytes> bytes_;
+};
+
+// --- LAS 1.4 items: one stream per attribute layer, models per scanner channel ---------------
+
+/// One layer of a chunk: its bytes and a decoder over them, when the layer has any.
+struct Layer
+{
+  std::uint32_t bytes = 0;
+  bool changed = false;
+  ArithmeticDecoder dec;
+
+  void start(const std::uint8_t* data)
+  {
+    changed = bytes > 0;
+    if (changed)
+      dec.init(data, bytes);
+    else
+      dec.clear();
+  }
+  bool bad() const { return changed && (dec.overrun() > 0 || dec.broken()); }
+};
+
+/// A point14 record's fields, unpacked.
+struct Point14Fields
+{
+  std::int32_t x = 0, y = 0, z = 0;
+  std::uint16_t intensity = 0;
+  std::uint32_t returnNumber = 0, returns = 0;
+  std::uint32_t classFlags = 0, channel = 0, scanDirection = 0, edge = 0;
+  std::uint8_t classification = 0, userData = 0;
+  std::int16_t scanAngle = 0;
+  std::uint16_t pointSource = 0;
+  std::uint64_t gpsTime = 0;
+  bool gpsTimeChanged = false;
+
+  void unpack(const std::uint8_t* p)
+  {
+    x = load<std::int32_t>(p);
+    y = load<std::int32_t>(p + 4);
+    z = load<std::int32_t>(p + 8);
+    intensity = load<std::uint16_t>(p + 12);
+    returnNumber = p[14] & 15;
+    returns = p[14] >> 4;
+    classFlags = p[15] & 15;
+    channel = (p[15] >> 4) & 3;
+    scanDirection = (p[15] >> 6) & 1;
+    edge = p[15] >> 7;
+    classification = p[16];
+    userData = p[17];
+    scanAngle = load<std::int16_t>(p + 18);
+    pointSource = load<std::uint16_t>(p + 20);
+    gpsTime = load<std::uint64_t>(p + 22);
+  }
+  void pack(std::uint8_t* p) const
+  {
+    store(p, x);
+    store(p + 4, y);
+    store(p + 8, z);
+    store(p + 12, intensity);
+    p[14] = static_cast<std::uint8_t>(returnNumber | (returns << 4));
+    p[15] = static_cast<std::uint8_t>(classFlags | (channel << 4) | (scanDirection << 6) |
+                                      (edge << 7));
+    p[16] = classification;
+    p[17] = userData;
+    store(p + 18, scanAngle);
+    store(p + 20, pointSource);
+    store(p + 22, gpsTime);
+  }
+};
+
+enum Point14Layer
+{
+  kXY,
+  kZ,
+  kClassification,
+  kFlags,
+  kIntensity,
+  kScanAngle,
+  kUserData,
+  kPointSource,
+  kGpsTime,
+  kPoint14Layers
+};
+
+/// The models of one scanner channel.
+struct Point14Context
+{
+  Point14Fields last;
+  std::array<std::uint16_t, 8> lastIntensity{};
+  std::array<StreamingMedian5, 12> dx, dy;
+  std::array<std::int32_t, 8> lastZ{};
+  std::array<SymbolModel, 8> changed{ SymbolModel(128), SymbolModel(128), SymbolModel(128),
+                                      SymbolModel(128), SymbolModel(128), SymbolModel(128),
+                                      SymbolModel(128), SymbolModel(128) };
+  SymbolModel channel{ 3 }, returnNumberSameTime{ 13 };
+  ModelBank returns{ 16, 16 }, returnNumber{ 16, 16 };
+  ModelBank classification{ 64, 256 }, flags{ 64, 64 }, userData{ 64, 256 };
+  IntegerCoder icDx{ 32, 2 }, icDy{ 32, 22 }, icZ{ 32, 20 };
+  IntegerCoder icIntensity{ 16, 4 }, icScanAngle{ 16, 2 }, icPointSource{ 16, 1 };
+  GpsTimeState gps{ false };
+  std::uint32_t epoch = 0;
+  bool unused = true;
+
+  void init(const Point14Fields& from, std::uint32_t newEpoch)
+  {
+    for (auto& m : changed)
+      m.init();
+    channel.init();
+    returnNumberSameTime.init();
+    icDx.init();
+    icDy.init();
+    icZ.init();
+    icIntensity.init();
+    icScanAngle.init();
+    icPointSource.init();
+    for (int i = 0; i < 12; ++i)
+    {
+      dx[i].init();
+      dy[i].init();
+    }
+    lastZ.fill(from.z);
+    lastIntensity.fill(from.intensity);
+    gps.init(from.gpsTime);
+    last = from;
+    last.gpsTimeChanged = false;
+    epoch = newEpoch;
+    unused = false;
+  }
+};
+
+class Point14
+{
+public:
+  explicit Point14(bool v4)
+    : v4_(v4)
+  {
+  }
+
+  static constexpr int kLayers = kPoint14Layers;
+  std::array<Layer, kPoint14Layers> layers;
+
+  /// Starts a chunk on its first point; returns the scanner channel, the context of the items
+  /// that follow.
+  std::uint32_t init(const std::uint8_t* item)
+  {
+    for (auto& c : contexts_)
+      if (c)
+        c->unused = true;
+    Point14Fields first;
+    first.unpack(item);
+    current_ = first.channel;
+    activate(current_, first);
+    return current_;
+  }
+
+  /// Decodes the next point into `item`; returns the context it publishes to the other items.
+  std::uint32_t read(std::uint8_t* item)
+  {
+    Point14Context* c = contexts_[current_].get();
+    Layer& xy = layers[kXY];
+    std::uint32_t lpr = (c->last.returnNumber == 1 ? 1 : 0) +
+                        (c->last.returnNumber >= c->last.returns ? 2 : 0) +
+                        (c->last.gpsTimeChanged ? 4 : 0);
+    const std::uint32_t changedValues = xy.dec.decodeSymbol(c->changed[lpr]);
+    std::uint32_t published = 0;
+    if (changedValues & (1 << 6))
+    {
+      const std::uint32_t step = xy.dec.decodeSymbol(c->channel);
+      const std::uint32_t channel = (current_ + step + 1) % 4;
+      if (!contexts_[channel] || contexts_[channel]->unused)
+        activate(channel, c->last);
+      current_ = channel;
+      published = channel;
+      c = contexts_[current_].get();
+      c->last.channel = channel;
+    }
+    if (v4_)
+      published = current_;
+    Point14Fields& p = c->last;
+    const bool sourceChanged = changedValues & (1 << 5);
+    const bool timeChanged = changedValues & (1 << 4);
+    const bool angleChanged = changedValues & (1 << 3);
+
+    const std::uint32_t lastN = p.returns, lastR = p.returnNumber;
+    if (changedValues & (1 << 2))
+      p.returns = xy.dec.decodeSymbol(c->returns.get(lastN, c->epoch));
+    const std::uint32_t n = p.returns;
+    switch (changedValues & 3)
+    {
+      case 0: break;
+      case 1: p.returnNumber = (lastR + 1) % 16; break;
+      case 2: p.returnNumber = (lastR + 15) % 16; break;
+      default:
+        if (timeChanged)
+          p.returnNumber = xy.dec.decodeSymbol(c->returnNumber.get(lastR, c->epoch));
+        else
+          p.returnNumber = (lastR + xy.dec.decodeSymbol(c->returnNumberSameTime) + 2) % 16;
+        break;
+    }
+    const std::uint32_t r = p.returnNumber;
+    const std::uint32_t m = kReturnMap6[n][r], l = returnLevel(n, r, 7);
+    const std::uint32_t cpr = (r == 1 ? 2 : 0) + (r >= n ? 1 : 0);
+    const std::uint32_t single = n == 1 ? 1 : 0;
+    const std::uint32_t median = (m << 1) | (timeChanged ? 1 : 0);
+
+    std::int32_t diff = c->icDx.decompress(xy.dec, c->dx[median].get(), single);
+    p.x = wrapAdd(p.x, diff);
+    c->dx[median].add(diff);
+    std::uint32_t k = c->icDx.k();
+    diff = c->icDy.decompress(xy.dec, c->dy[median].get(), single + (k < 20 ? clearBit0(k) : 20));
+    p.y = wrapAdd(p.y, diff);
+    c->dy[median].add(diff);
+    if (layers[kZ].changed)
+    {
+      k = (c->icDx.k() + c->icDy.k()) / 2;
+      p.z = c->icZ.decompress(layers[kZ].dec, c->lastZ[l], single + (k < 18 ? clearBit0(k) : 18));
+      c->lastZ[l] = p.z;
+    }
+    if (layers[kClassification].changed)
+    {
+      const std::uint32_t ccc = ((p.classification & 0x1f) << 1) + (cpr == 3 ? 1 : 0);
+      p.classification = static_cast<std::uint8_t>(
+        layers[kClassification].dec.decodeSymbol(c->classification.get(ccc, c->epoch)));
+    }
+    if (layers[kFlags].changed)
+    {
+      const std::uint32_t lastFlags = (p.edge << 5) | (p.scanDirection << 4) | p.classFlags;
+      const std::uint32_t f = layers[kFlags].dec.decodeSymbol(c->flags.get(lastFlags, c->epoch));
+      p.edge = (f >> 5) & 1;
+      p.scanDirection = (f >> 4) & 1;
+      p.classFlags = f & 15;
+    }
+    if (layers[kIntensity].changed)
+    {
+      const std::uint32_t slot = (cpr << 1) | (timeChanged ? 1 : 0);
+      p.intensity = static_cast<std::uint16_t>(
+        c->icIntensity.decompress(layers[kIntensity].dec, c->lastIntensity[slot], cpr));
+      c->lastIntensity[slot] = p.intensity;
+    }
+    if (layers[kScanAngle].changed && angleChanged)
+      p.scanAngle = static_cast<std::int16_t>(
+        c->icScanAngle.decompress(layers[kScanAngle].dec, p.scanAngle, timeChanged ? 1 : 0));
+    if (layers[kUserData].changed)
+      p.userData = static_cast<std::uint8_t>(
+        layers[kUserData].dec.decodeSymbol(c->userData.get(p.userData / 4, c->epoch)));
+    if (layers[kPointSource].changed && sourceChanged)
+      p.pointSource = static_cast<std::uint16_t>(
+        c->icPointSource.decompress(layers[kPointSource].dec, p.pointSource));
+    if (layers[kGpsTime].changed && timeChanged)
+    {
+      c->gps.read(layers[kGpsTime].dec);
+      p.gpsTime = c->gps.time[c->gps.last];
+    }
+    p.pack(item);
+    p.gpsTimeChanged = timeChanged;
+    return published;
+  }
+
+private:
+  void activate(std::uint32_t channel, const Point14Fields& from)
+  {
+    if (!contexts_[channel])
+      contexts_[channel] = std::make_unique<Point14Context>();
+    contexts_[channel]->init(from, ++epoch_);
+  }
+
+  bool v4_;
+  std::uint32_t current_ = 0;
+  std::uint32_t epoch_ = 0;
+  std::array<std::unique_ptr<Point14Context>, 4> contexts_;
+};
+
+/// rgb14 / rgbnir14 / byte14: per-channel contexts that follow the point's.
+class Tail14
+{
+public:
+  Tail14(std::uint16_t type, std::uint16_t size, bool v4)
+    : type_(type)
+    , size_(size)
+    , v4_(v4)
+  {
+    layers.resize(type == kRgb14 ? 1 : (type == kRgbNir14 ? 2 : size));
+  }
+
+  std::vector<Layer> layers;
+
+  void init(const std::uint8_t* item, std::uint32_t context)
+  {
+    for (auto& c : contexts_)
+      if (c)
+        c->unused = true;
+    current_ = context;
+    activate(current_, item);
+  }
+
+  void read(std::uint8_t* item, std::uint32_t context)
+  {
+    // LASzip's version-3 items keep reading the previous channel's last value for one point when
+    // they switch to a channel already used in the chunk; version 4 does not. Both are followed.
+    std::uint8_t* last = contexts_[current_]->last.data();
+    if (current_ != context)
+    {
+      current_ = context;
+      if (!contexts_[current_] || contexts_[current_]->unused)
+      {
+        activate(current_, last);
+        last = contexts_[current_]->last.data();
+      }
+      else if (v4_)
+        last = contexts_[current_]->last.data();
+    }
+    Context& c = *contexts_[current_];
+    if (type_ == kByte14)
+    {
+      for (std::size_t i = 0; i < size_; ++i)
+      {
+        if (layers[i].changed)
+          last[i] = static_cast<std::uint8_t>(last[i] +
+                                              layers[i].dec.decodeSymbol(c.bytes.get(i, c.epoch)));
+        item[i] = last[i];
+      }
+      return;
+    }
+    std::uint16_t v[4];
+    std::memcpy(v, last, type_ == kRgbNir14 ? 8 : 6);
+    if (layers[0].changed)
+    {
+      std::uint16_t prev[3];
+      std::memcpy(prev, last, 6);
+      readRgb(layers[0].dec, c.rgb, prev, v);
+      std::memcpy(last, v, 6);
+    }
+    if (type_ == kRgbNir14)
+    {
+      std::uint8_t* nirLast = v4_ ? c.last.data() : last;
+      if (layers[1].changed)
+      {
+        std::uint16_t prev = load<std::uint16_t>(nirLast + 6);
+        const std::uint32_t sym = layers[1].dec.decodeSymbol(c.nirUsed);
+        std::uint16_t nir;
+        nir = (sym & 1) ? static_cast<std::uint16_t>(
+                            (layers[1].dec.decodeSymbol(c.nirDiff[0]) + (prev & 0xff)) & 0xff)
+                        : static_cast<std::uint16_t>(prev & 0xff);
+        nir |= (sym & 2) ? static_cast<std::uint16_t>(
+                             ((layers[1].dec.decodeSymbol(c.nirDiff[1]) + (prev >> 8)) & 0xff) << 8)
+                         : static_cast<std::uint16_t>(prev & 0xff00);
+        store<std::uint16_t>(nirLast + 6, nir);
+        v[3] = nir;
+      }
+      else
+        v[3] = load<std::uint16_t>(nirLast + 6);
+    }
+    std::memcpy(item, v, type_ == kRgbNir14 ? 8 : 6);
+  }
+
+private:
+  struct Context
+  {
+    std::vector<std::uint8_t> last;
+    RgbModels rgb;
+    SymbolModel nirUsed{ 4 };
+    std::array<SymbolModel, 2> nirDiff{ SymbolModel(256), SymbolModel(256) };
+    ModelBank bytes;
+    std::uint32_t epoch = 0;
+    bool unused = true;
+    explicit Context(std::size_t size)
+      : last(std::max<std::size_t>(size, 8))
+      , bytes(size, 256)
+    {
+    }
+  };
+
+  void activate(std::uint32_t channel, const std::uint8_t* from)
+  {
+    if (!contexts_[channel])
+      contexts_[channel] = std::make_unique<Context>(size_);
+    Context& c = *contexts_[channel];
+    std::memcpy(c.last.data(), from, size_);
+    c.rgb.init();
+    c.nirUsed.init();
+    c.nirDiff[0].init();
+    c.nirDiff[1].init();
+    c.epoch = ++epoch_;
+    c.unused = false;
+  }
+
+  std::uint16_t type_, size_;
+  bool v4_;
+  std::uint32_t current_ = 0, epoch_ = 0;
+  std::array<std::unique_ptr<Context>, 4> contexts_;
+};
+
+/// Point14 followed by rgb14 / rgbnir14 / byte14, coded in layers.
+class LayeredChunk
+{
+public:
+  explicit LayeredChunk(const std::vector<Item>& items)
+    : point_(items.front().version >= 4)
+  {
+    std::uint16_t at = items.front().size;
+    for (std::size_t i = 1; i < items.size(); ++i)
+    {
+      tails_.emplace_back(items[i].type, items[i].size, items[i].version >= 4);
+      offsets_.push_back(at);
+      at = static_cast<std::uint16_t>(at + items[i].size);
+    }
+    recordBytes_ = at;
+  }
+
+  std::size_t recordBytes() const { return recordBytes_; }
+
+  void decode(const std::uint8_t* data, std::size_t size, std::size_t points, std::uint8_t* out,
+              std::size_t stride)
+  {
+    if (size < recordBytes_)
+      throw las::Invalid("is shorter (" + std::to_string(size) + " bytes) than its first point");
+    std::memcpy(out, data, recordBytes_);
+    if (points <= 1)
+      return;
+    std::size_t at = recordBytes_;
+    auto u32 = [&]() -> std::uint32_t
+    {
+      if (size - at < 4)
+        throw las::Invalid("ends inside its table of layer sizes");
+      const auto v = load<std::uint32_t>(data + at);
+      at += 4;
+      return v;
+    };
+    const std::uint32_t count = u32();
+    if (count != points)
+      throw las::Invalid("says it holds " + std::to_string(count) + " points where its chunk table "
+                         "gives " + std::to_string(points));
+    std::uint64_t total = 0;
+    for (auto& layer : point_.layers)
+      total += layer.bytes = u32();
+    for (auto& tail : tails_)
+      for (auto& layer : tail.layers)
+        total += layer.bytes = u32();
+    if (total > size - at)
+      throw las::Invalid("declares " + std::to_string(total) + " bytes of layers, but only " +
+                         std::to_string(size - at) + " follow its layer table");
+    for (auto& layer : point_.layers)
+    {
+      layer.start(data + at);
+      at += layer.bytes;
+    }
+    for (auto& tail : tails_)
+      for (auto& layer : tail.layers)
+      {
+        layer.start(data + at);
+        at += layer.bytes;
+      }
+    if (!point_.layers[kXY].changed)
+      throw las::Invalid("has no coordinate layer");
+    std::uint32_t context = point_.init(out);
+    for (std::size_t t = 0; t < tails_.size(); ++t)
+      tails_[t].init(out + offsets_[t], context);
+    for (std::size_t i = 1; i < points; ++i)
+    {
+      std::uint8_t* rec = out + i * stride;
+      context = point_.read(rec);
+      for (std::size_t t = 0; t < tails_.size(); ++t)
+        tails_[t].read(rec + offsets_[t], context);
+      if (point_.layers[kXY].bad())
+        throw las::Invalid("decodes past its end at point " + std::to_string(i + 1) + " of " +
+                           std::to_string(points) + " (the chunk is truncated or corrupt)");
+    }
+    for (int l = 0; l < kPoint14Layers; ++l)
+      if (point_.layers[l].bad())
+        throw las::Invalid("has a corrupt attribute layer (layer " + std::to_string(l + 1) +
+                           " of the point decodes past its end)");
+    for (auto& tail : tails_)
+      for (auto& layer : tail.layers)
+        if (layer.bad())
+          throw las::Invalid("has a corrupt colour or extra-bytes layer");
+  }
+
+private:
+  Point14 point_;
+  std::vector<Tail14> tails_;
+  std::vector<std::uint16_t> offsets_;
+  std::size_t recordBytes_ = 0;
+};
+
+} // namespace
+
+std::string itemName(const Item& item)
+{
+  const char* name = "unknown item";
+  switch (item.type)
+  {
+    case kByte: name = "byte"; break;
+    case kPoint10: name = "point10"; break;
+    case kGpsTime11: name = "gpstime11"; break;
+    case kRgb12: name = "rgb12"; break;
+    case kWavePacket13: name = "wavepacket13"; break;
+    case kPoint14: name = "point14"; break;
+    case kRgb14: name = "rgb14"; break;
+    case kRgbNir14: name = "rgbnir14"; break;
+    case kWavePacket14: name = "wavepacket14"; break;
+    case kByte14: name = "byte14"; break;
+    default: return "unknown item type " + std::to_string(item.type);
+  }
+  return std::string(name) + " v" + std::to_string(item.version);
+}
+
+bool isLayered(const std::vector<Item>& items)
+{
+  return !items.empty() && items.front().type == kPoint14;
+}
+
+std::string unsupportedReason(const std::vector<Item>& items)
+{
+  if (items.empty())
+    return "lists no point items";
+  auto refuse = [](const Item& it, const char* why)
+  { return "uses the LASzip item " + itemName(it) + ", " + why; };
+  const bool layered = isLayered(items);
+  bool seen[16] = {};
+  for (std::size_t i = 0; i < items.size(); ++i)
+  {
+    const Item& it = items[i];
+    const std::size_t expected[] = { 0, 0, 0, 0, 0, 0, 20, 8, 6, 29, 30, 6, 8, 29, 0 };
+    if (it.type == kWavePacket13 || it.type == kWavePacket14)
+      return refuse(it, "waveform data, which Trestle does not decode (point formats 4, 5, 9, 10)");
+    if (it.type > kByte14 || (it.type >= 1 && it.type <= 5))
+      return refuse(it, "which Trestle does not know");
+    if (seen[it.type])
+      return refuse(it, "twice");
+    seen[it.type] = true;
+    if (it.type == kByte || it.type == kByte14)
+    {
+      if (it.size == 0)
+        return refuse(it, "with a size of 0 bytes");
+    }
+    else if (it.size != expected[it.type])
+      return refuse(it, ("with a size of " + std::to_string(it.size) + " bytes instead of " +
+                         std::to_string(expected[it.type]))
+                          .c_str());
+    if ((i == 0) != (it.type == kPoint10 || it.type == kPoint14))
+      return refuse(it, "in a position where a point item must come first");
+    const bool fourteen = it.type >= kPoint14;
+    if (fourteen != layered)
+      return refuse(it, "mixed with items of the other LAS generation");
+    if (layered && it.version != 3 && it.version != 4)
+      return refuse(it, "a compressor version Trestle does not decode (LAS 1.4 items: 3 and 4)");
+    if (!layered && it.version != 2)
+      return refuse(it, it.version == 1
+                          ? "the compressor version of LASzip 1.x, which Trestle does not decode "
+                            "(re-compress with a current LASzip or write plain LAS)"
+                          : "a compressor version Trestle does not decode (LAS 1.0-1.3 items: 2)");
+  }
+  return {};
+}
+
+struct ChunkDecoder::Impl
+{
+  std::unique_ptr<PointwiseChunk> pointwise;
+  std::unique_ptr<LayeredChunk> layered;
+};
+
+ChunkDecoder::ChunkDecoder(const std::vector<Item>& items)
+  : impl_(std::make_unique<Impl>())
+{
+  if (isLayered(items))
+    impl_->layered = std::make_unique<LayeredChunk>(items);
+  else
+    impl_->pointwise = std::make_unique<PointwiseChunk>(items);
+}
+
+ChunkDecoder::~ChunkDecoder() = default;
+
+std::size_t ChunkDecoder::recordBytes() const
+{
+  return impl_->layered ? impl_->layered->recordBytes() : impl_->pointwise->recordBytes();
+}
+
+void ChunkDecoder::decode(const std::uint8_t* data,
+                          std::size_t size,
+                          std::size_t points,
+                          std::uint8_t* records,
+                          std::size_t stride)
+{
+  if (points == 0)
+    return;
+  if (impl_->layered)
+    impl_->layered->decode(data, size, points, records, stride);
+  else
+    impl_->pointwise->decode(data, size, points, records, stride);
+}
+
+} // namespace trestle::laz
