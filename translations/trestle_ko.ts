@@ -862,8 +862,8 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
     </message>
     <message>
         <location line="+2"/>
-        <source>Point clouds and projects (*.ply *.las *.pcd *.xyz *.txt *.csv *.asc *.pts *.trestle);;PLY (*.ply);;LAS (*.las);;PCD (*.pcd);;ASCII (*.xyz *.txt *.csv *.asc *.pts);;Trestle projects (*.trestle);;All files (*)</source>
-        <translation>점군 및 프로젝트 (*.ply *.las *.pcd *.xyz *.txt *.csv *.asc *.pts *.trestle);;PLY (*.ply);;LAS (*.las);;PCD (*.pcd);;ASCII (*.xyz *.txt *.csv *.asc *.pts);;Trestle 프로젝트 (*.trestle);;모든 파일 (*)</translation>
+        <source>Point clouds and projects (*.ply *.las *.laz *.pcd *.xyz *.txt *.csv *.asc *.pts *.trestle);;PLY (*.ply);;LAS and LAZ (*.las *.laz);;PCD (*.pcd);;ASCII (*.xyz *.txt *.csv *.asc *.pts);;Trestle projects (*.trestle);;All files (*)</source>
+        <translation>점군 및 프로젝트 (*.ply *.las *.laz *.pcd *.xyz *.txt *.csv *.asc *.pts *.trestle);;PLY (*.ply);;LAS 및 LAZ (*.las *.laz);;PCD (*.pcd);;ASCII (*.xyz *.txt *.csv *.asc *.pts);;Trestle 프로젝트 (*.trestle);;모든 파일 (*)</translation>
     </message>
     <message>
         <location line="+18"/>
@@ -1125,8 +1125,8 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
     </message>
     <message>
         <location line="+2"/>
-        <source>Point clouds (*.ply *.las *.pcd *.xyz *.txt *.csv *.asc *.pts);;All files (*)</source>
-        <translation>점군 (*.ply *.las *.pcd *.xyz *.txt *.csv *.asc *.pts);;모든 파일 (*)</translation>
+        <source>Point clouds (*.ply *.las *.laz *.pcd *.xyz *.txt *.csv *.asc *.pts);;All files (*)</source>
+        <translation>점군 (*.ply *.las *.laz *.pcd *.xyz *.txt *.csv *.asc *.pts);;모든 파일 (*)</translation>
     </message>
     <message>
         <location line="+17"/>

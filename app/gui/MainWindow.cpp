@@ -673,8 +673,8 @@ void MainWindow::showOpenDialog()
     this,
     tr("Open point cloud"),
     lastFolder(),
-    tr("Point clouds and projects (*.ply *.las *.pcd *.xyz *.txt *.csv *.asc *.pts *.trestle);;"
-       "PLY (*.ply);;LAS (*.las);;PCD (*.pcd);;ASCII (*.xyz *.txt *.csv *.asc *.pts);;"
+    tr("Point clouds and projects (*.ply *.las *.laz *.pcd *.xyz *.txt *.csv *.asc *.pts *.trestle);;"
+       "PLY (*.ply);;LAS and LAZ (*.las *.laz);;PCD (*.pcd);;ASCII (*.xyz *.txt *.csv *.asc *.pts);;"
        "Trestle projects (*.trestle);;All files (*)"));
   if (file.isEmpty())
     return;

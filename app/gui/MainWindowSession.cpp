@@ -371,7 +371,7 @@ void MainWindow::onProjectCloudChecked(const QString& file,
               this,
               tr("Where is %1?").arg(QFileInfo(cloud).fileName()),
               QFileInfo(file).absolutePath(),
-              tr("Point clouds (*.ply *.las *.pcd *.xyz *.txt *.csv *.asc *.pts);;All files (*)"));
+              tr("Point clouds (*.ply *.las *.laz *.pcd *.xyz *.txt *.csv *.asc *.pts);;All files (*)"));
             if (!moved.isEmpty())
               openProject(file, moved);
           }
