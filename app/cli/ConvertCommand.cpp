@@ -1,4 +1,4 @@
-// trestle-cli convert IN OUT: any supported format to any, every column kept.
+// trestle-cli convert IN OUT: any supported format to any (LAZ included), every column kept.
 
 #include "CliCommand.h"
 #include "TerminalProgress.h"
@@ -18,9 +18,9 @@ class ConvertCommand final : public CliCommand
 public:
   void setup(CLI::App& app) override
   {
-    app.add_option("IN", in_, "Input point cloud (PLY, LAS, PCD, XYZ/TXT/CSV)")->required();
+    app.add_option("IN", in_, "Input point cloud (PLY, LAS, LAZ, PCD, XYZ/TXT/CSV)")->required();
     app.add_option("OUT", out_, "Output file; its extension names the format")->required();
-    app.add_option("--format", format_, "Output format, overriding the extension: ply, las, pcd, xyz");
+    app.add_option("--format", format_, "Output format, overriding the extension: ply, las, laz, pcd, xyz");
     app.add_option("--input-format", inFormat_, "Read the input as this format instead of detecting it");
     app.add_option("--ply-encoding", plyEncoding_, "PLY encoding: binary (little endian), binary_big_endian, ascii")
       ->check(CLI::IsMember({ "binary", "binary_little_endian", "binary_big_endian", "ascii" }));
@@ -31,6 +31,8 @@ public:
     app.add_flag("--no-header", noHeader_, "ASCII: no header line");
     app.add_option("--precision", precision_, "ASCII: digits after the decimal point")
       ->check(CLI::Range(0, 12));
+    app.add_option("--laz-chunk-size", lazChunk_, "LAZ: points per compressed chunk")
+      ->check(CLI::Range(1, 100000000));
     app.add_flag("--quiet,-q", quiet_, "No progress output");
   }
 
@@ -38,10 +40,10 @@ public:
   {
     ReadOptions ro;
     if (!inFormat_.empty() && !(ro.format = parseFormatName(inFormat_)))
-      throw Error("unknown input format '" + inFormat_ + "' (use ply, las, pcd or xyz)");
+      throw Error("unknown input format '" + inFormat_ + "' (use ply, las, laz, pcd or xyz)");
     WriteOptions wo;
     if (!format_.empty() && !(wo.format = parseFormatName(format_)))
-      throw Error("unknown output format '" + format_ + "' (use ply, las, pcd or xyz)");
+      throw Error("unknown output format '" + format_ + "' (use ply, las, laz, pcd or xyz)");
     if (plyEncoding_ == "ascii")
       wo.ply = PlyEncoding::Ascii;
     else if (plyEncoding_ == "binary_big_endian")
@@ -56,6 +58,7 @@ public:
                                             : ' ';
     wo.asciiHeader = !noHeader_;
     wo.asciiPrecision = precision_;
+    wo.lazChunkPoints = lazChunk_;
 
     TerminalProgress progress(quiet_);
     ProgressSpan readPart(&progress, 0.0, 0.6), writePart(&progress, 0.6, 1.0);
@@ -77,12 +80,13 @@ private:
   std::string delimiter_ = "space";
   bool noHeader_ = false;
   int precision_ = 4;
+  std::uint32_t lazChunk_ = 50000;
   bool quiet_ = false;
 };
 
 } // namespace
 
 TRESTLE_REGISTER_COMMAND(ConvertCommand, "convert", 20,
-  "Convert a point cloud between PLY, LAS, PCD and XYZ/TXT/CSV, keeping every field");
+  "Convert a point cloud between PLY, LAS, LAZ, PCD and XYZ/TXT/CSV, keeping every field");
 
 } // namespace trestle::cli

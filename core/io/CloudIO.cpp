@@ -97,8 +97,6 @@ void writeCloud(const PointCloud& cloud, const std::filesystem::path& file, cons
   std::optional<CloudFormat> format = options.format ? options.format : formatFromExtension(file);
   if (!format)
     throw FileError(file, "cannot tell the output format from the extension; name it with --format");
-  if (*format == CloudFormat::Laz)
-    throw FileError(file, "writing LAZ is not supported; write .las instead");
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec))
     throw FileError(file, "is a directory");
@@ -124,6 +122,7 @@ void writeCloud(const PointCloud& cloud, const std::filesystem::path& file, cons
         writeAscii(cloud, tmp, options, progress);
         break;
       case CloudFormat::Laz:
+        writeLaz(cloud, tmp, progress, options.lazChunkPoints);
         break;
     }
     std::filesystem::rename(tmp, file);

@@ -5,6 +5,7 @@
 #include "core/cloud/PointCloud.h"
 #include "core/io/CloudFormat.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 
@@ -45,6 +46,9 @@ struct WriteOptions
   bool asciiHeader = true;
   /// Digits after the decimal point for ASCII coordinates.
   int asciiPrecision = 4;
+  /// LAZ only: points per compressed chunk (LASzip's default; smaller chunks make a file that is
+  /// quicker to read part of, and a little larger).
+  std::uint32_t lazChunkPoints = 50000;
 };
 
 /// Reads a whole cloud. Throws FileError naming the file and the problem; a cloud is returned only

@@ -18,6 +18,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <sys/mman.h>
 #include <sys/stat.h>
@@ -421,6 +422,11 @@ void decodeLaz(const ByteSource& src,
   const std::size_t chunks = layout.chunks.size();
   const std::size_t stride = h.recordLength;
   std::atomic<std::size_t> chunksDone{ 0 };
+  // The first damaged chunk is the one reported, whichever thread meets a damaged one first;
+  // chunks after it are not decoded.
+  std::atomic<std::size_t> firstBad{ chunks };
+  std::mutex badMutex;
+  std::string badMessage;
   if (progress)
     progress->setStage("Reading LAZ");
   tbb::parallel_for(
@@ -432,6 +438,8 @@ void decodeLaz(const ByteSource& src,
         worker = std::make_unique<Worker>(layout.laszip->items);
       for (std::size_t c = range.begin(); c != range.end(); ++c)
       {
+        if (c > firstBad.load())
+          return;
         const laz::Chunk& chunk = layout.chunks[c];
         const auto count = static_cast<std::size_t>(chunk.points);
         const auto bytes = static_cast<std::size_t>(chunk.bytes);
@@ -444,9 +452,15 @@ void decodeLaz(const ByteSource& src,
         }
         catch (const las::Invalid& e)
         {
-          throw las::Invalid("has a damaged chunk " + std::to_string(c + 1) + " of " +
-                             std::to_string(chunks) + " (at byte " + std::to_string(chunk.offset) +
-                             ", " + std::to_string(bytes) + " bytes): it " + e.what());
+          std::lock_guard<std::mutex> lock(badMutex);
+          if (c < firstBad.load())
+          {
+            firstBad = c;
+            badMessage = "has a damaged chunk " + std::to_string(c + 1) + " of " +
+                         std::to_string(chunks) + " (at byte " + std::to_string(chunk.offset) +
+                         ", " + std::to_string(bytes) + " bytes): it " + e.what();
+          }
+          return;
         }
         const std::size_t block = std::max<std::size_t>(1, kDecodeBlockBytes / stride);
         for (std::size_t b = 0; b < count; b += block)
@@ -462,6 +476,8 @@ void decodeLaz(const ByteSource& src,
           reportProgress(progress, static_cast<double>(done) / static_cast<double>(chunks));
       }
     });
+  if (firstBad.load() < chunks)
+    throw las::Invalid(badMessage);
 }
 
 void fillMetadata(PointCloud& cloud, const las::Header& h, const VlrScan& scan)

@@ -7,6 +7,7 @@
 #include "core/io/CloudIO.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -18,5 +19,9 @@ PointCloud readLas(const std::filesystem::path& file, Progress* progress = nullp
 PointCloud readLasBuffer(const void* data, std::size_t size, const std::string& name);
 void writeLas(const PointCloud& cloud, const std::filesystem::path& file,
   Progress* progress = nullptr);
+/// LAZ: the records writeLas would write, LASzip-compressed (point10/gpstime11/rgb12 items for
+/// formats 0-3, layered point14/rgb14/rgbnir14 for 6-8, extra bytes compressed too).
+void writeLaz(const PointCloud& cloud, const std::filesystem::path& file,
+  Progress* progress = nullptr, std::uint32_t chunkPoints = 50000);
 
 } // namespace trestle

@@ -1,9 +1,13 @@
-// LAS writing: the point format follows from the columns present, the labels go into the
+// LAS and LAZ writing: the point format follows from the columns present, the labels go into the
 // classification field, and every other column becomes an extra-bytes attribute so that a
-// LAS -> LAS round trip keeps every column. Records are encoded in parallel, chunk by chunk.
+// LAS -> LAS round trip keeps every column. Records are encoded in parallel, chunk by chunk; for
+// LAZ, chunks of 50,000 points are compressed in parallel and written in order, followed by the
+// chunk table.
 #include "core/io/LasHeader.h"
 #include "core/io/LasIO.h"
 #include "core/io/LasRecordLayout.h"
+#include "core/io/LazEntropy.h"
+#include "core/io/LazLayout.h"
 #include "core/util/Error.h"
 #include "core/util/Parallel.h"
 #include "core/util/Progress.h"
@@ -17,6 +21,9 @@
 #include <limits>
 #include <memory>
 #include <set>
+#include <thread>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 
 namespace trestle
 {
@@ -269,9 +276,126 @@ std::vector<las::Vlr> projectionVlrs(const PointCloud& cloud, int format)
                list.end());
   return list;
 }
-} // namespace
 
-void writeLas(const PointCloud& cloud, const std::filesystem::path& file, Progress* progress)
+/// The LASzip record: which compressor and items code the points. The version fields name the
+/// LASzip release whose format the chunks follow.
+las::Vlr laszipVlr(const std::vector<laz::Item>& items, int format, std::uint32_t chunk)
+{
+  las::Vlr v;
+  v.userId = laz::kLaszipUserId;
+  v.recordId = laz::kLaszipRecordId;
+  v.description = "Trestle LAZ";
+  std::vector<std::uint8_t>& p = v.payload;
+  p.assign(34 + 6 * items.size(), 0);
+  auto put16 = [&p](std::size_t at, std::uint16_t x) { std::memcpy(&p[at], &x, 2); };
+  put16(0, format >= 6 ? laz::kLayeredChunked : laz::kPointwiseChunked);
+  put16(2, 0); // arithmetic coder
+  p[4] = 3;
+  p[5] = 4;
+  put16(6, 3);
+  std::memcpy(&p[12], &chunk, 4);
+  const std::int64_t none = -1; // no special EVLRs
+  std::memcpy(&p[16], &none, 8);
+  std::memcpy(&p[24], &none, 8);
+  put16(32, static_cast<std::uint16_t>(items.size()));
+  for (std::size_t i = 0; i < items.size(); ++i)
+  {
+    put16(34 + 6 * i, items[i].type);
+    put16(36 + 6 * i, items[i].size);
+    put16(38 + 6 * i, items[i].version);
+  }
+  return v;
+}
+
+/// Chunks of records, compressed in parallel a batch at a time and written in order, then the
+/// chunk table; the 8 bytes at the start of the point data point to the table.
+void writeLazPoints(const PointCloud& cloud,
+                    const Plan& plan,
+                    const las::CoordinateMapping& mapping,
+                    const std::vector<laz::Item>& items,
+                    std::uint32_t chunkPoints,
+                    std::uint64_t pointDataOffset,
+                    std::FILE* f,
+                    const std::filesystem::path& file,
+                    Progress* progress)
+{
+  if (progress)
+    progress->setStage("Writing LAZ");
+  const std::int64_t placeholder = -1;
+  writeAll(f, &placeholder, 8, file);
+  struct Worker
+  {
+    explicit Worker(const std::vector<laz::Item>& list)
+      : encoder(list)
+    {
+    }
+    laz::ChunkEncoder encoder;
+    std::vector<std::uint8_t> records;
+  };
+  tbb::enumerable_thread_specific<std::unique_ptr<Worker>> workers;
+  const std::size_t n = cloud.size();
+  const std::size_t stride = plan.recordLength;
+  const std::size_t chunks = (n + chunkPoints - 1) / chunkPoints;
+  const std::size_t batch = 4 * std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::vector<std::uint8_t>> encoded(batch);
+  std::vector<std::uint32_t> sizes;
+  sizes.reserve(chunks);
+  for (std::size_t b0 = 0; b0 < chunks; b0 += batch)
+  {
+    const std::size_t b1 = std::min(chunks, b0 + batch);
+    tbb::parallel_for(std::size_t{ b0 }, b1,
+                      [&](std::size_t c)
+                      {
+                        auto& w = workers.local();
+                        if (!w)
+                          w = std::make_unique<Worker>(items);
+                        const std::size_t first = c * chunkPoints;
+                        const std::size_t count = std::min<std::size_t>(chunkPoints, n - first);
+                        w->records.assign(count * stride, 0);
+                        las::encodeRecords(w->records.data(), count, stride, first, mapping,
+                                           cloud.xyz(), plan.sources);
+                        w->encoder.encode(w->records.data(), count, stride, encoded[c - b0]);
+                      });
+    for (std::size_t c = b0; c < b1; ++c)
+    {
+      const auto& bytes = encoded[c - b0];
+      if (bytes.size() > 0xffffffffu)
+        throw FileError(file, "has a compressed chunk larger than 4 GB");
+      writeAll(f, bytes.data(), bytes.size(), file);
+      sizes.push_back(static_cast<std::uint32_t>(bytes.size()));
+    }
+    reportProgress(progress, static_cast<double>(b1) / static_cast<double>(chunks));
+  }
+  // The chunk table: version 0, the count, then each chunk's byte size coded against the last.
+  const off_t tableStart = ::ftello(f);
+  if (tableStart < 0)
+    throw FileError(file, std::string("could not be written: ") + std::strerror(errno));
+  const std::uint32_t head[2] = { 0, static_cast<std::uint32_t>(chunks) };
+  writeAll(f, head, 8, file);
+  std::vector<std::uint8_t> table;
+  laz::ArithmeticEncoder enc;
+  enc.init(table);
+  laz::IntegerCoder ic(32, 2);
+  ic.init();
+  std::int32_t last = 0;
+  for (const std::uint32_t size : sizes)
+  {
+    ic.compress(enc, last, static_cast<std::int32_t>(size), 1);
+    last = static_cast<std::int32_t>(size);
+  }
+  enc.done();
+  writeAll(f, table.data(), table.size(), file);
+  const std::int64_t where = tableStart;
+  if (::fseeko(f, static_cast<off_t>(pointDataOffset), SEEK_SET) != 0)
+    throw FileError(file, std::string("could not be written: ") + std::strerror(errno));
+  writeAll(f, &where, 8, file);
+}
+
+/// Plain LAS, or LAZ in chunks of `lazChunk` points when that is not 0.
+void writeLasFile(const PointCloud& cloud,
+                  const std::filesystem::path& file,
+                  Progress* progress,
+                  std::uint32_t lazChunk)
 {
   Plan plan;
   las::Header h;
@@ -315,6 +439,15 @@ void writeLas(const PointCloud& cloud, const std::filesystem::path& file, Progre
       h.globalEncoding |= 1u << 4; // the coordinate system is given as WKT
     appendVlr(v);
   }
+  std::vector<laz::Item> items;
+  const bool compress = lazChunk > 0;
+  if (compress)
+  {
+    items = laz::itemsForPointFormat(plan.format,
+                                     plan.recordLength - las::standardRecordLength(plan.format));
+    appendVlr(laszipVlr(items, plan.format, lazChunk));
+    h.pointFormatByte |= 0x80;
+  }
   h.pointDataOffset = static_cast<std::uint32_t>(h.headerSize + vlrs.size());
 
   std::unique_ptr<std::FILE, FileCloser> out(std::fopen(file.c_str(), "wb"));
@@ -329,6 +462,14 @@ void writeLas(const PointCloud& cloud, const std::filesystem::path& file, Progre
   {
     mapping.scale[k] = h.scale[k];
     mapping.shift[k] = h.offset[k] - cloud.origin()[k];
+  }
+  if (compress)
+  {
+    writeLazPoints(cloud, plan, mapping, items, lazChunk, h.pointDataOffset, out.get(), file, progress);
+    std::FILE* f = out.release();
+    if (std::fflush(f) != 0 || std::fclose(f) != 0)
+      throw FileError(file, std::string("could not be written: ") + std::strerror(errno));
+    return;
   }
   if (progress)
     progress->setStage("Writing LAS");
@@ -354,6 +495,23 @@ void writeLas(const PointCloud& cloud, const std::filesystem::path& file, Progre
   std::FILE* f = out.release();
   if (std::fflush(f) != 0 || std::fclose(f) != 0)
     throw FileError(file, std::string("could not be written: ") + std::strerror(errno));
+}
+
+} // namespace
+
+void writeLas(const PointCloud& cloud, const std::filesystem::path& file, Progress* progress)
+{
+  writeLasFile(cloud, file, progress, 0);
+}
+
+void writeLaz(const PointCloud& cloud,
+              const std::filesystem::path& file,
+              Progress* progress,
+              std::uint32_t chunkPoints)
+{
+  if (chunkPoints == 0)
+    throw FileError(file, "cannot be written with LAZ chunks of 0 points");
+  writeLasFile(cloud, file, progress, chunkPoints);
 }
 
 } // namespace trestle

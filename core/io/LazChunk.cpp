@@ -36,6 +36,11 @@ std::int32_t wrapAdd(std::int32_t a, std::int32_t b)
   return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) + static_cast<std::uint32_t>(b));
 }
 
+std::int32_t wrapSub(std::int32_t a, std::int32_t b)
+{
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) - static_cast<std::uint32_t>(b));
+}
+
 std::int32_t wrapMul(std::int32_t a, std::int32_t b)
 {
   return static_cast<std::int32_t>(static_cast<std::uint32_t>(a) * static_cast<std::uint32_t>(b));
@@ -105,6 +110,77 @@ private:
   std::uint32_t symbols_;
 };
 
+// --- Streams and the two directions -----------------------------------------------------------
+
+/// One arithmetic-coded stream of a chunk: the whole chunk for LAS 1.0-1.3 items, one attribute
+/// layer for LAS 1.4. `changed` says, when decoding, that the layer carries data (a layer of 0
+/// bytes holds a value that never changed in the chunk); when encoding, that a value changed.
+struct Stream
+{
+  ArithmeticDecoder dec;
+  ArithmeticEncoder enc;
+  std::vector<std::uint8_t> out;
+  std::uint32_t bytes = 0;
+  bool changed = false;
+
+  void startDecoding(const std::uint8_t* data)
+  {
+    changed = bytes > 0;
+    if (changed)
+      dec.init(data, bytes);
+    else
+      dec.clear();
+  }
+  void startEncoding()
+  {
+    enc.init(out);
+    changed = false;
+  }
+  bool bad() const { return changed && (dec.overrun() > 0 || dec.broken()); }
+};
+
+/// The model code below is written once for both directions: `C::symbol` decodes into `v` or
+/// encodes `v`, and so on. Encoding first computes, from the record, the value that decoding
+/// would produce, so the state of both sides moves in lockstep.
+template <bool Encode>
+struct Coder;
+
+template <>
+struct Coder<false>
+{
+  static constexpr bool kEncode = false;
+  using Record = std::uint8_t*;
+  static void symbol(Stream& s, SymbolModel& m, std::uint32_t& v) { v = s.dec.decodeSymbol(m); }
+  static void integer(Stream& s, IntegerCoder& ic, std::int32_t pred, std::int32_t& v,
+                      std::uint32_t context = 0)
+  {
+    v = ic.decompress(s.dec, pred, context);
+  }
+  static void raw32(Stream& s, std::uint32_t& v) { v = s.dec.readInt(); }
+  /// Whether a layer is coded: when decoding, only if it carries data.
+  static bool coded(const Stream& s) { return s.changed; }
+};
+
+template <>
+struct Coder<true>
+{
+  static constexpr bool kEncode = true;
+  using Record = const std::uint8_t*;
+  static void symbol(Stream& s, SymbolModel& m, std::uint32_t& v) { s.enc.encodeSymbol(m, v); }
+  static void integer(Stream& s, IntegerCoder& ic, std::int32_t pred, std::int32_t& v,
+                      std::uint32_t context = 0)
+  {
+    ic.compress(s.enc, pred, v, context);
+  }
+  static void raw32(Stream& s, std::uint32_t& v) { s.enc.writeInt(v); }
+  static bool coded(const Stream&) { return true; }
+};
+
+bool fits32(std::int64_t v)
+{
+  return v == static_cast<std::int64_t>(static_cast<std::int32_t>(v));
+}
+
 // --- GPS time: sequences of equally spaced times, up to four interleaved ---------------------
 
 struct GpsTimeState
@@ -116,6 +192,9 @@ struct GpsTimeState
   std::array<std::uint64_t, 4> time{};
   std::array<std::int32_t, 4> diff{};
   std::array<std::int32_t, 4> extreme{};
+
+  static constexpr std::int32_t kMulti = 500, kMinus = -10;
+  static constexpr std::uint32_t kDiffCodes = kMulti - kMinus + 1; // 0..510: multiples of a diff
 
   explicit GpsTimeState(bool isV2)
     : v2(isV2)
@@ -135,12 +214,17 @@ struct GpsTimeState
     ic.init();
   }
 
-  void newSequence(ArithmeticDecoder& dec)
+  std::uint64_t current() const { return time[last]; }
+
+  template <class C>
+  void newSequence(Stream& s, std::uint64_t target)
   {
     next = (next + 1) & 3;
-    const auto high = static_cast<std::uint32_t>(
-      ic.decompress(dec, static_cast<std::int32_t>(time[last] >> 32), 8));
-    time[next] = (std::uint64_t{ high } << 32) | dec.readInt();
+    std::int32_t high = static_cast<std::int32_t>(target >> 32);
+    C::integer(s, ic, static_cast<std::int32_t>(time[last] >> 32), high, 8);
+    std::uint32_t low = static_cast<std::uint32_t>(target);
+    C::raw32(s, low);
+    time[next] = (std::uint64_t{ static_cast<std::uint32_t>(high) } << 32) | low;
     last = next;
     diff[last] = 0;
     extreme[last] = 0;
@@ -155,32 +239,57 @@ struct GpsTimeState
     }
   }
 
-  void read(ArithmeticDecoder& dec)
+  /// The sequence (1-3 on from the current one) that `target` continues within 32 bits, or 0.
+  std::uint32_t otherSequence(std::uint64_t target) const
   {
-    constexpr std::int32_t kMulti = 500, kMinus = -10;
-    constexpr std::uint32_t kDiffCodes = kMulti - kMinus + 1; // 0..510: a multiple of the diff
+    for (std::uint32_t i = 1; i < 4; ++i)
+      if (fits32(static_cast<std::int64_t>(target - time[(last + i) & 3])))
+        return i;
+    return 0;
+  }
+
+  /// Decodes the next time into current(), or encodes `target`.
+  template <class C>
+  void code(Stream& s, std::uint64_t target)
+  {
     const std::uint32_t full = v2 ? kDiffCodes + 1 : kDiffCodes;
-    // A switch to another sequence re-reads; a valid stream switches once, a corrupt one is
+    // A switch to another sequence codes again; a valid stream switches once, a corrupt one is
     // stopped after a few.
     for (int guard = 0; guard < 8; ++guard)
     {
+      const std::int64_t delta = static_cast<std::int64_t>(target - time[last]);
+      std::int32_t d = static_cast<std::int32_t>(delta);
       if (diff[last] == 0)
       {
-        std::uint32_t code = dec.decodeSymbol(zeroDiff);
+        std::uint32_t code = 0; // 0 a 32-bit difference, 1 a new sequence, 2-4 a switch
+        std::uint32_t sym = 0;
+        if constexpr (C::kEncode)
+        {
+          if (!fits32(delta))
+          {
+            const std::uint32_t other = otherSequence(target);
+            code = other ? other + 1 : 1;
+          }
+          sym = v2 ? (target == time[last] ? 0 : code + 1) : code;
+        }
+        C::symbol(s, zeroDiff, sym);
         if (v2)
         {
-          if (code == 0)
+          if (sym == 0)
             return; // unchanged
-          --code;
+          code = sym - 1;
         }
+        else
+          code = sym;
         if (code == 0)
         {
-          diff[last] = ic.decompress(dec, 0, 0);
-          time[last] += static_cast<std::uint64_t>(static_cast<std::int64_t>(diff[last]));
+          C::integer(s, ic, 0, d, 0);
+          diff[last] = d;
+          time[last] += static_cast<std::uint64_t>(static_cast<std::int64_t>(d));
           extreme[last] = 0;
         }
         else if (code == 1)
-          newSequence(dec);
+          newSequence<C>(s, target);
         else
         {
           last = (last + code - 1) & 3;
@@ -188,38 +297,57 @@ struct GpsTimeState
         }
         return;
       }
-      const std::uint32_t code = dec.decodeSymbol(multi);
+      std::uint32_t code = 0;
+      if constexpr (C::kEncode)
+      {
+        if (v2 && target == time[last])
+          code = kDiffCodes; // unchanged
+        else if (fits32(delta))
+        {
+          float f = static_cast<float>(d) / static_cast<float>(diff[last]);
+          f = std::clamp(f, -1e9f, 1e9f);
+          const auto m = static_cast<std::int32_t>(f >= 0 ? f + 0.5f : f - 0.5f);
+          if (m > 0)
+            code = static_cast<std::uint32_t>(std::min(m, kMulti));
+          else if (m < 0)
+            code = static_cast<std::uint32_t>(kMulti - std::max(m, kMinus));
+          else
+            code = 0;
+        }
+        else
+          code = full + otherSequence(target);
+      }
+      C::symbol(s, multi, code);
       if (code == 1)
       {
-        time[last] += static_cast<std::uint64_t>(
-          static_cast<std::int64_t>(ic.decompress(dec, diff[last], 1)));
+        C::integer(s, ic, diff[last], d, 1);
+        time[last] += static_cast<std::uint64_t>(static_cast<std::int64_t>(d));
         extreme[last] = 0;
         return;
       }
       if (code < kDiffCodes)
       {
-        std::int32_t d;
         if (code == 0)
         {
-          d = ic.decompress(dec, 0, 7);
+          C::integer(s, ic, 0, d, 7);
           countExtreme(d);
         }
         else if (code < static_cast<std::uint32_t>(kMulti))
-          d = ic.decompress(dec, wrapMul(static_cast<std::int32_t>(code), diff[last]),
-                            code < 10 ? 2 : 3);
+          C::integer(s, ic, wrapMul(static_cast<std::int32_t>(code), diff[last]), d,
+                     code < 10 ? 2 : 3);
         else if (code == static_cast<std::uint32_t>(kMulti))
         {
-          d = ic.decompress(dec, wrapMul(kMulti, diff[last]), 4);
+          C::integer(s, ic, wrapMul(kMulti, diff[last]), d, 4);
           countExtreme(d);
         }
         else
         {
           const std::int32_t m = kMulti - static_cast<std::int32_t>(code);
           if (m > kMinus)
-            d = ic.decompress(dec, wrapMul(m, diff[last]), 5);
+            C::integer(s, ic, wrapMul(m, diff[last]), d, 5);
           else
           {
-            d = ic.decompress(dec, wrapMul(kMinus, diff[last]), 6);
+            C::integer(s, ic, wrapMul(kMinus, diff[last]), d, 6);
             countExtreme(d);
           }
         }
@@ -230,7 +358,7 @@ struct GpsTimeState
         return; // unchanged
       if (code == full)
       {
-        newSequence(dec);
+        newSequence<C>(s, target);
         return;
       }
       last = (last + code - full) & 3;
@@ -253,44 +381,65 @@ struct RgbModels
   }
 };
 
-void readRgb(ArithmeticDecoder& dec, RgbModels& m, const std::uint16_t* last, std::uint16_t* out)
+/// Codes the colour `v` (read when encoding, written when decoding) against `last`.
+template <class C>
+void codeRgb(Stream& s, RgbModels& m, const std::uint16_t* last, std::uint16_t* v)
 {
-  const std::uint32_t sym = dec.decodeSymbol(m.used);
-  auto low = [](std::uint16_t v) { return static_cast<std::int32_t>(v & 0xff); };
-  auto high = [](std::uint16_t v) { return static_cast<std::int32_t>(v >> 8); };
-  auto fold = [&](int model, std::int32_t pred)
-  { return static_cast<std::uint16_t>((dec.decodeSymbol(m.diff[model]) + pred) & 0xff); };
-
-  std::uint16_t r = (sym & 1) ? fold(0, low(last[0])) : static_cast<std::uint16_t>(low(last[0]));
-  r |= (sym & 2) ? static_cast<std::uint16_t>(fold(1, high(last[0])) << 8) : (last[0] & 0xff00);
+  auto low = [](std::uint16_t x) { return static_cast<std::int32_t>(x & 0xff); };
+  auto high = [](std::uint16_t x) { return static_cast<std::int32_t>(x >> 8); };
+  std::uint16_t in[3] = { 0, 0, 0 };
+  std::uint32_t sym = 0;
+  if constexpr (C::kEncode)
+  {
+    std::memcpy(in, v, 6);
+    for (int k = 0; k < 3; ++k)
+    {
+      sym |= static_cast<std::uint32_t>(low(last[k]) != low(in[k])) << (2 * k);
+      sym |= static_cast<std::uint32_t>(high(last[k]) != high(in[k])) << (2 * k + 1);
+    }
+    const bool grey = in[0] == in[1] && in[0] == in[2];
+    sym |= static_cast<std::uint32_t>(!grey) << 6;
+  }
+  C::symbol(s, m.used, sym);
+  auto fold = [&](int model, std::int32_t pred, std::int32_t actual)
+  {
+    std::uint32_t c = static_cast<std::uint32_t>(actual - pred) & 0xff;
+    C::symbol(s, m.diff[model], c);
+    return static_cast<std::uint16_t>((c + static_cast<std::uint32_t>(pred)) & 0xff);
+  };
+  std::uint16_t r = (sym & 1) ? fold(0, low(last[0]), low(in[0]))
+                              : static_cast<std::uint16_t>(low(last[0]));
+  r |= (sym & 2) ? static_cast<std::uint16_t>(fold(1, high(last[0]), high(in[0])) << 8)
+                 : static_cast<std::uint16_t>(last[0] & 0xff00);
   std::uint16_t g, b;
   if (sym & (1 << 6))
   {
     std::int32_t d = low(r) - low(last[0]);
-    g = (sym & 4) ? fold(2, clampByte(d + low(last[1]))) : static_cast<std::uint16_t>(low(last[1]));
+    g = (sym & 4) ? fold(2, clampByte(d + low(last[1])), low(in[1]))
+                  : static_cast<std::uint16_t>(low(last[1]));
     if (sym & 16)
     {
       d = (d + (low(g) - low(last[1]))) / 2;
-      b = fold(4, clampByte(d + low(last[2])));
+      b = fold(4, clampByte(d + low(last[2])), low(in[2]));
     }
     else
       b = static_cast<std::uint16_t>(low(last[2]));
     d = high(r) - high(last[0]);
-    g |= (sym & 8) ? static_cast<std::uint16_t>(fold(3, clampByte(d + high(last[1]))) << 8)
-                   : (last[1] & 0xff00);
+    g |= (sym & 8) ? static_cast<std::uint16_t>(fold(3, clampByte(d + high(last[1])), high(in[1])) << 8)
+                   : static_cast<std::uint16_t>(last[1] & 0xff00);
     if (sym & 32)
     {
       d = (d + (high(g) - high(last[1]))) / 2;
-      b |= static_cast<std::uint16_t>(fold(5, clampByte(d + high(last[2]))) << 8);
+      b |= static_cast<std::uint16_t>(fold(5, clampByte(d + high(last[2])), high(in[2])) << 8);
     }
     else
-      b |= (last[2] & 0xff00);
+      b |= static_cast<std::uint16_t>(last[2] & 0xff00);
   }
   else
     g = b = r; // grey: all three the same
-  out[0] = r;
-  out[1] = g;
-  out[2] = b;
+  v[0] = r;
+  v[1] = g;
+  v[2] = b;
 }
 
 // --- LAS 1.0-1.3 items, one arithmetic stream per chunk ---------------------------------------
@@ -319,47 +468,81 @@ public:
     last_[12] = last_[13] = 0; // the intensity prediction starts from 0
   }
 
-  void read(ArithmeticDecoder& dec, std::uint32_t epoch, std::uint8_t* item)
+  template <class C>
+  void code(Stream& s, std::uint32_t epoch, typename C::Record item)
   {
-    const std::uint32_t changed = dec.decodeSymbol(changed_);
+    std::uint32_t changed = 0;
+    if constexpr (C::kEncode)
+    {
+      const std::uint32_t m = kReturnMap8[(item[14] >> 3) & 7][item[14] & 7];
+      changed = (static_cast<std::uint32_t>(last_[14] != item[14]) << 5) |
+                (static_cast<std::uint32_t>(lastIntensity_[m] != load<std::uint16_t>(item + 12)) << 4) |
+                (static_cast<std::uint32_t>(last_[15] != item[15]) << 3) |
+                (static_cast<std::uint32_t>(last_[16] != item[16]) << 2) |
+                (static_cast<std::uint32_t>(last_[17] != item[17]) << 1) |
+                static_cast<std::uint32_t>(load<std::uint16_t>(last_ + 18) !=
+                                           load<std::uint16_t>(item + 18));
+    }
+    C::symbol(s, changed_, changed);
+    auto byteField = [&](int at, SymbolModel& model)
+    {
+      std::uint32_t v = C::kEncode ? item[at] : 0;
+      C::symbol(s, model, v);
+      last_[at] = static_cast<std::uint8_t>(v);
+    };
     if (changed & 32)
-      last_[14] = static_cast<std::uint8_t>(dec.decodeSymbol(bitByte_.get(last_[14], epoch)));
+      byteField(14, bitByte_.get(last_[14], epoch));
     const std::uint32_t r = last_[14] & 7, n = (last_[14] >> 3) & 7;
     const std::uint32_t m = kReturnMap8[n][r], l = returnLevel(n, r, 7);
     if (changed)
     {
       if (changed & 16)
       {
-        lastIntensity_[m] =
-          static_cast<std::uint16_t>(icIntensity_.decompress(dec, lastIntensity_[m], m < 3 ? m : 3));
-        store<std::uint16_t>(last_ + 12, lastIntensity_[m]);
+        std::int32_t v = C::kEncode ? load<std::uint16_t>(item + 12) : 0;
+        C::integer(s, icIntensity_, lastIntensity_[m], v, m < 3 ? m : 3);
+        lastIntensity_[m] = static_cast<std::uint16_t>(v);
       }
-      else
-        store<std::uint16_t>(last_ + 12, lastIntensity_[m]);
+      store<std::uint16_t>(last_ + 12, lastIntensity_[m]);
       if (changed & 8)
-        last_[15] = static_cast<std::uint8_t>(dec.decodeSymbol(classification_.get(last_[15], epoch)));
+        byteField(15, classification_.get(last_[15], epoch));
       if (changed & 4)
-        last_[16] = static_cast<std::uint8_t>(
-          dec.decodeSymbol(scanAngle_[(last_[14] >> 6) & 1]) + last_[16]);
+      {
+        std::uint32_t v = C::kEncode ? static_cast<std::uint8_t>(item[16] - last_[16]) : 0;
+        C::symbol(s, scanAngle_[(last_[14] >> 6) & 1], v);
+        last_[16] = static_cast<std::uint8_t>(v + last_[16]);
+      }
       if (changed & 2)
-        last_[17] = static_cast<std::uint8_t>(dec.decodeSymbol(userData_.get(last_[17], epoch)));
+        byteField(17, userData_.get(last_[17], epoch));
       if (changed & 1)
-        store<std::uint16_t>(last_ + 18,
-                             static_cast<std::uint16_t>(
-                               icPsid_.decompress(dec, load<std::uint16_t>(last_ + 18))));
+      {
+        std::int32_t v = C::kEncode ? load<std::uint16_t>(item + 18) : 0;
+        C::integer(s, icPsid_, load<std::uint16_t>(last_ + 18), v);
+        store<std::uint16_t>(last_ + 18, static_cast<std::uint16_t>(v));
+      }
     }
     const std::uint32_t single = n == 1 ? 1 : 0;
-    std::int32_t diff = icDx_.decompress(dec, dx_[m].get(), single);
+    auto coordinateDiff = [&](int at)
+    {
+      return C::kEncode ? static_cast<std::int32_t>(static_cast<std::uint32_t>(load<std::int32_t>(item + at)) -
+                                                    static_cast<std::uint32_t>(load<std::int32_t>(last_ + at)))
+                        : 0;
+    };
+    std::int32_t diff = coordinateDiff(0);
+    C::integer(s, icDx_, dx_[m].get(), diff, single);
     store<std::int32_t>(last_, wrapAdd(load<std::int32_t>(last_), diff));
     dx_[m].add(diff);
     std::uint32_t k = icDx_.k();
-    diff = icDy_.decompress(dec, dy_[m].get(), single + (k < 20 ? clearBit0(k) : 20));
+    diff = coordinateDiff(4);
+    C::integer(s, icDy_, dy_[m].get(), diff, single + (k < 20 ? clearBit0(k) : 20));
     store<std::int32_t>(last_ + 4, wrapAdd(load<std::int32_t>(last_ + 4), diff));
     dy_[m].add(diff);
     k = (icDx_.k() + icDy_.k()) / 2;
-    lastHeight_[l] = icZ_.decompress(dec, lastHeight_[l], single + (k < 18 ? clearBit0(k) : 18));
-    store<std::int32_t>(last_ + 8, lastHeight_[l]);
-    std::memcpy(item, last_, 20);
+    std::int32_t z = C::kEncode ? load<std::int32_t>(item + 8) : 0;
+    C::integer(s, icZ_, lastHeight_[l], z, single + (k < 18 ? clearBit0(k) : 18));
+    lastHeight_[l] = z;
+    store<std::int32_t>(last_ + 8, z);
+    if constexpr (!C::kEncode)
+      std::memcpy(item, last_, 20);
   }
 
 private:
@@ -388,10 +571,17 @@ public:
     for (auto& m : models_)
       m.init();
   }
-  void read(ArithmeticDecoder& dec, std::uint8_t* item)
+  template <class C>
+  void code(Stream& s, typename C::Record item)
   {
     for (std::size_t i = 0; i < last_.size(); ++i)
-      item[i] = last_[i] = static_cast<std::uint8_t>(last_[i] + dec.decodeSymbol(models_[i]));
+    {
+      std::uint32_t v = C::kEncode ? static_cast<std::uint8_t>(item[i] - last_[i]) : 0;
+      C::symbol(s, models_[i], v);
+      last_[i] = static_cast<std::uint8_t>(last_[i] + v);
+      if constexpr (!C::kEncode)
+        item[i] = last_[i];
+    }
   }
 
 private:
@@ -400,6 +590,7 @@ private:
 };
 
 /// Items 6 (point10), 7 (gpstime11), 8 (rgb12) and 0 (extra bytes), version 2, in record order.
+/// A chunk is its first record, raw, and one arithmetic stream for the rest.
 class PointwiseChunk
 {
 public:
@@ -424,53 +615,82 @@ public:
     if (size < recordBytes_)
       throw las::Invalid("is shorter (" + std::to_string(size) + " bytes) than its first point");
     std::memcpy(out, data, recordBytes_);
-    ++epoch_;
-    for (const auto& p : parts_)
-    {
-      const std::uint8_t* item = out + p.offset;
-      switch (p.type)
-      {
-        case kPoint10: point_.init(item); break;
-        case kGpsTime11: gps_.init(load<std::uint64_t>(item)); break;
-        case kRgb12: std::memcpy(lastRgb_.data(), item, 6), rgb_.init(); break;
-        default: bytes_->init(item); break;
-      }
-    }
+    start(out);
     if (points <= 1)
       return;
-    ArithmeticDecoder dec;
-    dec.init(data + recordBytes_, size - recordBytes_);
+    stream_.bytes = static_cast<std::uint32_t>(size - recordBytes_);
+    stream_.startDecoding(data + recordBytes_);
     for (std::size_t i = 1; i < points; ++i)
     {
-      std::uint8_t* rec = out + i * stride;
-      for (const auto& p : parts_)
-      {
-        std::uint8_t* item = rec + p.offset;
-        switch (p.type)
-        {
-          case kPoint10: point_.read(dec, epoch_, item); break;
-          case kGpsTime11:
-            gps_.read(dec);
-            store<std::uint64_t>(item, gps_.time[gps_.last]);
-            break;
-          case kRgb12:
-          {
-            std::array<std::uint16_t, 3> v;
-            readRgb(dec, rgb_, lastRgb_.data(), v.data());
-            lastRgb_ = v;
-            std::memcpy(item, v.data(), 6);
-            break;
-          }
-          default: bytes_->read(dec, item); break;
-        }
-      }
-      if (dec.overrun() > 0 || dec.broken())
+      codeRecord<Coder<false>>(out + i * stride);
+      if (stream_.dec.overrun() > 0 || stream_.dec.broken())
         throw las::Invalid("decodes past its end at point " + std::to_string(i + 1) + " of " +
                            std::to_string(points) + " (the chunk is truncated or corrupt)");
     }
   }
 
+  void encode(const std::uint8_t* records, std::size_t points, std::size_t stride,
+              std::vector<std::uint8_t>& out)
+  {
+    start(records);
+    stream_.startEncoding();
+    for (std::size_t i = 1; i < points; ++i)
+      codeRecord<Coder<true>>(records + i * stride);
+    stream_.enc.done();
+    out.assign(records, records + recordBytes_);
+    out.insert(out.end(), stream_.out.begin(), stream_.out.end());
+  }
+
 private:
+  void start(const std::uint8_t* first)
+  {
+    ++epoch_;
+    for (const auto& p : parts_)
+    {
+      const std::uint8_t* item = first + p.offset;
+      switch (p.type)
+      {
+        case kPoint10: point_.init(item); break;
+        case kGpsTime11: gps_.init(load<std::uint64_t>(item)); break;
+        case kRgb12:
+          std::memcpy(lastRgb_.data(), item, 6);
+          rgb_.init();
+          break;
+        default: bytes_->init(item); break;
+      }
+    }
+  }
+
+  template <class C>
+  void codeRecord(typename C::Record rec)
+  {
+    for (const auto& p : parts_)
+    {
+      auto item = rec + p.offset;
+      switch (p.type)
+      {
+        case kPoint10: point_.code<C>(stream_, epoch_, item); break;
+        case kGpsTime11:
+          gps_.code<C>(stream_, C::kEncode ? load<std::uint64_t>(item) : 0);
+          if constexpr (!C::kEncode)
+            store<std::uint64_t>(item, gps_.current());
+          break;
+        case kRgb12:
+        {
+          std::array<std::uint16_t, 3> v{};
+          if constexpr (C::kEncode)
+            std::memcpy(v.data(), item, 6);
+          codeRgb<C>(stream_, rgb_, lastRgb_.data(), v.data());
+          lastRgb_ = v;
+          if constexpr (!C::kEncode)
+            std::memcpy(item, v.data(), 6);
+          break;
+        }
+        default: bytes_->code<C>(stream_, item); break;
+      }
+    }
+  }
+
   struct Part
   {
     std::uint16_t type, offset;
@@ -478,6 +698,7 @@ private:
   std::vector<Part> parts_;
   std::size_t recordBytes_ = 0;
   std::uint32_t epoch_ = 0;
+  Stream stream_;
   Point10 point_;
   GpsTimeState gps_{ true };
   RgbModels rgb_;
@@ -486,24 +707,6 @@ private:
 };
 
 // --- LAS 1.4 items: one stream per attribute layer, models per scanner channel ---------------
-
-/// One layer of a chunk: its bytes and a decoder over them, when the layer has any.
-struct Layer
-{
-  std::uint32_t bytes = 0;
-  bool changed = false;
-  ArithmeticDecoder dec;
-
-  void start(const std::uint8_t* data)
-  {
-    changed = bytes > 0;
-    if (changed)
-      dec.init(data, bytes);
-    else
-      dec.clear();
-  }
-  bool bad() const { return changed && (dec.overrun() > 0 || dec.broken()); }
-};
 
 /// A point14 record's fields, unpacked.
 struct Point14Fields
@@ -551,6 +754,7 @@ struct Point14Fields
     store(p + 20, pointSource);
     store(p + 22, gpsTime);
   }
+  std::uint32_t flags() const { return (edge << 5) | (scanDirection << 4) | classFlags; }
 };
 
 enum Point14Layer
@@ -621,8 +825,7 @@ public:
   {
   }
 
-  static constexpr int kLayers = kPoint14Layers;
-  std::array<Layer, kPoint14Layers> layers;
+  std::array<Stream, kPoint14Layers> layers;
 
   /// Starts a chunk on its first point; returns the scanner channel, the context of the items
   /// that follow.
@@ -638,19 +841,40 @@ public:
     return current_;
   }
 
-  /// Decodes the next point into `item`; returns the context it publishes to the other items.
-  std::uint32_t read(std::uint8_t* item)
+  /// Codes the next point; returns the context it publishes to the other items.
+  template <class C>
+  std::uint32_t code(typename C::Record item)
   {
     Point14Context* c = contexts_[current_].get();
-    Layer& xy = layers[kXY];
-    std::uint32_t lpr = (c->last.returnNumber == 1 ? 1 : 0) +
-                        (c->last.returnNumber >= c->last.returns ? 2 : 0) +
-                        (c->last.gpsTimeChanged ? 4 : 0);
-    const std::uint32_t changedValues = xy.dec.decodeSymbol(c->changed[lpr]);
+    Stream& xy = layers[kXY];
+    Point14Fields in;
+    std::uint32_t changedValues = 0;
+    if constexpr (C::kEncode)
+    {
+      in.unpack(item);
+      // The change flags compare with the last point of the channel this point is on.
+      if (in.channel != current_ && (!contexts_[in.channel] || contexts_[in.channel]->unused))
+        activate(in.channel, c->last);
+      const Point14Fields& l = contexts_[in.channel]->last;
+      changedValues = (static_cast<std::uint32_t>(in.channel != current_) << 6) |
+                      (static_cast<std::uint32_t>(l.pointSource != in.pointSource) << 5) |
+                      (static_cast<std::uint32_t>(l.gpsTime != in.gpsTime) << 4) |
+                      (static_cast<std::uint32_t>(l.scanAngle != in.scanAngle) << 3) |
+                      (static_cast<std::uint32_t>(l.returns != in.returns) << 2);
+      if (in.returnNumber != l.returnNumber)
+        changedValues |= in.returnNumber == (l.returnNumber + 1) % 16    ? 1
+                         : in.returnNumber == (l.returnNumber + 15) % 16 ? 2
+                                                                         : 3;
+    }
+    const std::uint32_t lpr = (c->last.returnNumber == 1 ? 1 : 0) +
+                              (c->last.returnNumber >= c->last.returns ? 2 : 0) +
+                              (c->last.gpsTimeChanged ? 4 : 0);
+    C::symbol(xy, c->changed[lpr], changedValues);
     std::uint32_t published = 0;
     if (changedValues & (1 << 6))
     {
-      const std::uint32_t step = xy.dec.decodeSymbol(c->channel);
+      std::uint32_t step = C::kEncode ? (in.channel + 3 - current_) % 4 : 0;
+      C::symbol(xy, c->channel, step);
       const std::uint32_t channel = (current_ + step + 1) % 4;
       if (!contexts_[channel] || contexts_[channel]->unused)
         activate(channel, c->last);
@@ -668,7 +892,11 @@ public:
 
     const std::uint32_t lastN = p.returns, lastR = p.returnNumber;
     if (changedValues & (1 << 2))
-      p.returns = xy.dec.decodeSymbol(c->returns.get(lastN, c->epoch));
+    {
+      std::uint32_t v = in.returns;
+      C::symbol(xy, c->returns.get(lastN, c->epoch), v);
+      p.returns = v;
+    }
     const std::uint32_t n = p.returns;
     switch (changedValues & 3)
     {
@@ -677,9 +905,17 @@ public:
       case 2: p.returnNumber = (lastR + 15) % 16; break;
       default:
         if (timeChanged)
-          p.returnNumber = xy.dec.decodeSymbol(c->returnNumber.get(lastR, c->epoch));
+        {
+          std::uint32_t v = in.returnNumber;
+          C::symbol(xy, c->returnNumber.get(lastR, c->epoch), v);
+          p.returnNumber = v;
+        }
         else
-          p.returnNumber = (lastR + xy.dec.decodeSymbol(c->returnNumberSameTime) + 2) % 16;
+        {
+          std::uint32_t v = (in.returnNumber + 32 - lastR - 2) % 16;
+          C::symbol(xy, c->returnNumberSameTime, v);
+          p.returnNumber = (lastR + v + 2) % 16;
+        }
         break;
     }
     const std::uint32_t r = p.returnNumber;
@@ -688,55 +924,84 @@ public:
     const std::uint32_t single = n == 1 ? 1 : 0;
     const std::uint32_t median = (m << 1) | (timeChanged ? 1 : 0);
 
-    std::int32_t diff = c->icDx.decompress(xy.dec, c->dx[median].get(), single);
+    std::int32_t diff = wrapSub(in.x, p.x);
+    C::integer(xy, c->icDx, c->dx[median].get(), diff, single);
     p.x = wrapAdd(p.x, diff);
     c->dx[median].add(diff);
     std::uint32_t k = c->icDx.k();
-    diff = c->icDy.decompress(xy.dec, c->dy[median].get(), single + (k < 20 ? clearBit0(k) : 20));
+    diff = wrapSub(in.y, p.y);
+    C::integer(xy, c->icDy, c->dy[median].get(), diff, single + (k < 20 ? clearBit0(k) : 20));
     p.y = wrapAdd(p.y, diff);
     c->dy[median].add(diff);
-    if (layers[kZ].changed)
+    // The other layers: `touch` marks, when encoding, that the layer must be written.
+    auto touch = [&](Point14Layer layer, bool differs)
+    {
+      if constexpr (C::kEncode)
+        layers[layer].changed = layers[layer].changed || differs;
+    };
+    if (C::coded(layers[kZ]))
     {
       k = (c->icDx.k() + c->icDy.k()) / 2;
-      p.z = c->icZ.decompress(layers[kZ].dec, c->lastZ[l], single + (k < 18 ? clearBit0(k) : 18));
-      c->lastZ[l] = p.z;
+      std::int32_t z = in.z;
+      C::integer(layers[kZ], c->icZ, c->lastZ[l], z, single + (k < 18 ? clearBit0(k) : 18));
+      touch(kZ, z != p.z);
+      p.z = c->lastZ[l] = z;
     }
-    if (layers[kClassification].changed)
+    if (C::coded(layers[kClassification]))
     {
       const std::uint32_t ccc = ((p.classification & 0x1f) << 1) + (cpr == 3 ? 1 : 0);
-      p.classification = static_cast<std::uint8_t>(
-        layers[kClassification].dec.decodeSymbol(c->classification.get(ccc, c->epoch)));
+      std::uint32_t v = in.classification;
+      C::symbol(layers[kClassification], c->classification.get(ccc, c->epoch), v);
+      touch(kClassification, v != p.classification);
+      p.classification = static_cast<std::uint8_t>(v);
     }
-    if (layers[kFlags].changed)
+    if (C::coded(layers[kFlags]))
     {
-      const std::uint32_t lastFlags = (p.edge << 5) | (p.scanDirection << 4) | p.classFlags;
-      const std::uint32_t f = layers[kFlags].dec.decodeSymbol(c->flags.get(lastFlags, c->epoch));
+      const std::uint32_t lastFlags = p.flags();
+      std::uint32_t f = in.flags();
+      C::symbol(layers[kFlags], c->flags.get(lastFlags, c->epoch), f);
+      touch(kFlags, f != lastFlags);
       p.edge = (f >> 5) & 1;
       p.scanDirection = (f >> 4) & 1;
       p.classFlags = f & 15;
     }
-    if (layers[kIntensity].changed)
+    if (C::coded(layers[kIntensity]))
     {
       const std::uint32_t slot = (cpr << 1) | (timeChanged ? 1 : 0);
-      p.intensity = static_cast<std::uint16_t>(
-        c->icIntensity.decompress(layers[kIntensity].dec, c->lastIntensity[slot], cpr));
-      c->lastIntensity[slot] = p.intensity;
+      std::int32_t v = in.intensity;
+      C::integer(layers[kIntensity], c->icIntensity, c->lastIntensity[slot], v, cpr);
+      touch(kIntensity, v != p.intensity);
+      p.intensity = c->lastIntensity[slot] = static_cast<std::uint16_t>(v);
     }
-    if (layers[kScanAngle].changed && angleChanged)
-      p.scanAngle = static_cast<std::int16_t>(
-        c->icScanAngle.decompress(layers[kScanAngle].dec, p.scanAngle, timeChanged ? 1 : 0));
-    if (layers[kUserData].changed)
-      p.userData = static_cast<std::uint8_t>(
-        layers[kUserData].dec.decodeSymbol(c->userData.get(p.userData / 4, c->epoch)));
-    if (layers[kPointSource].changed && sourceChanged)
-      p.pointSource = static_cast<std::uint16_t>(
-        c->icPointSource.decompress(layers[kPointSource].dec, p.pointSource));
-    if (layers[kGpsTime].changed && timeChanged)
+    if (C::coded(layers[kScanAngle]) && angleChanged)
     {
-      c->gps.read(layers[kGpsTime].dec);
-      p.gpsTime = c->gps.time[c->gps.last];
+      std::int32_t v = in.scanAngle;
+      C::integer(layers[kScanAngle], c->icScanAngle, p.scanAngle, v, timeChanged ? 1 : 0);
+      touch(kScanAngle, true);
+      p.scanAngle = static_cast<std::int16_t>(v);
     }
-    p.pack(item);
+    if (C::coded(layers[kUserData]))
+    {
+      std::uint32_t v = in.userData;
+      C::symbol(layers[kUserData], c->userData.get(p.userData / 4, c->epoch), v);
+      touch(kUserData, v != p.userData);
+      p.userData = static_cast<std::uint8_t>(v);
+    }
+    if (C::coded(layers[kPointSource]) && sourceChanged)
+    {
+      std::int32_t v = in.pointSource;
+      C::integer(layers[kPointSource], c->icPointSource, p.pointSource, v);
+      touch(kPointSource, true);
+      p.pointSource = static_cast<std::uint16_t>(v);
+    }
+    if (C::coded(layers[kGpsTime]) && timeChanged)
+    {
+      c->gps.template code<C>(layers[kGpsTime], in.gpsTime);
+      touch(kGpsTime, true);
+      p.gpsTime = c->gps.current();
+    }
+    if constexpr (!C::kEncode)
+      p.pack(item);
     p.gpsTimeChanged = timeChanged;
     return published;
   }
@@ -767,7 +1032,7 @@ public:
     layers.resize(type == kRgb14 ? 1 : (type == kRgbNir14 ? 2 : size));
   }
 
-  std::vector<Layer> layers;
+  std::vector<Stream> layers;
 
   void init(const std::uint8_t* item, std::uint32_t context)
   {
@@ -778,7 +1043,8 @@ public:
     activate(current_, item);
   }
 
-  void read(std::uint8_t* item, std::uint32_t context)
+  template <class C>
+  void code(typename C::Record item, std::uint32_t context)
   {
     // LASzip's version-3 items keep reading the previous channel's last value for one point when
     // they switch to a channel already used in the chunk; version 4 does not. Both are followed.
@@ -799,43 +1065,64 @@ public:
     {
       for (std::size_t i = 0; i < size_; ++i)
       {
-        if (layers[i].changed)
-          last[i] = static_cast<std::uint8_t>(last[i] +
-                                              layers[i].dec.decodeSymbol(c.bytes.get(i, c.epoch)));
-        item[i] = last[i];
+        if (C::coded(layers[i]))
+        {
+          std::uint32_t v = C::kEncode ? static_cast<std::uint8_t>(item[i] - last[i]) : 0;
+          C::symbol(layers[i], c.bytes.get(i, c.epoch), v);
+          if constexpr (C::kEncode)
+            layers[i].changed = layers[i].changed || v != 0;
+          last[i] = static_cast<std::uint8_t>(last[i] + v);
+        }
+        if constexpr (!C::kEncode)
+          item[i] = last[i];
       }
       return;
     }
-    std::uint16_t v[4];
-    std::memcpy(v, last, type_ == kRgbNir14 ? 8 : 6);
-    if (layers[0].changed)
+    std::uint16_t v[4] = { 0, 0, 0, 0 };
+    if constexpr (C::kEncode)
+      std::memcpy(v, item, type_ == kRgbNir14 ? 8 : 6);
+    if (C::coded(layers[0]))
     {
       std::uint16_t prev[3];
       std::memcpy(prev, last, 6);
-      readRgb(layers[0].dec, c.rgb, prev, v);
+      codeRgb<C>(layers[0], c.rgb, prev, v);
+      if constexpr (C::kEncode)
+        layers[0].changed = layers[0].changed || std::memcmp(prev, v, 6) != 0;
       std::memcpy(last, v, 6);
     }
+    else
+      std::memcpy(v, last, 6);
     if (type_ == kRgbNir14)
     {
       std::uint8_t* nirLast = v4_ ? c.last.data() : last;
-      if (layers[1].changed)
+      const auto prev = load<std::uint16_t>(nirLast + 6);
+      if (C::coded(layers[1]))
       {
-        std::uint16_t prev = load<std::uint16_t>(nirLast + 6);
-        const std::uint32_t sym = layers[1].dec.decodeSymbol(c.nirUsed);
-        std::uint16_t nir;
-        nir = (sym & 1) ? static_cast<std::uint16_t>(
-                            (layers[1].dec.decodeSymbol(c.nirDiff[0]) + (prev & 0xff)) & 0xff)
-                        : static_cast<std::uint16_t>(prev & 0xff);
-        nir |= (sym & 2) ? static_cast<std::uint16_t>(
-                             ((layers[1].dec.decodeSymbol(c.nirDiff[1]) + (prev >> 8)) & 0xff) << 8)
+        const std::uint16_t in = v[3];
+        std::uint32_t sym = C::kEncode ? static_cast<std::uint32_t>((in & 0xff) != (prev & 0xff)) |
+                                           (static_cast<std::uint32_t>((in >> 8) != (prev >> 8)) << 1)
+                                       : 0;
+        C::symbol(layers[1], c.nirUsed, sym);
+        auto fold = [&](int model, std::uint32_t pred, std::uint32_t actual)
+        {
+          std::uint32_t d = (actual - pred) & 0xff;
+          C::symbol(layers[1], c.nirDiff[model], d);
+          return static_cast<std::uint16_t>((d + pred) & 0xff);
+        };
+        std::uint16_t nir = (sym & 1) ? fold(0, prev & 0xff, in & 0xff)
+                                      : static_cast<std::uint16_t>(prev & 0xff);
+        nir |= (sym & 2) ? static_cast<std::uint16_t>(fold(1, prev >> 8, in >> 8) << 8)
                          : static_cast<std::uint16_t>(prev & 0xff00);
+        if constexpr (C::kEncode)
+          layers[1].changed = layers[1].changed || sym != 0;
         store<std::uint16_t>(nirLast + 6, nir);
         v[3] = nir;
       }
       else
-        v[3] = load<std::uint16_t>(nirLast + 6);
+        v[3] = prev;
     }
-    std::memcpy(item, v, type_ == kRgbNir14 ? 8 : 6);
+    if constexpr (!C::kEncode)
+      std::memcpy(item, v, type_ == kRgbNir14 ? 8 : 6);
   }
 
 private:
@@ -875,7 +1162,8 @@ private:
   std::array<std::unique_ptr<Context>, 4> contexts_;
 };
 
-/// Point14 followed by rgb14 / rgbnir14 / byte14, coded in layers.
+/// Point14 followed by rgb14 / rgbnir14 / byte14, coded in layers. A chunk is its first record,
+/// raw, the point count, the byte size of every layer, then the layers.
 class LayeredChunk
 {
 public:
@@ -893,6 +1181,16 @@ public:
   }
 
   std::size_t recordBytes() const { return recordBytes_; }
+
+  template <class F>
+  void forEachLayer(F&& f)
+  {
+    for (auto& layer : point_.layers)
+      f(layer);
+    for (auto& tail : tails_)
+      for (auto& layer : tail.layers)
+        f(layer);
+  }
 
   void decode(const std::uint8_t* data, std::size_t size, std::size_t points, std::uint8_t* out,
               std::size_t stride)
@@ -913,28 +1211,19 @@ public:
     };
     const std::uint32_t count = u32();
     if (count != points)
-      throw las::Invalid("says it holds " + std::to_string(count) + " points where its chunk table "
-                         "gives " + std::to_string(points));
+      throw las::Invalid("says it holds " + std::to_string(count) +
+                         " points where its chunk table gives " + std::to_string(points));
     std::uint64_t total = 0;
-    for (auto& layer : point_.layers)
-      total += layer.bytes = u32();
-    for (auto& tail : tails_)
-      for (auto& layer : tail.layers)
-        total += layer.bytes = u32();
+    forEachLayer([&](Stream& layer) { total += layer.bytes = u32(); });
     if (total > size - at)
       throw las::Invalid("declares " + std::to_string(total) + " bytes of layers, but only " +
                          std::to_string(size - at) + " follow its layer table");
-    for (auto& layer : point_.layers)
-    {
-      layer.start(data + at);
-      at += layer.bytes;
-    }
-    for (auto& tail : tails_)
-      for (auto& layer : tail.layers)
+    forEachLayer(
+      [&](Stream& layer)
       {
-        layer.start(data + at);
+        layer.startDecoding(data + at);
         at += layer.bytes;
-      }
+      });
     if (!point_.layers[kXY].changed)
       throw las::Invalid("has no coordinate layer");
     std::uint32_t context = point_.init(out);
@@ -943,21 +1232,51 @@ public:
     for (std::size_t i = 1; i < points; ++i)
     {
       std::uint8_t* rec = out + i * stride;
-      context = point_.read(rec);
+      context = point_.code<Coder<false>>(rec);
       for (std::size_t t = 0; t < tails_.size(); ++t)
-        tails_[t].read(rec + offsets_[t], context);
+        tails_[t].code<Coder<false>>(rec + offsets_[t], context);
       if (point_.layers[kXY].bad())
         throw las::Invalid("decodes past its end at point " + std::to_string(i + 1) + " of " +
                            std::to_string(points) + " (the chunk is truncated or corrupt)");
     }
-    for (int l = 0; l < kPoint14Layers; ++l)
-      if (point_.layers[l].bad())
-        throw las::Invalid("has a corrupt attribute layer (layer " + std::to_string(l + 1) +
-                           " of the point decodes past its end)");
-    for (auto& tail : tails_)
-      for (auto& layer : tail.layers)
-        if (layer.bad())
-          throw las::Invalid("has a corrupt colour or extra-bytes layer");
+    bool bad = false;
+    forEachLayer([&](Stream& layer) { bad = bad || layer.bad(); });
+    if (bad)
+      throw las::Invalid("has an attribute layer that decodes past its end (corrupt)");
+  }
+
+  void encode(const std::uint8_t* records, std::size_t points, std::size_t stride,
+              std::vector<std::uint8_t>& out)
+  {
+    forEachLayer([](Stream& layer) { layer.startEncoding(); });
+    std::uint32_t context = point_.init(records);
+    for (std::size_t t = 0; t < tails_.size(); ++t)
+      tails_[t].init(records + offsets_[t], context);
+    for (std::size_t i = 1; i < points; ++i)
+    {
+      const std::uint8_t* rec = records + i * stride;
+      context = point_.code<Coder<true>>(rec);
+      for (std::size_t t = 0; t < tails_.size(); ++t)
+        tails_[t].code<Coder<true>>(rec + offsets_[t], context);
+    }
+    point_.layers[kXY].changed = true; // the coordinates are always written
+    forEachLayer(
+      [](Stream& layer)
+      {
+        layer.enc.done();
+        if (!layer.changed)
+          layer.out.clear(); // a value that never changed: the decoder keeps the first one
+      });
+    out.assign(records, records + recordBytes_);
+    auto put32 = [&out](std::uint32_t v)
+    {
+      std::uint8_t b[4];
+      store(b, v);
+      out.insert(out.end(), b, b + 4);
+    };
+    put32(static_cast<std::uint32_t>(points));
+    forEachLayer([&](Stream& layer) { put32(static_cast<std::uint32_t>(layer.out.size())); });
+    forEachLayer([&](Stream& layer) { out.insert(out.end(), layer.out.begin(), layer.out.end()); });
   }
 
 private:
@@ -1072,6 +1391,63 @@ void ChunkDecoder::decode(const std::uint8_t* data,
     impl_->layered->decode(data, size, points, records, stride);
   else
     impl_->pointwise->decode(data, size, points, records, stride);
+}
+
+struct ChunkEncoder::Impl
+{
+  std::unique_ptr<PointwiseChunk> pointwise;
+  std::unique_ptr<LayeredChunk> layered;
+};
+
+ChunkEncoder::ChunkEncoder(const std::vector<Item>& items)
+  : impl_(std::make_unique<Impl>())
+{
+  if (isLayered(items))
+    impl_->layered = std::make_unique<LayeredChunk>(items);
+  else
+    impl_->pointwise = std::make_unique<PointwiseChunk>(items);
+}
+
+ChunkEncoder::~ChunkEncoder() = default;
+
+void ChunkEncoder::encode(const std::uint8_t* records,
+                          std::size_t points,
+                          std::size_t stride,
+                          std::vector<std::uint8_t>& out)
+{
+  out.clear();
+  if (points == 0)
+    return;
+  if (impl_->layered)
+    impl_->layered->encode(records, points, stride, out);
+  else
+    impl_->pointwise->encode(records, points, stride, out);
+}
+
+std::vector<Item> itemsForPointFormat(int format, std::size_t extraBytes)
+{
+  std::vector<Item> items;
+  const bool fourteen = format >= 6;
+  if (fourteen)
+  {
+    items.push_back({ kPoint14, 30, 3 });
+    if (format == 7)
+      items.push_back({ kRgb14, 6, 3 });
+    if (format == 8)
+      items.push_back({ kRgbNir14, 8, 3 });
+  }
+  else
+  {
+    items.push_back({ kPoint10, 20, 2 });
+    if (format == 1 || format == 3)
+      items.push_back({ kGpsTime11, 8, 2 });
+    if (format == 2 || format == 3)
+      items.push_back({ kRgb12, 6, 2 });
+  }
+  if (extraBytes > 0)
+    items.push_back({ fourteen ? kByte14 : kByte, static_cast<std::uint16_t>(extraBytes),
+                      static_cast<std::uint16_t>(fourteen ? 3 : 2) });
+  return items;
 }
 
 } // namespace trestle::laz

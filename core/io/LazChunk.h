@@ -1,6 +1,7 @@
 #pragma once
-// Decoding of one LAZ chunk into plain LAS point records. A chunk is independent of every other
-// (its models start afresh), so chunks decode in parallel, one ChunkDecoder per thread.
+// Decoding and encoding of one LAZ chunk from and to plain LAS point records. A chunk is
+// independent of every other (its models start afresh), so chunks are coded in parallel, one
+// ChunkDecoder / ChunkEncoder per thread. Both directions run the same model code.
 //
 // Supported items (LASzip VLR item type / version):
 //   point10 (6/2), gpstime11 (7/2), rgb12 (8/2), byte (0/2)            -> point formats 0-3
@@ -72,5 +73,29 @@ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+class ChunkEncoder
+{
+public:
+  /// `items` must have passed unsupportedReason(); version-3 items are written for LAS 1.4.
+  explicit ChunkEncoder(const std::vector<Item>& items);
+  ~ChunkEncoder();
+  ChunkEncoder(const ChunkEncoder&) = delete;
+  ChunkEncoder& operator=(const ChunkEncoder&) = delete;
+
+  /// Encodes `points` records (one every `stride` bytes) into `out` (replaced).
+  void encode(const std::uint8_t* records,
+              std::size_t points,
+              std::size_t stride,
+              std::vector<std::uint8_t>& out);
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The items LASzip uses for a LAS point format (0-3, 6-8) with `extraBytes` bytes beyond the
+/// standard record.
+std::vector<Item> itemsForPointFormat(int pointFormat, std::size_t extraBytes);
 
 } // namespace trestle::laz

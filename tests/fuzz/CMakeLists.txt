@@ -8,10 +8,15 @@ endif()
 
 add_custom_target(trestle-fuzz)
 # fuzz-<format> from Fuzz<Format>.cpp, when that file exists (each reader's author adds theirs).
-foreach(format IN ITEMS Ply Ascii Las)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/Fuzz${format}.cpp)
+# LAZ goes through the LAS reader's entry point; its target differs by its corpus of LAZ files.
+foreach(format IN ITEMS Ply Ascii Las Laz)
+  set(source Fuzz${format}.cpp)
+  if(format STREQUAL "Laz")
+    set(source FuzzLas.cpp)
+  endif()
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${source})
     string(TOLOWER ${format} lower)
-    add_executable(fuzz-${lower} Fuzz${format}.cpp)
+    add_executable(fuzz-${lower} ${source})
     target_link_libraries(fuzz-${lower} PRIVATE trestle::core_io trestle::compile_options)
     target_compile_options(fuzz-${lower} PRIVATE -fsanitize=fuzzer)
     target_link_options(fuzz-${lower} PRIVATE -fsanitize=fuzzer)

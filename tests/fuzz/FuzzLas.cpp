@@ -1,4 +1,5 @@
-// libFuzzer entry point for the LAS reader: any input may be rejected, but only with
+// libFuzzer entry point for the LAS and LAZ reader (fuzz-las and fuzz-laz, which differ by their
+// corpus): any input may be rejected, but only with
 // trestle::Error (a clear message), never a crash, a hang or another exception.
 #include "core/io/LasIO.h"
 #include "core/util/Error.h"

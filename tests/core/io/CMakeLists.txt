@@ -4,6 +4,8 @@ set(IO_TEST_SOURCES
   LasRoundTripTest.cpp
   LasRealDataTest.cpp
   LasBadInputTest.cpp
+  LazTest.cpp
+  CloudCompare.h
   PcdRoundTripTest.cpp
   PcdBadInputTest.cpp
   IoTestFiles.h

@@ -1,5 +1,6 @@
 // The LAS and LAZ reader on real files: PDAL's test data (../shared/data/real/pdal) and LAZ files
 // with their decoded LAS beside them (../shared/data/real/laz, airborne-bridges).
+#include "CloudCompare.h"
 #include "LasTestUtil.h"
 #include "core/io/CloudFormat.h"
 #include "core/io/CloudIO.h"
@@ -190,23 +191,6 @@ TEST(LasRealData, EveryPdalSampleLoadsWithItsHeaderPointCount)
   EXPECT_GE(files, 10);
 }
 
-/// Every column, the origin and the interleaved coordinates, byte for byte.
-void expectSameCloud(const PointCloud& a, const PointCloud& b)
-{
-  ASSERT_EQ(a.size(), b.size());
-  EXPECT_EQ(a.origin(), b.origin());
-  EXPECT_EQ(std::memcmp(a.xyz(), b.xyz(), 3 * a.size() * sizeof(float)), 0) << "coordinates differ";
-  ASSERT_EQ(a.columns().size(), b.columns().size());
-  for (std::size_t c = 0; c < a.columns().size(); ++c)
-  {
-    const Column& x = a.columns()[c];
-    const Column* y = b.findColumn(x.name());
-    ASSERT_NE(y, nullptr) << x.name();
-    ASSERT_EQ(x.type(), y->type()) << x.name();
-    EXPECT_EQ(std::memcmp(x.data(), y->data(), x.bytes()), 0) << "column " << x.name() << " differs";
-  }
-}
-
 TEST(LasRealData, LazDecodesToExactlyThePointsOfThePlainLas)
 {
   // Each .laz as published, and its points decoded once by a reference decoder into the .las.
@@ -227,7 +211,7 @@ TEST(LasRealData, LazDecodesToExactlyThePointsOfThePlainLas)
     const PointCloud b = readCloud(kShared / las);
     EXPECT_EQ(a.metadata().at("las.point_format"), b.metadata().at("las.point_format"));
     EXPECT_NE(a.metadata().at("laz.compressor").find("LASzip"), std::string::npos);
-    expectSameCloud(a, b);
+    test::expectSameCloud(a, b);
     ++compared;
   }
   if (compared == 0)
@@ -242,7 +226,7 @@ TEST(LasRealData, LazNamedLasIsStillDecoded)
   std::filesystem::copy_file(kShared / "laz/autzen_trim.laz", copy);
   EXPECT_EQ(detectFormat(copy), CloudFormat::Laz);
   // The header's compression bit decides, not the name: compressed bytes are never read as points.
-  expectSameCloud(readLas(copy), readLas(kShared / "pdal/autzen_trim.las"));
+  test::expectSameCloud(readLas(copy), readLas(kShared / "pdal/autzen_trim.las"));
 }
 
 } // namespace
