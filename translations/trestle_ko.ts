@@ -300,8 +300,8 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
     </message>
     <message>
         <location line="+2"/>
-        <source>LAS (*.las)</source>
-        <translation>LAS (*.las)</translation>
+        <source>LAS (*.las);;LAZ (*.laz)</source>
+        <translation>LAS (*.las);;LAZ (*.laz)</translation>
     </message>
     <message>
         <location line="+2"/>

@@ -79,7 +79,7 @@ QString exportFilter(ExportKind kind)
     case ExportKind::CloudComparePly:
       return AnnotationDocument::tr("PLY (*.ply)");
     case ExportKind::Las:
-      return AnnotationDocument::tr("LAS (*.las)");
+      return AnnotationDocument::tr("LAS (*.las);;LAZ (*.laz)");
     case ExportKind::LabelList:
       return AnnotationDocument::tr("Label list (*.labels *.txt)");
     case ExportKind::Report:
@@ -143,8 +143,10 @@ JobRunner::Work makeExportJob(const AnnotationDocument& document,
         labelledCopy(*cloud, codes.data(), "intensity", ScalarType::UInt16, "classification");
       return [out, path](Progress* progress) -> JobRunner::Installer
       {
+        // LAS unless the name asks for LAZ (whatever else it ends in, the content is LAS).
         WriteOptions options;
-        options.format = CloudFormat::Las;
+        options.format =
+          formatFromExtension(path) == CloudFormat::Laz ? CloudFormat::Laz : CloudFormat::Las;
         writeCloud(*out, path, options, progress);
         return {};
       };

@@ -471,9 +471,7 @@ void decodeLaz(const ByteSource& src,
                              mapping,
                              xyz,
                              targets);
-        const std::size_t done = ++chunksDone;
-        if (progress && (done % 4 == 0 || done == chunks))
-          reportProgress(progress, static_cast<double>(done) / static_cast<double>(chunks));
+        reportProgress(progress, static_cast<double>(++chunksDone) / static_cast<double>(chunks));
       }
     });
   if (firstBad.load() < chunks)

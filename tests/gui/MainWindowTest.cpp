@@ -300,6 +300,30 @@ TEST_F(MainWindowTest, DroppingAFileOpensIt)
   EXPECT_EQ(window_->currentSource(), file);
 }
 
+TEST_F(MainWindowTest, DroppingALazOpensIt)
+{
+  const QString file = dir_.filePath("dropped.laz");
+  const PointCloud original = testing::makeSyntheticBridge(120'000, 5);
+  writeCloud(original, file.toStdString());
+  QMimeData mime;
+  mime.setUrls({ QUrl::fromLocalFile(file) });
+  const QPoint at(100, 100);
+  QDragEnterEvent enter(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(window_.get(), &enter);
+  EXPECT_TRUE(enter.isAccepted());
+  QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(window_.get(), &drop);
+  ASSERT_TRUE(waitForLoad());
+  ASSERT_FALSE(errorDialog()) << errorDialog()->informativeText().toStdString();
+  ASSERT_TRUE(window_->cloudView()->hasCloud());
+  const auto& shown = *window_->cloudView()->cloud();
+  ASSERT_EQ(shown.size(), original.size());
+  EXPECT_EQ(window_->currentSource(), file);
+  ASSERT_TRUE(shown.hasLabels());
+  EXPECT_TRUE(std::equal(shown.labels(), shown.labels() + shown.size(), original.labels()))
+    << "the classes come back from the LAZ";
+}
+
 TEST_F(MainWindowTest, HelpListsTheKeyboardShortcutsOfTheMenus)
 {
   QTest::keyClick(window_.get(), Qt::Key_F1);

@@ -9,6 +9,7 @@
 #include "core/io/LasIO.h"
 #include "core/io/LazEntropy.h"
 #include "core/util/Error.h"
+#include "core/util/Progress.h"
 
 #include <gtest/gtest.h>
 
@@ -222,6 +223,23 @@ TEST(Laz, UnsupportedCompressorVersionIsNamed)
   test::writeBytes(dir / "compressor.laz", bytes);
   m = errorFor(dir / "compressor.laz");
   EXPECT_TRUE(mentions(m, "compressor 9")) << m;
+}
+
+TEST(Laz, ProgressIsReportedPerChunkAndCancelStopsTheRead)
+{
+  struct CancelAfter final : Progress
+  {
+    int reports = 0;
+    std::string stage;
+    void setStage(const std::string& s) override { stage = s; }
+    void update(double) override { ++reports; }
+    bool isCancelRequested() const override { return reports >= 2; }
+  };
+  CancelAfter progress;
+  EXPECT_THROW(readCloud(fixture(7, ".laz"), {}, &progress), Cancelled);
+  EXPECT_EQ(progress.stage, "Reading LAZ");
+  EXPECT_GE(progress.reports, 2);
+  EXPECT_LT(progress.reports, 5) << "the read stops before its last chunk";
 }
 
 TEST(Laz, GarbageInsideAChunkNeverCrashes)
