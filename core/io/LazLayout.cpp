@@ -54,7 +54,7 @@ LaszipVlr parseLaszipVlr(const std::uint8_t* p, std::size_t size, std::size_t re
     v.items.push_back({ load<std::uint16_t>(it), load<std::uint16_t>(it + 2),
                         load<std::uint16_t>(it + 4) });
   }
-  const std::string writer = " (written by " + v.version() + ")";
+  const std::string writer = " (its LASzip record names version " + v.version().substr(7) + ")";
   if (v.coder != 0)
     throw las::Invalid("uses LASzip coder " + std::to_string(v.coder) +
                        "; only the arithmetic coder (0) exists" + writer);

@@ -5,7 +5,7 @@ add_executable(trestle-bench
   main.cpp
   BenchCommand.cpp
   BenchUtil.cpp
-  BenchClouds.cpp LoadBench.cpp SaveBench.cpp
+  BenchClouds.cpp LoadBench.cpp LazBench.cpp SaveBench.cpp
   InferBench.cpp
   PartitionBench.cpp
   KnnBench.cpp
@@ -16,6 +16,8 @@ target_link_libraries(trestle-bench PRIVATE trestle::core trestle::compile_optio
   ${PCL_KDTREE_LIBRARIES})
 target_include_directories(trestle-bench PRIVATE ${PCL_INCLUDE_DIRS})
 set_target_properties(trestle-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_compile_definitions(trestle-bench PRIVATE TRESTLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TRESTLE_SHARED_DATA="${TRESTLE_SHARED_DATA}")
 # render draws through the real CloudView, so it exists only in GUI builds.
 if(TRESTLE_BUILD_GUI)
   target_sources(trestle-bench PRIVATE RenderBench.cpp BrushViewBench.cpp)

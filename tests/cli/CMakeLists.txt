@@ -1,1 +1,52 @@
+# Tests through the trestle-cli binary as a user runs it: exit codes and messages.
+#
+# trestle_cli_test(NAME ARGS a b ... [EXIT code] [EXPECT regex ...] [REJECT regex ...]
+#                  [FIXTURES_SETUP name] [FIXTURES_REQUIRED name])
+# runs `trestle-cli a b ...` in a scratch folder (${CLI_WORK}) and checks that it exits with
+# `code` (0 by default), that its output (stdout and stderr) matches every EXPECT and none of the
+# REJECT regular expressions. A test that writes a file others read names it FIXTURES_SETUP.
+set(CLI_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(CLI_DATA ${PROJECT_SOURCE_DIR}/tests/data)
 
+function(trestle_cli_test name)
+  cmake_parse_arguments(T "" "EXIT;FIXTURES_SETUP;FIXTURES_REQUIRED" "ARGS;EXPECT;REJECT" ${ARGN})
+  if(NOT DEFINED T_EXIT)
+    set(T_EXIT 0)
+  endif()
+  set(spec "${CMAKE_CURRENT_BINARY_DIR}/spec/${name}.cmake")
+  set(text "set(EXIT ${T_EXIT})\nset(WORKDIR [==[${CLI_WORK}]==])\n")
+  foreach(list ARGS EXPECT REJECT)
+    string(APPEND text "set(${list}")
+    foreach(item IN LISTS T_${list})
+      string(APPEND text " [==[${item}]==]")
+    endforeach()
+    string(APPEND text ")\n")
+  endforeach()
+  file(WRITE "${spec}" "${text}")
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:trestle-cli> -DSPEC=${spec}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/RunCli.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 60)
+  if(T_FIXTURES_SETUP)
+    set_tests_properties(cli.${name} PROPERTIES FIXTURES_SETUP ${T_FIXTURES_SETUP})
+  endif()
+  if(T_FIXTURES_REQUIRED)
+    set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED ${T_FIXTURES_REQUIRED})
+  endif()
+endfunction()
+
+# --- LAZ ---------------------------------------------------------------------------------------
+trestle_cli_test(info_laz ARGS info ${CLI_DATA}/laz/format6.laz
+  EXPECT "format: +LAZ" "las.point_format=6" "points: +3000" "scanner_channel")
+trestle_cli_test(convert_las_to_laz ARGS convert -q ${CLI_DATA}/laz/format3.las format3-copy.laz
+  FIXTURES_SETUP laz_written)
+trestle_cli_test(info_written_laz ARGS info format3-copy.laz
+  EXPECT "format: +LAZ" "points: +3000" "range_cm" FIXTURES_REQUIRED laz_written)
+trestle_cli_test(convert_laz_to_ply ARGS convert ${CLI_DATA}/laz/format8.laz format8.ply
+  EXPECT "wrote 3000 points")
+trestle_cli_test(info_truncated_laz ARGS info ${CLI_DATA}/laz/damaged/truncated.laz
+  EXIT 1 EXPECT "truncated.laz" "chunk table" REJECT "points:")
+trestle_cli_test(info_laszip_version1 ARGS info ${CLI_DATA}/laz/damaged/point10-version1.laz
+  EXIT 1 EXPECT "point10 v1" "LASzip 1.x" "version 3.4.3" REJECT "points:")
+trestle_cli_test(convert_missing_laz ARGS convert no-such-file.laz out.las
+  EXIT 1 EXPECT "no-such-file.laz")

@@ -2,7 +2,7 @@
 // Reference LAZ -> LAS decoder built on laz-perf 0.0.7 (LAZperf compiled to WASM).
 // Benchmark / test-fixture tool only; not part of Trestle.
 //
-//   node decode.mjs IN.laz OUT.las [--time]
+//   node decode.mjs IN.laz OUT.las [--time]     (OUT.las "-": decode only, write nothing)
 //
 // Output layout: the input's public header (header-size bytes), every VLR except the
 // LASzip one (user id "laszip encoded", record id 22204), the decoded point records,
@@ -122,6 +122,6 @@ if (decodeErr) fail(decodeErr);
 
 // --- EVLRs go after the points, unchanged. ---
 src.copy(out, outPointOffset + pointBytes, evlrStart, evlrStart + evlrBytes);
-fs.writeFileSync(outPath, out);
+if (outPath !== '-') fs.writeFileSync(outPath, out);
 
 if (wantTime) console.log(JSON.stringify({ points: count, seconds: Number(t1 - t0) / 1e9 }));
