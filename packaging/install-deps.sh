@@ -24,12 +24,24 @@ packages=(
   fonts-noto-cjk qttranslations5-l10n desktop-file-utils appstream
 )
 
-# `--bench` adds the reference tools the benchmarks compare against.
-if [ "${1:-}" = "--bench" ]; then packages+=(cloudcompare hyperfine time); fi
+# `--bench` adds the reference tools the benchmarks compare against (CloudCompare; Node.js for
+# the laz-perf reference decoder, whose npm package is installed below).
+if [ "${1:-}" = "--bench" ]; then
+  packages+=(cloudcompare hyperfine time)
+  command -v node >/dev/null 2>&1 || packages+=(nodejs npm)
+fi
 # `--manual` adds what packaging/take-manual-screenshots.sh drives the window with; `--deb` what
 # packaging/test-deb-install.sh builds a clean Debian root with.
 if [ "${1:-}" = "--manual" ]; then packages+=(xdotool imagemagick pngquant); fi
 if [ "${1:-}" = "--deb" ]; then packages+=(debootstrap); fi
+
+# The laz-perf reference of `trestle-bench laz` (benchmark only, never linked or shipped).
+install_laz_reference() {
+  if [ "${1:-}" = "--bench" ] && [ ! -d "$(dirname "$0")/../tests/bench/laz-reference/node_modules/laz-perf" ]; then
+    (cd "$(dirname "$0")/../tests/bench/laz-reference" && npm ci --no-audit --no-fund >/dev/null)
+    echo "install-deps: laz-perf reference installed (tests/bench/laz-reference)"
+  fi
+}
 
 missing=()
 for p in "${packages[@]}"; do
@@ -37,6 +49,7 @@ for p in "${packages[@]}"; do
 done
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
+  install_laz_reference "${1:-}"
   exit 0
 fi
 echo "install-deps: installing ${#missing[@]} packages: ${missing[*]}"
@@ -45,3 +58,4 @@ export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 echo "install-deps: done"
+install_laz_reference "${1:-}"

@@ -145,8 +145,10 @@ TEST(Laz, CorruptChunkTableIsAnError)
   EXPECT_TRUE(mentions(m, "chunk table at byte " + std::to_string(table))) << m;
 }
 
-/// Rewrites the chunk table with the given sizes (the file's own points per chunk).
-void rewriteChunkTable(std::vector<std::uint8_t>& bytes, const std::vector<std::uint32_t>& sizes)
+/// Rewrites the chunk table with the given sizes, and with points per chunk when `counts` is not
+/// empty (a variable-chunk table).
+void rewriteChunkTable(std::vector<std::uint8_t>& bytes, const std::vector<std::uint32_t>& sizes,
+                       const std::vector<std::uint32_t>& counts = {})
 {
   const auto table =
     static_cast<std::size_t>(test::loadLe<std::int64_t>(bytes, test::loadLe<std::uint32_t>(bytes, 96)));
@@ -157,14 +159,77 @@ void rewriteChunkTable(std::vector<std::uint8_t>& bytes, const std::vector<std::
   enc.init(coded);
   laz::IntegerCoder ic(32, 2);
   ic.init();
-  std::int32_t last = 0;
-  for (const auto s : sizes)
+  std::int32_t last = 0, lastCount = 0;
+  for (std::size_t i = 0; i < sizes.size(); ++i)
   {
-    ic.compress(enc, last, static_cast<std::int32_t>(s), 1);
-    last = static_cast<std::int32_t>(s);
+    if (!counts.empty())
+    {
+      ic.compress(enc, lastCount, static_cast<std::int32_t>(counts[i]), 0);
+      lastCount = static_cast<std::int32_t>(counts[i]);
+    }
+    ic.compress(enc, last, static_cast<std::int32_t>(sizes[i]), 1);
+    last = static_cast<std::int32_t>(sizes[i]);
   }
   enc.done();
   bytes.insert(bytes.end(), coded.begin(), coded.end());
+}
+
+/// The chunk sizes of a fixture (five chunks), read with the reader's own coder.
+std::vector<std::uint32_t> chunkSizes(const std::vector<std::uint8_t>& bytes)
+{
+  const std::size_t first = test::loadLe<std::uint32_t>(bytes, 96) + 8;
+  const auto table = static_cast<std::size_t>(test::loadLe<std::int64_t>(bytes, first - 8));
+  laz::ArithmeticDecoder dec;
+  dec.init(bytes.data() + table + 8, bytes.size() - table - 8);
+  laz::IntegerCoder ic(32, 2);
+  ic.init();
+  std::vector<std::uint32_t> sizes;
+  std::int32_t last = 0;
+  for (int c = 0; c < 5; ++c)
+    sizes.push_back(static_cast<std::uint32_t>(last = ic.decompress(dec, last, 1)));
+  return sizes;
+}
+
+TEST(Laz, VariableChunkSizesComeFromTheChunkTable)
+{
+  test::TempDir dir;
+  for (const int format : { 1, 7 })
+  {
+    SCOPED_TRACE(format);
+    auto bytes = test::readBytes(fixture(format, ".laz"));
+    const auto sizes = chunkSizes(bytes);
+    storeLe<std::uint32_t>(bytes, laszipPayload(bytes) + 12, 0xffffffffu); // variable chunks
+    rewriteChunkTable(bytes, sizes, { 700, 700, 700, 700, 200 });
+    test::writeBytes(dir / "variable.laz", bytes);
+    test::expectSameCloud(readCloud(dir / "variable.laz"), readCloud(fixture(format, ".las")));
+    // A table whose counts do not add up to the header's is refused.
+    rewriteChunkTable(bytes, sizes, { 700, 700, 700, 700, 199 });
+    test::writeBytes(dir / "variable.laz", bytes);
+    EXPECT_TRUE(mentions(errorFor(dir / "variable.laz"), "hold 2999 points")) << errorFor(dir / "variable.laz");
+  }
+}
+
+TEST(Laz, ExtendedRecordsAfterTheChunkTableAreRead)
+{
+  test::TempDir dir;
+  auto bytes = test::readBytes(fixture(6, ".laz"));
+  const std::string wkt = "PROJCS[\"RGF93 v1 / Lambert-93\"]";
+  const std::uint64_t start = bytes.size();
+  std::vector<std::uint8_t> evlr(60, 0);
+  std::memcpy(evlr.data() + 2, "LASF_Projection", 15);
+  const std::uint16_t id = 2112;
+  std::memcpy(evlr.data() + 18, &id, 2);
+  const std::uint64_t length = wkt.size() + 1;
+  std::memcpy(evlr.data() + 20, &length, 8);
+  evlr.insert(evlr.end(), wkt.begin(), wkt.end());
+  evlr.push_back(0);
+  bytes.insert(bytes.end(), evlr.begin(), evlr.end());
+  storeLe<std::uint64_t>(bytes, 235, start);
+  storeLe<std::uint32_t>(bytes, 243, 1);
+  test::writeBytes(dir / "evlr.laz", bytes);
+  const PointCloud cloud = readCloud(dir / "evlr.laz");
+  EXPECT_EQ(cloud.metadata().at("las.wkt"), wkt);
+  test::expectSameCloud(cloud, readCloud(fixture(6, ".las")));
 }
 
 TEST(Laz, ChunkThatDecodesPastItsEndNamesTheChunkAndItsOffset)
@@ -176,18 +241,7 @@ TEST(Laz, ChunkThatDecodesPastItsEndNamesTheChunkAndItsOffset)
   {
     auto bytes = test::readBytes(fixture(format, ".laz"));
     const std::size_t first = test::loadLe<std::uint32_t>(bytes, 96) + 8;
-    const auto table =
-      static_cast<std::size_t>(test::loadLe<std::int64_t>(bytes, first - 8));
-    // Sizes as the file has them: decode the table with the reader's own coder.
-    const std::size_t tableBytes = bytes.size() - table - 8;
-    laz::ArithmeticDecoder dec;
-    dec.init(bytes.data() + table + 8, tableBytes);
-    laz::IntegerCoder ic(32, 2);
-    ic.init();
-    std::vector<std::uint32_t> sizes;
-    std::int32_t last = 0;
-    for (int c = 0; c < 5; ++c)
-      sizes.push_back(static_cast<std::uint32_t>(last = ic.decompress(dec, last, 1)));
+    auto sizes = chunkSizes(bytes);
     const std::uint64_t secondAt = first + sizes[0];
     sizes[2] += sizes[1] - 40;
     sizes[1] = 40;
@@ -223,6 +277,17 @@ TEST(Laz, UnsupportedCompressorVersionIsNamed)
   test::writeBytes(dir / "compressor.laz", bytes);
   m = errorFor(dir / "compressor.laz");
   EXPECT_TRUE(mentions(m, "compressor 9")) << m;
+}
+
+TEST(Laz, Point14VersionFourDecodesLikeVersionThree)
+{
+  // Version 4 differs from 3 only in how the items after point14 follow a change of scanner
+  // channel; a file of point14 alone (format 6, switching channels) decodes the same.
+  test::TempDir dir;
+  auto bytes = test::readBytes(fixture(6, ".laz"));
+  storeLe<std::uint16_t>(bytes, laszipPayload(bytes) + 34 + 4, 4);
+  test::writeBytes(dir / "v4.laz", bytes);
+  test::expectSameCloud(readCloud(dir / "v4.laz"), readCloud(fixture(6, ".las")));
 }
 
 TEST(Laz, ProgressIsReportedPerChunkAndCancelStopsTheRead)
