@@ -9,6 +9,7 @@
 #include "core/mesh/MeshIO.h"
 #include "core/sim/BridgeGenerator.h"
 #include "core/sim/LidarSimulator.h"
+#include "core/sim/ScannerSimulator.h"
 #include "core/sim/RayCaster.h"
 #include "core/sim/SurfaceSampler.h"
 #include "core/util/Error.h"
@@ -134,10 +135,17 @@ public:
     app.add_option("SCENE", scene_,
       "Labelled mesh (.obj with groups/materials, .ply with face class, .off/.stl) or "
       "'seed:N' for the generated scene of seed N")->required();
-    app.add_option("--mode", mode_, "uav (simulated VLP-16 on the paper's flight path) or sampling")
-      ->check(CLI::IsMember({ "uav", "sampling" }));
+    app.add_option("--mode", mode_, "uav (simulated LiDAR: the sensor of --sensor on its own plan) or sampling")
+      ->check(CLI::IsMember({ "uav", "lidar", "sampling" }));
+    std::string sensors;
+    for (const auto& spec : sim::sensorCatalogue())
+      sensors += std::string("\n  ") + spec.name + ": " + spec.description;
+    app.add_option("--sensor", sensor_, "uav: the LiDAR and its plan (default vlp16):" + sensors);
+    app.add_option("--altitude", altitude_, "livox, als: flight height above the deck, m (default 45, 600)");
+    app.add_option("--angular-step", angularStep_, "tls: angular step of the stations, degrees (default 0.05)");
+    app.add_flag("--no-intensity", noIntensity_, "uav: write no intensity column");
     app.add_option("--points", points_, "sampling: about this many points in total");
-    app.add_option("--density", density_, "sampling: points per m² (default 100)");
+    app.add_option("--density", density_, "sampling: points per m² (default 100); als: points per m² (default 15)");
     app.add_option("--seed", seed_, "Seed of the noise, sampling and flight (same seed, same bytes)");
     app.add_option("--voxel", voxel_, "uav: keep the first point per voxel of this size (m); 0 = all");
     app.add_option("--max-seconds", maxSeconds_, "uav: stop the flight after this many seconds");
@@ -184,6 +192,34 @@ public:
         so.density = density_;
       progress.setStage("Sampling");
       cloud = sim::sampleMesh(mesh, so, &progress);
+    }
+    else if (sensor_ != "vlp16" || altitude_ > 0 || noIntensity_)
+    {
+      if (!pathFile_.empty() && sensor_ != "vlp16" && sensor_ != "hdl32")
+        throw Error("--path is for the spinning sensors (vlp16, hdl32); " + sensor_ +
+                    " flies its own plan");
+      sim::ScanOptions so;
+      so.sensor = sensor_;
+      so.seed = seed_;
+      so.density = density_;
+      so.altitude = altitude_;
+      so.angularStepDeg = angularStep_;
+      so.intensity = !noIntensity_;
+      so.outputVoxel = voxel_;
+      if (maxSeconds_ > 0)
+        so.maxSeconds = maxSeconds_;
+      so.uav.motion.mountPitchDeg = mountPitch_;
+      so.uav.registration.enabled = !noRegistration_;
+      if (speed_ > 0)
+        so.uav.plan.speed = speed_;
+      if (!sim::findSensor(sensor_))
+        throw Error("unknown sensor '" + sensor_ + "' (known: " + sim::sensorNames() + ")");
+      progress.setStage("Simulating " + sensor_);
+      sim::LidarResult r = sim::simulateScan(mesh, so, &progress);
+      cloud = std::move(r.cloud);
+      std::ostringstream text;
+      text << sensor_ << ", " << r.flightSeconds << " s of scanning, " << r.raysCast << " rays";
+      summary = text.str();
     }
     else
     {
@@ -237,6 +273,9 @@ private:
   std::string scene_, mode_ = "uav", out_, trajectory_, mapping_, fileClass_, pathFile_;
   std::size_t points_ = 0;
   double density_ = 0, voxel_ = 0, crop_ = 0, maxSeconds_ = 0, speed_ = 0, mountPitch_ = 0;
+  double altitude_ = 0, angularStep_ = 0;
+  std::string sensor_ = "vlp16";
+  bool noIntensity_ = false;
   std::uint64_t seed_ = 1;
   bool noRegistration_ = false, quiet_ = false;
   std::vector<std::string> columns_;
@@ -245,6 +284,6 @@ private:
 } // namespace
 
 TRESTLE_REGISTER_COMMAND(SimulateCommand, "simulate", 61,
-  "Synthetic labelled cloud from a mesh scene: simulated UAV VLP-16 LiDAR or surface sampling");
+  "Synthetic labelled cloud from a mesh scene: simulated LiDAR (UAV, airborne, terrestrial) or surface sampling");
 
 } // namespace trestle::cli

@@ -1,6 +1,6 @@
 trestle_core_module(sim
   SOURCES MeshBuilder.cpp BridgeParameters.cpp BridgeStructure.cpp SceneBackground.cpp
     SurfaceSampler.cpp RayCaster.cpp BridgeLayout.cpp FlightPath.cpp RegistrationError.cpp
-    LidarSimulator.cpp VoxelFilter.cpp MovingVehicle.cpp
+    LidarSimulator.cpp ScannerSimulator.cpp VoxelFilter.cpp MovingVehicle.cpp
   DEPENDS mesh cloud util
   LIBS embree)

@@ -4,6 +4,7 @@
 #include "core/sim/BridgeLayout.h"
 #include "core/sim/Random.h"
 #include "core/sim/RayCaster.h"
+#include "core/sim/ScanGeometry.h"
 #include "core/sim/VoxelFilter.h"
 #include "core/util/Error.h"
 #include "core/util/Log.h"
@@ -19,114 +20,7 @@
 
 namespace trestle::sim
 {
-namespace
-{
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
-
-struct Mat3
-{
-  double m[3][3];
-  static Mat3 identity() { return { { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } } }; }
-  Mat3 operator*(const Mat3& o) const
-  {
-    Mat3 r{};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        r.m[i][j] = m[i][0] * o.m[0][j] + m[i][1] * o.m[1][j] + m[i][2] * o.m[2][j];
-    return r;
-  }
-  void apply(const double v[3], double out[3]) const
-  {
-    for (int i = 0; i < 3; ++i)
-      out[i] = m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2];
-  }
-};
-
-Mat3 rotZ(double a)
-{
-  const double c = std::cos(a), s = std::sin(a);
-  return { { { c, -s, 0 }, { s, c, 0 }, { 0, 0, 1 } } };
-}
-Mat3 rotY(double a)
-{
-  const double c = std::cos(a), s = std::sin(a);
-  return { { { c, 0, s }, { 0, 1, 0 }, { -s, 0, c } } };
-}
-Mat3 rotX(double a)
-{
-  const double c = std::cos(a), s = std::sin(a);
-  return { { { 1, 0, 0 }, { 0, c, -s }, { 0, s, c } } };
-}
-/// Rotation by a rotation vector (Rodrigues).
-Mat3 rotVec(const std::array<double, 3>& v)
-{
-  const double a = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  if (a < 1e-15)
-    return Mat3::identity();
-  const double x = v[0] / a, y = v[1] / a, z = v[2] / a, c = std::cos(a), s = std::sin(a), t = 1 - c;
-  return { { { t * x * x + c, t * x * y - s * z, t * x * z + s * y },
-    { t * x * y + s * z, t * y * y + c, t * y * z - s * x },
-    { t * x * z - s * y, t * y * z + s * x, t * z * z + c } } };
-}
-
-struct ScanBuffer
-{
-  std::vector<float> xyz;
-  std::vector<float> intensity;
-  std::vector<double> time;
-  std::vector<std::uint8_t> cls, ring;
-  void clear()
-  {
-    xyz.clear();
-    intensity.clear();
-    time.clear();
-    cls.clear();
-    ring.clear();
-  }
-};
-
-struct Attitude
-{
-  double roll, pitch, yaw; // radians
-};
-
-/// Platform pose at time t: smooth flight attitude plus vibration.
-class Platform
-{
-public:
-  Platform(const FlightPath& path, const PlatformMotion& m, std::uint64_t seed)
-    : path_(path)
-    , m_(m)
-  {
-    SceneRandom r(mixSeed(seed ^ 0xa77ull));
-    for (double& p : phase_)
-      p = r.uniform(0, 2 * kPi);
-  }
-  void pose(double t, double pos[3], Attitude& att) const
-  {
-    const Point3 p = path_.position(t);
-    const auto h = path_.heading(t);
-    const double w = 2 * kPi * m_.wobbleHz * t, v = 2 * kPi * m_.vibrationHz * t;
-    const double vib = m_.vibrationDeg * kDeg;
-    const double vp = m_.vibrationPosition;
-    pos[0] = p[0] + vp * std::sin(v * 1.13 + phase_[6]);
-    pos[1] = p[1] + vp * std::sin(v * 0.91 + phase_[7]);
-    pos[2] = p[2] + vp * std::sin(v * 1.37 + phase_[8]);
-    att.yaw = std::atan2(h[1], h[0]) + 0.5 * m_.wobbleDeg * kDeg * std::sin(0.61 * w + phase_[0]) +
-      0.5 * vib * std::sin(1.21 * v + phase_[5]);
-    att.pitch = -m_.cruisePitchDeg * kDeg + m_.wobbleDeg * kDeg * std::sin(0.83 * w + phase_[1]) +
-      vib * std::sin(v + phase_[2]);
-    att.roll = m_.wobbleDeg * kDeg * std::sin(w + phase_[3]) + vib * std::sin(1.57 * v + phase_[4]);
-  }
-
-private:
-  const FlightPath& path_;
-  PlatformMotion m_;
-  double phase_[9];
-};
-
-} // namespace
+using namespace detail;
 
 std::string trajectoryCsv(const std::vector<TrajectorySample>& trajectory)
 {
@@ -145,8 +39,8 @@ LidarResult simulateLidarAlong(const RayCaster& caster, FlightPath path, const L
   Progress* progress)
 {
   const Vlp16Model& s = o.sensor;
-  if (s.beams < 1 || s.beams > 16)
-    throw Error("the sensor model must have 1 to 16 beams");
+  if (s.beams < 1 || s.beams > 64)
+    throw Error("the sensor model must have 1 to 64 beams");
   if (!(s.rotationHz > 0) || !(s.azimuthStepDeg > 0) || !(s.maxRange > s.minRange))
     throw Error("the sensor model needs a positive rotation rate, azimuth step and range");
   LidarResult result;
@@ -234,7 +128,6 @@ LidarResult simulateLidarAlong(const RayCaster& caster, FlightPath path, const L
       {
         rays.tnear[b] = static_cast<float>(s.minRange);
         rays.tfar[b] = static_cast<float>(s.maxRange);
-        rays.valid[b] = b < s.beams ? -1 : 0;
       }
       Mat3 sensor = Mat3::identity(), estimated = Mat3::identity();
       double vibration[3] = { 0, 0, 0 };
@@ -258,57 +151,48 @@ LidarResult simulateLidarAlong(const RayCaster& caster, FlightPath path, const L
         const Point3 onPath = result.path.position(t);
         const double pos[3] = { onPath[0] + vibration[0], onPath[1] + vibration[1], onPath[2] + vibration[2] };
         const double ca = cosAz[static_cast<std::size_t>(f)], sa = sinAz[static_cast<std::size_t>(f)];
-        double local[16][3];
-        for (int b = 0; b < s.beams; ++b)
-        {
-          local[b][0] = cosEl[b] * ca;
-          local[b][1] = cosEl[b] * sa;
-          local[b][2] = sinEl[b];
-          double w[3];
-          sensor.apply(local[b], w);
-          rays.ox[b] = static_cast<float>(pos[0]);
-          rays.oy[b] = static_cast<float>(pos[1]);
-          rays.oz[b] = static_cast<float>(pos[2]);
-          rays.dx[b] = static_cast<float>(w[0]);
-          rays.dy[b] = static_cast<float>(w[1]);
-          rays.dz[b] = static_cast<float>(w[2]);
-        }
-        caster.cast16(rays, hits, t); // moving vehicles where they are at t
         FastRandom noise(streamSeed(noiseSeed, firing));
-        for (int b = 0; b < s.beams; ++b)
+        // One packet of 16 beams per cast (a 32-beam head fires two).
+        for (int beam0 = 0; beam0 < s.beams; beam0 += 16)
         {
-          const std::uint32_t face = hits.face[b];
-          if (face == kNoFace)
-            continue;
-          const float r = hits.distance[b];
-          const float n2 = hits.nx[b] * hits.nx[b] + hits.ny[b] * hits.ny[b] + hits.nz[b] * hits.nz[b];
-          if (!(n2 > 0))
-            continue;
-          const float cosInc = std::fabs(hits.nx[b] * rays.dx[b] + hits.ny[b] * rays.dy[b] + hits.nz[b] * rays.dz[b]) /
-            std::sqrt(n2);
-          if (cosInc < cosGrazing)
-            continue;
-          const auto material = static_cast<SurfaceMaterial>(mesh.faceMaterial()[face]);
-          const float reflect = materialReflectivity(material);
-          // Calm water is a mirror: it returns only close to normal incidence.
-          if (material == SurfaceMaterial::Water && cosInc < 0.9f)
-            continue;
-          const float fall = std::min(1.0f, (25.0f / r) * (25.0f / r));
-          if (reflect * cosInc * fall < s.detectionThreshold)
-            continue;
-          const double measured = r + s.rangeNoiseSigma * noise.normal();
-          if (measured > s.maxRange || measured < s.minRange)
-            continue;
-          const double l[3] = { local[b][0] * measured, local[b][1] * measured, local[b][2] * measured };
-          double p[3];
-          estimated.apply(l, p);
-          buf.xyz.push_back(static_cast<float>(pos[0] + err.translation[0] + p[0]));
-          buf.xyz.push_back(static_cast<float>(pos[1] + err.translation[1] + p[1]));
-          buf.xyz.push_back(static_cast<float>(pos[2] + err.translation[2] + p[2]));
-          buf.intensity.push_back(std::min(255.0f, 255.0f * reflect * (0.25f + 0.75f * cosInc)));
-          buf.time.push_back(t);
-          buf.cls.push_back(mesh.faceClass()[face]);
-          buf.ring.push_back(static_cast<std::uint8_t>(b));
+          const int beams = std::min(16, s.beams - beam0);
+          double local[16][3];
+          for (int b = 0; b < 16; ++b)
+            rays.valid[b] = b < beams ? -1 : 0;
+          for (int b = 0; b < beams; ++b)
+          {
+            local[b][0] = cosEl[beam0 + b] * ca;
+            local[b][1] = cosEl[beam0 + b] * sa;
+            local[b][2] = sinEl[beam0 + b];
+            double w[3];
+            sensor.apply(local[b], w);
+            rays.ox[b] = static_cast<float>(pos[0]);
+            rays.oy[b] = static_cast<float>(pos[1]);
+            rays.oz[b] = static_cast<float>(pos[2]);
+            rays.dx[b] = static_cast<float>(w[0]);
+            rays.dy[b] = static_cast<float>(w[1]);
+            rays.dz[b] = static_cast<float>(w[2]);
+          }
+          caster.cast16(rays, hits, t); // moving vehicles where they are at t
+          for (int b = 0; b < beams; ++b)
+          {
+            double measured;
+            float cosInc, reflect;
+            if (!measureHit(hits, rays, b, mesh, cosGrazing, s.detectionThreshold, s.rangeNoiseSigma,
+                  s.minRange, s.maxRange, noise, measured, cosInc, reflect))
+              continue;
+            const std::uint32_t face = hits.face[b];
+            const double l[3] = { local[b][0] * measured, local[b][1] * measured, local[b][2] * measured };
+            double p[3];
+            estimated.apply(l, p);
+            buf.xyz.push_back(static_cast<float>(pos[0] + err.translation[0] + p[0]));
+            buf.xyz.push_back(static_cast<float>(pos[1] + err.translation[1] + p[1]));
+            buf.xyz.push_back(static_cast<float>(pos[2] + err.translation[2] + p[2]));
+            buf.intensity.push_back(std::min(255.0f, 255.0f * reflect * (0.25f + 0.75f * cosInc)));
+            buf.time.push_back(t);
+            buf.cls.push_back(mesh.faceClass()[face]);
+            buf.ring.push_back(static_cast<std::uint8_t>(beam0 + b));
+          }
         }
       }
     });
@@ -333,7 +217,7 @@ LidarResult simulateLidarAlong(const RayCaster& caster, FlightPath path, const L
   result.raysCast = static_cast<std::size_t>(std::min(duration * firingRate, double(turns) * firingsPerTurn)) *
     static_cast<std::size_t>(s.beams);
   c.resize(written);
-  c.metadata()["synthetic.method"] = "uav-lidar (VLP-16)";
+  c.metadata()["synthetic.method"] = "uav-lidar (" + s.name + ")";
   c.metadata()["synthetic.seed"] = std::to_string(o.seed);
   if (o.outputVoxel > 0)
     result.cloud = voxelDownsample(result.cloud, o.outputVoxel);

@@ -24,9 +24,11 @@ namespace trestle::sim
 
 class RayCaster;
 
-/// Velodyne VLP-16 (Puck) as its data sheet gives it.
+/// A spinning multi-beam scanner, by default the Velodyne VLP-16 (Puck) as its data sheet gives
+/// it: `beams` (up to 64) evenly spaced in elevation, spinning at `rotationHz`.
 struct Vlp16Model
 {
+  std::string name = "VLP-16";
   int beams = 16;
   double lowestElevationDeg = -15;
   double elevationStepDeg = 2;
