@@ -9,6 +9,7 @@
 #include "core/mesh/MeshIO.h"
 #include "core/sim/BridgeGenerator.h"
 #include "core/sim/LidarSimulator.h"
+#include "core/sim/ScannerSimulator.h"
 #include "core/sim/SurfaceSampler.h"
 #include "core/util/Error.h"
 
@@ -55,11 +56,19 @@ public:
     app.add_option("--density", density_, "sampling: points per m² (default 100)");
     app.add_option("--mesh-format", meshFormat_, "Scene mesh files: ply (default) or obj")
       ->check(CLI::IsMember({ "ply", "obj" }));
+    app.add_option("--sensor", sensor_, "uav: every bridge scanned by this sensor (" +
+                     sim::sensorNames() + "), its settings drawn per bridge");
+    app.add_option("--mix", mix_, "uav: 'default' draws the sensor and its settings per bridge")
+      ->check(CLI::IsMember({ "default" }));
     app.add_flag("--quiet,-q", quiet_, "No progress output");
   }
 
   int run() override
   {
+    if (!sensor_.empty() && !sim::findSensor(sensor_))
+      throw Error("unknown sensor '" + sensor_ + "' (known: " + sim::sensorNames() + ")");
+    if (!sensor_.empty() && !mix_.empty())
+      throw Error("--sensor pins one sensor and --mix draws them: give one of the two");
     std::filesystem::create_directories(out_);
     TerminalProgress progress(quiet_);
     std::string bridgesJson, csv = "bridge,seed,background,substructure,superstructure,parapet,total\n";
@@ -84,6 +93,17 @@ public:
         so.seed = seed;
         so.density = density_;
         cloud = sim::sampleMesh(scene.mesh, so, &span);
+      }
+      else if (!sensor_.empty() || !mix_.empty())
+      {
+        const sim::ScanOptions so = sim::drawScanOptions(seed, sensor_);
+        sim::LidarResult r = sim::simulateScan(scene.mesh, so, &span);
+        cloud = std::move(r.cloud);
+        const std::string traj = std::string(stem) + ".trajectory.csv";
+        writeFile(out_ / traj, sim::trajectoryCsv(r.trajectory));
+        std::snprintf(line, sizeof line, ", \"trajectory\": \"%s\", \"scan_seconds\": %.1f, ",
+          traj.c_str(), r.flightSeconds);
+        extra = line + sim::describeScan(so);
       }
       else
       {
@@ -145,7 +165,7 @@ private:
   int count_ = 8;
   std::uint64_t seed_ = 1;
   std::filesystem::path out_;
-  std::string mode_ = "uav", meshFormat_ = "ply";
+  std::string mode_ = "uav", meshFormat_ = "ply", sensor_, mix_;
   double voxel_ = 0.05, density_ = 100;
   bool quiet_ = false;
 };

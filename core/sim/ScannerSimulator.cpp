@@ -12,6 +12,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <cstdio>
 #include <cstring>
 
 namespace trestle::sim
@@ -37,6 +38,7 @@ struct Pattern
   SensorKind kind = SensorKind::Rosette;
   double rate = 240000;       ///< firings per second
   double halfFovRad = 0.614;  ///< rosette cone / ALS swath half angle
+  double tanHalfFov = 0.706;
   double f1 = 0, f2 = 0;      ///< rosette prism rates (Hz); ALS mirror rate in f1
   double stepRad = 0;         ///< TLS angular step
   double minElevRad = 0, maxElevRad = 0;
@@ -52,14 +54,15 @@ struct Pattern
       case SensorKind::Rosette:
       {
         // Two counter-rotating prisms at rates with an irrational ratio: the pattern never
-        // repeats and fills the cone as the scan goes on (Livox's non-repetitive scanning).
+        // repeats and fills the cone as the scan goes on (Livox's non-repetitive scanning). The
+        // two deflections add on the image plane of the boresight.
         const double a1 = 2 * kPi * f1 * t, a2 = -2 * kPi * f2 * t;
-        const double ox = 0.5 * halfFovRad * (std::cos(a1) + std::cos(a2));
-        const double oy = 0.5 * halfFovRad * (std::sin(a1) + std::sin(a2));
-        const double theta = std::sqrt(ox * ox + oy * oy), phi = std::atan2(oy, ox);
-        d[0] = std::sin(theta) * std::cos(phi);
-        d[1] = std::sin(theta) * std::sin(phi);
-        d[2] = -std::cos(theta);
+        const double ox = 0.5 * tanHalfFov * (std::cos(a1) + std::cos(a2));
+        const double oy = 0.5 * tanHalfFov * (std::sin(a1) + std::sin(a2));
+        const double norm = 1 / std::sqrt(ox * ox + oy * oy + 1);
+        d[0] = ox * norm;
+        d[1] = oy * norm;
+        d[2] = -norm;
         return;
       }
       case SensorKind::Airborne:
@@ -285,6 +288,7 @@ Acquisition planRosette(const BridgeLayout& L, const ScanOptions& o, bool obliqu
   p.kind = SensorKind::Rosette;
   p.rate = 240000;
   p.halfFovRad = 35.2 * kDeg;
+  p.tanHalfFov = std::tan(p.halfFovRad);
   p.f1 = 121.7;
   p.f2 = 121.7 * 0.6180339887;
   p.minRange = 1;
@@ -399,6 +403,7 @@ Acquisition planTerrestrial(const RayCaster& caster, const BridgeLayout& L, cons
   p.rate = 1e6;
   p.minRange = 0.6;
   p.maxRange = 150;
+  p.grazingDeg = 88; // a tripod's view of the ground reaches some 45 m
   p.sigma = 0.003;
   p.threshold = 0.0001;
   const double columns = std::floor(2 * kPi / p.stepRad);
@@ -488,6 +493,45 @@ std::string sensorNames()
   for (const auto& s : sensorCatalogue())
     names += std::string(names.empty() ? "" : ", ") + s.name;
   return names;
+}
+
+ScanOptions drawScanOptions(std::uint64_t seed, const std::string& sensor)
+{
+  const auto& list = sensorCatalogue();
+  if (!sensor.empty() && !findSensor(sensor))
+    throw Error("unknown sensor '" + sensor + "' (known: " + sensorNames() + ")");
+  SceneRandom r(mixSeed(seed ^ 0x5e7507ull));
+  ScanOptions o;
+  o.seed = seed;
+  const int pick = r.integer(0, static_cast<int>(list.size()) - 1);
+  o.sensor = sensor.empty() ? list[static_cast<std::size_t>(pick)].name : sensor;
+  const auto logUniform = [&r](double lo, double hi) { return lo * std::pow(hi / lo, r.uniform()); };
+  const double altitude = r.uniform(), density = logUniform(5, 50), step = logUniform(0.03, 0.15);
+  o.intensity = !r.chance(0.2);
+  const SensorKind kind = findSensor(o.sensor)->kind;
+  if (kind == SensorKind::Rosette)
+    o.altitude = 30 + 50 * altitude;
+  else if (kind == SensorKind::Airborne)
+  {
+    o.altitude = 400 + 800 * altitude;
+    o.density = density;
+  }
+  else if (kind == SensorKind::Terrestrial)
+    o.angularStepDeg = step;
+  // Registered clouds are thinned to 5 cm as a SLAM map or a TLS registration would leave them;
+  // ALS is sparse already.
+  o.outputVoxel = kind == SensorKind::Airborne ? 0 : 0.05;
+  return o;
+}
+
+std::string describeScan(const ScanOptions& o)
+{
+  char text[256];
+  std::snprintf(text, sizeof text, "\"sensor\": \"%s\", \"intensity\": %s, \"altitude\": %.1f, "
+                "\"als_density\": %.1f, \"tls_step_deg\": %.3f, \"output_voxel\": %g",
+                o.sensor.c_str(), o.intensity ? "true" : "false", o.altitude, o.density,
+                o.angularStepDeg, o.outputVoxel);
+  return text;
 }
 
 LidarResult simulateScan(const LabelledMesh& scene, const ScanOptions& o, Progress* progress)

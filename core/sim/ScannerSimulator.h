@@ -62,6 +62,16 @@ struct ScanOptions
   LidarOptions uav;
 };
 
+/// The sensor and its settings for bridge `seed` of a dataset: `sensor` pins one (its settings
+/// still drawn), empty draws it too, every sensor equally often. Flight heights, ALS density and
+/// TLS angular step are drawn in the ranges real surveys use; one cloud in five has no intensity.
+/// Throws Error naming the sensors when `sensor` is not one.
+ScanOptions drawScanOptions(std::uint64_t seed, const std::string& sensor = {});
+
+/// The draw as JSON members for a manifest: "sensor": ..., "intensity": ..., and the settings the
+/// sensor uses.
+std::string describeScan(const ScanOptions& options);
+
 /// Simulates `options.sensor` over the scene with its own plan. Throws Error naming the sensors
 /// when the name is unknown, and on parameters out of range.
 LidarResult simulateScan(const LabelledMesh& scene, const ScanOptions& options,

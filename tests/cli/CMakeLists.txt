@@ -50,3 +50,12 @@ trestle_cli_test(info_laszip_version1 ARGS info ${CLI_DATA}/laz/damaged/point10-
   EXIT 1 EXPECT "point10 v1" "LASzip 1.x" "version 3.4.3" REJECT "points:")
 trestle_cli_test(convert_missing_laz ARGS convert no-such-file.laz out.las
   EXIT 1 EXPECT "no-such-file.laz")
+
+# --- simulate and dataset sensors ----------------------------------------------------------------
+trestle_cli_test(simulate_unknown_sensor ARGS simulate seed:1 --sensor velodyne --out never.ply
+  EXIT 1 EXPECT "unknown sensor 'velodyne'" "livox-oblique" REJECT "points in")
+trestle_cli_test(simulate_als ARGS simulate seed:2 --sensor als --density 8 --out als.ply -q)
+trestle_cli_test(simulate_als_density_out_of_range ARGS simulate seed:2 --sensor als --density 900 --out never.ply
+  EXIT 1 EXPECT "0.5 to 200")
+trestle_cli_test(dataset_sensor_and_mix ARGS dataset --count 1 --sensor tls --mix default --out never
+  EXIT 1 EXPECT "give one of the two")

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <map>
 #include <cmath>
 #include <cstring>
 
@@ -184,4 +185,35 @@ TEST(ScannerSimulator, UnknownSensorsAndOutOfRangeValuesAreClearErrors)
   o.angularStepDeg = 5;
   m = message(o);
   EXPECT_NE(m.find("0.01 to 1"), std::string::npos) << m;
+}
+
+TEST(ScannerSimulator, DatasetDrawsCoverEverySensorAndStayInTheirRanges)
+{
+  std::map<std::string, int> seen;
+  int withoutIntensity = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed)
+  {
+    const ScanOptions o = drawScanOptions(seed);
+    ++seen[o.sensor];
+    withoutIntensity += !o.intensity;
+    const SensorKind kind = findSensor(o.sensor)->kind;
+    if (kind == SensorKind::Airborne)
+    {
+      EXPECT_GE(o.density, 5.0);
+      EXPECT_LE(o.density, 50.0);
+      EXPECT_GE(o.altitude, 400.0);
+    }
+    if (kind == SensorKind::Terrestrial)
+    {
+      EXPECT_GE(o.angularStepDeg, 0.03);
+      EXPECT_LE(o.angularStepDeg, 0.15);
+    }
+    EXPECT_EQ(drawScanOptions(seed).sensor, o.sensor) << "the same seed draws the same";
+    EXPECT_EQ(drawScanOptions(seed, "tls").sensor, "tls");
+  }
+  for (const auto& spec : sensorCatalogue())
+    EXPECT_GE(seen[spec.name], 3) << spec.name << " in 40 draws";
+  EXPECT_GT(withoutIntensity, 2);
+  EXPECT_LT(withoutIntensity, 20);
+  EXPECT_THROW(drawScanOptions(1, "lidar"), Error);
 }
