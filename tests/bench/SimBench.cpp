@@ -7,7 +7,9 @@
 
 #include "core/mesh/MeshIO.h"
 #include "core/sim/BridgeGenerator.h"
+#include "core/sim/BridgeLayout.h"
 #include "core/sim/LidarSimulator.h"
+#include "core/sim/ScannerSimulator.h"
 #include "core/sim/SurfaceSampler.h"
 
 #include <array>
@@ -70,6 +72,7 @@ public:
     app.add_option("--bridges", bridges_, "Bridges in the class-share set (default 8; quick 2)");
     app.add_option("--cc-density", ccDensity_, "Points per m² for the CloudCompare comparison");
     app.add_option("--flight", flightSeconds_, "Seconds of flight timed (default 600; quick 30)");
+    app.add_flag("--sensors-only", sensorsOnly_, "Only the figures of each sensor's acquisition");
   }
 
   int run(const BenchContext& context) override
@@ -80,6 +83,10 @@ public:
     const double genSeconds = timeSeconds([&] { scene = sim::generateBridgeScene(seed_); });
     report("sim.scene_generate", genSeconds, "s");
     report("sim.scene_faces", double(scene.mesh.faceCount()), "faces");
+
+    failures += sensorFigures(context, scene);
+    if (sensorsOnly_)
+      return failures;
 
     // ---- sampling throughput -----------------------------------------------------------------
     {
@@ -192,7 +199,43 @@ public:
   }
 
 private:
+  /// Every sensor of the catalogue on the benchmark bridge: wall time of its whole acquisition
+  /// (median of the repeats), against the scanning time it simulates (moving sensors) or per
+  /// station / strip (TLS, ALS); points and substructure share.
+  int sensorFigures(const BenchContext& context, const sim::BridgeScene& scene)
+  {
+    const sim::BridgeLayout layout = sim::estimateBridgeLayout(scene.mesh);
+    report("sim.sensors.bridge_length", layout.alongMax - layout.alongMin, "m");
+    for (const auto& spec : sim::sensorCatalogue())
+    {
+      const std::string key = std::string("sim.sensors.") + spec.name;
+      sim::ScanOptions o;
+      o.sensor = spec.name;
+      o.seed = seed_;
+      if (context.quick)
+      {
+        o.maxSeconds = 10;
+        o.angularStepDeg = 0.2;
+      }
+      sim::LidarResult r;
+      const double wall = medianSeconds(context.quick ? 1 : 3, [&] { r = sim::simulateScan(scene.mesh, o); });
+      report(key + ".wall", wall, "s");
+      report(key + ".points", double(r.cloud.size()), "points");
+      report(key + ".substructure_share", classShares(r.cloud)[1], "%");
+      if (spec.kind == sim::SensorKind::Terrestrial)
+        report(key + ".per_station", wall / double(r.trajectory.size()), "s");
+      else if (spec.kind == sim::SensorKind::Airborne)
+        report(key + ".per_strip", wall / 2, "s");
+      else
+        report(key + ".real_time_factor", r.flightSeconds / wall, "x");
+      if (r.cloud.empty())
+        return 1;
+    }
+    return 0;
+  }
+
   std::uint64_t seed_ = 1;
+  bool sensorsOnly_ = false;
   int bridges_ = 0;
   double ccDensity_ = 0;
   double flightSeconds_ = 0;
