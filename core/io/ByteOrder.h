@@ -62,4 +62,17 @@ inline void storeScalar(char* p, T v) noexcept
   std::memcpy(p, &v, sizeof(T));
 }
 
+/// A little-endian T at p (LAS, LAZ and PLY's binary_little_endian).
+template <class T>
+inline T loadLittle(const std::uint8_t* p) noexcept
+{
+  return loadScalar<T, !kHostIsLittleEndian>(reinterpret_cast<const char*>(p));
+}
+
+template <class T>
+inline void storeLittle(std::uint8_t* p, T v) noexcept
+{
+  storeScalar<T, !kHostIsLittleEndian>(reinterpret_cast<char*>(p), v);
+}
+
 } // namespace trestle

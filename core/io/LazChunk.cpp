@@ -5,6 +5,7 @@
 // follow the format exactly, including the quirks of LASzip's version-3 layered items.
 #include "core/io/LazChunk.h"
 
+#include "core/io/ByteOrder.h"
 #include "core/io/LasHeader.h"
 #include "core/io/LazEntropy.h"
 
@@ -16,20 +17,6 @@ namespace trestle::laz
 {
 namespace
 {
-
-template <class T>
-T load(const std::uint8_t* p)
-{
-  T v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
-template <class T>
-void store(std::uint8_t* p, T v)
-{
-  std::memcpy(p, &v, sizeof v);
-}
 
 std::int32_t wrapAdd(std::int32_t a, std::int32_t b)
 {
@@ -476,12 +463,12 @@ public:
     {
       const std::uint32_t m = kReturnMap8[(item[14] >> 3) & 7][item[14] & 7];
       changed = (static_cast<std::uint32_t>(last_[14] != item[14]) << 5) |
-                (static_cast<std::uint32_t>(lastIntensity_[m] != load<std::uint16_t>(item + 12)) << 4) |
+                (static_cast<std::uint32_t>(lastIntensity_[m] != loadLittle<std::uint16_t>(item + 12)) << 4) |
                 (static_cast<std::uint32_t>(last_[15] != item[15]) << 3) |
                 (static_cast<std::uint32_t>(last_[16] != item[16]) << 2) |
                 (static_cast<std::uint32_t>(last_[17] != item[17]) << 1) |
-                static_cast<std::uint32_t>(load<std::uint16_t>(last_ + 18) !=
-                                           load<std::uint16_t>(item + 18));
+                static_cast<std::uint32_t>(loadLittle<std::uint16_t>(last_ + 18) !=
+                                           loadLittle<std::uint16_t>(item + 18));
     }
     C::symbol(s, changed_, changed);
     auto byteField = [&](int at, SymbolModel& model)
@@ -498,11 +485,11 @@ public:
     {
       if (changed & 16)
       {
-        std::int32_t v = C::kEncode ? load<std::uint16_t>(item + 12) : 0;
+        std::int32_t v = C::kEncode ? loadLittle<std::uint16_t>(item + 12) : 0;
         C::integer(s, icIntensity_, lastIntensity_[m], v, m < 3 ? m : 3);
         lastIntensity_[m] = static_cast<std::uint16_t>(v);
       }
-      store<std::uint16_t>(last_ + 12, lastIntensity_[m]);
+      storeLittle<std::uint16_t>(last_ + 12, lastIntensity_[m]);
       if (changed & 8)
         byteField(15, classification_.get(last_[15], epoch));
       if (changed & 4)
@@ -515,32 +502,32 @@ public:
         byteField(17, userData_.get(last_[17], epoch));
       if (changed & 1)
       {
-        std::int32_t v = C::kEncode ? load<std::uint16_t>(item + 18) : 0;
-        C::integer(s, icPsid_, load<std::uint16_t>(last_ + 18), v);
-        store<std::uint16_t>(last_ + 18, static_cast<std::uint16_t>(v));
+        std::int32_t v = C::kEncode ? loadLittle<std::uint16_t>(item + 18) : 0;
+        C::integer(s, icPsid_, loadLittle<std::uint16_t>(last_ + 18), v);
+        storeLittle<std::uint16_t>(last_ + 18, static_cast<std::uint16_t>(v));
       }
     }
     const std::uint32_t single = n == 1 ? 1 : 0;
     auto coordinateDiff = [&](int at)
     {
-      return C::kEncode ? static_cast<std::int32_t>(static_cast<std::uint32_t>(load<std::int32_t>(item + at)) -
-                                                    static_cast<std::uint32_t>(load<std::int32_t>(last_ + at)))
+      return C::kEncode ? static_cast<std::int32_t>(static_cast<std::uint32_t>(loadLittle<std::int32_t>(item + at)) -
+                                                    static_cast<std::uint32_t>(loadLittle<std::int32_t>(last_ + at)))
                         : 0;
     };
     std::int32_t diff = coordinateDiff(0);
     C::integer(s, icDx_, dx_[m].get(), diff, single);
-    store<std::int32_t>(last_, wrapAdd(load<std::int32_t>(last_), diff));
+    storeLittle<std::int32_t>(last_, wrapAdd(loadLittle<std::int32_t>(last_), diff));
     dx_[m].add(diff);
     std::uint32_t k = icDx_.k();
     diff = coordinateDiff(4);
     C::integer(s, icDy_, dy_[m].get(), diff, single + (k < 20 ? clearBit0(k) : 20));
-    store<std::int32_t>(last_ + 4, wrapAdd(load<std::int32_t>(last_ + 4), diff));
+    storeLittle<std::int32_t>(last_ + 4, wrapAdd(loadLittle<std::int32_t>(last_ + 4), diff));
     dy_[m].add(diff);
     k = (icDx_.k() + icDy_.k()) / 2;
-    std::int32_t z = C::kEncode ? load<std::int32_t>(item + 8) : 0;
+    std::int32_t z = C::kEncode ? loadLittle<std::int32_t>(item + 8) : 0;
     C::integer(s, icZ_, lastHeight_[l], z, single + (k < 18 ? clearBit0(k) : 18));
     lastHeight_[l] = z;
-    store<std::int32_t>(last_ + 8, z);
+    storeLittle<std::int32_t>(last_ + 8, z);
     if constexpr (!C::kEncode)
       std::memcpy(item, last_, 20);
   }
@@ -651,7 +638,7 @@ private:
       switch (p.type)
       {
         case kPoint10: point_.init(item); break;
-        case kGpsTime11: gps_.init(load<std::uint64_t>(item)); break;
+        case kGpsTime11: gps_.init(loadLittle<std::uint64_t>(item)); break;
         case kRgb12:
           std::memcpy(lastRgb_.data(), item, 6);
           rgb_.init();
@@ -671,9 +658,9 @@ private:
       {
         case kPoint10: point_.code<C>(stream_, epoch_, item); break;
         case kGpsTime11:
-          gps_.code<C>(stream_, C::kEncode ? load<std::uint64_t>(item) : 0);
+          gps_.code<C>(stream_, C::kEncode ? loadLittle<std::uint64_t>(item) : 0);
           if constexpr (!C::kEncode)
-            store<std::uint64_t>(item, gps_.current());
+            storeLittle<std::uint64_t>(item, gps_.current());
           break;
         case kRgb12:
         {
@@ -723,10 +710,10 @@ struct Point14Fields
 
   void unpack(const std::uint8_t* p)
   {
-    x = load<std::int32_t>(p);
-    y = load<std::int32_t>(p + 4);
-    z = load<std::int32_t>(p + 8);
-    intensity = load<std::uint16_t>(p + 12);
+    x = loadLittle<std::int32_t>(p);
+    y = loadLittle<std::int32_t>(p + 4);
+    z = loadLittle<std::int32_t>(p + 8);
+    intensity = loadLittle<std::uint16_t>(p + 12);
     returnNumber = p[14] & 15;
     returns = p[14] >> 4;
     classFlags = p[15] & 15;
@@ -735,24 +722,24 @@ struct Point14Fields
     edge = p[15] >> 7;
     classification = p[16];
     userData = p[17];
-    scanAngle = load<std::int16_t>(p + 18);
-    pointSource = load<std::uint16_t>(p + 20);
-    gpsTime = load<std::uint64_t>(p + 22);
+    scanAngle = loadLittle<std::int16_t>(p + 18);
+    pointSource = loadLittle<std::uint16_t>(p + 20);
+    gpsTime = loadLittle<std::uint64_t>(p + 22);
   }
   void pack(std::uint8_t* p) const
   {
-    store(p, x);
-    store(p + 4, y);
-    store(p + 8, z);
-    store(p + 12, intensity);
+    storeLittle(p, x);
+    storeLittle(p + 4, y);
+    storeLittle(p + 8, z);
+    storeLittle(p + 12, intensity);
     p[14] = static_cast<std::uint8_t>(returnNumber | (returns << 4));
     p[15] = static_cast<std::uint8_t>(classFlags | (channel << 4) | (scanDirection << 6) |
                                       (edge << 7));
     p[16] = classification;
     p[17] = userData;
-    store(p + 18, scanAngle);
-    store(p + 20, pointSource);
-    store(p + 22, gpsTime);
+    storeLittle(p + 18, scanAngle);
+    storeLittle(p + 20, pointSource);
+    storeLittle(p + 22, gpsTime);
   }
   std::uint32_t flags() const { return (edge << 5) | (scanDirection << 4) | classFlags; }
 };
@@ -1095,7 +1082,7 @@ public:
     if (type_ == kRgbNir14)
     {
       std::uint8_t* nirLast = v4_ ? c.last.data() : last;
-      const auto prev = load<std::uint16_t>(nirLast + 6);
+      const auto prev = loadLittle<std::uint16_t>(nirLast + 6);
       if (C::coded(layers[1]))
       {
         const std::uint16_t in = v[3];
@@ -1115,7 +1102,7 @@ public:
                          : static_cast<std::uint16_t>(prev & 0xff00);
         if constexpr (C::kEncode)
           layers[1].changed = layers[1].changed || sym != 0;
-        store<std::uint16_t>(nirLast + 6, nir);
+        storeLittle<std::uint16_t>(nirLast + 6, nir);
         v[3] = nir;
       }
       else
@@ -1205,7 +1192,7 @@ public:
     {
       if (size - at < 4)
         throw las::Invalid("ends inside its table of layer sizes");
-      const auto v = load<std::uint32_t>(data + at);
+      const auto v = loadLittle<std::uint32_t>(data + at);
       at += 4;
       return v;
     };
@@ -1271,7 +1258,7 @@ public:
     auto put32 = [&out](std::uint32_t v)
     {
       std::uint8_t b[4];
-      store(b, v);
+      storeLittle(b, v);
       out.insert(out.end(), b, b + 4);
     };
     put32(static_cast<std::uint32_t>(points));

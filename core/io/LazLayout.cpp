@@ -1,5 +1,6 @@
 #include "core/io/LazLayout.h"
 
+#include "core/io/ByteOrder.h"
 #include "core/io/LasHeader.h"
 #include "core/io/LazEntropy.h"
 
@@ -10,14 +11,6 @@ namespace trestle::laz
 {
 namespace
 {
-template <class T>
-T load(const std::uint8_t* p)
-{
-  T v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
 std::string at(std::uint64_t offset)
 {
   return "byte " + std::to_string(offset);
@@ -37,22 +30,22 @@ LaszipVlr parseLaszipVlr(const std::uint8_t* p, std::size_t size, std::size_t re
     throw las::Invalid("has a LASzip record of " + std::to_string(size) +
                        " bytes, too short to describe its compression");
   LaszipVlr v;
-  v.compressor = load<std::uint16_t>(p);
-  v.coder = load<std::uint16_t>(p + 2);
+  v.compressor = loadLittle<std::uint16_t>(p);
+  v.coder = loadLittle<std::uint16_t>(p + 2);
   v.versionMajor = p[4];
   v.versionMinor = p[5];
-  v.revision = load<std::uint16_t>(p + 6);
-  v.options = load<std::uint32_t>(p + 8);
-  v.chunkSize = load<std::uint32_t>(p + 12);
-  const std::uint16_t count = load<std::uint16_t>(p + 32);
+  v.revision = loadLittle<std::uint16_t>(p + 6);
+  v.options = loadLittle<std::uint32_t>(p + 8);
+  v.chunkSize = loadLittle<std::uint32_t>(p + 12);
+  const std::uint16_t count = loadLittle<std::uint16_t>(p + 32);
   if (size < kFixed + 6u * count)
     throw las::Invalid("has a LASzip record that lists " + std::to_string(count) +
                        " items but holds only " + std::to_string((size - kFixed) / 6));
   for (std::uint16_t i = 0; i < count; ++i)
   {
     const std::uint8_t* it = p + kFixed + 6 * i;
-    v.items.push_back({ load<std::uint16_t>(it), load<std::uint16_t>(it + 2),
-                        load<std::uint16_t>(it + 4) });
+    v.items.push_back({ loadLittle<std::uint16_t>(it), loadLittle<std::uint16_t>(it + 2),
+                        loadLittle<std::uint16_t>(it + 4) });
   }
   const std::string writer = " (its LASzip record names version " + v.version().substr(7) + ")";
   if (v.coder != 0)
@@ -93,13 +86,13 @@ std::vector<Chunk> readChunkTable(const LaszipVlr& vlr,
   std::vector<std::uint8_t> scratch;
   if (pointDataOffset + 8 > dataEnd)
     throw las::Invalid("ends before the offset of its chunk table (" + at(pointDataOffset) + ")");
-  std::int64_t tableStart = load<std::int64_t>(read(pointDataOffset, 8, scratch));
+  std::int64_t tableStart = loadLittle<std::int64_t>(read(pointDataOffset, 8, scratch));
   if (tableStart == -1)
   {
     // A writer that could not seek back leaves -1 and puts the offset in the last 8 bytes.
     if (fileSize < 8)
       throw las::Invalid("is too short for a chunk table");
-    tableStart = load<std::int64_t>(read(fileSize - 8, 8, scratch));
+    tableStart = loadLittle<std::int64_t>(read(fileSize - 8, 8, scratch));
   }
   const std::uint64_t firstChunk = pointDataOffset + 8;
   if (tableStart < static_cast<std::int64_t>(firstChunk) ||
@@ -110,8 +103,8 @@ std::vector<Chunk> readChunkTable(const LaszipVlr& vlr,
                        "): the file is truncated or its chunk table offset is wrong");
   const auto start = static_cast<std::uint64_t>(tableStart);
   const std::uint8_t* head = read(start, 8, scratch);
-  const std::uint32_t version = load<std::uint32_t>(head);
-  const std::uint32_t count = load<std::uint32_t>(head + 4);
+  const std::uint32_t version = loadLittle<std::uint32_t>(head);
+  const std::uint32_t count = loadLittle<std::uint32_t>(head + 4);
   if (version != 0)
     throw las::Invalid("has a chunk table of version " + std::to_string(version) + " at " +
                        at(start) + " (only version 0 exists): the chunk table offset is wrong");

@@ -166,12 +166,7 @@ LidarResult simulateLidarAlong(const RayCaster& caster, FlightPath path, const L
             local[b][2] = sinEl[beam0 + b];
             double w[3];
             sensor.apply(local[b], w);
-            rays.ox[b] = static_cast<float>(pos[0]);
-            rays.oy[b] = static_cast<float>(pos[1]);
-            rays.oz[b] = static_cast<float>(pos[2]);
-            rays.dx[b] = static_cast<float>(w[0]);
-            rays.dy[b] = static_cast<float>(w[1]);
-            rays.dz[b] = static_cast<float>(w[2]);
+            setRay(rays, b, pos, w);
           }
           caster.cast16(rays, hits, t); // moving vehicles where they are at t
           for (int b = 0; b < beams; ++b)

@@ -122,6 +122,17 @@ private:
 };
 
 
+/// Ray `b` of a packet from `origin` along world direction `w`.
+inline void setRay(RayPacket16& rays, int b, const double origin[3], const double w[3])
+{
+  rays.ox[b] = static_cast<float>(origin[0]);
+  rays.oy[b] = static_cast<float>(origin[1]);
+  rays.oz[b] = static_cast<float>(origin[2]);
+  rays.dx[b] = static_cast<float>(w[0]);
+  rays.dy[b] = static_cast<float>(w[1]);
+  rays.dz[b] = static_cast<float>(w[2]);
+}
+
 /// Whether a hit gives a return, and where: the checks every sensor applies (incidence, water,
 /// signal strength, range), then the measured range with Gaussian noise. `cosInc` and `reflect`
 /// are left for the intensity model.

@@ -164,12 +164,7 @@ void fireBlock(const RayCaster& caster, const Acquisition& a, const Segment& seg
       p.direction(i0 + std::uint64_t(b), when[b], local[b]);
       double w[3];
       sensor.apply(local[b], w);
-      rays.ox[b] = static_cast<float>(pos[0]);
-      rays.oy[b] = static_cast<float>(pos[1]);
-      rays.oz[b] = static_cast<float>(pos[2]);
-      rays.dx[b] = static_cast<float>(w[0]);
-      rays.dy[b] = static_cast<float>(w[1]);
-      rays.dz[b] = static_cast<float>(w[2]);
+      setRay(rays, b, pos, w);
     }
     caster.cast16(rays, hits, seg.startTime + when[0]);
     for (int b = 0; b < n; ++b)

@@ -99,6 +99,19 @@ protected:
     return path;
   }
 
+  /// Drags `file` over the window and drops it, as a file manager does.
+  void dropOnWindow(const QString& file)
+  {
+    QMimeData mime;
+    mime.setUrls({ QUrl::fromLocalFile(file) });
+    const QPoint at(100, 100);
+    QDragEnterEvent enter(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(window_.get(), &enter);
+    EXPECT_TRUE(enter.isAccepted());
+    QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(window_.get(), &drop);
+  }
+
   QMessageBox* errorDialog() const
   {
     return window_->findChild<QMessageBox*>(QStringLiteral("loadErrorDialog"));
@@ -286,14 +299,7 @@ TEST_F(MainWindowTest, CancelInTheProgressDialogStopsTheLoadAndShowsNothing)
 TEST_F(MainWindowTest, DroppingAFileOpensIt)
 {
   const QString file = writeSyntheticPly("dropped.ply", 5'000);
-  QMimeData mime;
-  mime.setUrls({ QUrl::fromLocalFile(file) });
-  const QPoint at(100, 100);
-  QDragEnterEvent enter(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
-  QApplication::sendEvent(window_.get(), &enter);
-  EXPECT_TRUE(enter.isAccepted());
-  QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
-  QApplication::sendEvent(window_.get(), &drop);
+  dropOnWindow(file);
   ASSERT_TRUE(waitForLoad());
   ASSERT_TRUE(window_->cloudView()->hasCloud());
   EXPECT_EQ(window_->cloudView()->cloud()->size(), 5'000u);
@@ -305,14 +311,7 @@ TEST_F(MainWindowTest, DroppingALazOpensIt)
   const QString file = dir_.filePath("dropped.laz");
   const PointCloud original = testing::makeSyntheticBridge(120'000, 5);
   writeCloud(original, file.toStdString());
-  QMimeData mime;
-  mime.setUrls({ QUrl::fromLocalFile(file) });
-  const QPoint at(100, 100);
-  QDragEnterEvent enter(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
-  QApplication::sendEvent(window_.get(), &enter);
-  EXPECT_TRUE(enter.isAccepted());
-  QDropEvent drop(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
-  QApplication::sendEvent(window_.get(), &drop);
+  dropOnWindow(file);
   ASSERT_TRUE(waitForLoad());
   ASSERT_FALSE(errorDialog()) << errorDialog()->informativeText().toStdString();
   ASSERT_TRUE(window_->cloudView()->hasCloud());
