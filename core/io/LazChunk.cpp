@@ -832,33 +832,58 @@ public:
   template <class C>
   std::uint32_t code(typename C::Record item)
   {
+    Point14Fields in;
+    if constexpr (C::kEncode)
+      in.unpack(item);
+    std::uint32_t published = 0;
+    const std::uint32_t changed = codeChanges<C>(in, published);
+    Point14Context& c = *contexts_[current_];
+    const Returns ret = codeReturns<C>(in, c, changed);
+    codeCoordinates<C>(in, c, ret);
+    codeAttributes<C>(in, c, ret);
+    if constexpr (!C::kEncode)
+      c.last.pack(item);
+    c.last.gpsTimeChanged = ret.timeChanged;
+    return v4_ ? current_ : published;
+  }
+
+private:
+  /// What the coordinate layer says of a point beyond its coordinates: which attributes changed,
+  /// and the return contexts its models use.
+  struct Returns
+  {
+    bool sourceChanged, timeChanged, angleChanged;
+    std::uint32_t n, r, m, l, cpr;
+  };
+
+  /// The change flags (against the last point of the point's channel), coded with the models of
+  /// the channel of the last point; a change of channel moves to that channel's context.
+  template <class C>
+  std::uint32_t codeChanges(const Point14Fields& in, std::uint32_t& published)
+  {
     Point14Context* c = contexts_[current_].get();
     Stream& xy = layers[kXY];
-    Point14Fields in;
-    std::uint32_t changedValues = 0;
+    std::uint32_t changed = 0;
     if constexpr (C::kEncode)
     {
-      in.unpack(item);
-      // The change flags compare with the last point of the channel this point is on.
       if (in.channel != current_ && (!contexts_[in.channel] || contexts_[in.channel]->unused))
         activate(in.channel, c->last);
       const Point14Fields& l = contexts_[in.channel]->last;
-      changedValues = (static_cast<std::uint32_t>(in.channel != current_) << 6) |
-                      (static_cast<std::uint32_t>(l.pointSource != in.pointSource) << 5) |
-                      (static_cast<std::uint32_t>(l.gpsTime != in.gpsTime) << 4) |
-                      (static_cast<std::uint32_t>(l.scanAngle != in.scanAngle) << 3) |
-                      (static_cast<std::uint32_t>(l.returns != in.returns) << 2);
+      changed = (static_cast<std::uint32_t>(in.channel != current_) << 6) |
+                (static_cast<std::uint32_t>(l.pointSource != in.pointSource) << 5) |
+                (static_cast<std::uint32_t>(l.gpsTime != in.gpsTime) << 4) |
+                (static_cast<std::uint32_t>(l.scanAngle != in.scanAngle) << 3) |
+                (static_cast<std::uint32_t>(l.returns != in.returns) << 2);
       if (in.returnNumber != l.returnNumber)
-        changedValues |= in.returnNumber == (l.returnNumber + 1) % 16    ? 1
-                         : in.returnNumber == (l.returnNumber + 15) % 16 ? 2
-                                                                         : 3;
+        changed |= in.returnNumber == (l.returnNumber + 1) % 16    ? 1
+                   : in.returnNumber == (l.returnNumber + 15) % 16 ? 2
+                                                                   : 3;
     }
     const std::uint32_t lpr = (c->last.returnNumber == 1 ? 1 : 0) +
                               (c->last.returnNumber >= c->last.returns ? 2 : 0) +
                               (c->last.gpsTimeChanged ? 4 : 0);
-    C::symbol(xy, c->changed[lpr], changedValues);
-    std::uint32_t published = 0;
-    if (changedValues & (1 << 6))
+    C::symbol(xy, c->changed[lpr], changed);
+    if (changed & (1 << 6))
     {
       std::uint32_t step = C::kEncode ? (in.channel + 3 - current_) % 4 : 0;
       C::symbol(xy, c->channel, step);
@@ -867,133 +892,148 @@ public:
         activate(channel, c->last);
       current_ = channel;
       published = channel;
-      c = contexts_[current_].get();
-      c->last.channel = channel;
+      contexts_[current_]->last.channel = channel;
     }
-    if (v4_)
-      published = current_;
-    Point14Fields& p = c->last;
-    const bool sourceChanged = changedValues & (1 << 5);
-    const bool timeChanged = changedValues & (1 << 4);
-    const bool angleChanged = changedValues & (1 << 3);
+    return changed;
+  }
 
+  template <class C>
+  Returns codeReturns(const Point14Fields& in, Point14Context& c, std::uint32_t changed)
+  {
+    Stream& xy = layers[kXY];
+    Point14Fields& p = c.last;
+    Returns ret{};
+    ret.sourceChanged = changed & (1 << 5);
+    ret.timeChanged = changed & (1 << 4);
+    ret.angleChanged = changed & (1 << 3);
     const std::uint32_t lastN = p.returns, lastR = p.returnNumber;
-    if (changedValues & (1 << 2))
+    if (changed & (1 << 2))
     {
       std::uint32_t v = in.returns;
-      C::symbol(xy, c->returns.get(lastN, c->epoch), v);
+      C::symbol(xy, c.returns.get(lastN, c.epoch), v);
       p.returns = v;
     }
-    const std::uint32_t n = p.returns;
-    switch (changedValues & 3)
+    switch (changed & 3)
     {
       case 0: break;
       case 1: p.returnNumber = (lastR + 1) % 16; break;
       case 2: p.returnNumber = (lastR + 15) % 16; break;
       default:
-        if (timeChanged)
+        if (ret.timeChanged)
         {
           std::uint32_t v = in.returnNumber;
-          C::symbol(xy, c->returnNumber.get(lastR, c->epoch), v);
+          C::symbol(xy, c.returnNumber.get(lastR, c.epoch), v);
           p.returnNumber = v;
         }
         else
         {
           std::uint32_t v = (in.returnNumber + 32 - lastR - 2) % 16;
-          C::symbol(xy, c->returnNumberSameTime, v);
+          C::symbol(xy, c.returnNumberSameTime, v);
           p.returnNumber = (lastR + v + 2) % 16;
         }
         break;
     }
-    const std::uint32_t r = p.returnNumber;
-    const std::uint32_t m = kReturnMap6[n][r], l = returnLevel(n, r, 7);
-    const std::uint32_t cpr = (r == 1 ? 2 : 0) + (r >= n ? 1 : 0);
-    const std::uint32_t single = n == 1 ? 1 : 0;
-    const std::uint32_t median = (m << 1) | (timeChanged ? 1 : 0);
+    ret.n = p.returns;
+    ret.r = p.returnNumber;
+    ret.m = kReturnMap6[ret.n][ret.r];
+    ret.l = returnLevel(ret.n, ret.r, 7);
+    ret.cpr = (ret.r == 1 ? 2 : 0) + (ret.r >= ret.n ? 1 : 0);
+    return ret;
+  }
 
+  /// `touch` marks, when encoding, that a layer must be written.
+  template <class C>
+  void touch(Point14Layer layer, bool differs)
+  {
+    if constexpr (C::kEncode)
+      layers[layer].changed = layers[layer].changed || differs;
+  }
+
+  template <class C>
+  void codeCoordinates(const Point14Fields& in, Point14Context& c, const Returns& ret)
+  {
+    Stream& xy = layers[kXY];
+    Point14Fields& p = c.last;
+    const std::uint32_t single = ret.n == 1 ? 1 : 0;
+    const std::uint32_t median = (ret.m << 1) | (ret.timeChanged ? 1 : 0);
     std::int32_t diff = wrapSub(in.x, p.x);
-    C::integer(xy, c->icDx, c->dx[median].get(), diff, single);
+    C::integer(xy, c.icDx, c.dx[median].get(), diff, single);
     p.x = wrapAdd(p.x, diff);
-    c->dx[median].add(diff);
-    std::uint32_t k = c->icDx.k();
+    c.dx[median].add(diff);
+    std::uint32_t k = c.icDx.k();
     diff = wrapSub(in.y, p.y);
-    C::integer(xy, c->icDy, c->dy[median].get(), diff, single + (k < 20 ? clearBit0(k) : 20));
+    C::integer(xy, c.icDy, c.dy[median].get(), diff, single + (k < 20 ? clearBit0(k) : 20));
     p.y = wrapAdd(p.y, diff);
-    c->dy[median].add(diff);
-    // The other layers: `touch` marks, when encoding, that the layer must be written.
-    auto touch = [&](Point14Layer layer, bool differs)
-    {
-      if constexpr (C::kEncode)
-        layers[layer].changed = layers[layer].changed || differs;
-    };
+    c.dy[median].add(diff);
     if (C::coded(layers[kZ]))
     {
-      k = (c->icDx.k() + c->icDy.k()) / 2;
+      k = (c.icDx.k() + c.icDy.k()) / 2;
       std::int32_t z = in.z;
-      C::integer(layers[kZ], c->icZ, c->lastZ[l], z, single + (k < 18 ? clearBit0(k) : 18));
-      touch(kZ, z != p.z);
-      p.z = c->lastZ[l] = z;
+      C::integer(layers[kZ], c.icZ, c.lastZ[ret.l], z, single + (k < 18 ? clearBit0(k) : 18));
+      touch<C>(kZ, z != p.z);
+      p.z = c.lastZ[ret.l] = z;
     }
+  }
+
+  template <class C>
+  void codeAttributes(const Point14Fields& in, Point14Context& c, const Returns& ret)
+  {
+    Point14Fields& p = c.last;
     if (C::coded(layers[kClassification]))
     {
-      const std::uint32_t ccc = ((p.classification & 0x1f) << 1) + (cpr == 3 ? 1 : 0);
+      const std::uint32_t ccc = ((p.classification & 0x1f) << 1) + (ret.cpr == 3 ? 1 : 0);
       std::uint32_t v = in.classification;
-      C::symbol(layers[kClassification], c->classification.get(ccc, c->epoch), v);
-      touch(kClassification, v != p.classification);
+      C::symbol(layers[kClassification], c.classification.get(ccc, c.epoch), v);
+      touch<C>(kClassification, v != p.classification);
       p.classification = static_cast<std::uint8_t>(v);
     }
     if (C::coded(layers[kFlags]))
     {
       const std::uint32_t lastFlags = p.flags();
       std::uint32_t f = in.flags();
-      C::symbol(layers[kFlags], c->flags.get(lastFlags, c->epoch), f);
-      touch(kFlags, f != lastFlags);
+      C::symbol(layers[kFlags], c.flags.get(lastFlags, c.epoch), f);
+      touch<C>(kFlags, f != lastFlags);
       p.edge = (f >> 5) & 1;
       p.scanDirection = (f >> 4) & 1;
       p.classFlags = f & 15;
     }
     if (C::coded(layers[kIntensity]))
     {
-      const std::uint32_t slot = (cpr << 1) | (timeChanged ? 1 : 0);
+      const std::uint32_t slot = (ret.cpr << 1) | (ret.timeChanged ? 1 : 0);
       std::int32_t v = in.intensity;
-      C::integer(layers[kIntensity], c->icIntensity, c->lastIntensity[slot], v, cpr);
-      touch(kIntensity, v != p.intensity);
-      p.intensity = c->lastIntensity[slot] = static_cast<std::uint16_t>(v);
+      C::integer(layers[kIntensity], c.icIntensity, c.lastIntensity[slot], v, ret.cpr);
+      touch<C>(kIntensity, v != p.intensity);
+      p.intensity = c.lastIntensity[slot] = static_cast<std::uint16_t>(v);
     }
-    if (C::coded(layers[kScanAngle]) && angleChanged)
+    if (C::coded(layers[kScanAngle]) && ret.angleChanged)
     {
       std::int32_t v = in.scanAngle;
-      C::integer(layers[kScanAngle], c->icScanAngle, p.scanAngle, v, timeChanged ? 1 : 0);
-      touch(kScanAngle, true);
+      C::integer(layers[kScanAngle], c.icScanAngle, p.scanAngle, v, ret.timeChanged ? 1 : 0);
+      touch<C>(kScanAngle, true);
       p.scanAngle = static_cast<std::int16_t>(v);
     }
     if (C::coded(layers[kUserData]))
     {
       std::uint32_t v = in.userData;
-      C::symbol(layers[kUserData], c->userData.get(p.userData / 4, c->epoch), v);
-      touch(kUserData, v != p.userData);
+      C::symbol(layers[kUserData], c.userData.get(p.userData / 4, c.epoch), v);
+      touch<C>(kUserData, v != p.userData);
       p.userData = static_cast<std::uint8_t>(v);
     }
-    if (C::coded(layers[kPointSource]) && sourceChanged)
+    if (C::coded(layers[kPointSource]) && ret.sourceChanged)
     {
       std::int32_t v = in.pointSource;
-      C::integer(layers[kPointSource], c->icPointSource, p.pointSource, v);
-      touch(kPointSource, true);
+      C::integer(layers[kPointSource], c.icPointSource, p.pointSource, v);
+      touch<C>(kPointSource, true);
       p.pointSource = static_cast<std::uint16_t>(v);
     }
-    if (C::coded(layers[kGpsTime]) && timeChanged)
+    if (C::coded(layers[kGpsTime]) && ret.timeChanged)
     {
-      c->gps.template code<C>(layers[kGpsTime], in.gpsTime);
-      touch(kGpsTime, true);
-      p.gpsTime = c->gps.current();
+      c.gps.template code<C>(layers[kGpsTime], in.gpsTime);
+      touch<C>(kGpsTime, true);
+      p.gpsTime = c.gps.current();
     }
-    if constexpr (!C::kEncode)
-      p.pack(item);
-    p.gpsTimeChanged = timeChanged;
-    return published;
   }
 
-private:
   void activate(std::uint32_t channel, const Point14Fields& from)
   {
     if (!contexts_[channel])
