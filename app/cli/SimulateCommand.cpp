@@ -39,52 +39,6 @@ void keepColumns(PointCloud& cloud, const std::vector<std::string>& names)
     cols.end());
 }
 
-/// Keeps the points whose horizontal position lies within `margin` metres of the bridge's
-/// footprint (the faces of classes 1–3): a demo cloud without the far background.
-PointCloud cropToBridge(const PointCloud& cloud, const LabelledMesh& mesh, double margin)
-{
-  float lo[2] = { 1e30f, 1e30f }, hi[2] = { -1e30f, -1e30f };
-  for (std::size_t f = 0; f < mesh.faceCount(); ++f)
-    if (mesh.faceClass()[f] >= 1 && mesh.faceClass()[f] <= 3)
-      for (int k = 0; k < 3; ++k)
-      {
-        const auto v = mesh.vertex(mesh.triangles()[3 * f + k]);
-        for (int a = 0; a < 2; ++a)
-        {
-          lo[a] = std::min(lo[a], v[a]);
-          hi[a] = std::max(hi[a], v[a]);
-        }
-      }
-  if (lo[0] > hi[0])
-    throw Error("--crop needs bridge faces (classes 1-3) in the scene");
-  std::vector<std::size_t> keep;
-  for (std::size_t i = 0; i < cloud.size(); ++i)
-  {
-    const float* p = cloud.xyz() + 3 * i;
-    if (p[0] >= lo[0] - margin && p[0] <= hi[0] + margin && p[1] >= lo[1] - margin && p[1] <= hi[1] + margin)
-      keep.push_back(i);
-  }
-  PointCloud out;
-  out.resize(keep.size());
-  out.setOrigin(cloud.origin());
-  out.ensureLabels();
-  for (std::size_t j = 0; j < keep.size(); ++j)
-  {
-    std::copy_n(cloud.xyz() + 3 * keep[j], 3, out.xyz() + 3 * j);
-    out.labels()[j] = cloud.labels()[keep[j]];
-  }
-  for (const Column& c : cloud.columns())
-  {
-    Column& d = out.addColumn(c.name(), c.type());
-    const std::size_t w = scalarSize(c.type());
-    for (std::size_t j = 0; j < keep.size(); ++j)
-      std::memcpy(static_cast<std::byte*>(d.data()) + j * w,
-        static_cast<const std::byte*>(c.data()) + keep[j] * w, w);
-  }
-  out.metadata() = cloud.metadata();
-  return out;
-}
-
 /// Waypoints from a CSV file: "x,y,z" (or space separated) per line; a header line is skipped.
 sim::FlightPath readPath(const std::string& file, double speed)
 {
@@ -256,7 +210,7 @@ public:
     if (!columns_.empty())
       keepColumns(cloud, columns_);
     if (crop_ > 0)
-      cloud = cropToBridge(cloud, mesh, crop_);
+      cloud = sim::cropToBridge(cloud, mesh, crop_);
     progress.setStage("Writing " + out_);
     writeCloud(cloud, out_);
     progress.finish();

@@ -490,6 +490,52 @@ std::string sensorNames()
   return names;
 }
 
+PointCloud cropToBridge(const PointCloud& cloud, const LabelledMesh& mesh, double margin)
+{
+  const auto& origin = cloud.origin();
+  float lo[2] = { 1e30f, 1e30f }, hi[2] = { -1e30f, -1e30f };
+  for (std::size_t f = 0; f < mesh.faceCount(); ++f)
+    if (mesh.faceClass()[f] >= 1 && mesh.faceClass()[f] <= 3)
+      for (int k = 0; k < 3; ++k)
+      {
+        const auto v = mesh.vertex(mesh.triangles()[3 * f + k]);
+        for (int a = 0; a < 2; ++a)
+        {
+          lo[a] = std::min(lo[a], v[a]);
+          hi[a] = std::max(hi[a], v[a]);
+        }
+      }
+  if (lo[0] > hi[0])
+    throw Error("cropping to the bridge needs bridge faces (classes 1-3) in the scene");
+  std::vector<std::size_t> keep;
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+  {
+    const float* q = cloud.xyz() + 3 * i;
+    const double p[2] = { q[0] + origin[0], q[1] + origin[1] };
+    if (p[0] >= lo[0] - margin && p[0] <= hi[0] + margin && p[1] >= lo[1] - margin && p[1] <= hi[1] + margin)
+      keep.push_back(i);
+  }
+  PointCloud out;
+  out.resize(keep.size());
+  out.setOrigin(cloud.origin());
+  out.ensureLabels();
+  for (std::size_t j = 0; j < keep.size(); ++j)
+  {
+    std::copy_n(cloud.xyz() + 3 * keep[j], 3, out.xyz() + 3 * j);
+    out.labels()[j] = cloud.labels()[keep[j]];
+  }
+  for (const Column& c : cloud.columns())
+  {
+    Column& d = out.addColumn(c.name(), c.type());
+    const std::size_t w = scalarSize(c.type());
+    for (std::size_t j = 0; j < keep.size(); ++j)
+      std::memcpy(static_cast<std::byte*>(d.data()) + j * w,
+        static_cast<const std::byte*>(c.data()) + keep[j] * w, w);
+  }
+  out.metadata() = cloud.metadata();
+  return out;
+}
+
 ScanOptions drawScanOptions(std::uint64_t seed, const std::string& sensor)
 {
   const auto& list = sensorCatalogue();
@@ -513,6 +559,10 @@ ScanOptions drawScanOptions(std::uint64_t seed, const std::string& sensor)
   }
   else if (kind == SensorKind::Terrestrial)
     o.angularStepDeg = step;
+  // A survey of a bridge is cut to its surroundings; the close UAV flight keeps what it saw.
+  const double margin = r.uniform(20, 60);
+  if (kind != SensorKind::Spinning)
+    o.crop = margin;
   // Registered clouds are thinned to 5 cm as a SLAM map or a TLS registration would leave them;
   // ALS is sparse already.
   o.outputVoxel = kind == SensorKind::Airborne ? 0 : 0.05;
@@ -523,9 +573,9 @@ std::string describeScan(const ScanOptions& o)
 {
   char text[256];
   std::snprintf(text, sizeof text, "\"sensor\": \"%s\", \"intensity\": %s, \"altitude\": %.1f, "
-                "\"als_density\": %.1f, \"tls_step_deg\": %.3f, \"output_voxel\": %g",
+                "\"als_density\": %.1f, \"tls_step_deg\": %.3f, \"output_voxel\": %g, \"crop\": %.1f",
                 o.sensor.c_str(), o.intensity ? "true" : "false", o.altitude, o.density,
-                o.angularStepDeg, o.outputVoxel);
+                o.angularStepDeg, o.outputVoxel, o.crop);
   return text;
 }
 
@@ -555,6 +605,8 @@ LidarResult simulateScan(const LabelledMesh& scene, const ScanOptions& o, Progre
   r.cloud.metadata()["synthetic.method"] = std::string("lidar (") + spec->name + ")";
   r.cloud.metadata()["synthetic.seed"] = std::to_string(o.seed);
   r.cloud.metadata()["synthetic.sensor"] = spec->name;
+  if (o.crop > 0)
+    r.cloud = cropToBridge(r.cloud, scene, o.crop);
   return r;
 }
 

@@ -56,11 +56,17 @@ struct ScanOptions
   bool intensity = true;
   /// Keep the first point per voxel of this size (m); 0 = every return.
   double outputVoxel = 0;
+  /// Keep only points within this many metres of the bridge's footprint; 0 = all.
+  double crop = 0;
   /// Moving sensors: stop after this many seconds of acquisition.
   std::optional<double> maxSeconds;
   /// The spinning sensors' options (platform motion, registration error, flight plan).
   LidarOptions uav;
 };
+
+/// The points whose horizontal position lies within `margin` metres of the bridge's footprint
+/// (the faces of classes 1-3). Throws Error when the scene has no bridge faces.
+PointCloud cropToBridge(const PointCloud& cloud, const LabelledMesh& mesh, double margin);
 
 /// The sensor and its settings for bridge `seed` of a dataset: `sensor` pins one (its settings
 /// still drawn), empty draws it too, every sensor equally often. Flight heights, ALS density and
