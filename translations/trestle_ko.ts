@@ -175,11 +175,11 @@
     <message>
         <location filename="../app/gui/main.cpp" line="+62"/>
         <source>Trestle - annotation and review of bridge point clouds.
-Opens FILE (PLY, LAS, PCD, XYZ/TXT/CSV, or a .trestle project) when given. Mouse: left drag rotates, middle drag pans, wheel zooms; Help &gt; Keyboard shortcuts lists the keys.
+Opens FILE (PLY, LAS, LAZ, PCD, XYZ/TXT/CSV, or a .trestle project) when given. Mouse: left drag rotates, middle drag pans, wheel zooms; Help &gt; Keyboard shortcuts lists the keys.
 
 Example: trestle --screenshot bridge.png --size 1280x800 --color class bridge.ply</source>
         <translation>Trestle - 교량 점군의 주석 작업과 검토.
-FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 엽니다. 마우스: 왼쪽 드래그는 회전, 가운데 드래그는 이동, 휠은 확대/축소입니다. 도움말 &gt; 단축키에서 모든 키를 볼 수 있습니다.
+FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 엽니다. 마우스: 왼쪽 드래그는 회전, 가운데 드래그는 이동, 휠은 확대/축소입니다. 도움말 &gt; 단축키에서 모든 키를 볼 수 있습니다.
 
 예: trestle --screenshot bridge.png --size 1280x800 --color class bridge.ply</translation>
     </message>
@@ -482,8 +482,8 @@ FILE(PLY, LAS, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하면 �
     </message>
     <message>
         <location line="+2"/>
-        <source>Open a point cloud (PLY, LAS, PCD, XYZ/TXT/CSV) or a Trestle project</source>
-        <translation>점군(PLY, LAS, PCD, XYZ/TXT/CSV) 또는 Trestle 프로젝트를 엽니다</translation>
+        <source>Open a point cloud (PLY, LAS, LAZ, PCD, XYZ/TXT/CSV) or a Trestle project</source>
+        <translation>점군(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV) 또는 Trestle 프로젝트를 엽니다</translation>
     </message>
     <message>
         <location line="+4"/>

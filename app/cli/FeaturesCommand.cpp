@@ -23,7 +23,7 @@ class FeaturesCommand final : public CliCommand
 public:
   void setup(CLI::App& app) override
   {
-    app.add_option("IN", in_, "Input point cloud (PLY, LAS, PCD, XYZ/TXT/CSV)")->required();
+    app.add_option("IN", in_, "Input point cloud (PLY, LAS, LAZ, PCD, XYZ/TXT/CSV)")->required();
     app.add_option("--out,-o", out_, "Output cloud (the extension names the format)")->required();
     app.add_option("--voxel", voxel_, "Voxel size, metres")->check(CLI::PositiveNumber);
     app.add_option("--knn", params_.knn, "Neighbours for the PCA")->check(CLI::Range(1, 1000));

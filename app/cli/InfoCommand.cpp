@@ -43,7 +43,7 @@ class InfoCommand final : public CliCommand
 public:
   void setup(CLI::App& app) override
   {
-    app.add_option("FILE", file_, "Point cloud file (PLY, LAS, PCD, XYZ/TXT/CSV)")->required();
+    app.add_option("FILE", file_, "Point cloud file (PLY, LAS, LAZ, PCD, XYZ/TXT/CSV)")->required();
     app.add_option("--schema", schemaFile_, "Class schema JSON (default: bridge-4class)");
     app.add_option("--format", format_, "Read as this format instead of detecting it (ply, las, pcd, xyz)");
     app.add_flag("--quiet,-q", quiet_, "No progress output");

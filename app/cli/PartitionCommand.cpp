@@ -96,7 +96,7 @@ class PartitionCommand final : public CliCommand
 public:
   void setup(CLI::App& app) override
   {
-    app.add_option("IN", in_, "Input point cloud (PLY, LAS, PCD, XYZ/TXT/CSV)")->required();
+    app.add_option("IN", in_, "Input point cloud (PLY, LAS, LAZ, PCD, XYZ/TXT/CSV)")->required();
     app.add_option("--out,-o", out_, "Partition file to write (.tpart)")->required();
     app.add_option("--cloud-out", cloudOut_,
       "Also write the cloud with one uint32 column per level (sp1, sp2, ...)");

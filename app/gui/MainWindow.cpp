@@ -280,7 +280,7 @@ void MainWindow::createFileMenu()
                     "actionOpen",
                     tr("&Open..."),
                     QKeySequence::Open,
-                    tr("Open a point cloud (PLY, LAS, PCD, XYZ/TXT/CSV) or a Trestle project")),
+                    tr("Open a point cloud (PLY, LAS, LAZ, PCD, XYZ/TXT/CSV) or a Trestle project")),
           &QAction::triggered,
           this,
           &MainWindow::showOpenDialog);

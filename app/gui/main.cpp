@@ -78,7 +78,7 @@ int main(int argc, char** argv)
   parser.setApplicationDescription(QCoreApplication::translate(
     "main",
     "Trestle - annotation and review of bridge point clouds.\n"
-    "Opens FILE (PLY, LAS, PCD, XYZ/TXT/CSV, or a .trestle project) when given. Mouse: left drag "
+    "Opens FILE (PLY, LAS, LAZ, PCD, XYZ/TXT/CSV, or a .trestle project) when given. Mouse: left drag "
     "rotates, middle drag "
     "pans, wheel zooms; Help > Keyboard shortcuts lists the keys.\n\n"
     "Example: trestle --screenshot bridge.png --size 1280x800 --color class bridge.ply"));

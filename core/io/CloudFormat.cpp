@@ -97,7 +97,7 @@ CloudFormat detectFormat(const std::filesystem::path& file)
   if (got == 0)
     throw FileError(file, "is empty");
   throw FileError(file,
-    "is not a recognised point cloud format (expected PLY, LAS, PCD or ASCII XYZ/TXT/CSV)");
+    "is not a recognised point cloud format (expected PLY, LAS, LAZ, PCD or ASCII XYZ/TXT/CSV)");
 }
 
 } // namespace trestle
