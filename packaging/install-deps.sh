@@ -15,6 +15,8 @@ packages=(
   libgtest-dev libgmock-dev
   # small, well-kept libraries we use instead of hand-written code
   nlohmann-json3-dev libcli11-dev
+  # PNG previews of generated datasets (trestle-cli dataset --preview)
+  zlib1g-dev
   # fuzzing (libFuzzer ships with clang)
   clang-14 libclang-rt-14-dev
   # headless GUI tests and screenshots

@@ -13,8 +13,11 @@ add_executable(trestle-cli
   InferCommand.cpp
   SceneCommand.cpp
   SimulateCommand.cpp
-  DatasetCommand.cpp)
-target_link_libraries(trestle-cli PRIVATE trestle::core trestle::compile_options CLI11::CLI11)
+  DatasetCommand.cpp
+  PreviewImage.cpp)
+# zlib: the PNG previews of `dataset --preview`.
+find_package(ZLIB REQUIRED)
+target_link_libraries(trestle-cli PRIVATE trestle::core trestle::compile_options CLI11::CLI11 ZLIB::ZLIB)
 target_compile_definitions(trestle-cli PRIVATE TRESTLE_VERSION="${PROJECT_VERSION}")
 set_target_properties(trestle-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 install(TARGETS trestle-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,8 +3,10 @@
 // table like the paper's Table 3. The same seed gives identical bytes.
 
 #include "CliCommand.h"
+#include "PreviewImage.h"
 #include "TerminalProgress.h"
 
+#include "core/cloud/ClassSchema.h"
 #include "core/io/CloudIO.h"
 #include "core/mesh/MeshIO.h"
 #include "core/sim/BridgeGenerator.h"
@@ -42,6 +44,23 @@ void writeFile(const std::filesystem::path& file, const std::string& text)
     throw FileError(file, "could not be written");
 }
 
+/// The schema's class colours as swatches, for the contact sheet.
+std::string legend()
+{
+  const ClassSchema& schema = ClassSchema::bridge4();
+  std::string html = "<p>";
+  for (int id = 0; id < 4; ++id)
+  {
+    const auto c = schema.color(static_cast<std::uint8_t>(id));
+    char swatch[160];
+    std::snprintf(swatch, sizeof swatch,
+                  "<span style=\"background:#%02x%02x%02x;padding:0 10px;margin:0 4px 0 12px\"></span>",
+                  c[0], c[1], c[2]);
+    html += swatch + schema.label(static_cast<std::uint8_t>(id));
+  }
+  return html + "</p>\n";
+}
+
 class DatasetCommand final : public CliCommand
 {
 public:
@@ -60,6 +79,8 @@ public:
                      sim::sensorNames() + "), its settings drawn per bridge");
     app.add_option("--mix", mix_, "uav: 'default' draws the sensor and its settings per bridge")
       ->check(CLI::IsMember({ "default" }));
+    app.add_option("--preview", preview_, "Also a picture of every bridge's cloud (class colours) "
+                   "and an index.html contact sheet in this folder");
     app.add_flag("--quiet,-q", quiet_, "No progress output");
   }
 
@@ -73,7 +94,7 @@ public:
     TerminalProgress progress(quiet_);
     std::string bridgesJson, csv = "bridge,seed,background,substructure,superstructure,parapet,total\n";
     std::array<std::uint64_t, 4> sum{};
-    std::string table;
+    std::string table, sheet;
     char line[512];
     for (int i = 0; i < count_; ++i)
     {
@@ -120,6 +141,18 @@ public:
       }
       const std::string cloudFile = std::string(stem) + ".ply";
       writeCloud(cloud, out_ / cloudFile);
+      if (!preview_.empty())
+      {
+        std::filesystem::create_directories(preview_);
+        writePng(renderClassPreview(cloud, ClassSchema::bridge4(), 640, 400),
+                 preview_ / (std::string(stem) + ".png"));
+        const auto found = cloud.metadata().find("synthetic.sensor");
+        sheet += "<figure><img src=\"" + std::string(stem) + ".png\" width=\"640\" height=\"400\">"
+                 "<figcaption>" + std::string(stem) + " &middot; seed " + std::to_string(seed) + " &middot; " +
+                 (found != cloud.metadata().end() ? found->second : mode_) + " &middot; " +
+                 std::to_string(cloud.size()) + " points<br>" + jsonEscape(scene.parameters.describe()) +
+                 "</figcaption></figure>\n";
+      }
       std::array<std::uint64_t, 4> n{};
       for (std::size_t k = 0; k < cloud.size(); ++k)
         if (cloud.labels()[k] < 4)
@@ -150,6 +183,12 @@ public:
     const std::string header = "bridge        background  substructure superstructure  parapet        total   back%  sub% super% para%\n";
     const std::string fullTable = header + table + line;
     writeFile(out_ / "classes.csv", csv);
+    if (!preview_.empty())
+      writeFile(preview_ / "index.html",
+                "<!doctype html><meta charset=\"utf-8\"><title>Trestle dataset " + out_.string() +
+                  "</title><style>body{background:#222;color:#ddd;font:13px sans-serif}"
+                  "figure{display:inline-block;margin:6px;width:640px;vertical-align:top}</style>\n" +
+                  legend() + sheet);
     writeFile(out_ / "classes.txt", fullTable);
     std::snprintf(line, sizeof line,
       "{\n  \"generator\": \"trestle dataset\",\n  \"schema\": \"bridge-4class\",\n  \"mode\": \"%s\",\n"
@@ -158,13 +197,15 @@ public:
     writeFile(out_ / "manifest.json", std::string(line) + bridgesJson + "\n  ]\n}\n");
     if (!quiet_)
       std::printf("%s", fullTable.c_str());
+    if (!preview_.empty())
+      std::printf("contact sheet: %s\n", (preview_ / "index.html").c_str());
     return 0;
   }
 
 private:
   int count_ = 8;
   std::uint64_t seed_ = 1;
-  std::filesystem::path out_;
+  std::filesystem::path out_, preview_;
   std::string mode_ = "uav", meshFormat_ = "ply", sensor_, mix_;
   double voxel_ = 0.05, density_ = 100;
   bool quiet_ = false;

@@ -59,3 +59,7 @@ trestle_cli_test(simulate_als_density_out_of_range ARGS simulate seed:2 --sensor
   EXIT 1 EXPECT "0.5 to 200")
 trestle_cli_test(dataset_sensor_and_mix ARGS dataset --count 1 --sensor tls --mix default --out never
   EXIT 1 EXPECT "give one of the two")
+trestle_cli_test(dataset_als_with_preview ARGS dataset --count 2 --seed 7 --sensor als --out ds-als --preview ds-als/preview -q
+  EXPECT "contact sheet: ds-als/preview/index.html")
+trestle_cli_test(dataset_unknown_sensor ARGS dataset --count 1 --sensor velodyne --out never
+  EXIT 1 EXPECT "unknown sensor 'velodyne'")
