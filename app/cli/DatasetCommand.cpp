@@ -77,7 +77,7 @@ public:
       ->check(CLI::IsMember({ "ply", "obj" }));
     app.add_option("--sensor", sensor_, "uav: every bridge scanned by this sensor (" +
                      sim::sensorNames() + "), its settings drawn per bridge");
-    app.add_option("--mix", mix_, "uav: 'default' draws the sensor and its settings per bridge")
+    app.add_option("--mix", mix_, "uav: 'default' draws the bridge family, the sensor and its settings per bridge")
       ->check(CLI::IsMember({ "default" }));
     app.add_option("--preview", preview_, "Also a picture of every bridge's cloud (class colours) "
                    "and an index.html contact sheet in this folder");
@@ -103,7 +103,9 @@ public:
       std::snprintf(stem, sizeof stem, "bridge_%03d", i);
       progress.setStage(std::string("Bridge ") + stem);
       ProgressSpan span(&progress, double(i) / count_, double(i + 1) / count_);
-      const sim::BridgeScene scene = sim::generateBridgeScene(seed);
+      // The mix draws the widened bridge families too; without it, the paper's PSC bridges.
+      const sim::BridgeScene scene = sim::generateBridgeScene(
+        mix_.empty() ? sim::BridgeParameters::random(seed) : sim::BridgeParameters::randomVaried(seed));
       const std::string sceneFile = std::string(stem) + ".scene." + meshFormat_;
       writeMesh(scene.mesh, out_ / sceneFile);
       PointCloud cloud;

@@ -16,12 +16,22 @@ const char* girderTypeName(GirderType t) noexcept
     case GirderType::IGirder: return "I girder";
     case GirderType::TGirder: return "T girder";
     case GirderType::BoxGirder: return "box girder";
+    case GirderType::Slab: return "slab";
+    case GirderType::SteelPlateGirder: return "steel plate girder";
   }
   return "?";
 }
 const char* parapetTypeName(ParapetType t) noexcept
 {
-  return t == ParapetType::ConcreteBarrier ? "concrete barrier" : "steel railing";
+  switch (t)
+  {
+    case ParapetType::ConcreteBarrier: return "concrete barrier";
+    case ParapetType::SteelRailing: return "steel railing";
+    case ParapetType::SolidWall: return "solid parapet wall";
+    case ParapetType::MeshFence: return "mesh fence";
+    case ParapetType::NoiseWall: return "noise wall";
+  }
+  return "?";
 }
 const char* pierTypeName(PierType t) noexcept
 {
@@ -31,6 +41,7 @@ const char* pierTypeName(PierType t) noexcept
     case PierType::MultiColumn: return "multi-column with cap beam";
     case PierType::WallPier: return "wall pier";
     case PierType::Hammerhead: return "hammerhead";
+    case PierType::PileBent: return "pile bent";
   }
   return "?";
 }
@@ -113,6 +124,74 @@ BridgeParameters BridgeParameters::random(std::uint64_t seed)
   p.trees = r.integer(10, 40);
   p.buildings = r.integer(1, 6);
   p.vehicles = r.integer(3, 10);
+  return p;
+}
+
+BridgeParameters BridgeParameters::randomVaried(std::uint64_t seed)
+{
+  BridgeParameters p = random(seed);
+  SceneRandom r(mixSeed(seed ^ 0xfa411e5ull));
+  const double family = r.uniform();
+  p.girderType = family < 0.2    ? GirderType::IGirder
+                 : family < 0.35 ? GirderType::TGirder
+                 : family < 0.5  ? GirderType::BoxGirder
+                 : family < 0.75 ? GirderType::Slab
+                                 : GirderType::SteelPlateGirder;
+  // Spans: slabs are short, steel girders long.
+  p.spans = r.integer(1, 5);
+  const double spanLo = p.girderType == GirderType::Slab ? 8 : (p.girderType == GirderType::SteelPlateGirder ? 20 : 15);
+  const double spanHi = p.girderType == GirderType::Slab ? 20 : (p.girderType == GirderType::SteelPlateGirder ? 60 : 40);
+  p.spanLengths.clear();
+  p.length = 0;
+  for (int s = 0; s < p.spans; ++s)
+  {
+    p.spanLengths.push_back(r.uniform(spanLo, spanHi));
+    p.length += p.spanLengths.back();
+  }
+  // Longer than wide, as the flight planner reads a bridge's axis from its longer side.
+  p.width = std::min(r.uniform(4.0, 35.0), std::max(4.0, 0.8 * p.length));
+  p.clearance = r.uniform(2.0, 15.0);
+  const double maxSpan = *std::max_element(p.spanLengths.begin(), p.spanLengths.end());
+  if (p.girderType == GirderType::Slab)
+  {
+    p.girderDepth = 0;
+    p.deckThickness = std::clamp(maxSpan / 22.0, 0.45, 0.95);
+  }
+  else if (p.girderType == GirderType::SteelPlateGirder)
+    p.girderDepth = std::clamp(maxSpan / 22.0 + r.uniform(-0.2, 0.2), 1.0, 3.0);
+  else
+    p.girderDepth = std::clamp(maxSpan / 18.0 + r.uniform(-0.2, 0.2), 0.9, 2.4);
+  if (p.girderType == GirderType::BoxGirder)
+    p.girderCount = p.width > 20 ? 2 : 1;
+  else
+    p.girderCount = std::clamp(static_cast<int>(p.width / 2.8) + 1, 2, 10);
+  const double parapet = r.uniform();
+  p.parapetType = parapet < 0.3    ? ParapetType::ConcreteBarrier
+                  : parapet < 0.5  ? ParapetType::SteelRailing
+                  : parapet < 0.7  ? ParapetType::SolidWall
+                  : parapet < 0.85 ? ParapetType::MeshFence
+                                   : ParapetType::NoiseWall;
+  p.parapetHeight = p.parapetType == ParapetType::NoiseWall ? r.uniform(2.0, 4.0)
+                    : p.parapetType == ParapetType::MeshFence ? r.uniform(1.2, 2.0)
+                                                               : r.uniform(0.8, 1.2);
+  p.parapetBaseWidth = p.parapetType == ParapetType::ConcreteBarrier ? r.uniform(0.4, 0.55) : 0.3;
+  const double pier = r.uniform();
+  p.pierType = pier < 0.2    ? PierType::SingleColumn
+               : pier < 0.45 ? PierType::MultiColumn
+               : pier < 0.65 ? PierType::WallPier
+               : pier < 0.8  ? PierType::Hammerhead
+                             : PierType::PileBent;
+  p.columnsPerPier = p.pierType == PierType::MultiColumn ? std::clamp(static_cast<int>(p.width / 6.0) + 1, 2, 6)
+                     : p.pierType == PierType::PileBent  ? std::clamp(static_cast<int>(p.width / 1.8), 3, 14)
+                                                         : 1;
+  p.columnDiameter = p.pierType == PierType::SingleColumn ? r.uniform(1.6, 2.6)
+                     : p.pierType == PierType::PileBent   ? r.uniform(0.4, 0.6)
+                                                          : r.uniform(0.9, 1.4);
+  p.crossingSpan = p.spans / 2;
+  const double crossingSpanLength = p.spanLengths[static_cast<std::size_t>(p.crossingSpan)];
+  p.crossingWidth = std::max(3.0, std::min(r.uniform(5.0, 12.0), crossingSpanLength - 4.0));
+  if (p.parapetType == ParapetType::MeshFence || p.parapetType == ParapetType::NoiseWall)
+    p.lampSpacing = 0; // no lamps stand on a fence
   return p;
 }
 

@@ -15,19 +15,25 @@ enum class GirderType
 {
   IGirder,
   TGirder,
-  BoxGirder
+  BoxGirder,
+  Slab,            ///< solid or voided concrete slab, no girders
+  SteelPlateGirder ///< welded steel I girders with cross-frames between them
 };
 enum class ParapetType
 {
   ConcreteBarrier,
-  SteelRailing
+  SteelRailing,
+  SolidWall,  ///< vertical concrete parapet wall
+  MeshFence,  ///< posts and a wire mesh, mostly see-through
+  NoiseWall   ///< tall panels on posts
 };
 enum class PierType
 {
   SingleColumn,
   MultiColumn,
   WallPier,
-  Hammerhead
+  Hammerhead,
+  PileBent ///< a row of slender piles under a cap beam
 };
 enum class Crossing
 {
@@ -80,8 +86,14 @@ struct BridgeParameters
   /// x of the boundaries between spans (pier centre lines), from -x to +x.
   std::vector<double> pierPositions() const;
 
-  /// Draws every parameter from `seed`; the same seed gives the same bridge everywhere.
+  /// Draws every parameter from `seed`; the same seed gives the same bridge everywhere. These are
+  /// the paper's PSC bridges (Table 1).
   static BridgeParameters random(std::uint64_t seed);
+  /// The same draw widened to the bridges users bring: slab and steel plate girder
+  /// superstructures besides the PSC ones, solid walls, mesh fences and noise walls besides the
+  /// barriers and railings, pile bents besides the piers; 4-35 m wide, spans of 8-60 m, 2-15 m
+  /// clearance.
+  static BridgeParameters randomVaried(std::uint64_t seed);
   /// One line per choice, for manifests and logs.
   std::string describe() const;
 };

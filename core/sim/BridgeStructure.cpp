@@ -48,16 +48,88 @@ std::vector<Vec2> barrierProfile(double outer, double base, double height, doubl
   return p;
 }
 
+SurfaceMaterial parapetMaterial(ParapetType t)
+{
+  return t == ParapetType::ConcreteBarrier || t == ParapetType::SolidWall ? SurfaceMaterial::Concrete
+                                                                          : SurfaceMaterial::Steel;
+}
+
+// Welded steel plate girder: wide thin flanges, a slender web.
+std::vector<Vec2> plateGirderProfile(double depth, double z0)
+{
+  const double bf = 0.25, tf = 0.3, web = 0.012, bt = 0.04, tt = 0.035;
+  return { { -bf, z0 }, { bf, z0 }, { bf, z0 + bt }, { web, z0 + bt }, { web, z0 + depth - tt },
+    { tf, z0 + depth - tt }, { tf, z0 + depth }, { -tf, z0 + depth }, { -tf, z0 + depth - tt },
+    { -web, z0 + depth - tt }, { -web, z0 + bt }, { -bf, z0 + bt } };
+}
+
+// X-braced cross-frames between neighbouring steel girders every 6 m along each span.
+void addCrossFrames(MeshBuilder& b, const std::vector<double>& girderY, const std::vector<double>& ends,
+  double zBottom, double zTop)
+{
+  const double lo = zBottom + 0.1, hi = zTop - 0.1, t = 0.06;
+  for (std::size_t s = 0; s + 1 < ends.size(); s += 2)
+  {
+    const int frames = std::max(1, static_cast<int>((ends[s + 1] - ends[s]) / 6.0));
+    for (int f = 1; f < frames; ++f)
+    {
+      const double x = ends[s] + (ends[s + 1] - ends[s]) * f / frames;
+      for (std::size_t g = 0; g + 1 < girderY.size(); ++g)
+      {
+        const double a = girderY[g] + 0.02, c = girderY[g + 1] - 0.02;
+        b.extrudeAlongX({ { a, lo }, { a, lo + t }, { c, hi }, { c, hi - t } }, x - 0.05, x + 0.05);
+        b.extrudeAlongX({ { a, hi - t }, { a, hi }, { c, lo + t }, { c, lo } }, x - 0.05, x + 0.05);
+      }
+    }
+  }
+}
+
 } // namespace
 
 void addBarrier(MeshBuilder& b, const BridgeParameters& p, double side, double x0, double x1,
   double z0)
 {
   const double outer = side * 0.5 * p.width;
-  if (p.parapetType == ParapetType::ConcreteBarrier)
+  auto across = [&](double fromOuter) { return outer - side * fromOuter; };
+  auto slab = [&](double inner, double outerEdge, double zLo, double zHi, double a, double c) {
+    b.box({ a, std::min(across(inner), across(outerEdge)), zLo },
+          { c, std::max(across(inner), across(outerEdge)), zHi });
+  };
+  switch (p.parapetType)
   {
-    b.extrudeAlongX(barrierProfile(outer, p.parapetBaseWidth, p.parapetHeight, z0, side), x0, x1);
-    return;
+    case ParapetType::ConcreteBarrier:
+      b.extrudeAlongX(barrierProfile(outer, p.parapetBaseWidth, p.parapetHeight, z0, side), x0, x1);
+      return;
+    case ParapetType::SolidWall:
+      slab(p.parapetBaseWidth, 0, z0, z0 + p.parapetHeight, x0, x1);
+      return;
+    case ParapetType::MeshFence:
+    case ParapetType::NoiseWall:
+    {
+      // A curb, posts, then wires every 0.2 m (fence) or panels (noise wall) between them.
+      const double curbH = 0.2, postEvery = p.parapetType == ParapetType::NoiseWall ? 4.0 : 2.5;
+      slab(0.35, 0, z0, z0 + curbH, x0, x1);
+      const int posts = std::max(1, static_cast<int>((x1 - x0) / postEvery));
+      for (int i = 0; i <= posts; ++i)
+      {
+        const double x = x0 + (x1 - x0) * i / posts;
+        slab(0.22, 0.12, z0 + curbH, z0 + p.parapetHeight, x - 0.06, x + 0.06);
+      }
+      if (p.parapetType == ParapetType::NoiseWall)
+        slab(0.2, 0.14, z0 + curbH, z0 + p.parapetHeight, x0, x1);
+      else
+      {
+        for (double x = x0; x < x1; x += 0.2)
+          slab(0.175, 0.165, z0 + curbH, z0 + p.parapetHeight, x, x + 0.01);
+        for (const double h : { 0.0, 0.5, 1.0 })
+        {
+          const double z = z0 + curbH + (p.parapetHeight - curbH - 0.04) * h;
+          slab(0.18, 0.16, z, z + 0.04, x0, x1);
+        }
+      }
+      return;
+    }
+    case ParapetType::SteelRailing: break;
   }
   // Steel railing: a low concrete curb, posts every 2 m and three rails.
   const double curbH = 0.25;
@@ -109,7 +181,7 @@ void addBridgeStructure(const BridgeParameters& p, LabelledMesh& mesh)
         -girderEnd, girderEnd);
     }
   }
-  else
+  else if (p.girderType != GirderType::Slab)
   {
     const int n = p.girderCount;
     const double overhang = std::min(1.2, 0.08 * p.width);
@@ -124,21 +196,27 @@ void addBridgeStructure(const BridgeParameters& p, LabelledMesh& mesh)
       ends.push_back(x + 0.05);
     }
     ends.push_back(girderEnd);
+    const bool steel = p.girderType == GirderType::SteelPlateGirder;
+    if (steel)
+      b.setClass(kSuperstructure, SurfaceMaterial::Steel);
     for (std::size_t s = 0; s + 1 < ends.size(); s += 2)
       for (double yc : girderY)
       {
-        std::vector<Vec2> prof = p.girderType == GirderType::IGirder
+        std::vector<Vec2> prof = steel ? plateGirderProfile(p.girderDepth, zGb)
+          : p.girderType == GirderType::IGirder
           ? iGirderProfile(p.girderDepth, zGb)
           : tGirderProfile(p.girderDepth, zGb, std::min(0.5 * spacing - 0.02, 1.2));
         for (Vec2& v : prof)
           v.x += yc;
         b.extrudeAlongX(prof, ends[s], ends[s + 1]);
       }
+    if (steel)
+      addCrossFrames(b, girderY, ends, zGb, zGt);
+    b.setClass(kSuperstructure, SurfaceMaterial::Concrete);
   }
 
   // ---- parapets on the bridge -----------------------------------------------------------------
-  b.setClass(kParapet, p.parapetType == ParapetType::ConcreteBarrier ? SurfaceMaterial::Concrete
-                                                                     : SurfaceMaterial::Steel);
+  b.setClass(kParapet, parapetMaterial(p.parapetType));
   for (double side : { -1.0, 1.0 })
     addBarrier(b, p, side, -deckEnd, deckEnd, zDt);
 
@@ -147,7 +225,8 @@ void addBridgeStructure(const BridgeParameters& p, LabelledMesh& mesh)
   const double zCapBottom = zGb - p.capHeight;
   const double supportHalf = p.girderType == GirderType::BoxGirder
     ? 0.5 * p.width * (1.0 - 0.45 / p.girderCount) // boxes sit inside the width
-    : std::max(std::fabs(girderY.front()), std::fabs(girderY.back())) + 0.6;
+    : girderY.empty() ? std::max(1.0, halfW - 0.5) // a slab rests on its full width
+                      : std::max(std::fabs(girderY.front()), std::fabs(girderY.back())) + 0.6;
   for (double xp : piers)
   {
     const double cw = 0.5 * p.capWidth;
@@ -182,6 +261,18 @@ void addBridgeStructure(const BridgeParameters& p, LabelledMesh& mesh)
         const double t = 0.5 * std::min(1.2, p.capWidth - 0.4);
         b.box({ xp - t, -(supportHalf - 0.8), footingTop }, { xp + t, supportHalf - 0.8, zCapBottom + 0.05 });
         b.box({ xp - 1.8, -(supportHalf - 0.3), footingZ }, { xp + 1.8, supportHalf - 0.3, footingTop });
+        break;
+      }
+      case PierType::PileBent:
+      {
+        b.box({ xp - cw, -supportHalf, zCapBottom }, { xp + cw, supportHalf, zGb });
+        const int m = p.columnsPerPier;
+        const double r = 0.5 * p.columnDiameter;
+        for (int c = 0; c < m; ++c)
+        {
+          const double yc = -supportHalf + r + (2 * supportHalf - 2 * r) * (m == 1 ? 0.5 : double(c) / (m - 1));
+          b.box({ xp - r, yc - r, -1.0 }, { xp + r, yc + r, zCapBottom + 0.05 });
+        }
         break;
       }
       case PierType::Hammerhead:

@@ -165,7 +165,7 @@ void addSceneBackground(const BridgeParameters& p, LabelledMesh& mesh)
   }
 
   // ---- barriers continuing past the bridge ends: same shape as the parapet, background -------
-  b.setClass(kBackground, p.parapetType == ParapetType::ConcreteBarrier ? SurfaceMaterial::Concrete
+  b.setClass(kBackground, (p.parapetType == ParapetType::ConcreteBarrier || p.parapetType == ParapetType::SolidWall) ? SurfaceMaterial::Concrete
                                                                         : SurfaceMaterial::Steel);
   const double deckEnd = p.deckEndX();
   for (double side : { -1.0, 1.0 })

@@ -1,9 +1,11 @@
 #include "core/sim/BridgeGenerator.h"
+#include "core/sim/BridgeLayout.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
+#include <map>
 
 using namespace trestle;
 using namespace trestle::sim;
@@ -112,4 +114,38 @@ TEST(BridgeGenerator, AbutmentsArePartlyBuried)
   EXPECT_LT(ground, p.clearance);
   // Behind the abutment the embankment carries the road at deck level.
   EXPECT_NEAR(sceneGroundHeight(p, 0.5 * p.length + 10, 0), p.deckTopZ(), 0.1);
+}
+
+TEST(BridgeGenerator, VariedDrawsCoverEveryFamilyParapetAndPierIn40Bridges)
+{
+  std::map<std::string, int> girders, parapets, piers;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed)
+  {
+    const BridgeParameters p = BridgeParameters::randomVaried(seed);
+    ++girders[girderTypeName(p.girderType)];
+    ++parapets[parapetTypeName(p.parapetType)];
+    ++piers[pierTypeName(p.pierType)];
+    EXPECT_GE(p.width, 4.0);
+    EXPECT_LE(p.width, 35.0);
+    EXPECT_GE(p.clearance, 2.0);
+    EXPECT_LE(p.clearance, 15.0);
+    for (const double s : p.spanLengths)
+    {
+      EXPECT_GE(s, 8.0);
+      EXPECT_LE(s, 60.0);
+    }
+    // Every varied bridge is a scene the planner can read: all four classes, its piers found.
+    const BridgeScene scene = generateBridgeScene(p);
+    const BridgeLayout layout = estimateBridgeLayout(scene.mesh);
+    EXPECT_EQ(layout.substructure.size(), std::size_t(p.spans + 1)) << p.describe();
+    EXPECT_EQ(BridgeParameters::randomVaried(seed).describe(), p.describe()) << "same seed, same bridge";
+  }
+  EXPECT_EQ(girders.size(), 5u);
+  EXPECT_EQ(parapets.size(), 5u);
+  EXPECT_EQ(piers.size(), 5u);
+  for (const auto* counts : { &girders, &parapets, &piers })
+    for (const auto& [name, n] : *counts)
+      EXPECT_GE(n, 3) << name;
+  // The paper's draw is untouched by the varied one.
+  EXPECT_EQ(BridgeParameters::random(7).describe(), generateBridgeScene(7).parameters.describe());
 }
