@@ -79,6 +79,8 @@ public:
                      sim::sensorNames() + "), its settings drawn per bridge");
     app.add_option("--mix", mix_, "uav: 'default' draws the bridge family, the sensor and its settings per bridge")
       ->check(CLI::IsMember({ "default" }));
+    app.add_option("--family", family_, "Every bridge of this superstructure family (" +
+                     sim::girderTypeNames() + "), the rest of it drawn as --mix does");
     app.add_option("--preview", preview_, "Also a picture of every bridge's cloud (class colours) "
                    "and an index.html contact sheet in this folder");
     app.add_flag("--quiet,-q", quiet_, "No progress output");
@@ -90,6 +92,9 @@ public:
       throw Error("unknown sensor '" + sensor_ + "' (known: " + sim::sensorNames() + ")");
     if (!sensor_.empty() && !mix_.empty())
       throw Error("--sensor pins one sensor and --mix draws them: give one of the two");
+    sim::GirderType family = sim::GirderType::IGirder;
+    if (!family_.empty() && !sim::parseGirderType(family_, family))
+      throw Error("unknown bridge family '" + family_ + "' (known: " + sim::girderTypeNames() + ")");
     std::filesystem::create_directories(out_);
     TerminalProgress progress(quiet_);
     std::string bridgesJson, csv = "bridge,seed,background,substructure,superstructure,parapet,total\n";
@@ -105,7 +110,9 @@ public:
       ProgressSpan span(&progress, double(i) / count_, double(i + 1) / count_);
       // The mix draws the widened bridge families too; without it, the paper's PSC bridges.
       const sim::BridgeScene scene = sim::generateBridgeScene(
-        mix_.empty() ? sim::BridgeParameters::random(seed) : sim::BridgeParameters::randomVaried(seed));
+        !family_.empty() ? sim::BridgeParameters::randomVaried(seed, family)
+        : mix_.empty()   ? sim::BridgeParameters::random(seed)
+                         : sim::BridgeParameters::randomVaried(seed));
       const std::string sceneFile = std::string(stem) + ".scene." + meshFormat_;
       writeMesh(scene.mesh, out_ / sceneFile);
       PointCloud cloud;
@@ -208,7 +215,7 @@ private:
   int count_ = 8;
   std::uint64_t seed_ = 1;
   std::filesystem::path out_, preview_;
-  std::string mode_ = "uav", meshFormat_ = "ply", sensor_, mix_;
+  std::string mode_ = "uav", meshFormat_ = "ply", sensor_, mix_, family_;
   double voxel_ = 0.05, density_ = 100;
   bool quiet_ = false;
 };

@@ -127,16 +127,51 @@ BridgeParameters BridgeParameters::random(std::uint64_t seed)
   return p;
 }
 
+namespace
+{
+const std::pair<const char*, GirderType> kFamilies[] = {
+  { "i-girder", GirderType::IGirder }, { "t-girder", GirderType::TGirder },
+  { "box-girder", GirderType::BoxGirder }, { "slab", GirderType::Slab },
+  { "steel-plate-girder", GirderType::SteelPlateGirder },
+};
+} // namespace
+
+bool parseGirderType(const std::string& name, GirderType& type) noexcept
+{
+  for (const auto& [n, t] : kFamilies)
+    if (name == n)
+    {
+      type = t;
+      return true;
+    }
+  return false;
+}
+
+std::string girderTypeNames()
+{
+  std::string names;
+  for (const auto& f : kFamilies)
+    names += std::string(names.empty() ? "" : ", ") + f.first;
+  return names;
+}
+
 BridgeParameters BridgeParameters::randomVaried(std::uint64_t seed)
+{
+  SceneRandom r(mixSeed(seed ^ 0xfa411e5ull));
+  const double family = r.uniform();
+  return randomVaried(seed, family < 0.2    ? GirderType::IGirder
+                            : family < 0.35 ? GirderType::TGirder
+                            : family < 0.5  ? GirderType::BoxGirder
+                            : family < 0.75 ? GirderType::Slab
+                                            : GirderType::SteelPlateGirder);
+}
+
+BridgeParameters BridgeParameters::randomVaried(std::uint64_t seed, GirderType familyType)
 {
   BridgeParameters p = random(seed);
   SceneRandom r(mixSeed(seed ^ 0xfa411e5ull));
-  const double family = r.uniform();
-  p.girderType = family < 0.2    ? GirderType::IGirder
-                 : family < 0.35 ? GirderType::TGirder
-                 : family < 0.5  ? GirderType::BoxGirder
-                 : family < 0.75 ? GirderType::Slab
-                                 : GirderType::SteelPlateGirder;
+  r.uniform(); // the family draw of randomVaried(seed)
+  p.girderType = familyType;
   // Spans: slabs are short, steel girders long.
   p.spans = r.integer(1, 5);
   const double spanLo = p.girderType == GirderType::Slab ? 8 : (p.girderType == GirderType::SteelPlateGirder ? 20 : 15);

@@ -42,6 +42,11 @@ enum class Crossing
 };
 
 const char* girderTypeName(GirderType t) noexcept;
+/// The family of a `--family` name (i-girder, t-girder, box-girder, slab, steel-plate-girder);
+/// false when there is none of that name.
+bool parseGirderType(const std::string& name, GirderType& type) noexcept;
+/// "i-girder, t-girder, ..." for messages.
+std::string girderTypeNames();
 const char* parapetTypeName(ParapetType t) noexcept;
 const char* pierTypeName(PierType t) noexcept;
 const char* crossingName(Crossing c) noexcept;
@@ -94,6 +99,8 @@ struct BridgeParameters
   /// barriers and railings, pile bents besides the piers; 4-35 m wide, spans of 8-60 m, 2-15 m
   /// clearance.
   static BridgeParameters randomVaried(std::uint64_t seed);
+  /// The varied draw with the superstructure family pinned (its spans and depth drawn to suit).
+  static BridgeParameters randomVaried(std::uint64_t seed, GirderType family);
   /// One line per choice, for manifests and logs.
   std::string describe() const;
 };

@@ -63,3 +63,5 @@ trestle_cli_test(dataset_als_with_preview ARGS dataset --count 2 --seed 7 --sens
   EXPECT "contact sheet: ds-als/preview/index.html")
 trestle_cli_test(dataset_unknown_sensor ARGS dataset --count 1 --sensor velodyne --out never
   EXIT 1 EXPECT "unknown sensor 'velodyne'")
+trestle_cli_test(dataset_unknown_family ARGS dataset --count 1 --family truss --out never
+  EXIT 1 EXPECT "unknown bridge family 'truss'" "steel-plate-girder")

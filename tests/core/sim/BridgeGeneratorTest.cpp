@@ -146,6 +146,12 @@ TEST(BridgeGenerator, VariedDrawsCoverEveryFamilyParapetAndPierIn40Bridges)
   for (const auto* counts : { &girders, &parapets, &piers })
     for (const auto& [name, n] : *counts)
       EXPECT_GE(n, 3) << name;
+  // A pinned family keeps the rest of the draw.
+  GirderType slab;
+  ASSERT_TRUE(parseGirderType("slab", slab));
+  EXPECT_EQ(BridgeParameters::randomVaried(3, slab).girderType, GirderType::Slab);
+  EXPECT_EQ(BridgeParameters::randomVaried(3, slab).parapetType, BridgeParameters::randomVaried(3).parapetType);
+  EXPECT_FALSE(parseGirderType("truss", slab));
   // The paper's draw is untouched by the varied one.
   EXPECT_EQ(BridgeParameters::random(7).describe(), generateBridgeScene(7).parameters.describe());
 }
