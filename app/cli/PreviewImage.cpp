@@ -38,24 +38,36 @@ RgbImage renderClassPreview(const PointCloud& cloud, const ClassSchema& schema, 
     v = up[0] * p[0] + up[1] * p[1] + up[2] * p[2];
     d = toward[0] * p[0] + toward[1] * p[1] + toward[2] * p[2];
   };
+  // Framed on the bridge (classes 1-3) with some of its surroundings, or on everything.
   double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300, d0 = 1e300, d1 = -1e300;
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    double u, v, d;
-    project(i, u, v, d);
-    u0 = std::min(u0, u), u1 = std::max(u1, u);
-    v0 = std::min(v0, v), v1 = std::max(v1, v);
-    d0 = std::min(d0, d), d1 = std::max(d1, d);
-  }
+  const bool labelled = cloud.hasLabels();
+  for (int pass = 0; pass < 2 && u0 > u1; ++pass)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (pass == 0 && (!labelled || cloud.labels()[i] < 1 || cloud.labels()[i] > 3))
+        continue;
+      double u, v, d;
+      project(i, u, v, d);
+      u0 = std::min(u0, u), u1 = std::max(u1, u);
+      v0 = std::min(v0, v), v1 = std::max(v1, v);
+      d0 = std::min(d0, d), d1 = std::max(d1, d);
+    }
+  const double grow = 0.25 * std::max(u1 - u0, v1 - v0);
+  u0 -= grow, u1 += grow, v0 -= grow, v1 += grow, d0 -= grow, d1 += grow;
   const double margin = 0.04;
   const double scale = std::min((1 - 2 * margin) * width / std::max(u1 - u0, 1e-6),
                                 (1 - 2 * margin) * height / std::max(v1 - v0, 1e-6));
   const double cu = 0.5 * (u0 + u1), cv = 0.5 * (v0 + v1);
   // Sparse clouds (airborne) need bigger splats to read as surfaces.
-  const double covered = double(n) / (double(width) * height);
-  const int splat = covered < 0.5 ? 2 : 1;
+  std::size_t inFrame = 0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    double u, v, d;
+    project(i, u, v, d);
+    inFrame += std::fabs(u - cu) * scale < 0.5 * width && std::fabs(v - cv) * scale < 0.5 * height;
+  }
+  const int splat = double(inFrame) < 0.5 * double(width) * height ? 2 : 1;
   std::vector<float> depth(std::size_t(width) * height, -std::numeric_limits<float>::infinity());
-  const bool labelled = cloud.hasLabels();
   for (std::size_t i = 0; i < n; ++i)
   {
     double u, v, d;
@@ -64,7 +76,7 @@ RgbImage renderClassPreview(const PointCloud& cloud, const ClassSchema& schema, 
     const int y = static_cast<int>(0.5 * height - (v - cv) * scale);
     const auto c = labelled ? schema.color(cloud.labels()[i]) : std::array<std::uint8_t, 3>{ 200, 200, 200 };
     // Nearer is brighter, so that depth reads without lighting.
-    const double shade = 0.4 + 0.6 * (d - d0) / std::max(d1 - d0, 1e-6);
+    const double shade = 0.4 + 0.6 * std::clamp((d - d0) / std::max(d1 - d0, 1e-6), 0.0, 1.0);
     for (int dy = 0; dy < splat; ++dy)
       for (int dx = 0; dx < splat; ++dx)
       {

@@ -20,7 +20,8 @@ struct RgbImage
   std::vector<std::uint8_t> rgb; ///< width * height * 3, rows top to bottom
 };
 
-/// The cloud seen from 35 degrees round from +x and 30 degrees up, fitted to the image.
+/// The cloud seen from 35 degrees round from +x and 30 degrees up, framed on the bridge (its
+/// classes 1-3) and some of its surroundings.
 RgbImage renderClassPreview(const PointCloud& cloud, const ClassSchema& schema, int width, int height);
 
 /// Writes an 8-bit RGB PNG (zlib-compressed). Throws FileError when the file cannot be written.
