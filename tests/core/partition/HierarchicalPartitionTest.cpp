@@ -564,7 +564,7 @@ TEST(HierarchicalPartition, InlierFeaturesKeepSuperpointsToOnePieceOnEverySeed)
   // over these 6 seeds x 2 voxel sizes: superpoints more than 10 % another piece 28 -> 0, stray
   // points 983 -> 707, stray points more than a voxel from their superpoint's piece 88 -> 9,
   // worst superpoint 49 -> 8.5 % another piece. (Before contact strips were dissolved:
-  // 60 -> 8, 1,073 -> 726, 126 -> 10, 46 -> 27 %; with the session-6 refinement, one pass of
+  // 60 -> 8, 1,073 -> 726, 126 -> 10, 46 -> 27 %; with a single refinement pass of
   // fitted planes: 89 -> 15, 1,527 -> 1,032, 144 -> 12, 50 -> 33 %.)
   std::size_t placeableOwn = 0;
   const TwelveDraws sums = compareOnTwelveDraws(&PartitionParameters::inlierNoiseFactor, 0.0,
