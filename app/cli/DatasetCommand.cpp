@@ -69,9 +69,9 @@ public:
     app.add_option("--count", count_, "Number of bridges")->check(CLI::Range(1, 10000));
     app.add_option("--seed", seed_, "Seed of the first bridge; bridge i uses seed + i");
     app.add_option("--out", out_, "Output folder (created)")->required();
-    app.add_option("--mode", mode_, "uav (simulated VLP-16, default) or sampling")
+    app.add_option("--mode", mode_, "uav (simulated LiDAR: the VLP-16 unless --sensor or --mix says otherwise) or sampling")
       ->check(CLI::IsMember({ "uav", "sampling" }));
-    app.add_option("--voxel", voxel_, "uav: output voxel (m) of the registered clouds (default 0.05)");
+    app.add_option("--voxel", voxel_, "uav: output voxel (m) of the VLP-16 clouds (default 0.05; --sensor and --mix draw their own)");
     app.add_option("--density", density_, "sampling: points per m² (default 100)");
     app.add_option("--mesh-format", meshFormat_, "Scene mesh files: ply (default) or obj")
       ->check(CLI::IsMember({ "ply", "obj" }));
