@@ -1384,19 +1384,28 @@ std::string unsupportedReason(const std::vector<Item>& items)
   return {};
 }
 
-struct ChunkDecoder::Impl
+/// The chunk coder of an item list, for either direction.
+struct ChunkCoders
 {
+  explicit ChunkCoders(const std::vector<Item>& items)
+  {
+    if (isLayered(items))
+      layered = std::make_unique<LayeredChunk>(items);
+    else
+      pointwise = std::make_unique<PointwiseChunk>(items);
+  }
   std::unique_ptr<PointwiseChunk> pointwise;
   std::unique_ptr<LayeredChunk> layered;
 };
 
-ChunkDecoder::ChunkDecoder(const std::vector<Item>& items)
-  : impl_(std::make_unique<Impl>())
+struct ChunkDecoder::Impl : ChunkCoders
 {
-  if (isLayered(items))
-    impl_->layered = std::make_unique<LayeredChunk>(items);
-  else
-    impl_->pointwise = std::make_unique<PointwiseChunk>(items);
+  using ChunkCoders::ChunkCoders;
+};
+
+ChunkDecoder::ChunkDecoder(const std::vector<Item>& items)
+  : impl_(std::make_unique<Impl>(items))
+{
 }
 
 ChunkDecoder::~ChunkDecoder() = default;
@@ -1420,19 +1429,14 @@ void ChunkDecoder::decode(const std::uint8_t* data,
     impl_->pointwise->decode(data, size, points, records, stride);
 }
 
-struct ChunkEncoder::Impl
+struct ChunkEncoder::Impl : ChunkCoders
 {
-  std::unique_ptr<PointwiseChunk> pointwise;
-  std::unique_ptr<LayeredChunk> layered;
+  using ChunkCoders::ChunkCoders;
 };
 
 ChunkEncoder::ChunkEncoder(const std::vector<Item>& items)
-  : impl_(std::make_unique<Impl>())
+  : impl_(std::make_unique<Impl>(items))
 {
-  if (isLayered(items))
-    impl_->layered = std::make_unique<LayeredChunk>(items);
-  else
-    impl_->pointwise = std::make_unique<PointwiseChunk>(items);
 }
 
 ChunkEncoder::~ChunkEncoder() = default;

@@ -136,11 +136,14 @@ void fireBlock(const RayCaster& caster, const Acquisition& a, const Segment& seg
   FastRandom noise(streamSeed(seed, segIndex * 0x100000000ull + block));
   RayPacket16 rays;
   HitPacket16 hits;
-  Mat3 sensor = Mat3::identity();
+  Mat3 sensor = Mat3::identity(), estimated = Mat3::identity();
   double pos[3] = { seg.path.waypoints().front()[0], seg.path.waypoints().front()[1],
                     seg.path.waypoints().front()[2] };
   if (!seg.moving)
+  {
     sensor = rotZ(seg.yawDeg * kDeg) * p.mount;
+    estimated = errRot * sensor;
+  }
   double local[16][3];
   double when[16];
   for (std::uint64_t i0 = begin; i0 < end; i0 += 16)
@@ -157,6 +160,7 @@ void fireBlock(const RayCaster& caster, const Acquisition& a, const Segment& seg
       Attitude att{};
       platform->pose(double(i0) / p.rate, pos, att);
       sensor = rotZ(att.yaw) * rotY(att.pitch) * rotX(att.roll) * p.mount;
+      estimated = errRot * sensor; // where the registration puts the sensor
     }
     for (int b = 0; b < n; ++b)
     {
@@ -180,7 +184,7 @@ void fireBlock(const RayCaster& caster, const Acquisition& a, const Segment& seg
         continue;
       double l[3] = { local[b][0] * measured, local[b][1] * measured, local[b][2] * measured };
       double q[3];
-      (errRot * sensor).apply(l, q);
+      estimated.apply(l, q);
       buf.xyz.push_back(static_cast<float>(pos[0] + err.translation[0] + q[0]));
       buf.xyz.push_back(static_cast<float>(pos[1] + err.translation[1] + q[1]));
       buf.xyz.push_back(static_cast<float>(pos[2] + err.translation[2] + q[2]));
