@@ -153,10 +153,10 @@ public:
       if (!preview_.empty())
       {
         std::filesystem::create_directories(preview_);
-        writePng(renderClassPreview(cloud, ClassSchema::bridge4(), 640, 400),
+        writePng(renderBridgeSheet(cloud, ClassSchema::bridge4(), 640),
                  preview_ / (std::string(stem) + ".png"));
         const auto found = cloud.metadata().find("synthetic.sensor");
-        sheet += "<figure><img src=\"" + std::string(stem) + ".png\" width=\"640\" height=\"400\">"
+        sheet += "<figure><img src=\"" + std::string(stem) + ".png\" width=\"640\" height=\"640\">"
                  "<figcaption>" + std::string(stem) + " &middot; seed " + std::to_string(seed) + " &middot; " +
                  (found != cloud.metadata().end() ? found->second : mode_) + " &middot; " +
                  std::to_string(cloud.size()) + " points<br>" + jsonEscape(scene.parameters.describe()) +

@@ -13,7 +13,8 @@
 namespace trestle::cli
 {
 
-RgbImage renderClassPreview(const PointCloud& cloud, const ClassSchema& schema, int width, int height)
+RgbImage renderClassPreview(const PointCloud& cloud, const ClassSchema& schema, int width, int height,
+  const PreviewView& view)
 {
   RgbImage image{ width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 3) };
   for (std::size_t i = 0; i < image.rgb.size(); i += 3)
@@ -27,7 +28,7 @@ RgbImage renderClassPreview(const PointCloud& cloud, const ClassSchema& schema, 
   if (n == 0)
     return image;
   constexpr double kPi = 3.14159265358979323846;
-  const double az = 35 * kPi / 180, el = 30 * kPi / 180;
+  const double az = view.azimuthDeg * kPi / 180, el = view.elevationDeg * kPi / 180;
   const double right[3] = { -std::sin(az), std::cos(az), 0 };
   const double up[3] = { -std::sin(el) * std::cos(az), -std::sin(el) * std::sin(az), std::cos(el) };
   const double toward[3] = { std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el) };
@@ -52,7 +53,9 @@ RgbImage renderClassPreview(const PointCloud& cloud, const ClassSchema& schema, 
       v0 = std::min(v0, v), v1 = std::max(v1, v);
       d0 = std::min(d0, d), d1 = std::max(d1, d);
     }
-  const double grow = 0.25 * std::max(u1 - u0, v1 - v0);
+  // A side elevation keeps what lies from just before the bridge's nearest point backwards.
+  const double cutDepth = view.sideCut ? d1 + 2.0 : std::numeric_limits<double>::infinity();
+  const double grow = view.sideCut ? 0.08 * (u1 - u0) : 0.25 * std::max(u1 - u0, v1 - v0);
   u0 -= grow, u1 += grow, v0 -= grow, v1 += grow, d0 -= grow, d1 += grow;
   const double margin = 0.04;
   const double scale = std::min((1 - 2 * margin) * width / std::max(u1 - u0, 1e-6),
@@ -64,7 +67,7 @@ RgbImage renderClassPreview(const PointCloud& cloud, const ClassSchema& schema, 
   {
     double u, v, d;
     project(i, u, v, d);
-    inFrame += std::fabs(u - cu) * scale < 0.5 * width && std::fabs(v - cv) * scale < 0.5 * height;
+    inFrame += d < cutDepth && std::fabs(u - cu) * scale < 0.5 * width && std::fabs(v - cv) * scale < 0.5 * height;
   }
   const int splat = double(inFrame) < 0.5 * double(width) * height ? 2 : 1;
   std::vector<float> depth(std::size_t(width) * height, -std::numeric_limits<float>::infinity());
@@ -72,6 +75,8 @@ RgbImage renderClassPreview(const PointCloud& cloud, const ClassSchema& schema, 
   {
     double u, v, d;
     project(i, u, v, d);
+    if (d >= cutDepth)
+      continue;
     const int x = static_cast<int>(0.5 * width + (u - cu) * scale);
     const int y = static_cast<int>(0.5 * height - (v - cv) * scale);
     const auto c = labelled ? schema.color(cloud.labels()[i]) : std::array<std::uint8_t, 3>{ 200, 200, 200 };
@@ -92,6 +97,16 @@ RgbImage renderClassPreview(const PointCloud& cloud, const ClassSchema& schema, 
       }
   }
   return image;
+}
+
+RgbImage renderBridgeSheet(const PointCloud& cloud, const ClassSchema& schema, int width)
+{
+  const int top = width * 5 / 8, bottom = width * 3 / 8;
+  RgbImage sheet = renderClassPreview(cloud, schema, width, top);
+  const RgbImage side = renderClassPreview(cloud, schema, width, bottom, PreviewView{ 270, 4, true });
+  sheet.height += side.height;
+  sheet.rgb.insert(sheet.rgb.end(), side.rgb.begin(), side.rgb.end());
+  return sheet;
 }
 
 namespace

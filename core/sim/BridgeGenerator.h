@@ -43,5 +43,32 @@ void addBarrier(MeshBuilder& builder, const BridgeParameters& p, double side, do
   double z0);
 /// x of the centre of the road or river under the bridge.
 double crossingCentreX(const BridgeParameters& p);
+/// Height at which the ground meets the front of each abutment.
+double abutmentFrontGround(const BridgeParameters& p);
+
+/// A deck arch's ribs: centre lines z(x) = springZ + rise · (1 - ((x - centreX) / halfSpan)²).
+struct ArchGeometry
+{
+  double centreX = 0, halfSpan = 0, springZ = 0, rise = 0;
+  double ribHalfWidth = 0.5, ribHalfDepth = 0.6;
+  std::vector<double> ribY;
+  double ribZ(double x) const noexcept
+  {
+    const double u = (x - centreX) / halfSpan;
+    return springZ + rise * (1.0 - u * u);
+  }
+};
+ArchGeometry archGeometry(const BridgeParameters& p);
+
+// The superstructure families beyond girders and slabs (BridgeFamilies.cpp), and what stands
+// on a deck besides its parapets (DeckFurniture.cpp), and the background beyond the paper's
+// (SceneExtras.cpp).
+void addDeckArch(MeshBuilder& builder, const BridgeParameters& p);
+/// The two trusses, their bracing and the floor beams; `ends` are the span ends along x.
+void addThroughTruss(MeshBuilder& builder, const BridgeParameters& p, const std::vector<double>& ends);
+/// Half the distance between the two trusses' centre lines.
+double trussHalfSpacing(const BridgeParameters& p) noexcept;
+void addDeckFurniture(MeshBuilder& builder, const BridgeParameters& p);
+void addSceneExtras(MeshBuilder& builder, const BridgeParameters& p);
 
 } // namespace trestle::sim

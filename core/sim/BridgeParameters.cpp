@@ -18,6 +18,8 @@ const char* girderTypeName(GirderType t) noexcept
     case GirderType::BoxGirder: return "box girder";
     case GirderType::Slab: return "slab";
     case GirderType::SteelPlateGirder: return "steel plate girder";
+    case GirderType::DeckArch: return "deck arch";
+    case GirderType::ThroughTruss: return "through truss";
   }
   return "?";
 }
@@ -30,6 +32,7 @@ const char* parapetTypeName(ParapetType t) noexcept
     case ParapetType::SolidWall: return "solid parapet wall";
     case ParapetType::MeshFence: return "mesh fence";
     case ParapetType::NoiseWall: return "noise wall";
+    case ParapetType::PedestrianRailing: return "pedestrian railing on a sidewalk";
   }
   return "?";
 }
@@ -45,7 +48,21 @@ const char* pierTypeName(PierType t) noexcept
   }
   return "?";
 }
-const char* crossingName(Crossing c) noexcept { return c == Crossing::Road ? "road" : "river"; }
+const char* crossingName(Crossing c) noexcept
+{
+  switch (c)
+  {
+    case Crossing::Road: return "road";
+    case Crossing::River: return "river";
+    case Crossing::Railway: return "railway";
+    case Crossing::Valley: return "valley";
+  }
+  return "?";
+}
+const char* abutmentTypeName(AbutmentType a) noexcept
+{
+  return a == AbutmentType::Cantilever ? "cantilever" : "spill-through";
+}
 
 std::vector<double> BridgeParameters::pierPositions() const
 {
@@ -132,7 +149,8 @@ namespace
 const std::pair<const char*, GirderType> kFamilies[] = {
   { "i-girder", GirderType::IGirder }, { "t-girder", GirderType::TGirder },
   { "box-girder", GirderType::BoxGirder }, { "slab", GirderType::Slab },
-  { "steel-plate-girder", GirderType::SteelPlateGirder },
+  { "steel-plate-girder", GirderType::SteelPlateGirder }, { "deck-arch", GirderType::DeckArch },
+  { "through-truss", GirderType::ThroughTruss },
 };
 } // namespace
 
@@ -159,74 +177,187 @@ BridgeParameters BridgeParameters::randomVaried(std::uint64_t seed)
 {
   SceneRandom r(mixSeed(seed ^ 0xfa411e5ull));
   const double family = r.uniform();
-  return randomVaried(seed, family < 0.2    ? GirderType::IGirder
-                            : family < 0.35 ? GirderType::TGirder
-                            : family < 0.5  ? GirderType::BoxGirder
-                            : family < 0.75 ? GirderType::Slab
-                                            : GirderType::SteelPlateGirder);
+  return randomVaried(seed, family < 0.15    ? GirderType::IGirder
+                            : family < 0.27  ? GirderType::TGirder
+                            : family < 0.39  ? GirderType::BoxGirder
+                            : family < 0.55  ? GirderType::Slab
+                            : family < 0.71  ? GirderType::SteelPlateGirder
+                            : family < 0.855 ? GirderType::DeckArch
+                                             : GirderType::ThroughTruss);
 }
+
+namespace
+{
+// Spans for the family: slabs short, steel girders and trusses long; a deck arch is one long
+// arch span, with a short approach span at each end or none.
+void drawSpans(BridgeParameters& p, SceneRandom& r)
+{
+  double lo = 15, hi = 40;
+  int most = 5;
+  switch (p.girderType)
+  {
+    case GirderType::Slab: lo = p.voidedSlab ? 12 : 8, hi = p.voidedSlab ? 25 : 20; break;
+    case GirderType::SteelPlateGirder: lo = 20, hi = 60; break;
+    case GirderType::BoxGirder: lo = 25, hi = 50; break;
+    case GirderType::ThroughTruss: lo = 30, hi = 60, most = 3; break;
+    default: break;
+  }
+  p.spanLengths.clear();
+  if (p.girderType == GirderType::DeckArch)
+  {
+    const double arch = r.uniform(30, 60);
+    if (r.chance(0.5))
+    {
+      const double approach = r.uniform(8, 14);
+      p.spanLengths = { approach, arch, approach };
+    }
+    else
+      p.spanLengths = { arch };
+  }
+  else
+  {
+    const int spans = r.integer(1, most);
+    for (int s = 0; s < spans; ++s)
+      p.spanLengths.push_back(r.uniform(lo, hi));
+  }
+  p.spans = static_cast<int>(p.spanLengths.size());
+  p.length = 0;
+  for (const double s : p.spanLengths)
+    p.length += s;
+}
+
+ParapetType drawParapet(SceneRandom& r, GirderType family)
+{
+  const double u = r.uniform();
+  if (family == GirderType::ThroughTruss) // inside the trusses: a curb barrier or a railing
+    return u < 0.5 ? ParapetType::ConcreteBarrier : ParapetType::SteelRailing;
+  return u < 0.25   ? ParapetType::ConcreteBarrier
+         : u < 0.42 ? ParapetType::SteelRailing
+         : u < 0.57 ? ParapetType::SolidWall
+         : u < 0.70 ? ParapetType::MeshFence
+         : u < 0.82 ? ParapetType::NoiseWall
+                    : ParapetType::PedestrianRailing;
+}
+
+PierType drawPier(SceneRandom& r)
+{
+  const double u = r.uniform();
+  return u < 0.2    ? PierType::SingleColumn
+         : u < 0.45 ? PierType::MultiColumn
+         : u < 0.65 ? PierType::WallPier
+         : u < 0.8  ? PierType::Hammerhead
+                    : PierType::PileBent;
+}
+} // namespace
 
 BridgeParameters BridgeParameters::randomVaried(std::uint64_t seed, GirderType familyType)
 {
-  BridgeParameters p = random(seed);
+  BridgeParameters p = random(seed); // trees, buildings, vehicles, lamps, deck details
   SceneRandom r(mixSeed(seed ^ 0xfa411e5ull));
   r.uniform(); // the family draw of randomVaried(seed)
   p.girderType = familyType;
-  // Spans: slabs are short, steel girders long.
-  p.spans = r.integer(1, 5);
-  const double spanLo = p.girderType == GirderType::Slab ? 8 : (p.girderType == GirderType::SteelPlateGirder ? 20 : 15);
-  const double spanHi = p.girderType == GirderType::Slab ? 20 : (p.girderType == GirderType::SteelPlateGirder ? 60 : 40);
-  p.spanLengths.clear();
-  p.length = 0;
-  for (int s = 0; s < p.spans; ++s)
-  {
-    p.spanLengths.push_back(r.uniform(spanLo, spanHi));
-    p.length += p.spanLengths.back();
-  }
-  // Longer than wide, as the flight planner reads a bridge's axis from its longer side.
-  p.width = std::min(r.uniform(4.0, 35.0), std::max(4.0, 0.8 * p.length));
-  p.clearance = r.uniform(2.0, 15.0);
+  const bool arch = familyType == GirderType::DeckArch, truss = familyType == GirderType::ThroughTruss;
+  p.voidedSlab = familyType == GirderType::Slab && r.chance(0.4);
+  drawSpans(p, r);
   const double maxSpan = *std::max_element(p.spanLengths.begin(), p.spanLengths.end());
-  if (p.girderType == GirderType::Slab)
+
+  // Longer than wide, as the flight planner reads a bridge's axis from its longer side; trusses
+  // are narrow, as their floor beams span between the two trusses.
+  p.width = std::min(r.uniform(4.0, 35.0), std::max(4.0, 0.8 * p.length));
+  if (truss)
+    p.width = r.uniform(6.0, 14.0);
+
+  // What the bridge crosses, and how high above it.
+  const double crossing = r.uniform();
+  p.crossing = arch            ? Crossing::Valley
+               : crossing < 0.35 ? Crossing::Road
+               : crossing < 0.65 ? Crossing::River
+               : crossing < 0.8  ? Crossing::Railway
+                                 : Crossing::Valley;
+  switch (p.crossing)
   {
-    p.girderDepth = 0;
-    p.deckThickness = std::clamp(maxSpan / 22.0, 0.45, 0.95);
+    case Crossing::Road: p.clearance = r.uniform(4.5, 12.0); break;
+    case Crossing::River: p.clearance = r.uniform(2.0, 12.0); break;
+    case Crossing::Railway: p.clearance = r.uniform(6.5, 12.0); break;
+    case Crossing::Valley: p.clearance = r.uniform(12.0, 40.0); break;
   }
-  else if (p.girderType == GirderType::SteelPlateGirder)
-    p.girderDepth = std::clamp(maxSpan / 22.0 + r.uniform(-0.2, 0.2), 1.0, 3.0);
-  else
-    p.girderDepth = std::clamp(maxSpan / 18.0 + r.uniform(-0.2, 0.2), 0.9, 2.4);
-  if (p.girderType == GirderType::BoxGirder)
-    p.girderCount = p.width > 20 ? 2 : 1;
-  else
-    p.girderCount = std::clamp(static_cast<int>(p.width / 2.8) + 1, 2, 10);
-  const double parapet = r.uniform();
-  p.parapetType = parapet < 0.3    ? ParapetType::ConcreteBarrier
-                  : parapet < 0.5  ? ParapetType::SteelRailing
-                  : parapet < 0.7  ? ParapetType::SolidWall
-                  : parapet < 0.85 ? ParapetType::MeshFence
-                                   : ParapetType::NoiseWall;
+  if (p.crossing == Crossing::Valley) // walls no steeper than about 1:1
+    p.clearance = std::max(12.0, std::min(p.clearance, 0.5 * p.length + 4.0));
+
+  // Depth of the superstructure for its span.
+  switch (familyType)
+  {
+    case GirderType::Slab:
+      p.girderDepth = 0;
+      p.deckThickness = p.voidedSlab ? std::clamp(maxSpan / 20.0, 0.6, 1.25) : std::clamp(maxSpan / 22.0, 0.45, 0.95);
+      break;
+    case GirderType::SteelPlateGirder: p.girderDepth = std::clamp(maxSpan / 22.0 + r.uniform(-0.2, 0.2), 1.0, 3.0); break;
+    case GirderType::DeckArch: p.girderDepth = r.uniform(0.7, 1.1); break; // deck girders on the spandrel columns
+    case GirderType::ThroughTruss: p.girderDepth = r.uniform(0.8, 1.2); break; // floor beams
+    default: p.girderDepth = std::clamp(maxSpan / 18.0 + r.uniform(-0.2, 0.2), 0.9, 2.4); break;
+  }
+  p.girderCount = familyType == GirderType::BoxGirder ? (p.width > 20 ? 2 : 1)
+                                                      : std::clamp(static_cast<int>(p.width / 2.8) + 1, 2, 10);
+  p.continuous = familyType == GirderType::BoxGirder ||
+    ((familyType == GirderType::SteelPlateGirder || familyType == GirderType::IGirder ||
+       familyType == GirderType::TGirder) && r.chance(0.4));
+  if (arch)
+    p.archRise = std::min(maxSpan * r.uniform(0.18, 0.3), p.clearance - 3.0);
+  if (truss)
+    p.trussHeight = std::clamp(maxSpan / 7.0 + r.uniform(-0.5, 0.5), 5.0, 9.0);
+
+  // Parapets and what stands on the deck.
+  p.parapetType = drawParapet(r, familyType);
   p.parapetHeight = p.parapetType == ParapetType::NoiseWall ? r.uniform(2.0, 4.0)
                     : p.parapetType == ParapetType::MeshFence ? r.uniform(1.2, 2.0)
                                                                : r.uniform(0.8, 1.2);
   p.parapetBaseWidth = p.parapetType == ParapetType::ConcreteBarrier ? r.uniform(0.4, 0.55) : 0.3;
-  const double pier = r.uniform();
-  p.pierType = pier < 0.2    ? PierType::SingleColumn
-               : pier < 0.45 ? PierType::MultiColumn
-               : pier < 0.65 ? PierType::WallPier
-               : pier < 0.8  ? PierType::Hammerhead
-                             : PierType::PileBent;
+  const bool sidewalk = p.parapetType == ParapetType::PedestrianRailing || (!truss && r.chance(0.2));
+  p.sidewalkWidth = sidewalk ? std::min(r.uniform(1.5, 3.0), 0.2 * p.width) : 0.0;
+  p.medianBarrier = !truss && p.width >= 16 && r.chance(0.5);
+  p.signGantry = !truss && p.width >= 9 && r.chance(0.2);
+  p.utilityPipes = !truss && familyType != GirderType::Slab && r.chance(0.3);
+  if (p.parapetType == ParapetType::MeshFence || p.parapetType == ParapetType::NoiseWall || truss)
+    p.lampSpacing = 0; // no lamps stand on a fence, nor inside a truss
+
+  // Substructure.
+  p.pierType = drawPier(r);
   p.columnsPerPier = p.pierType == PierType::MultiColumn ? std::clamp(static_cast<int>(p.width / 6.0) + 1, 2, 6)
                      : p.pierType == PierType::PileBent  ? std::clamp(static_cast<int>(p.width / 1.8), 3, 14)
                                                          : 1;
-  p.columnDiameter = p.pierType == PierType::SingleColumn ? r.uniform(1.6, 2.6)
+  if (p.pierType == PierType::PileBent && p.clearance > 12)
+    p.pierType = PierType::MultiColumn, p.columnsPerPier = std::clamp(static_cast<int>(p.width / 6.0) + 1, 2, 6);
+  // Tall piers are thicker.
+  const double tall = std::max(0.0, p.clearance - 10.0) / 30.0;
+  p.columnDiameter = p.pierType == PierType::SingleColumn ? r.uniform(1.6, 2.6) + tall
                      : p.pierType == PierType::PileBent   ? r.uniform(0.4, 0.6)
-                                                          : r.uniform(0.9, 1.4);
+                                                          : r.uniform(0.9, 1.4) + 0.6 * tall;
+  // Spill-through only where the end spans have room for the embankment's 1:1.5 slope.
+  const double endSpan = std::min(p.spanLengths.front(), p.spanLengths.back());
+  p.abutmentType = r.chance(0.4) && !arch && 1.5 * p.clearance + 4.0 < endSpan ? AbutmentType::SpillThrough
+                                                                            : AbutmentType::Cantilever;
   p.crossingSpan = p.spans / 2;
   const double crossingSpanLength = p.spanLengths[static_cast<std::size_t>(p.crossingSpan)];
   p.crossingWidth = std::max(3.0, std::min(r.uniform(5.0, 12.0), crossingSpanLength - 4.0));
-  if (p.parapetType == ParapetType::MeshFence || p.parapetType == ParapetType::NoiseWall)
-    p.lampSpacing = 0; // no lamps stand on a fence
+
+  // Alignment: skew for girders and slabs, a curve for the continuous ones and slabs.
+  const double alignment = r.uniform();
+  const double sign = r.chance(0.5) ? 1.0 : -1.0;
+  // A skew shifts a support's ends along the bridge by width · tan θ; keep that under half the
+  // shortest span, so that the supports stay apart.
+  const double minSpan = *std::min_element(p.spanLengths.begin(), p.spanLengths.end());
+  const double maxSkew = std::atan(0.5 * minSpan / p.width) * 180.0 / 3.14159265358979323846;
+  if (!arch && !truss && alignment < 0.25)
+    p.skewDegrees = sign * std::min(r.uniform(10.0, 40.0), maxSkew);
+  else if (!arch && !truss && (p.continuous || familyType == GirderType::Slab) && alignment < 0.5)
+    p.curveRadius = sign * r.uniform(std::max(150.0, 1.2 * p.length), 600.0);
+
+  // Surroundings beyond the paper's.
+  p.overhangingTrees = r.chance(0.3) ? r.integer(3, 10) : 0;
+  p.bushesUnder = r.chance(0.5) ? r.integer(3, 20) : 0;
+  p.buildingsNearAbutments = r.chance(0.3) ? r.integer(1, 2) : 0;
+  p.powerLine = r.chance(0.25);
+  p.riprap = r.chance(p.crossing == Crossing::River || p.crossing == Crossing::Valley ? 0.7 : 0.2);
   return p;
 }
 
@@ -244,8 +375,40 @@ std::string BridgeParameters::describe() const
     << pierTypeName(pierType);
   if (pierType == PierType::MultiColumn)
     s << " (" << columnsPerPier << " columns)";
+  if (continuous)
+    s << "; continuous";
+  if (voidedSlab)
+    s << "; voided";
+  if (archRise > 0)
+    s << "; arch rise " << archRise;
+  if (trussHeight > 0)
+    s << "; truss height " << trussHeight;
+  if (skewDegrees != 0)
+    s << "; skew " << skewDegrees << " deg";
+  if (curveRadius != 0)
+    s << "; curve radius " << curveRadius;
+  if (abutmentType != AbutmentType::Cantilever)
+    s << "; " << abutmentTypeName(abutmentType) << " abutments";
+  if (sidewalkWidth > 0)
+    s << "; sidewalks " << sidewalkWidth << " m";
+  if (medianBarrier)
+    s << "; median barrier";
+  if (signGantry)
+    s << "; sign gantry";
+  if (utilityPipes)
+    s << "; utility pipes";
   s << "; crossing " << crossingName(crossing) << " " << crossingWidth << " m; "
     << trees << " trees, " << buildings << " buildings, " << vehicles << " vehicles, ";
+  if (overhangingTrees)
+    s << overhangingTrees << " overhanging trees, ";
+  if (bushesUnder)
+    s << bushesUnder << " shrubs under, ";
+  if (buildingsNearAbutments)
+    s << buildingsNearAbutments << " buildings by the abutments, ";
+  if (powerLine)
+    s << "a power line, ";
+  if (riprap)
+    s << "riprap, ";
   if (lampSpacing > 0)
     s << "lamps every " << lampSpacing << " m" << (lampsBothSides ? " both sides" : " one side");
   else

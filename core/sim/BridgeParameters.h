@@ -1,8 +1,9 @@
 #pragma once
-// The choices that define one generated prestressed-concrete girder bridge and its surroundings,
-// drawn from a seed within the ranges of the paper's Table 1 (38–74 m long, 11–36 m wide, 4–5 m
-// clearance). Every length is in metres; the bridge runs along x, centred on x = 0, with z up and
-// the ground under the bridge at z = 0.
+// The choices that define one generated bridge and its surroundings, drawn from a seed: the
+// paper's prestressed-concrete girder bridges (Table 1: 38–74 m long, 11–36 m wide, 4–5 m
+// clearance), or the varied world of the bridges users bring. Every length is in metres; the
+// bridge is built along x, centred on x = 0, with z up and the ground under the bridge at z = 0,
+// then skewed or bent as its alignment says (BridgeAlignment.h).
 
 #include <cstdint>
 #include <string>
@@ -16,8 +17,10 @@ enum class GirderType
   IGirder,
   TGirder,
   BoxGirder,
-  Slab,            ///< solid or voided concrete slab, no girders
-  SteelPlateGirder ///< welded steel I girders with cross-frames between them
+  Slab,             ///< solid or voided concrete slab, no girders
+  SteelPlateGirder, ///< welded steel I girders with cross-frames between them
+  DeckArch,         ///< two arch ribs under the deck carrying it on spandrel columns
+  ThroughTruss      ///< the deck between two trusses that rise above it, braced overhead
 };
 enum class ParapetType
 {
@@ -25,7 +28,8 @@ enum class ParapetType
   SteelRailing,
   SolidWall,  ///< vertical concrete parapet wall
   MeshFence,  ///< posts and a wire mesh, mostly see-through
-  NoiseWall   ///< tall panels on posts
+  NoiseWall,  ///< tall panels on posts
+  PedestrianRailing ///< balusters and a handrail on the outer edge of a raised sidewalk
 };
 enum class PierType
 {
@@ -38,7 +42,14 @@ enum class PierType
 enum class Crossing
 {
   Road,
-  River
+  River,   ///< water gives no returns
+  Railway, ///< ballast, tracks and catenary masts
+  Valley   ///< the ground falls away from both abutments; a stream at the bottom
+};
+enum class AbutmentType
+{
+  Cantilever,  ///< a full-height stem wall retaining the embankment
+  SpillThrough ///< a cap beam on columns, the embankment spilling through in front
 };
 
 const char* girderTypeName(GirderType t) noexcept;
@@ -50,6 +61,7 @@ std::string girderTypeNames();
 const char* parapetTypeName(ParapetType t) noexcept;
 const char* pierTypeName(PierType t) noexcept;
 const char* crossingName(Crossing c) noexcept;
+const char* abutmentTypeName(AbutmentType a) noexcept;
 
 struct BridgeParameters
 {
@@ -84,8 +96,31 @@ struct BridgeParameters
   int buildings = 3;
   int vehicles = 6;
 
+  // The widened world of randomVaried; the paper's draw leaves every one of these off.
+  bool continuous = false;   ///< girders run continuous over the piers (no joint gap)
+  bool voidedSlab = false;   ///< a slab with internal voids (deeper for its span)
+  double skewDegrees = 0;    ///< supports parallel to a crossing at this angle (signed)
+  double curveRadius = 0;    ///< horizontal radius of the alignment (signed); 0 = straight
+  double archRise = 0;       ///< deck arch: rise of the ribs from springing to crown
+  double trussHeight = 0;    ///< through truss: chord centre lines apart
+  AbutmentType abutmentType = AbutmentType::Cantilever;
+  double sidewalkWidth = 0;  ///< raised sidewalk on each side (superstructure); 0 = none
+  bool medianBarrier = false; ///< a concrete barrier along the deck's centre (parapet class)
+  bool signGantry = false;   ///< an overhead sign gantry on the parapets (background)
+  bool utilityPipes = false; ///< pipes hung under the deck overhang (background)
+  int overhangingTrees = 0;  ///< tall trees beside the deck whose crowns reach over it
+  int bushesUnder = 0;       ///< shrubs on the ground under the bridge
+  int buildingsNearAbutments = 0;
+  bool powerLine = false;    ///< wooden poles and wires crossing over the deck (background)
+  bool riprap = false;       ///< rock armour on the banks and round the pier footings
+
+  /// True when the alignment is skewed or curved (the straight frame is bent at the end).
+  bool deformed() const noexcept { return skewDegrees != 0 || curveRadius != 0; }
+
   double girderTopZ() const noexcept { return clearance + girderDepth; }
   double deckTopZ() const noexcept { return girderTopZ() + deckThickness; }
+  /// Where the parapets stand: on the deck, or on the raised sidewalks when there are some.
+  double parapetBaseZ() const noexcept { return deckTopZ() + (sidewalkWidth > 0 ? 0.2 : 0.0); }
   /// Deck ends (x) including the part that rests in the abutment backwall.
   double deckEndX() const noexcept { return 0.5 * length + 0.9; }
   /// x of the boundaries between spans (pier centre lines), from -x to +x.
@@ -94,10 +129,13 @@ struct BridgeParameters
   /// Draws every parameter from `seed`; the same seed gives the same bridge everywhere. These are
   /// the paper's PSC bridges (Table 1).
   static BridgeParameters random(std::uint64_t seed);
-  /// The same draw widened to the bridges users bring: slab and steel plate girder
-  /// superstructures besides the PSC ones, solid walls, mesh fences and noise walls besides the
-  /// barriers and railings, pile bents besides the piers; 4-35 m wide, spans of 8-60 m, 2-15 m
-  /// clearance.
+  /// The same draw widened to the bridges users bring: slab, steel plate girder, deck arch and
+  /// through truss superstructures besides the PSC ones, continuous or simply supported;
+  /// solid walls, mesh fences, noise walls and pedestrian railings on sidewalks besides the
+  /// barriers and railings, median barriers; pile bents besides the piers, spill-through
+  /// abutments; skewed and curved alignments; roads, rivers, railways and valleys; 4-35 m wide,
+  /// spans of 8-60 m, 2-40 m clearance; sign gantries, pipes, overhanging forest, shrubs,
+  /// buildings by the abutments, power lines and riprap.
   static BridgeParameters randomVaried(std::uint64_t seed);
   /// The varied draw with the superstructure family pinned (its spans and depth drawn to suit).
   static BridgeParameters randomVaried(std::uint64_t seed, GirderType family);

@@ -1,6 +1,8 @@
 // The bridge itself: girders and deck (superstructure), parapets, piers with caps and abutments
-// with wing walls (substructure).
+// with wing walls (substructure). Arches and trusses are in BridgeFamilies.cpp, what stands on
+// the deck besides the parapets in DeckFurniture.cpp.
 
+#include "core/sim/BridgeAlignment.h"
 #include "core/sim/BridgeGenerator.h"
 #include "core/sim/MeshBuilder.h"
 
@@ -129,6 +131,21 @@ void addBarrier(MeshBuilder& b, const BridgeParameters& p, double side, double x
       }
       return;
     }
+    case ParapetType::PedestrianRailing:
+    {
+      // Posts every 1.5 m, a handrail and a bottom rail, balusters every 0.13 m between them.
+      const int posts = std::max(1, static_cast<int>((x1 - x0) / 1.5));
+      for (int i = 0; i <= posts; ++i)
+      {
+        const double x = x0 + (x1 - x0) * i / posts;
+        slab(0.15, 0.05, z0, z0 + p.parapetHeight, x - 0.04, x + 0.04);
+      }
+      slab(0.16, 0.04, z0 + p.parapetHeight - 0.06, z0 + p.parapetHeight, x0, x1);
+      slab(0.13, 0.07, z0 + 0.08, z0 + 0.14, x0, x1);
+      for (double x = x0 + 0.065; x < x1; x += 0.13)
+        slab(0.11, 0.09, z0 + 0.14, z0 + p.parapetHeight - 0.06, x, x + 0.02);
+      return;
+    }
     case ParapetType::SteelRailing: break;
   }
   // Steel railing: a low concrete curb, posts every 2 m and three rails.
@@ -151,6 +168,7 @@ void addBarrier(MeshBuilder& b, const BridgeParameters& p, double side, double x
 void addBridgeStructure(const BridgeParameters& p, LabelledMesh& mesh)
 {
   MeshBuilder b(mesh);
+  b.setMaxSegment(alignmentMaxSegment(p));
   const double halfW = 0.5 * p.width;
   const double halfL = 0.5 * p.length;
   const double zGb = p.clearance;
@@ -186,25 +204,32 @@ void addBridgeStructure(const BridgeParameters& p, LabelledMesh& mesh)
     const int n = p.girderCount;
     const double overhang = std::min(1.2, 0.08 * p.width);
     const double spacing = (p.width - 2 * overhang) / (n - 1);
-    for (int i = 0; i < n; ++i)
-      girderY.push_back(-halfW + overhang + i * spacing);
-    // Simply supported spans: girders stop 5 cm short of the pier centre line on each side.
+    if (p.girderType != GirderType::ThroughTruss)
+      for (int i = 0; i < n; ++i)
+        girderY.push_back(-halfW + overhang + i * spacing);
+    // Simply supported spans stop 5 cm short of the pier centre line on each side; continuous
+    // girders (and an arch's deck girders) run through.
     std::vector<double> ends = { -girderEnd };
-    for (double x : piers)
-    {
-      ends.push_back(x - 0.05);
-      ends.push_back(x + 0.05);
-    }
+    if (!p.continuous && p.girderType != GirderType::DeckArch)
+      for (double x : piers)
+      {
+        ends.push_back(x - 0.05);
+        ends.push_back(x + 0.05);
+      }
     ends.push_back(girderEnd);
     const bool steel = p.girderType == GirderType::SteelPlateGirder;
     if (steel)
       b.setClass(kSuperstructure, SurfaceMaterial::Steel);
+    if (p.girderType == GirderType::ThroughTruss)
+      addThroughTruss(b, p, ends);
     for (std::size_t s = 0; s + 1 < ends.size(); s += 2)
       for (double yc : girderY)
       {
         std::vector<Vec2> prof = steel ? plateGirderProfile(p.girderDepth, zGb)
           : p.girderType == GirderType::IGirder
           ? iGirderProfile(p.girderDepth, zGb)
+          : p.girderType == GirderType::DeckArch
+          ? std::vector<Vec2>{ { -0.2, zGb }, { 0.2, zGb }, { 0.2, zGt }, { -0.2, zGt } }
           : tGirderProfile(p.girderDepth, zGb, std::min(0.5 * spacing - 0.02, 1.2));
         for (Vec2& v : prof)
           v.x += yc;
@@ -214,17 +239,21 @@ void addBridgeStructure(const BridgeParameters& p, LabelledMesh& mesh)
       addCrossFrames(b, girderY, ends, zGb, zGt);
     b.setClass(kSuperstructure, SurfaceMaterial::Concrete);
   }
+  if (p.girderType == GirderType::DeckArch)
+    addDeckArch(b, p);
 
   // ---- parapets on the bridge -----------------------------------------------------------------
   b.setClass(kParapet, parapetMaterial(p.parapetType));
   for (double side : { -1.0, 1.0 })
-    addBarrier(b, p, side, -deckEnd, deckEnd, zDt);
+    addBarrier(b, p, side, -deckEnd, deckEnd, p.parapetBaseZ());
+  addDeckFurniture(b, p);
 
   // ---- substructure: piers, caps, footings ----------------------------------------------------
   b.setClass(kSubstructure, SurfaceMaterial::Concrete);
   const double zCapBottom = zGb - p.capHeight;
   const double supportHalf = p.girderType == GirderType::BoxGirder
     ? 0.5 * p.width * (1.0 - 0.45 / p.girderCount) // boxes sit inside the width
+    : p.girderType == GirderType::ThroughTruss ? trussHalfSpacing(p) + 0.5
     : girderY.empty() ? std::max(1.0, halfW - 0.5) // a slab rests on its full width
                       : std::max(std::fabs(girderY.front()), std::fabs(girderY.back())) + 0.6;
   for (double xp : piers)
@@ -299,11 +328,28 @@ void addBridgeStructure(const BridgeParameters& p, LabelledMesh& mesh)
     const double backwallFront = s * (halfL + 0.9);
     auto lo = [](double a, double c) { return std::min(a, c); };
     auto hi = [](double a, double c) { return std::max(a, c); };
-    const double ay = halfW + 0.3;
-    b.box({ lo(front, back), -ay, -2.0 }, { hi(front, back), ay, zGb }); // stem + seat
+    const double ay = std::max(halfW + 0.3, supportHalf);
+    double wingLength = p.wingWallLength;
+    if (p.abutmentType == AbutmentType::SpillThrough)
+    {
+      // A cap beam on a row of columns; the embankment slopes up through the columns to just
+      // under the cap, so mostly the cap and the column tops show. Short wing walls.
+      const double capBottom = zGb - 1.4;
+      b.box({ lo(front, back), -ay, capBottom }, { hi(front, back), ay, zGb });
+      const int columns = std::clamp(static_cast<int>(p.width / 5.0) + 1, 2, 7);
+      const double xc = 0.5 * (front + back);
+      for (int c = 0; c < columns; ++c)
+      {
+        const double y = -ay + 0.8 + (2 * ay - 1.6) * c / (columns - 1);
+        b.cylinder({ xc, y, -2.0 }, 0.45, 0.45, capBottom + 2.05, 16);
+      }
+      wingLength = std::min(wingLength, 3.0);
+    }
+    else
+      b.box({ lo(front, back), -ay, -2.0 }, { hi(front, back), ay, zGb }); // stem + seat
     b.box({ lo(backwallFront, back), -ay, zGb }, { hi(backwallFront, back), ay, zDt }); // backwall
     b.box({ lo(front, back) - 0.8, -ay - 0.5, -3.0 }, { hi(front, back) + 0.8, ay + 0.5, -2.0 });
-    const double wingEnd = s * (halfL + p.abutmentThickness + p.wingWallLength);
+    const double wingEnd = s * (halfL + p.abutmentThickness + wingLength);
     for (double side : { -1.0, 1.0 })
     {
       const double y0 = side * ay, y1 = side * (ay + 0.45);
@@ -321,6 +367,7 @@ BridgeScene generateBridgeScene(const BridgeParameters& parameters)
   scene.mesh.reserve(200000, 300000);
   addBridgeStructure(parameters, scene.mesh);
   addSceneBackground(parameters, scene.mesh);
+  applyAlignment(parameters, scene.mesh);
   scene.mesh.comments.emplace_back("generator", "trestle bridge generator 1");
   scene.mesh.comments.emplace_back("seed", std::to_string(parameters.seed));
   return scene;

@@ -1,5 +1,6 @@
 #include "core/sim/MeshBuilder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -84,6 +85,11 @@ void MeshBuilder::quad(Vec3 a, Vec3 b, Vec3 c, Vec3 d)
 
 void MeshBuilder::box(Vec3 lo, Vec3 hi, double yaw)
 {
+  if (maxSegment_ > 0 && yaw == 0 && hi.x - lo.x > maxSegment_)
+  {
+    extrude({ { lo.y, lo.z }, { hi.y, lo.z }, { hi.y, hi.z }, { lo.y, hi.z } }, lo.x, hi.x, true);
+    return;
+  }
   const double cx = 0.5 * (lo.x + hi.x), cy = 0.5 * (lo.y + hi.y);
   const double c = std::cos(yaw), s = std::sin(yaw);
   auto corner = [&](int i) {
@@ -115,12 +121,24 @@ void MeshBuilder::extrude(const std::vector<Vec2>& profileIn, double a0, double 
   auto at = [&](const Vec2& p, double a) {
     return alongX ? Vec3{ a, p.x, p.y } : Vec3{ p.x, a, p.y };
   };
-  std::vector<std::uint32_t> start(n), finish(n);
-  for (int i = 0; i < n; ++i)
-  {
-    start[i] = vertex(at(profile[i], a0));
-    finish[i] = vertex(at(profile[i], a1));
-  }
+  // Stations along the axis: the two ends, and cuts every maxSegment_ along x when set.
+  const int pieces = alongX && maxSegment_ > 0 ? std::max(1, static_cast<int>(std::ceil(std::fabs(a1 - a0) / maxSegment_))) : 1;
+  std::vector<std::vector<std::uint32_t>> rings(static_cast<std::size_t>(pieces) + 1, std::vector<std::uint32_t>(n));
+  if (pieces == 1) // start and end vertices interleaved, as uncut extrusions always were
+    for (int i = 0; i < n; ++i)
+    {
+      rings[0][i] = vertex(at(profile[i], a0));
+      rings[1][i] = vertex(at(profile[i], a1));
+    }
+  else
+    for (int k = 0; k <= pieces; ++k)
+    {
+      const double a = k == pieces ? a1 : a0 + (a1 - a0) * k / pieces;
+      for (int i = 0; i < n; ++i)
+        rings[static_cast<std::size_t>(k)][i] = vertex(at(profile[i], a));
+    }
+  const std::vector<std::uint32_t>& start = rings.front();
+  const std::vector<std::uint32_t>& finish = rings.back();
   const bool flip = !alongX;
   auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     if (flip)
@@ -128,11 +146,16 @@ void MeshBuilder::extrude(const std::vector<Vec2>& profileIn, double a0, double 
     else
       triangle(a, b, c);
   };
-  for (int i = 0; i < n; ++i)
+  for (int k = 0; k < pieces; ++k)
   {
-    const int j = (i + 1) % n;
-    tri(start[i], finish[j], finish[i]);
-    tri(start[i], start[j], finish[j]);
+    const auto& r0 = rings[static_cast<std::size_t>(k)];
+    const auto& r1 = rings[static_cast<std::size_t>(k) + 1];
+    for (int i = 0; i < n; ++i)
+    {
+      const int j = (i + 1) % n;
+      tri(r0[i], r1[j], r1[i]);
+      tri(r0[i], r0[j], r1[j]);
+    }
   }
   for (const auto& t : triangulatePolygon(profile))
   {
@@ -204,6 +227,41 @@ void MeshBuilder::tube(Vec3 a, Vec3 b, double radius, int segments)
     triangle(ca, r0[j], r0[i]);
     triangle(cb, r1[i], r1[j]);
   }
+}
+
+void MeshBuilder::beam(Vec3 a, Vec3 b, double halfWidth, double halfDepth)
+{
+  const Vec3 d{ b.x - a.x, b.y - a.y, b.z - a.z };
+  const double len = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+  if (len <= 0)
+    return;
+  const Vec3 w{ d.x / len, d.y / len, d.z / len };
+  // u: horizontal, across the member; v = w x u, in the vertical plane through the member.
+  const double h = std::sqrt(w.x * w.x + w.y * w.y);
+  const Vec3 u = h > 1e-9 ? Vec3{ -w.y / h, w.x / h, 0 } : Vec3{ 0, 1, 0 };
+  const Vec3 v{ w.y * u.z - w.z * u.y, w.z * u.x - w.x * u.z, w.x * u.y - w.y * u.x };
+  std::uint32_t ring[2][4];
+  const double su[4] = { -1, 1, 1, -1 }, sv[4] = { -1, -1, 1, 1 };
+  for (int e = 0; e < 2; ++e)
+  {
+    const Vec3& o = e ? b : a;
+    for (int i = 0; i < 4; ++i)
+    {
+      const double cu = su[i] * halfWidth, cv = sv[i] * halfDepth;
+      ring[e][i] = vertex({ o.x + cu * u.x + cv * v.x, o.y + cu * u.y + cv * v.y, o.z + cu * u.z + cv * v.z });
+    }
+  }
+  // (u, v, w) is right-handed, so the corners run counter-clockwise seen from +w.
+  for (int i = 0; i < 4; ++i)
+  {
+    const int j = (i + 1) % 4;
+    triangle(ring[0][i], ring[0][j], ring[1][j]);
+    triangle(ring[0][i], ring[1][j], ring[1][i]);
+  }
+  triangle(ring[0][0], ring[0][2], ring[0][1]);
+  triangle(ring[0][0], ring[0][3], ring[0][2]);
+  triangle(ring[1][0], ring[1][1], ring[1][2]);
+  triangle(ring[1][0], ring[1][2], ring[1][3]);
 }
 
 void MeshBuilder::blob(Vec3 c, Vec3 radii, const std::function<double(int)>& jitter)

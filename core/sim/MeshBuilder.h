@@ -33,6 +33,10 @@ public:
     material_ = material;
   }
 
+  /// Extrusions along x (and unrotated boxes) longer than `metres` are cut into pieces no longer
+  /// than that, so that a bent alignment (BridgeAlignment.h) bends them too; 0 = never cut.
+  void setMaxSegment(double metres) { maxSegment_ = metres; }
+
   /// Axis-aligned box [lo, hi]; rotated by `yaw` radians about the vertical through its centre.
   void box(Vec3 lo, Vec3 hi, double yaw = 0);
   /// A prism: the polygon `profile` (in the y-z plane, counter-clockwise seen from +x, simple,
@@ -44,6 +48,9 @@ public:
   void cylinder(Vec3 base, double radiusBottom, double radiusTop, double height, int segments);
   /// Cylinder between two arbitrary points.
   void tube(Vec3 a, Vec3 b, double radius, int segments);
+  /// A straight member of rectangular section from a to b: `halfWidth` across it horizontally,
+  /// `halfDepth` in the vertical plane through it (truss members, arch ribs, wires).
+  void beam(Vec3 a, Vec3 b, double halfWidth, double halfDepth);
   /// Closed blob: an icosahedron subdivided once, scaled per axis, with vertex jitter from
   /// `jitter(i)` in [-1, 1] (tree crowns, bushes).
   void blob(Vec3 centre, Vec3 radii, const std::function<double(int)>& jitter);
@@ -68,6 +75,7 @@ private:
   LabelledMesh& mesh_;
   std::uint8_t class_ = 0;
   SurfaceMaterial material_ = SurfaceMaterial::Concrete;
+  double maxSegment_ = 0;
 };
 
 /// Triangulates a simple polygon (either orientation) by ear clipping; returns index triples in

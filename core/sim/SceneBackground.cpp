@@ -2,6 +2,7 @@
 // river under the bridge, barriers continuing past the bridge ends, streetlamps standing on the
 // parapets, parked and moving vehicles (MovingVehicle.h), trees and buildings.
 
+#include "core/sim/BridgeAlignment.h"
 #include "core/sim/BridgeGenerator.h"
 #include "core/sim/MeshBuilder.h"
 #include "core/sim/MovingVehicle.h"
@@ -30,6 +31,29 @@ TerrainShape terrainShape(const BridgeParameters& p)
   return t;
 }
 
+// A valley's walls: from the stream's banks up to the height the ground meets the abutments, then
+// on to just under the road past the bridge ends. The walls' curvature sets a deck arch's
+// springings on the slopes.
+double valleyWall(const BridgeParameters& p, double x, double bank)
+{
+  const double halfL = 0.5 * p.length, xc = crossingCentreX(p);
+  const double front = abutmentFrontGround(p);
+  const double ax = std::fabs(x);
+  if (ax >= halfL)
+    return front + (p.deckTopZ() - 1.0 - front) * std::clamp((ax - halfL) / 30.0, 0.0, 1.0);
+  const double reach = std::max(1.0, (x < xc ? xc + halfL : halfL - xc) - bank);
+  const double t = std::clamp((std::fabs(x - xc) - bank) / reach, 0.0, 1.0);
+  double exponent = 1.5;
+  if (p.girderType == GirderType::DeckArch && p.spans > 1)
+  {
+    const ArchGeometry a = archGeometry(p);
+    const double ts = std::clamp((a.halfSpan - bank) / reach, 0.05, 0.95);
+    const double want = std::clamp((a.springZ - 1.0) / std::max(front, 1.0), 0.02, 0.98);
+    exponent = std::clamp(std::log(want) / std::log(ts), 0.4, 3.0);
+  }
+  return front * std::pow(t, exponent);
+}
+
 double naturalGround(const BridgeParameters& p, const TerrainShape& t, double x, double y)
 {
   double z = 0.35 * std::sin(0.045 * x + t.phase[0]) * std::cos(0.06 * y + t.phase[1]) +
@@ -41,19 +65,30 @@ double naturalGround(const BridgeParameters& p, const TerrainShape& t, double x,
   const double halfL = 0.5 * p.length;
   const double level = std::clamp((std::fabs(x) - halfL) / 20.0, 0.0, 1.0);
   z *= level;
-  if (p.crossing == Crossing::Road)
+  if (p.crossing == Crossing::Road || p.crossing == Crossing::Railway)
   {
     if (d < half + 1.5)
       z = 0;
     else if (d < half + 4.0)
       z *= (d - half - 1.5) / 2.5;
   }
-  else
+  else if (p.crossing == Crossing::River)
   {
     if (d < half)
       z = -1.8;
     else if (d < half + 2.5)
       z = -1.8 + (z + 1.8) * (d - half) / 2.5;
+  }
+  else
+  {
+    // A stream a third of the crossing wide, a floor, then the walls.
+    const double stream = std::max(1.5, half / 3.0);
+    if (d < stream)
+      z = -1.4;
+    else if (d < stream + 1.5)
+      z = -1.4 + 1.4 * (d - stream) / 1.5;
+    else
+      z = std::max(0.0, z) + valleyWall(p, x, stream + 1.5);
   }
   return z;
 }
@@ -62,10 +97,12 @@ double embankment(const BridgeParameters& p, double x, double y)
 {
   const double halfL = 0.5 * p.length, halfW = 0.5 * p.width;
   const double zA = p.deckTopZ() - 0.03;
-  const double hb = zA - 0.55 * p.clearance; // ground meets the abutment face at 55 % of clearance
+  const double hb = zA - abutmentFrontGround(p);
   const double ax = std::fabs(x), ay = std::fabs(y);
   const double roadway = halfW + 0.3; // between the wing walls
   double drop;
+  if (ax < halfL + 0.3 && p.crossing == Crossing::Valley)
+    return -1e9; // the valley's own walls meet the abutments
   if (ax < halfL + 0.3)
     drop = hb + std::max(0.0, halfL - ax) / 1.5;
   else if (ay < roadway)
@@ -111,6 +148,15 @@ void addStreetlamp(MeshBuilder& b, double x, double y, double z, double towardRo
 
 } // namespace
 
+double abutmentFrontGround(const BridgeParameters& p)
+{
+  if (p.abutmentType == AbutmentType::SpillThrough)
+    return p.clearance - 1.6; // the slope reaches just under the cap beam
+  if (p.girderType == GirderType::DeckArch && p.spans == 1)
+    return std::max(0.0, archGeometry(p).springZ - 0.8); // the arch springs at the abutments
+  return 0.55 * p.clearance; // ground meets the abutment face at 55 % of clearance
+}
+
 double crossingCentreX(const BridgeParameters& p)
 {
   double x = -0.5 * p.length;
@@ -134,6 +180,7 @@ double sceneGroundHeight(const BridgeParameters& p, double x, double y)
 void addSceneBackground(const BridgeParameters& p, LabelledMesh& mesh)
 {
   MeshBuilder b(mesh);
+  b.setMaxSegment(alignmentMaxSegment(p));
   const double halfL = 0.5 * p.length, halfW = 0.5 * p.width;
   const double zA = p.deckTopZ() - 0.03;
   const double xc = crossingCentreX(p);
@@ -149,6 +196,8 @@ void addSceneBackground(const BridgeParameters& p, LabelledMesh& mesh)
     const double ax = std::fabs(x), ay = std::fabs(y);
     if (p.crossing == Crossing::Road && std::fabs(x - xc) < 0.5 * p.crossingWidth)
       return SurfaceMaterial::Asphalt;
+    if (p.crossing == Crossing::Railway && std::fabs(x - xc) < 0.5 * p.crossingWidth)
+      return SurfaceMaterial::Soil; // ballast
     if (ax > halfL + p.abutmentThickness && ay < halfW - p.parapetBaseWidth)
       return SurfaceMaterial::Asphalt;
     const double nat = naturalGround(p, shape, x, y);
@@ -157,7 +206,7 @@ void addSceneBackground(const BridgeParameters& p, LabelledMesh& mesh)
     return SurfaceMaterial::Grass;
   };
   b.heightField(-extX, -extY, extX, extY, 1.0, height, material);
-  if (p.crossing == Crossing::River)
+  if (p.crossing == Crossing::River || p.crossing == Crossing::Valley)
   {
     b.setClass(kBackground, SurfaceMaterial::Water);
     const double w = 0.5 * p.crossingWidth + 1.8;
@@ -177,7 +226,7 @@ void addSceneBackground(const BridgeParameters& p, LabelledMesh& mesh)
   // ---- streetlamps standing on the parapets -------------------------------------------------
   if (p.lampSpacing > 0)
   {
-    const double topZ = p.deckTopZ() + p.parapetHeight;
+    const double topZ = p.parapetBaseZ() + p.parapetHeight;
     const double inset = p.parapetType == ParapetType::ConcreteBarrier ? 0.09 : 0.2;
     const int count = std::max(1, static_cast<int>(2 * deckEnd / p.lampSpacing));
     const double first = -0.5 * (count - 1) * p.lampSpacing;
@@ -227,7 +276,7 @@ void addSceneBackground(const BridgeParameters& p, LabelledMesh& mesh)
       addVehicle(b, x, lane, z, lane > 0 ? 0 : kPi, r);
       drive(firstFace, 0.6, false, lane > 0 ? 1 : -1, x, extX - 3);
     }
-    else if (where < 0.7 || p.crossing == Crossing::River)
+    else if (where < 0.7 || p.crossing != Crossing::Road)
     {
       const double sgn = r.chance(0.5) ? 1 : -1;
       const double x = sgn * r.uniform(deckEnd + 4, deckEnd + 45);
@@ -292,6 +341,8 @@ void addSceneBackground(const BridgeParameters& p, LabelledMesh& mesh)
     b.setClass(kBackground, SurfaceMaterial::Glass);
     b.box({ x - lx / 2 - 0.05, y - ly / 2 - 0.05, z + h }, { x + lx / 2 + 0.05, y + ly / 2 + 0.05, z + h + 0.3 }, yaw);
   }
+
+  addSceneExtras(b, p);
 }
 
 } // namespace trestle::sim

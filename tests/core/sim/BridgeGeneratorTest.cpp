@@ -128,7 +128,7 @@ TEST(BridgeGenerator, VariedDrawsCoverEveryFamilyParapetAndPierIn40Bridges)
     EXPECT_GE(p.width, 4.0);
     EXPECT_LE(p.width, 35.0);
     EXPECT_GE(p.clearance, 2.0);
-    EXPECT_LE(p.clearance, 15.0);
+    EXPECT_LE(p.clearance, 40.0);
     for (const double s : p.spanLengths)
     {
       EXPECT_GE(s, 8.0);
@@ -140,8 +140,8 @@ TEST(BridgeGenerator, VariedDrawsCoverEveryFamilyParapetAndPierIn40Bridges)
     EXPECT_EQ(layout.substructure.size(), std::size_t(p.spans + 1)) << p.describe();
     EXPECT_EQ(BridgeParameters::randomVaried(seed).describe(), p.describe()) << "same seed, same bridge";
   }
-  EXPECT_EQ(girders.size(), 5u);
-  EXPECT_EQ(parapets.size(), 5u);
+  EXPECT_EQ(girders.size(), 7u);
+  EXPECT_EQ(parapets.size(), 6u);
   EXPECT_EQ(piers.size(), 5u);
   for (const auto* counts : { &girders, &parapets, &piers })
     for (const auto& [name, n] : *counts)
