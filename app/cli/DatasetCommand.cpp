@@ -92,9 +92,7 @@ public:
       throw Error("unknown sensor '" + sensor_ + "' (known: " + sim::sensorNames() + ")");
     if (!sensor_.empty() && !mix_.empty())
       throw Error("--sensor pins one sensor and --mix draws them: give one of the two");
-    sim::GirderType family = sim::GirderType::IGirder;
-    if (!family_.empty() && !sim::parseGirderType(family_, family))
-      throw Error("unknown bridge family '" + family_ + "' (known: " + sim::girderTypeNames() + ")");
+    sim::BridgeParameters::draw(seed_, !mix_.empty(), family_); // a bad family fails before any file
     std::filesystem::create_directories(out_);
     TerminalProgress progress(quiet_);
     std::string bridgesJson, csv = "bridge,seed,background,substructure,superstructure,parapet,total\n";
@@ -109,10 +107,8 @@ public:
       progress.setStage(std::string("Bridge ") + stem);
       ProgressSpan span(&progress, double(i) / count_, double(i + 1) / count_);
       // The mix draws the widened bridge families too; without it, the paper's PSC bridges.
-      const sim::BridgeScene scene = sim::generateBridgeScene(
-        !family_.empty() ? sim::BridgeParameters::randomVaried(seed, family)
-        : mix_.empty()   ? sim::BridgeParameters::random(seed)
-                         : sim::BridgeParameters::randomVaried(seed));
+      const sim::BridgeScene scene =
+        sim::generateBridgeScene(sim::BridgeParameters::draw(seed, !mix_.empty(), family_));
       const std::string sceneFile = std::string(stem) + ".scene." + meshFormat_;
       writeMesh(scene.mesh, out_ / sceneFile);
       PointCloud cloud;

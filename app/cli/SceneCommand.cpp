@@ -1,4 +1,5 @@
-// trestle-cli scene --seed N --out scene.obj|ply: a generated, labelled bridge scene.
+// trestle-cli scene --seed N [--mix default | --family NAME] --out scene.obj|ply: a generated,
+// labelled bridge scene.
 
 #include "CliCommand.h"
 
@@ -24,12 +25,19 @@ public:
          "Mesh file: .obj (+ .mtl and the class mapping .classes.txt beside it) or .ply "
          "(face properties class and material)")
       ->required();
+    app.add_option("--mix", mix_, "'default' draws from the varied world of bridges (families, "
+                   "parapets, abutments, alignments, crossings, surroundings) as `dataset --mix "
+                   "default` does; without it, the paper's PSC girder bridges")
+      ->check(CLI::IsMember({ "default" }));
+    app.add_option("--family", family_, "A bridge of this superstructure family (" +
+                     sim::girderTypeNames() + "), the rest of it drawn as --mix does");
     app.add_flag("--quiet,-q", quiet_, "Print nothing but errors");
   }
 
   int run() override
   {
-    const sim::BridgeScene scene = sim::generateBridgeScene(seed_);
+    const sim::BridgeScene scene =
+      sim::generateBridgeScene(sim::BridgeParameters::draw(seed_, !mix_.empty(), family_));
     writeMesh(scene.mesh, out_);
     if (!quiet_)
     {
@@ -49,13 +57,14 @@ public:
 
 private:
   std::uint64_t seed_ = 1;
-  std::string out_;
+  std::string out_, mix_, family_;
   bool quiet_ = false;
 };
 
 } // namespace
 
 TRESTLE_REGISTER_COMMAND(SceneCommand, "scene", 60,
-  "Generate a labelled prestressed-concrete girder bridge scene (mesh) from a seed");
+  "Generate a labelled bridge scene (mesh) from a seed: the paper's PSC girder bridges, or "
+  "with --mix default / --family NAME any of the varied families");
 
 } // namespace trestle::cli

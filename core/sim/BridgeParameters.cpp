@@ -1,6 +1,7 @@
 #include "core/sim/BridgeParameters.h"
 
 #include "core/sim/Random.h"
+#include "core/util/Error.h"
 
 #include <algorithm>
 #include <cmath>
@@ -361,6 +362,18 @@ BridgeParameters BridgeParameters::randomVaried(std::uint64_t seed, GirderType f
   return p;
 }
 
+BridgeParameters BridgeParameters::draw(std::uint64_t seed, bool varied, const std::string& family)
+{
+  if (!family.empty())
+  {
+    GirderType type;
+    if (!parseGirderType(family, type))
+      throw Error("unknown bridge family '" + family + "' (known: " + girderTypeNames() + ")");
+    return randomVaried(seed, type);
+  }
+  return varied ? randomVaried(seed) : random(seed);
+}
+
 std::string BridgeParameters::describe() const
 {
   std::ostringstream s;
@@ -370,7 +383,16 @@ std::string BridgeParameters::describe() const
   for (std::size_t i = 0; i < spanLengths.size(); ++i)
     s << (i ? " " : "") << spanLengths[i];
   s << "] = " << length << " m long, " << width << " m wide, clearance " << clearance
-    << " m; " << girderCount << " x " << girderTypeName(girderType) << " depth " << girderDepth
+    << " m; ";
+  if (girderType == GirderType::Slab)
+    s << girderTypeName(girderType) << " " << deckThickness << " m thick";
+  else if (girderType == GirderType::ThroughTruss)
+    s << girderTypeName(girderType) << ", floor beams " << girderDepth << " m deep";
+  else if (girderType == GirderType::DeckArch)
+    s << girderTypeName(girderType) << " under " << girderCount << " deck girders " << girderDepth << " m deep";
+  else
+    s << girderCount << " x " << girderTypeName(girderType) << " depth " << girderDepth;
+  s
     << "; " << parapetTypeName(parapetType) << " " << parapetHeight << " m; piers: "
     << pierTypeName(pierType);
   if (pierType == PierType::MultiColumn)

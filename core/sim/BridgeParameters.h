@@ -139,6 +139,10 @@ struct BridgeParameters
   static BridgeParameters randomVaried(std::uint64_t seed);
   /// The varied draw with the superstructure family pinned (its spans and depth drawn to suit).
   static BridgeParameters randomVaried(std::uint64_t seed, GirderType family);
+  /// The draw a command asks for: `family` non-empty pins the varied draw's family (throws
+  /// Error naming the families when there is none of that name); else `varied` gives
+  /// randomVaried(seed) and not random(seed).
+  static BridgeParameters draw(std::uint64_t seed, bool varied, const std::string& family);
   /// One line per choice, for manifests and logs.
   std::string describe() const;
 };

@@ -193,6 +193,38 @@ FlightPath planFlightPath(const BridgeLayout& L, const RayCaster& caster, const 
   std::sort(lines.begin(), lines.end(), std::greater<>());
   if (lines.empty())
     lines = { L.alongMax - 2.0, 0.5 * (L.alongMin + L.alongMax), L.alongMin + 2.0 };
+  // Ground below a point, probed from just under the girders so that the deck itself is not
+  // taken for ground.
+  const double ceiling = L.bottomZ - 0.8;
+  auto groundBelow = [&](double along, double across, double fromZ) {
+    const float org[3] = { float(L.alongY ? across : along), float(L.alongY ? along : across), float(fromZ) };
+    const float down[3] = { 0, 0, -1 };
+    const RayHit h = caster.cast(org, down, 50.0f);
+    return h.hit ? fromZ - h.distance : -1e9;
+  };
+  // A pass under the deck needs room between the ground and the girders. Where an embankment
+  // or a valley wall fills that room (in front of a spill-through abutment, say), the pass moves
+  // towards mid-span until it has room, and is left out when it finds none within 8 m.
+  auto roomUnder = [&](double along) {
+    double highest = -1e9;
+    for (double c = left; c <= right; c += 1.0)
+      highest = std::max(highest, groundBelow(along, c, ceiling));
+    return highest + o.minGroundHeight + 0.8 <= ceiling;
+  };
+  const double middle = 0.5 * (L.alongMin + L.alongMax);
+  std::vector<double> passes;
+  for (const double x : lines)
+  {
+    const double towardMiddle = x < middle ? 1.0 : -1.0;
+    for (int k = 0; k <= 8; ++k)
+      if (roomUnder(x + towardMiddle * k))
+      {
+        passes.push_back(x + towardMiddle * k);
+        break;
+      }
+  }
+  if (!passes.empty())
+    lines = std::move(passes);
   bool onLeft = true;
   w.push_back({ lines.front(), left, sideZ });
   for (double x : lines)
@@ -212,15 +244,7 @@ FlightPath planFlightPath(const BridgeLayout& L, const RayCaster& caster, const 
   w.push_back({ end, right, sideZ });
 
   // Keep clear of the ground (embankment slopes in front of abutments, river banks): under the
-  // deck, each segment is lifted to minGroundHeight above the highest ground found beneath it,
-  // probing from just under the girders so that the deck itself is not taken for ground.
-  auto groundBelow = [&](double along, double across, double fromZ) {
-    const float org[3] = { float(L.alongY ? across : along), float(L.alongY ? along : across), float(fromZ) };
-    const float down[3] = { 0, 0, -1 };
-    const RayHit h = caster.cast(org, down, 50.0f);
-    return h.hit ? fromZ - h.distance : -1e9;
-  };
-  const double ceiling = L.bottomZ - 0.8;
+  // deck, each segment is lifted to minGroundHeight above the highest ground found beneath it.
   for (std::size_t i = 0; i + 1 < w.size(); ++i)
   {
     Point3& a = w[i];
