@@ -19,6 +19,7 @@
 #include <cinttypes>
 #include <cstdio>
 #include <fstream>
+#include <map>
 
 namespace trestle::cli
 {
@@ -43,6 +44,50 @@ void writeFile(const std::filesystem::path& file, const std::string& text)
   if (!out || !(out << text) || !out.flush())
     throw FileError(file, "could not be written");
 }
+
+/// How often each choice was drawn, and the class shares of each sensor's clouds: the table a
+/// person reads to see that a set covers what it should.
+struct DrawTally
+{
+  std::map<std::string, std::map<std::string, int>> counts; ///< category -> choice -> bridges
+  std::map<std::string, std::array<std::uint64_t, 4>> pointsBySensor;
+
+  void add(const sim::BridgeParameters& p, const std::string& sensor, const std::array<std::uint64_t, 4>& n)
+  {
+    ++counts["family"][sim::girderTypeName(p.girderType)];
+    ++counts["parapet"][sim::parapetTypeName(p.parapetType)];
+    ++counts["piers"][sim::pierTypeName(p.pierType)];
+    ++counts["abutments"][sim::abutmentTypeName(p.abutmentType)];
+    ++counts["crossing"][sim::crossingName(p.crossing)];
+    ++counts["alignment"][p.alignmentName()];
+    ++counts["sensor"][sensor];
+    auto& s = pointsBySensor[sensor];
+    for (int c = 0; c < 4; ++c)
+      s[c] += n[c];
+  }
+
+  std::string text() const
+  {
+    std::string out;
+    char line[256];
+    for (const auto& [category, choices] : counts)
+    {
+      out += category + ":";
+      for (const auto& [name, k] : choices)
+        out += " " + name + " " + std::to_string(k) + ";";
+      out.back() = '\n';
+    }
+    out += "class shares by sensor (background / substructure / superstructure / parapet, %):\n";
+    for (const auto& [sensor, n] : pointsBySensor)
+    {
+      const double t = double(n[0] + n[1] + n[2] + n[3]);
+      std::snprintf(line, sizeof line, "  %-14s %5.1f %5.1f %5.1f %5.1f\n", sensor.c_str(), 100 * n[0] / t,
+        100 * n[1] / t, 100 * n[2] / t, 100 * n[3] / t);
+      out += line;
+    }
+    return out;
+  }
+};
 
 /// The schema's class colours as swatches, for the contact sheet.
 std::string legend()
@@ -98,6 +143,7 @@ public:
     std::string bridgesJson, csv = "bridge,seed,background,substructure,superstructure,parapet,total\n";
     std::array<std::uint64_t, 4> sum{};
     std::string table, sheet;
+    DrawTally tally;
     char line[512];
     for (int i = 0; i < count_; ++i)
     {
@@ -109,6 +155,7 @@ public:
       // The mix draws the widened bridge families too; without it, the paper's PSC bridges.
       const sim::BridgeScene scene =
         sim::generateBridgeScene(sim::BridgeParameters::draw(seed, !mix_.empty(), family_));
+      std::string sensor = mode_ == "sampling" ? "sampling" : "vlp16";
       const std::string sceneFile = std::string(stem) + ".scene." + meshFormat_;
       writeMesh(scene.mesh, out_ / sceneFile);
       PointCloud cloud;
@@ -123,6 +170,7 @@ public:
       else if (!sensor_.empty() || !mix_.empty())
       {
         const sim::ScanOptions so = sim::drawScanOptions(seed, sensor_);
+        sensor = so.sensor;
         sim::LidarResult r = sim::simulateScan(scene.mesh, so, &span);
         cloud = std::move(r.cloud);
         const std::string traj = std::string(stem) + ".trajectory.csv";
@@ -165,6 +213,7 @@ public:
       const std::uint64_t total = n[0] + n[1] + n[2] + n[3];
       for (int c = 0; c < 4; ++c)
         sum[c] += n[c];
+      tally.add(scene.parameters, sensor, n);
       std::snprintf(line, sizeof line, "%s,%" PRIu64 ",%" PRIu64 ",%" PRIu64 ",%" PRIu64 ",%" PRIu64 ",%" PRIu64 "\n",
         stem, seed, n[0], n[1], n[2], n[3], total);
       csv += line;
@@ -178,7 +227,8 @@ public:
         ", \"parapet\": %" PRIu64 "}",
         i ? ",\n" : "", stem, seed, sceneFile.c_str(), cloudFile.c_str(), total, n[0], n[1], n[2], n[3]);
       bridgesJson += line;
-      bridgesJson += extra + ", \"description\": \"" + jsonEscape(scene.parameters.describe()) + "\"}";
+      bridgesJson += extra + ", \"description\": \"" + jsonEscape(scene.parameters.describe()) +
+        "\", \"draw\": " + scene.parameters.toJson() + "}";
     }
     progress.finish();
     const std::uint64_t all = sum[0] + sum[1] + sum[2] + sum[3];
@@ -195,13 +245,14 @@ public:
                   "figure{display:inline-block;margin:6px;width:640px;vertical-align:top}</style>\n" +
                   legend() + sheet);
     writeFile(out_ / "classes.txt", fullTable);
+    writeFile(out_ / "draws.txt", tally.text());
     std::snprintf(line, sizeof line,
       "{\n  \"generator\": \"trestle dataset\",\n  \"schema\": \"bridge-4class\",\n  \"mode\": \"%s\",\n"
       "  \"first_seed\": %" PRIu64 ",\n  \"count\": %d,\n  \"voxel\": %g,\n  \"density\": %g,\n  \"bridges\": [\n",
       mode_.c_str(), seed_, count_, mode_ == "uav" ? voxel_ : 0.0, mode_ == "sampling" ? density_ : 0.0);
     writeFile(out_ / "manifest.json", std::string(line) + bridgesJson + "\n  ]\n}\n");
     if (!quiet_)
-      std::printf("%s", fullTable.c_str());
+      std::printf("%s\n%s", fullTable.c_str(), tally.text().c_str());
     if (!preview_.empty())
       std::printf("contact sheet: %s\n", (preview_ / "index.html").c_str());
     return 0;

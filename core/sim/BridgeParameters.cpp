@@ -374,6 +374,39 @@ BridgeParameters BridgeParameters::draw(std::uint64_t seed, bool varied, const s
   return varied ? randomVaried(seed) : random(seed);
 }
 
+const char* BridgeParameters::alignmentName() const noexcept
+{
+  return curveRadius != 0 ? "curved" : skewDegrees != 0 ? "skewed" : "straight";
+}
+
+std::string BridgeParameters::toJson() const
+{
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(3);
+  auto b = [](bool v) { return v ? "true" : "false"; };
+  s << "{\"family\": \"" << girderTypeName(girderType) << "\", \"spans\": [";
+  for (std::size_t i = 0; i < spanLengths.size(); ++i)
+    s << (i ? ", " : "") << spanLengths[i];
+  s << "], \"length\": " << length << ", \"width\": " << width << ", \"clearance\": " << clearance
+    << ", \"girders\": " << girderCount << ", \"girder_depth\": " << girderDepth
+    << ", \"deck_thickness\": " << deckThickness << ", \"continuous\": " << b(continuous)
+    << ", \"voided\": " << b(voidedSlab) << ", \"arch_rise\": " << archRise
+    << ", \"truss_height\": " << trussHeight << ", \"alignment\": \"" << alignmentName()
+    << "\", \"skew_deg\": " << skewDegrees << ", \"curve_radius\": " << curveRadius
+    << ", \"parapet\": \"" << parapetTypeName(parapetType) << "\", \"parapet_height\": " << parapetHeight
+    << ", \"sidewalk_width\": " << sidewalkWidth << ", \"median_barrier\": " << b(medianBarrier)
+    << ", \"sign_gantry\": " << b(signGantry) << ", \"utility_pipes\": " << b(utilityPipes)
+    << ", \"piers\": \"" << pierTypeName(pierType) << "\", \"columns_per_pier\": " << columnsPerPier
+    << ", \"abutments\": \"" << abutmentTypeName(abutmentType) << "\", \"crossing\": \""
+    << crossingName(crossing) << "\", \"crossing_width\": " << crossingWidth << ", \"trees\": " << trees
+    << ", \"overhanging_trees\": " << overhangingTrees << ", \"shrubs_under\": " << bushesUnder
+    << ", \"buildings\": " << buildings << ", \"buildings_near_abutments\": " << buildingsNearAbutments
+    << ", \"vehicles\": " << vehicles << ", \"power_line\": " << b(powerLine) << ", \"riprap\": " << b(riprap)
+    << ", \"lamp_spacing\": " << lampSpacing << "}";
+  return s.str();
+}
+
 std::string BridgeParameters::describe() const
 {
   std::ostringstream s;

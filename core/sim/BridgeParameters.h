@@ -145,6 +145,10 @@ struct BridgeParameters
   static BridgeParameters draw(std::uint64_t seed, bool varied, const std::string& family);
   /// One line per choice, for manifests and logs.
   std::string describe() const;
+  /// Every choice as one JSON object (names as describe() gives them, lengths in metres).
+  std::string toJson() const;
+  /// "straight", "skewed" or "curved".
+  const char* alignmentName() const noexcept;
 };
 
 } // namespace trestle::sim

@@ -563,13 +563,19 @@ ScanOptions drawScanOptions(std::uint64_t seed, const std::string& sensor)
   }
   else if (kind == SensorKind::Terrestrial)
     o.angularStepDeg = step;
-  // A survey of a bridge is cut to its surroundings; the close UAV flight keeps what it saw.
+  // A survey of a bridge is cut to its surroundings (an airborne tile closer, 5-15 m, as its
+  // sparse points on a deck would otherwise be lost among the ground's); the close UAV flight
+  // keeps what it saw.
   const double margin = r.uniform(20, 60);
   if (kind != SensorKind::Spinning)
-    o.crop = margin;
-  // Registered clouds are thinned to 5 cm as a SLAM map or a TLS registration would leave them;
-  // ALS is sparse already.
-  o.outputVoxel = kind == SensorKind::Airborne ? 0 : 0.05;
+    o.crop = kind == SensorKind::Airborne ? 5 + 0.25 * (margin - 20) : margin;
+  // Registered clouds are thinned as a SLAM map or a TLS registration would leave them, to a
+  // voxel drawn per bridge: 3-10 cm for the UAV sensors (about 100-1,100 points/m² on a
+  // surface), 2-6 cm for the stations (300-2,500 points/m²); ALS is sparse already (5-50).
+  const double voxel = r.uniform();
+  o.outputVoxel = kind == SensorKind::Airborne ? 0
+                  : kind == SensorKind::Terrestrial ? 0.02 * std::pow(3.0, voxel)
+                                                    : 0.03 * std::pow(10.0 / 3.0, voxel);
   return o;
 }
 

@@ -65,3 +65,13 @@ trestle_cli_test(dataset_unknown_sensor ARGS dataset --count 1 --sensor velodyne
   EXIT 1 EXPECT "unknown sensor 'velodyne'")
 trestle_cli_test(dataset_unknown_family ARGS dataset --count 1 --family truss --out never
   EXIT 1 EXPECT "unknown bridge family 'truss'" "steel-plate-girder")
+
+# --- scene: the varied families ------------------------------------------------------------------
+trestle_cli_test(scene_deck_arch ARGS scene --seed 3 --family deck-arch --out arch.ply
+  EXPECT "deck arch under [0-9]+ deck girders" "arch rise" "crossing valley" "wrote [0-9]+ faces")
+trestle_cli_test(scene_mix_curved ARGS scene --seed 1002 --mix default --out curved.ply
+  EXPECT "curve radius -537.00" "spill-through abutments")
+trestle_cli_test(scene_unknown_family ARGS scene --seed 3 --family truss --out never.ply
+  EXIT 1 EXPECT "unknown bridge family 'truss'" "through-truss" REJECT "wrote")
+trestle_cli_test(dataset_mix_tally ARGS dataset --count 3 --seed 1000 --mix default --mode sampling --density 2 --out ds-mix
+  EXPECT "family: .*deck arch 1" "crossing: .*valley 1" "alignment: .*skewed 1" "class shares by sensor" "sampling +[0-9.]+")
