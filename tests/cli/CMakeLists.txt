@@ -74,4 +74,5 @@ trestle_cli_test(scene_mix_curved ARGS scene --seed 1002 --mix default --out cur
 trestle_cli_test(scene_unknown_family ARGS scene --seed 3 --family truss --out never.ply
   EXIT 1 EXPECT "unknown bridge family 'truss'" "through-truss" REJECT "wrote")
 trestle_cli_test(dataset_mix_tally ARGS dataset --count 3 --seed 1000 --mix default --mode sampling --density 2 --out ds-mix
-  EXPECT "family: .*deck arch 1" "crossing: .*valley 1" "alignment: .*skewed 1" "class shares by sensor" "sampling +[0-9.]+")
+  EXPECT "family: I girder 1; box girder 1; slab 1" "crossing: railway 1; river 1; road 1"
+    "alignment: curved 1; skewed 1; straight 1" "class shares by sensor" "sampling +[0-9.]+")
