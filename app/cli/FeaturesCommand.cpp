@@ -7,6 +7,7 @@
 
 #include "core/geometry/VoxelFeatures.h"
 #include "core/geometry/VoxelGrid.h"
+#include "core/partition/Partition.h"
 #include "core/io/CloudIO.h"
 #include "core/util/Error.h"
 #include "core/util/Parallel.h"

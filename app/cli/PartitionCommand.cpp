@@ -166,7 +166,7 @@ public:
       writePart(&progress, 0.9, 0.95), cloudPart(&progress, 0.95, 1.0);
     progress.setStage("Reading " + in_);
     PointCloud cloud = readCloud(in_, {}, &readPart);
-    PartitionTimings timings;
+    PartitionReport timings;
     const Partition partition = computePartition(cloud, params_, &computePart, &timings);
     progress.setStage("Writing " + out_);
     writePartition(partition, out_, &writePart);
@@ -193,7 +193,7 @@ public:
       std::fprintf(stderr, " superpoints\n");
       if (params_.refineContacts)
       {
-        const ContactRefinementStats& c = partition.contactRefinement;
+        const ContactRefinementStats& c = timings.contactRefinement;
         std::fprintf(stderr, "contact refinement: %zu border voxels examined, %zu split, %zu "
                      "moved whole, %zu raw points changed superpoint, %zu strips dissolved\n",
           c.examinedVoxels, c.splitVoxels, c.movedVoxels, c.movedPoints, c.dissolvedStrips);

@@ -1,5 +1,5 @@
 #pragma once
-// The ground under the elevation feature, one of two methods (GroundMethod, core/partition):
+// The ground under the elevation feature, one of two methods (GroundMethod.h):
 //
 // Ransac: the lowest point of every XY cell, one plane through them fitted with RANSAC
 // (RansacGroundPlane), as the paper and the reference SPT do. Right for flat sites; on rolling
@@ -13,7 +13,7 @@
 // Heights between cell centres are interpolated bilinearly.
 
 #include "core/geometry/RansacGroundPlane.h"
-#include "core/partition/Partition.h"
+#include "core/geometry/GroundMethod.h"
 
 #include <cstddef>
 #include <cstdint>

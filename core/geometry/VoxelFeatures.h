@@ -33,7 +33,7 @@
 
 #include "core/geometry/AdjacencyGraph.h"
 #include "core/geometry/GroundModel.h"
-#include "core/partition/Partition.h"
+#include "core/geometry/VoxelSet.h"
 
 namespace trestle
 {

@@ -5,7 +5,7 @@
 // consecutive voxel indices are spatially compact; cut pursuit relies on that to split large
 // components into local pieces.
 
-#include "core/partition/Partition.h"
+#include "core/geometry/VoxelSet.h"
 
 namespace trestle
 {

@@ -74,9 +74,19 @@ struct ContactRefinementParameters
   std::uint32_t stripVoxels = 0;
 };
 
+/// What the contact refinement did.
+struct ContactRefinementStats
+{
+  std::size_t examinedVoxels = 0; ///< border voxels examined (largest pass)
+  std::size_t movedPoints = 0; ///< raw points whose superpoint changed
+  std::size_t splitVoxels = 0; ///< voxels split between superpoints
+  std::size_t movedVoxels = 0; ///< voxels whose every point changed superpoint
+  std::size_t dissolvedStrips = 0; ///< small superpoints dissolved into their neighbours
+};
+
 struct ContactRefinementResult
 {
-  ContactRefinementStats stats; ///< what it examined and changed (Partition.h)
+  ContactRefinementStats stats; ///< what it examined and changed
   /// For each voxel appended by a split, in order, the voxel it was split from.
   std::vector<std::uint32_t> splitFrom;
   std::uint32_t droppedSuperpoints = 0; ///< superpoints left empty and dropped

@@ -37,7 +37,7 @@ T levelValue(const std::vector<T>& values, std::size_t level)
 class StageClock
 {
 public:
-  explicit StageClock(PartitionTimings* timings)
+  explicit StageClock(PartitionReport* timings)
     : timings_(timings)
     , start_(std::chrono::steady_clock::now())
     , cpuStart_(cpuNow())
@@ -64,7 +64,7 @@ public:
   }
 
 private:
-  PartitionTimings* timings_;
+  PartitionReport* timings_;
   std::chrono::steady_clock::time_point start_;
   double cpuStart_;
 };
@@ -295,7 +295,7 @@ std::string cloudPositionChecksum(const PointCloud& cloud)
 }
 
 Partition computePartition(const PointCloud& cloud, const PartitionParameters& parameters,
-  Progress* progress, PartitionTimings* timings)
+  Progress* progress, PartitionReport* timings)
 {
   validatePartitionParameters(parameters);
   std::unique_ptr<tbb::global_control> threadLimit;
@@ -414,7 +414,8 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
           for (int a = 0; a < 3; ++a)
             raw[std::size_t(u) * kSignalDimension + a] = float(voxels.xyz[3 * std::size_t(u) + a] - centre[a]);
       }
-      partition.contactRefinement = r.stats;
+      if (timings)
+        timings->contactRefinement = r.stats;
       clock.lap("contact refinement");
       // The refinement moves voxels out of superpoints: those it left under the minimum size
       // merge again, as after cut pursuit (Eq. 1 cost, the graph's voxels weighing 1; the

@@ -17,6 +17,7 @@
 // on a 7.6 M-point simulated UAV bridge level-1 purity went 99.21 -> 99.32 % and oracle mIoU
 // 96.68 -> 96.94 % (voxels per superpoint 117 -> 107, CPU +3 %).
 
+#include "core/partition/ContactRefinement.h"
 #include "core/partition/Partition.h"
 
 #include <string>
@@ -29,12 +30,14 @@ namespace trestle
 class PointCloud;
 class Progress;
 
-/// Wall time of each stage of computePartition, seconds, in order.
-struct PartitionTimings
+/// What a run of computePartition did: the wall and CPU time of each stage, and the contact
+/// refinement's figures (diagnostics, not part of the partition or its file).
+struct PartitionReport
 {
   std::vector<std::pair<std::string, double>> stages;
   /// Process CPU time (user + system, all threads) of each stage, seconds, same order.
   std::vector<double> cpuSeconds;
+  ContactRefinementStats contactRefinement;
   double total() const
   {
     double t = 0;
@@ -48,7 +51,7 @@ struct PartitionTimings
 /// Cancelled when `progress` asks to stop. A cloud of one point, or of identical points, gives
 /// one voxel and one superpoint per level.
 Partition computePartition(const PointCloud& cloud, const PartitionParameters& parameters,
-  Progress* progress = nullptr, PartitionTimings* timings = nullptr);
+  Progress* progress = nullptr, PartitionReport* report = nullptr);
 
 /// Fails with Error naming the first unusable parameter.
 void validatePartitionParameters(const PartitionParameters& parameters);

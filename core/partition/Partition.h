@@ -2,33 +2,20 @@
 // The hierarchical superpoint partition of one cloud: the data contract between the partition
 // (core/partition), the model (core/model), the brush (widgets) and the project file.
 //
-// Level 0 is the voxel grid: every raw point maps to one voxel. Levels 1..L are superpoints; each
+// Level 0 is the voxel grid (core/geometry/VoxelSet.h): every raw point maps to one voxel. Levels 1..L are superpoints; each
 // level's `parent` maps every element of the level below (voxels for level 1) to one of its
 // superpoints. Labels stay on raw points; the hierarchy is a way to select and to pool them.
 
+#include "core/geometry/GroundMethod.h"
+#include "core/geometry/VoxelSet.h"
+
 #include <array>
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 
 namespace trestle
 {
-
-/// Per-voxel geometric features (Fig. 4 of the paper), in this order in VoxelSet::features.
-enum class VoxelFeature : int
-{
-  Linearity = 0,
-  Planarity,
-  Scattering,
-  Verticality,
-  Elevation, ///< height above the ground model, metres
-  NormalX,
-  NormalY,
-  NormalZ,
-  Count
-};
-inline constexpr int kVoxelFeatureCount = static_cast<int>(VoxelFeature::Count);
 
 /// Per-edge features of a superpoint graph, in this order in SuperpointGraph::edgeFeatures.
 enum class EdgeFeature : int
@@ -42,40 +29,6 @@ enum class EdgeFeature : int
   Count
 };
 inline constexpr int kEdgeFeatureCount = static_cast<int>(EdgeFeature::Count);
-
-/// The voxel grid (level 0).
-struct VoxelSet
-{
-  /// Capacity to reserve for the per-voxel arrays of `count` voxels: the contact refinement
-  /// appends the voxels it splits (1.3 % more on the 21 M-point generated bridge), and
-  /// reallocating arrays of ten million voxels took seconds. Reserved pages stay off the
-  /// resident set until written.
-  static std::size_t capacityFor(std::size_t count) { return count + count / 32; }
-
-  double voxelSize = 0.05;
-  std::uint32_t count = 0;
-  /// For each raw point, its voxel (size = number of raw points).
-  std::vector<std::uint32_t> pointToVoxel;
-  /// Raw points per voxel.
-  std::vector<std::uint32_t> pointCount;
-  /// Mean position of the voxel's raw points, local cloud coordinates, xyz interleaved (3 * count).
-  std::vector<float> xyz;
-  /// Mean intensity normalised to [0, 1] (0 when the cloud has none).
-  std::vector<float> intensity;
-  /// kVoxelFeatureCount floats per voxel, VoxelFeature order.
-  std::vector<float> features;
-  /// Raw-point label histogram per voxel: (classCount + 1) counts per voxel, the last one for
-  /// unlabelled / out-of-schema points. Empty when the cloud has no labels.
-  std::vector<std::uint32_t> labelHistogram;
-  int classCount = 0;
-
-  /// The histogram bin of a raw point's label: the class id, or the last bin for unlabelled
-  /// and out-of-schema labels.
-  std::size_t histogramBin(int label) const noexcept
-  {
-    return std::size_t(label < classCount ? label : classCount);
-  }
-};
 
 /// Adjacent superpoints of one level, each undirected edge stored once with source < target.
 struct SuperpointGraph
@@ -109,31 +62,6 @@ struct PartitionLevel
   /// Voxels per superpoint (the weights cut pursuit used at the next level).
   std::vector<std::uint32_t> voxelCount;
 };
-
-/// How the elevation feature's ground is modelled (core/geometry/GroundModel.h).
-enum class GroundMethod : std::int32_t
-{
-  /// A height field through the lowest points of an XY grid, opened morphologically: follows
-  /// rolling terrain.
-  Terrain = 0,
-  /// One plane fitted with RANSAC (PCL sample consensus) to the lowest point of every XY cell,
-  /// as the paper and the reference SPT do.
-  Ransac = 1
-};
-
-inline const char* groundMethodName(GroundMethod method)
-{
-  return method == GroundMethod::Ransac ? "ransac" : "terrain";
-}
-
-inline std::optional<GroundMethod> parseGroundMethod(const std::string& name)
-{
-  if (name == "terrain")
-    return GroundMethod::Terrain;
-  if (name == "ransac")
-    return GroundMethod::Ransac;
-  return std::nullopt;
-}
 
 struct PartitionParameters
 {
@@ -204,16 +132,6 @@ struct PartitionParameters
   double contactStrips = 2.0;
 };
 
-/// What the contact refinement did (not stored in the partition file).
-struct ContactRefinementStats
-{
-  std::size_t examinedVoxels = 0; ///< border voxels examined (largest pass)
-  std::size_t movedPoints = 0; ///< raw points whose superpoint changed
-  std::size_t splitVoxels = 0; ///< voxels split between superpoints
-  std::size_t movedVoxels = 0; ///< voxels whose every point changed superpoint
-  std::size_t dissolvedStrips = 0; ///< small superpoints dissolved into their neighbours
-};
-
 /// The whole hierarchy of one cloud.
 struct Partition
 {
@@ -223,7 +141,6 @@ struct Partition
   std::string cloudChecksum;
   VoxelSet voxels;
   std::vector<PartitionLevel> levels; ///< levels[0] is level 1
-  ContactRefinementStats contactRefinement;
 
   std::size_t levelCount() const noexcept { return levels.size(); }
 };

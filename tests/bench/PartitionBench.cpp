@@ -95,7 +95,7 @@ private:
     report(prefix + "points", double(cloud.size()), "points");
     PartitionParameters params = params_;
     params.threads = threads_;
-    std::vector<PartitionTimings> timings(static_cast<std::size_t>(runs_));
+    std::vector<PartitionReport> timings(static_cast<std::size_t>(runs_));
     std::vector<double> totals, cpus;
     double peak = 0;
     Partition partition;
@@ -117,7 +117,7 @@ private:
         if (c == ' ')
           c = '_';
       std::vector<double> wall, cpu;
-      for (const PartitionTimings& t : timings)
+      for (const PartitionReport& t : timings)
       {
         wall.push_back(t.stages[i].second);
         cpu.push_back(t.cpuSeconds[i]);
@@ -138,7 +138,7 @@ private:
     report(prefix + "voxels", partition.voxels.count, "voxels");
     if (params_.refineContacts)
     {
-      const ContactRefinementStats& c = partition.contactRefinement;
+      const ContactRefinementStats& c = timings.back().contactRefinement;
       report(prefix + "contacts.examined_voxels", double(c.examinedVoxels), "voxels");
       report(prefix + "contacts.split_voxels", double(c.splitVoxels), "voxels");
       report(prefix + "contacts.moved_voxels", double(c.movedVoxels), "voxels");

@@ -319,9 +319,10 @@ TEST(HierarchicalPartition, ContactRefinementKeepsTheMinimumSuperpointSize)
   const PointCloud cloud = scenes::bridgeScene(0, 400);
   PartitionParameters params;
   ASSERT_TRUE(params.refineContacts);
-  const Partition p = computePartition(cloud, params);
+  PartitionReport report;
+  const Partition p = computePartition(cloud, params, nullptr, &report);
   expectConsistentHierarchy(p);
-  ASSERT_GT(p.contactRefinement.movedVoxels + p.contactRefinement.splitVoxels, 0u);
+  ASSERT_GT(report.contactRefinement.movedVoxels + report.contactRefinement.splitVoxels, 0u);
   const std::uint32_t smallest =
     *std::min_element(p.levels[0].voxelCount.begin(), p.levels[0].voxelCount.end());
   EXPECT_GE(smallest, std::uint32_t(params.minSizes[0]));
@@ -480,7 +481,7 @@ TEST(HierarchicalPartition, CancelDuringTheContactRefinementStopsWithinASecond)
   const PointCloud cloud = scenes::bridgeScene(0, 800);
   PartitionParameters params;
   params.voxelSize = 0.1;
-  PartitionTimings timings;
+  PartitionReport timings;
   computePartition(cloud, params, nullptr, &timings);
   double refinement = 0;
   for (const auto& [stage, seconds] : timings.stages)
@@ -515,8 +516,10 @@ struct MixingSums
 {
   std::size_t mixed = 0, strays = 0, beyondVoxel = 0;
   double worst = 0;
-  void add(const PointCloud& cloud, const Partition& p, const PieceMixing& m)
+  std::size_t dissolvedStrips = 0; ///< contact strips the runs dissolved (their reports)
+  void add(const PointCloud& cloud, const Partition& p, const PieceMixing& m, const PartitionReport& r)
   {
+    dissolvedStrips += r.contactRefinement.dissolvedStrips;
     mixed += m.mixedSuperpoints;
     strays += m.strayPoints;
     beyondVoxel += reachIntoOtherPieces(cloud, p, scenes::piecesPatches()).beyondVoxel;
@@ -543,12 +546,13 @@ TwelveDraws compareOnTwelveDraws(Field PartitionParameters::*field, Field value,
       const PointCloud cloud = scenes::piecesScene(150, seed);
       PartitionParameters parameters = testParameters();
       parameters.voxelSize = voxel;
-      const Partition ps = computePartition(cloud, parameters);
+      PartitionReport rs, ro;
+      const Partition ps = computePartition(cloud, parameters, nullptr, &rs);
       PartitionParameters other = parameters;
       other.*field = value;
-      const Partition po = computePartition(cloud, other);
-      sums.shipped.add(cloud, ps, pieceMixing(ps));
-      sums.other.add(cloud, po, pieceMixing(po));
+      const Partition po = computePartition(cloud, other, nullptr, &ro);
+      sums.shipped.add(cloud, ps, pieceMixing(ps), rs);
+      sums.other.add(cloud, po, pieceMixing(po), ro);
       check(cloud, ps, po, "voxel " + std::to_string(voxel) + " seed " + std::to_string(seed));
     }
   return sums;
@@ -613,10 +617,11 @@ TEST(HierarchicalPartition, NoLevelOneSuperpointSpansTwoPiecesOnEverySeed)
       const PieceMixing w = pieceMixing(pw);
       EXPECT_EQ(w.mixedSuperpoints, 0u) << draw;
       EXPECT_LT(w.worstForeignShare, 0.1) << draw;
-      EXPECT_EQ(pk.contactRefinement.dissolvedStrips, 0u);
-      dissolved += pw.contactRefinement.dissolvedStrips;
+      (void)pk;
     });
   const MixingSums &with = sums.shipped, &without = sums.other;
+  EXPECT_EQ(without.dissolvedStrips, 0u);
+  dissolved = with.dissolvedStrips;
   std::printf("pieces, 6 seeds x 2 voxel sizes, contact strips kept -> dissolved (%zu): "
               "superpoints over 10 %% foreign %zu -> %zu, stray points %zu -> %zu, more than a "
               "voxel from their superpoint's piece %zu -> %zu, worst share %.3f -> %.3f\n",
