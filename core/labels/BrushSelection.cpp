@@ -250,6 +250,7 @@ void BrushSelection::select(const ViewProjection& view,
   box.y1 = std::min(box.y1, double(view.height()));
   if (!(box.x0 <= box.x1 && box.y0 <= box.y1))
     return;
+  const ClipRegion* clip = depth.clip && depth.clip->active() ? depth.clip : nullptr;
   const bool visibleOnly = depth.mode == DepthMode::Visible;
   const bool ownZ = visibleOnly && depth.depthBuffer == nullptr;
   // Whole pixels, as GL draws point sprites.
@@ -327,6 +328,8 @@ void BrushSelection::select(const ViewProjection& view,
                           {
                             const std::uint32_t point = blocks_.pointAt(i);
                             const float* q = xyz_ + 3 * std::size_t(point);
+                            if (clip && !clip->contains(q[0], q[1], q[2]))
+                              continue;
                             const WindowPoint p = view.project(q[0], q[1], q[2]);
                             if (!p.drawn)
                               continue;
@@ -445,6 +448,8 @@ void BrushSelection::select(const ViewProjection& view,
           {
             const std::uint32_t point = blocks_.pointAt(i);
             const float* q = xyz_ + 3 * std::size_t(point);
+            if (clip && !clip->contains(q[0], q[1], q[2]))
+              continue;
             const WindowPoint p = view.project(q[0], q[1], q[2]);
             if (!p.drawn || !region.contains(p.x, p.y))
               continue;

@@ -16,6 +16,7 @@
 // index, which must outlive it.
 
 #include "core/cloud/PointCloud.h"
+#include "core/labels/ClipRegion.h"
 #include "core/labels/PointBlocks.h"
 #include "core/labels/SuperpointIndex.h"
 #include "core/labels/ViewProjection.h"
@@ -52,6 +53,9 @@ struct BrushDepth
   /// Side in pixels of the squares points are drawn as, rounded to whole pixels (the computed
   /// z-buffer only).
   double splatSize = 2.0;
+  /// Points outside this region (when set and active) take no part: they are neither selected
+  /// nor hide the points behind them in the computed z-buffer (the view does not draw them).
+  const ClipRegion* clip = nullptr;
 };
 
 /// A lasso: vertices in window coordinates, closed implicitly, even-odd rule (concave and

@@ -344,3 +344,41 @@ TEST(BrushSelection, CullingNeverDropsAPointUnderAnObliquePerspective)
     EXPECT_FALSE(expected.empty()) << "brush at " << x << ", " << y;
   }
 }
+
+TEST(BrushSelection, ClippedPointsAreNeitherSelectedNorHideWhatIsBehind)
+{
+  // A deck plane at z = 0 over a point 1 m below it: with the deck clipped away (a slab below
+  // z = -0.5), the point under it is visible and the deck is not selected.
+  const std::array<float, 3> under{ 0.1f, 0.1f, -1.0f };
+  const auto points = planeAnd({ under });
+  const std::uint32_t underId = static_cast<std::uint32_t>(points.size() - 1);
+  const PointCloud cloud = cloudOf(points);
+  BrushSelection brush(cloud);
+  const ViewProjection view(lookDownZ(10, 1280.0 / 800.0), 1280, 800);
+  const WindowPoint at = view.project(under[0], under[1], under[2]);
+  ASSERT_TRUE(at.drawn);
+  ClipRegion slab;
+  slab.shape = ClipRegion::Shape::Slab;
+  slab.slabMin = -2;
+  slab.slabMax = -0.5;
+  BrushDepth clipped;
+  clipped.clip = &slab;
+  EXPECT_EQ(asSet(brush.selectCircle(view, at.x, at.y, 30, clipped)),
+            (std::set<std::uint32_t>{ underId }));
+  // See-through: still only what is inside the clip.
+  BrushDepth clippedThrough = seeThrough();
+  clippedThrough.clip = &slab;
+  EXPECT_EQ(asSet(brush.selectCircle(view, at.x, at.y, 30, clippedThrough)),
+            (std::set<std::uint32_t>{ underId }));
+  // Inverted: the deck only, and the point under it is hidden by the deck again.
+  slab.invert = true;
+  const auto deck = asSet(brush.selectCircle(view, at.x, at.y, 30, clipped));
+  EXPECT_GT(deck.size(), 1000u);
+  EXPECT_EQ(deck.count(underId), 0u);
+  // An inactive region clips nothing.
+  const ClipRegion none;
+  BrushDepth unclipped;
+  unclipped.clip = &none;
+  EXPECT_EQ(asSet(brush.selectCircle(view, at.x, at.y, 30, unclipped)),
+            asSet(brush.selectCircle(view, at.x, at.y, 30, BrushDepth{})));
+}
