@@ -98,6 +98,7 @@ struct BrushTool::Internals
     BrushDepth d;
     d.mode = seeThrough ? DepthMode::SeeThrough : DepthMode::Visible;
     d.splatSize = view->pointSize();
+    d.clip = &view->clipRegion();
     if (depthUsable && depth.size() == std::size_t(projection.width()) * projection.height())
       d.depthBuffer = depth.data();
     return d;
@@ -105,9 +106,15 @@ struct BrushTool::Internals
 
   /// Reads the frame's depth once per frame; a frame whose depth holds nothing (a render path
   /// that keeps depth elsewhere) leaves the computed z-buffer to decide visibility.
-  /// Drops points of hidden classes (what the view does not draw is never painted).
+  /// Drops points of hidden classes (what the view does not draw is never painted; the selection
+  /// itself leaves out points outside the clip region).
   void dropHidden(std::vector<std::uint32_t>& points) const
   {
+    if (view->cellFilter())
+      points.erase(std::remove_if(points.begin(),
+                                  points.end(),
+                                  [&](std::uint32_t p) { return !view->passesCellFilter(p); }),
+                   points.end());
     const std::bitset<256> hidden = view->hiddenClasses();
     if (hidden.none())
       return;
@@ -456,6 +463,31 @@ QAction* BrushTool::toggleAction() const
   return d_->toggle;
 }
 
+QList<QAction*> BrushTool::classActions() const
+{
+  return d_->classActions;
+}
+
+QList<QAction*> BrushTool::levelActions() const
+{
+  return d_->levelActions;
+}
+
+QList<QAction*> BrushTool::filterActions() const
+{
+  return d_->filterActions;
+}
+
+QAction* BrushTool::seeThroughAction() const
+{
+  return d_->seeThroughAction;
+}
+
+QAction* BrushTool::lassoAction() const
+{
+  return d_->lassoAction;
+}
+
 QAction* BrushTool::undoAction() const
 {
   return d_->undoAction;
@@ -598,9 +630,13 @@ void BrushTool::appendPreview(const std::vector<std::uint32_t>& joined, const st
   // Preview exactly what the commit will change: the filter, hidden classes (whole superpoints
   // may hold some) and unchanged points left out.
   const std::bitset<256> hidden = d_->view->hiddenClasses();
+  const ClipRegion& clip = d_->view->clipRegion();
+  const bool cellFiltered = d_->view->cellFilter().has_value();
+  const float* xyz = d_->selectionCloud->xyz();
   for (std::uint32_t p : joined)
     if (labels[p] != d_->classId && (!d_->onlyFrom || labels[p] == *d_->onlyFrom) &&
-        !hidden[labels[p]])
+        !hidden[labels[p]] && (!cellFiltered || d_->view->passesCellFilter(p)) &&
+        clip.contains(xyz[3 * std::size_t(p)], xyz[3 * std::size_t(p) + 1], xyz[3 * std::size_t(p) + 2]))
       d_->preview.push_back(p);
 }
 
@@ -632,6 +668,13 @@ bool BrushTool::finishStroke()
                                 [&](std::uint32_t p) { return hidden[labels[p]]; }),
                  points.end());
   }
+  // Whole superpoints may reach out of the clip: their outside points stay as they are.
+  d_->view->clipRegion().keepInside(d_->selectionCloud->xyz(), points);
+  if (d_->view->cellFilter())
+    points.erase(std::remove_if(points.begin(),
+                                points.end(),
+                                [&](std::uint32_t p) { return !d_->view->passesCellFilter(p); }),
+                 points.end());
   const LabelEdit* edit =
     d_->history->paint(std::move(points), settings.classId, settings.level, settings.onlyFrom);
   d_->stroke.reset();
@@ -660,7 +703,9 @@ void BrushTool::updateHover(const QPointF& position)
   const auto picked = d_->selection->superpointUnder(
     projection, w[0], w[1], d_->level, d_->brushDepth(projection), 3.0 * d_->dpr());
   std::optional<std::uint32_t> hovered;
-  if (picked && !d_->view->hiddenClasses()[d_->selectionCloud->labels()[picked->point]])
+  const float* pickedXyz = picked ? d_->selectionCloud->xyz() + 3 * std::size_t(picked->point) : nullptr;
+  if (picked && !d_->view->hiddenClasses()[d_->selectionCloud->labels()[picked->point]] &&
+      d_->view->clipRegion().contains(pickedXyz[0], pickedXyz[1], pickedXyz[2]))
     hovered = picked->superpoint;
   if (hovered == d_->hovered)
     return;

@@ -12,7 +12,8 @@
 // The cloud shown by the view must have a class column (PointCloud::ensureLabels) and the
 // history must edit exactly that column.
 //
-// Points of hidden classes (CloudView::setHiddenClasses) are never painted, see-through or not.
+// Points of hidden classes (CloudView::setHiddenClasses) and points outside the view's clip
+// region (CloudView::setClipRegion) are never painted, see-through or not.
 //
 // Interaction (brush on): left-drag paints (circle mode) or draws an outline that is filled on
 // release (lasso mode); Escape during a stroke drops it; Ctrl+wheel changes the radius. Other
@@ -117,6 +118,13 @@ public:
   /// undo, redo.
   QList<QAction*> actions() const;
   QAction* toggleAction() const;
+  /// Parts of actions() for toolbars: the class actions (schema order, unlabelled last), the
+  /// level actions (raw, 1, 2, 3), the filters ("any" first, then per class, then unlabelled).
+  QList<QAction*> classActions() const;
+  QList<QAction*> levelActions() const;
+  QList<QAction*> filterActions() const;
+  QAction* seeThroughAction() const;
+  QAction* lassoAction() const;
   QAction* undoAction() const;
   QAction* redoAction() const;
 

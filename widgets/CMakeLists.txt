@@ -10,7 +10,10 @@ add_library(trestle_widgets STATIC
   ColorMode.cpp
   ColorModeText.cpp
   PointCloudMapper.cpp
-  PointColorizer.cpp)
+  PointColorizer.cpp
+  ViewLegend.cpp
+  ClassPalette.cpp
+  ClipActions.cpp)
 add_library(trestle::widgets ALIAS trestle_widgets)
 # PointCloudMapper issues its draw calls itself (glDrawArrays is a libGL symbol, not GLEW's).
 find_package(OpenGL REQUIRED)

@@ -7,6 +7,7 @@
 #include "widgets/BudgetSample.h"
 #include "widgets/PointCloudMapper.h"
 #include "widgets/PointColorizer.h"
+#include "widgets/ViewLegend.h"
 
 #include <QStringList>
 #include <QSurfaceFormat>
@@ -15,6 +16,13 @@
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <vtkActor.h>
+#include <vtkAxesActor.h>
+#include <vtkCellArray.h>
+#include <vtkOrientationMarkerWidget.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkEDLShading.h>
@@ -25,6 +33,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLRenderer.h>
 #include <vtkRenderStepsPass.h>
+#include <vtkRenderer.h>
 #include <vtkRenderWindowInteractor.h>
 
 #include <algorithm>
@@ -58,6 +67,19 @@ struct CloudView::Internals
   vtkNew<vtkRenderStepsPass> basicPasses;
   vtkNew<vtkEDLShading> edl;
   QTimer restTimer;
+  // The clip region's outline: the box's twelve edges (a slab: the cloud's xy extent between
+  // its planes).
+  vtkNew<vtkPoints> outlinePoints;
+  vtkNew<vtkPolyData> outline;
+  vtkNew<vtkPolyDataMapper> outlineMapper;
+  vtkNew<vtkActor> outlineActor;
+  vtkNew<vtkRenderer> overlayRenderer;
+  vtkNew<vtkAxesActor> axes;
+  vtkNew<vtkOrientationMarkerWidget> marker;
+  ViewLegend* legend = nullptr;
+  ClipRegion clip;
+  std::optional<CloudView::Cell> cell;
+  double bounds[6] = { 0, 0, 0, 0, 0, 0 };
 
   std::shared_ptr<PointCloud> cloud;
   ClassSchema schema = ClassSchema::bridge4();
@@ -110,6 +132,41 @@ struct CloudView::Internals
     mapper->MarkAllLabelsModified();
   }
 
+  void refreshLegend()
+  {
+    if (colorizer && cloud)
+      legend->show(*colorizer, mode, schema, cloud->origin()[2]);
+    else
+      legend->clear();
+  }
+
+  void updateOutline()
+  {
+    double lo[3], hi[3];
+    bool drawn = true;
+    if (clip.shape == ClipRegion::Shape::Box)
+      for (int a = 0; a < 3; ++a)
+        lo[a] = clip.boxMin[a], hi[a] = clip.boxMax[a];
+    else if (clip.shape == ClipRegion::Shape::Slab)
+    {
+      // The planes across the cloud: exact for a horizontal slab, the one the view makes.
+      for (int a = 0; a < 2; ++a)
+        lo[a] = bounds[2 * a], hi[a] = bounds[2 * a + 1];
+      lo[2] = clip.slabMin, hi[2] = clip.slabMax;
+      drawn = std::abs(clip.normal[2]) > 0.999;
+    }
+    else
+      drawn = false;
+    outlineActor->SetVisibility(drawn && cloud);
+    if (!drawn)
+      return;
+    for (int c = 0; c < 8; ++c)
+      outlinePoints->SetPoint(c, (c & 1) ? hi[0] : lo[0], (c & 2) ? hi[1] : lo[1],
+        (c & 4) ? hi[2] : lo[2]);
+    outlinePoints->Modified();
+    outline->Modified();
+  }
+
   /// Fills the RGBA buffer for the current mode when it needs one.
   void applyMode()
   {
@@ -146,12 +203,51 @@ CloudView::CloudView(QWidget* parent)
   d_->renderer->SetBackground2(0.24, 0.26, 0.31);
   d_->actor->SetMapper(d_->mapper);
   d_->renderer->AddActor(d_->actor);
+  d_->outlinePoints->SetNumberOfPoints(8);
+  {
+    vtkNew<vtkCellArray> lines;
+    for (int c = 0; c < 8; ++c)
+      for (int bit : { 1, 2, 4 })
+        if (!(c & bit))
+        {
+          const vtkIdType edge[2] = { c, c | bit };
+          lines->InsertNextCell(2, edge);
+        }
+    d_->outline->SetPoints(d_->outlinePoints);
+    d_->outline->SetLines(lines);
+  }
+  d_->outlineMapper->SetInputData(d_->outline);
+  d_->outlineActor->SetMapper(d_->outlineMapper);
+  d_->outlineActor->GetProperty()->SetColor(1.0, 0.85, 0.2);
+  d_->outlineActor->GetProperty()->SetLineWidth(2);
+  d_->outlineActor->SetVisibility(false);
+  d_->outlineActor->SetPickable(false);
+  // On a layer of its own: eye-dome lighting would shade the thin lines black.
+  d_->window->SetNumberOfLayers(2);
+  d_->overlayRenderer->SetLayer(1);
+  d_->overlayRenderer->InteractiveOff();
+  // The brush reads the frame's depth: the overlay must not clear it.
+  d_->overlayRenderer->PreserveDepthBufferOn();
+  d_->overlayRenderer->SetActiveCamera(d_->renderer->GetActiveCamera());
+  d_->overlayRenderer->AddActor(d_->outlineActor);
+  d_->window->AddRenderer(d_->overlayRenderer);
   d_->edl->SetDelegatePass(d_->basicPasses);
   d_->renderer->SetPass(d_->edl);
 
   d_->window->GetInteractor()->SetInteractorStyle(d_->style);
   d_->style->AddObserver(vtkCommand::StartInteractionEvent, this, &CloudView::startInteraction);
   d_->style->AddObserver(vtkCommand::EndInteractionEvent, this, &CloudView::endInteraction);
+
+  d_->axes->SetTotalLength(1, 1, 1);
+  d_->axes->SetShaftTypeToLine();
+  d_->marker->SetOrientationMarker(d_->axes);
+  d_->marker->SetInteractor(d_->window->GetInteractor());
+  d_->marker->SetViewport(0.88, 0.0, 1.0, 0.16);
+  d_->marker->SetEnabled(1);
+  d_->marker->InteractiveOff();
+
+  d_->legend = new ViewLegend(d_->vtkWidget);
+  d_->legend->move(10, 10);
 
   d_->restTimer.setSingleShot(true);
   d_->restTimer.setInterval(250);
@@ -164,6 +260,7 @@ CloudView::~CloudView()
   // Release GL resources while the context still exists (the VTK widget is a child, destroyed
   // after this body).
   d_->restTimer.stop();
+  d_->marker->SetEnabled(0);
   d_->window->MakeCurrent();
   d_->edl->ReleaseGraphicsResources(d_->window);
   d_->mapper->ReleaseGraphicsResources(d_->window);
@@ -187,6 +284,13 @@ void CloudView::setCloud(std::shared_ptr<PointCloud> cloud)
     local[2 * a] = world.min[a] - c.origin()[a];
     local[2 * a + 1] = world.max[a] - c.origin()[a];
   }
+  std::copy(local, local + 6, d_->bounds);
+  d_->clip = ClipRegion();
+  d_->mapper->SetClip(d_->clip);
+  const bool hadCell = d_->cell.has_value();
+  d_->cell.reset();
+  d_->mapper->SetCellFilter(-1, -1);
+  d_->updateOutline();
   d_->partition = nullptr;
   d_->index = nullptr;
   d_->colorizer = std::make_unique<PointColorizer>(c, d_->schema);
@@ -201,7 +305,11 @@ void CloudView::setCloud(std::shared_ptr<PointCloud> cloud)
   d_->mapper->SetSubset(sampleForBudget(c.size(), d_->budget));
   d_->mapper->SetDrawSubset(false);
   setStandardView(StandardView::Iso);
+  d_->refreshLegend();
   Q_EMIT colorModeChanged(d_->mode);
+  Q_EMIT clipRegionChanged();
+  if (hadCell)
+    Q_EMIT cellFilterChanged();
 }
 
 void CloudView::clearCloud()
@@ -212,6 +320,12 @@ void CloudView::clearCloud()
   d_->cloud.reset();
   d_->partition = nullptr;
   d_->index = nullptr;
+  d_->clip = ClipRegion();
+  d_->mapper->SetClip(d_->clip);
+  d_->cell.reset();
+  d_->mapper->SetCellFilter(-1, -1);
+  d_->updateOutline();
+  d_->legend->clear();
   d_->window->Render();
 }
 
@@ -235,6 +349,7 @@ void CloudView::setSchema(const ClassSchema& schema)
     d_->colorizer->setPartition(d_->partition, d_->index);
     d_->colorizer->setSuperpointLevel(d_->superpointLevel);
     d_->colorizer->setMode(d_->mode);
+    d_->refreshLegend();
     updateAllColors();
   }
 }
@@ -256,6 +371,7 @@ void CloudView::setColorMode(ColorMode mode)
   d_->mode = mode;
   d_->colorizer->setMode(mode);
   d_->applyMode();
+  d_->refreshLegend();
   d_->window->Render();
   Q_EMIT colorModeChanged(mode);
 }
@@ -336,6 +452,7 @@ void CloudView::setPartition(const Partition* partition, const SuperpointIndex* 
     d_->colorizer->setMode(d_->mode);
     Q_EMIT colorModeChanged(d_->mode);
   }
+  d_->refreshLegend();
   d_->applyMode();
   d_->window->Render();
 }
@@ -362,7 +479,7 @@ int CloudView::superpointLevel() const
   return d_->superpointLevel;
 }
 
-void CloudView::flyTo(const std::uint32_t* indices, std::size_t count)
+void CloudView::flyTo(const std::uint32_t* indices, std::size_t count, double context)
 {
   if (!d_->cloud || count == 0)
     return;
@@ -387,7 +504,7 @@ void CloudView::flyTo(const std::uint32_t* indices, std::size_t count)
     return;
   // A small target still gets some context around it.
   const double extent =
-    std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1.0 });
+    std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], context, 1e-3 });
   vtkCamera* camera = d_->renderer->GetActiveCamera();
   double direction[3];
   camera->GetDirectionOfProjection(direction);
@@ -403,13 +520,13 @@ void CloudView::flyTo(const std::uint32_t* indices, std::size_t count)
   drawFullCloud();
 }
 
-bool CloudView::flyToSuperpoint(int level, std::uint32_t superpoint)
+bool CloudView::flyToSuperpoint(int level, std::uint32_t superpoint, double context)
 {
   if (!d_->index || level < 1 || level > d_->index->levelCount() ||
     superpoint >= d_->index->superpointCount(level))
     return false;
   const PointSpan span = d_->index->pointsOf(level, superpoint);
-  flyTo(span.first, span.count);
+  flyTo(span.first, span.count, context);
   return true;
 }
 
@@ -458,6 +575,7 @@ void CloudView::setHiddenClasses(const std::bitset<256>& hidden)
   {
     d_->colorizer->setHiddenClasses(hidden);
     d_->uploadPalette();
+    d_->refreshLegend();
     d_->window->Render();
   }
   if (changed)
@@ -467,6 +585,83 @@ void CloudView::setHiddenClasses(const std::bitset<256>& hidden)
 std::bitset<256> CloudView::hiddenClasses() const
 {
   return d_->hidden;
+}
+
+void CloudView::setClipRegion(const ClipRegion& region)
+{
+  if (region == d_->clip)
+    return;
+  d_->clip = region;
+  d_->mapper->SetClip(region);
+  d_->updateOutline();
+  d_->window->Render();
+  Q_EMIT clipRegionChanged();
+}
+
+const ClipRegion& CloudView::clipRegion() const
+{
+  return d_->clip;
+}
+
+std::array<double, 6> CloudView::localBounds() const
+{
+  std::array<double, 6> b{};
+  std::copy(d_->bounds, d_->bounds + 6, b.begin());
+  return b;
+}
+
+void CloudView::setCellFilter(std::optional<Cell> cell)
+{
+  if (cell == d_->cell)
+    return;
+  d_->cell = cell;
+  d_->mapper->SetCellFilter(cell ? cell->truth : -1, cell ? cell->predicted : -1);
+  drawFullCloud();
+  Q_EMIT cellFilterChanged();
+}
+
+std::optional<CloudView::Cell> CloudView::cellFilter() const
+{
+  return d_->cell;
+}
+
+bool CloudView::passesCellFilter(std::uint32_t point) const
+{
+  if (!d_->cell || !d_->cloud || point >= d_->cloud->size())
+    return true;
+  const PointCloud& c = *d_->cloud;
+  const std::uint8_t label = c.hasLabels() ? c.labels()[point] : kUnlabelled;
+  const bool predicted = !c.hasPrediction() || c.prediction()[point] == d_->cell->predicted;
+  return label == d_->cell->truth && predicted;
+}
+
+void CloudView::setLegendVisible(bool on)
+{
+  d_->legend->setEnabled(on);
+  d_->legend->setVisible(on && d_->cloud);
+}
+
+bool CloudView::isLegendVisible() const
+{
+  return d_->legend->isEnabled();
+}
+
+QWidget* CloudView::legendWidget() const
+{
+  return d_->legend;
+}
+
+void CloudView::setOrientationMarkerVisible(bool on)
+{
+  d_->marker->SetEnabled(on ? 1 : 0);
+  if (on)
+    d_->marker->InteractiveOff();
+  d_->window->Render();
+}
+
+bool CloudView::isOrientationMarkerVisible() const
+{
+  return d_->marker->GetEnabled() != 0;
 }
 
 void CloudView::setPointBudget(std::size_t budget)

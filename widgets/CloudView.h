@@ -9,6 +9,7 @@
 // fill an RGBA buffer on the CPU once per mode change. VTK stays behind the pimpl; GUI thread
 // only.
 
+#include "core/labels/ClipRegion.h"
 #include "core/labels/ViewProjection.h"
 #include "widgets/ColorMode.h"
 
@@ -20,6 +21,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace trestle
@@ -89,10 +91,11 @@ public:
   void setSuperpointLevel(int level);
   int superpointLevel() const;
 
-  /// Frames the listed points (their bounding box, keeping the camera direction).
-  void flyTo(const std::uint32_t* indices, std::size_t count);
+  /// Frames the listed points (their bounding box, keeping the camera direction), with at least
+  /// `context` metres of the cloud in view around a small target.
+  void flyTo(const std::uint32_t* indices, std::size_t count, double context = 1.0);
   /// Frames one superpoint at `level` >= 1 (needs setPartition); false when unknown.
-  bool flyToSuperpoint(int level, std::uint32_t superpoint);
+  bool flyToSuperpoint(int level, std::uint32_t superpoint, double context = 1.0);
 
   /// The camera as the brush sees it: local xyz -> window coordinates in device pixels.
   ViewProjection viewProjection() const;
@@ -107,6 +110,36 @@ public:
   /// Hides points by class id (hide/solo); bit i set = class i hidden.
   void setHiddenClasses(const std::bitset<256>& hidden);
   std::bitset<256> hiddenClasses() const;
+
+  /// The clip region in the cloud's local coordinates: points outside are not drawn (or drawn
+  /// dimmed, ClipRegion::dimOutside) and the brush never paints them. Its outline is drawn in
+  /// the view. A new cloud starts without one.
+  void setClipRegion(const ClipRegion& region);
+  const ClipRegion& clipRegion() const;
+  /// The cloud's bounds in local coordinates (min x, max x, min y, max y, min z, max z).
+  std::array<double, 6> localBounds() const;
+
+  /// A cell of the confusion matrix: the points labelled `truth` that the model predicted as
+  /// `predicted`.
+  struct Cell
+  {
+    std::uint8_t truth = 0;
+    std::uint8_t predicted = 0;
+    bool operator==(const Cell& o) const { return truth == o.truth && predicted == o.predicted; }
+  };
+  /// Shows only the points of one cell (nullopt: every point); the brush paints only what is
+  /// shown, so a point repainted out of the cell disappears. Dropped with the cloud.
+  void setCellFilter(std::optional<Cell> cell);
+  std::optional<Cell> cellFilter() const;
+  /// False for points the cell filter leaves out (the point's current label and prediction).
+  bool passesCellFilter(std::uint32_t point) const;
+
+  /// The legend of the colour mode (bottom left) and the axes marker (bottom right).
+  void setLegendVisible(bool on);
+  bool isLegendVisible() const;
+  QWidget* legendWidget() const;
+  void setOrientationMarkerVisible(bool on);
+  bool isOrientationMarkerVisible() const;
 
   /// Points drawn while the camera moves (the whole cloud when it has fewer).
   void setPointBudget(std::size_t budget);
@@ -148,6 +181,10 @@ Q_SIGNALS:
   void colorModeChanged(trestle::widgets::ColorMode mode);
   /// setHiddenClasses changed which classes are drawn.
   void hiddenClassesChanged();
+  /// setClipRegion changed the region.
+  void clipRegionChanged();
+  /// setCellFilter changed the cell shown (or dropped it).
+  void cellFilterChanged();
   void interactionStarted();
   /// The camera rested and the whole cloud was drawn.
   void fullCloudDrawn();

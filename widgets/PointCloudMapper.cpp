@@ -23,7 +23,8 @@ namespace trestle::widgets
 {
 namespace
 {
-// Hidden points (their class's palette alpha is 0) are moved outside the clip volume so they cost
+// Hidden points (their class's palette alpha is 0, or outside the clip region unless it dims
+// them) are moved outside the clip volume so they cost
 // no fragments. Class ids arrive as unnormalised bytes (floats 0..255 in the shader).
 const char* const kVertexShader = R"(//VTK::System::Dec
 in vec3 vertexMC;
@@ -33,9 +34,28 @@ in float pointPrediction;
 uniform mat4 MCDCMatrix;
 uniform vec4 palette[256];
 uniform int colorSource;
+uniform int clipShape;
+uniform vec3 clipMin;
+uniform vec3 clipMax;
+uniform vec3 clipNormal;
+uniform vec2 clipRange;
+uniform int clipInvert;
+uniform int clipDim;
+uniform int filterTruth;
+uniform int filterPrediction;
 out vec4 vertexColor;
 void main()
 {
+  bool inside = true;
+  if (clipShape == 1)
+    inside = all(greaterThanEqual(vertexMC, clipMin)) && all(lessThanEqual(vertexMC, clipMax));
+  else if (clipShape == 2)
+  {
+    float d = dot(clipNormal, vertexMC);
+    inside = d >= clipRange.x && d <= clipRange.y;
+  }
+  if (clipShape != 0 && clipInvert == 1)
+    inside = !inside;
   vec4 labelColor = palette[int(pointLabel + 0.5)];
   vec3 color = pointColor.rgb;
   if (colorSource == 1)
@@ -45,8 +65,13 @@ void main()
   else if (colorSource == 3)
     color = (pointLabel < 254.5 && abs(pointLabel - pointPrediction) > 0.5)
       ? vec3(0.93, 0.16, 0.12) : vec3(0.45, 0.47, 0.5);
+  if (!inside)
+    color = mix(color, vec3(0.5), 0.6) * 0.5;
   vertexColor = vec4(color, 1.0);
-  gl_Position = labelColor.a > 0.5 ? MCDCMatrix * vec4(vertexMC, 1.0) : vec4(2.0, 2.0, 2.0, 1.0);
+  bool cell = (filterTruth < 0 || abs(pointLabel - float(filterTruth)) < 0.5) &&
+    (filterPrediction < 0 || abs(pointPrediction - float(filterPrediction)) < 0.5);
+  bool drawn = labelColor.a > 0.5 && (inside || clipDim == 1) && cell;
+  gl_Position = drawn ? MCDCMatrix * vec4(vertexMC, 1.0) : vec4(2.0, 2.0, 2.0, 1.0);
 }
 )";
 
@@ -97,6 +122,26 @@ void PointCloudMapper::SetPoints(const float* xyz, std::size_t count, const doub
   this->ColorsAllocated = false;
   this->SubsetUploaded = false;
   this->AnyDirty = false;
+  this->Modified();
+}
+
+void PointCloudMapper::SetClip(const trestle::ClipRegion& region)
+{
+  ClipUniforms c;
+  c.shape = region.shape == trestle::ClipRegion::Shape::Box    ? 1
+            : region.shape == trestle::ClipRegion::Shape::Slab ? 2
+                                                               : 0;
+  for (int a = 0; a < 3; ++a)
+  {
+    c.min[a] = static_cast<float>(region.boxMin[a]);
+    c.max[a] = static_cast<float>(region.boxMax[a]);
+    c.normal[a] = static_cast<float>(region.normal[a]);
+  }
+  c.range[0] = static_cast<float>(region.slabMin);
+  c.range[1] = static_cast<float>(region.slabMax);
+  c.invert = region.invert;
+  c.dim = region.dimOutside;
+  this->Clip = c;
   this->Modified();
 }
 
@@ -382,6 +427,16 @@ void PointCloudMapper::Render(vtkRenderer* renderer, vtkActor* actor)
     this->Prediction.empty())
     source = ColorSource::Label;
   program->SetUniformi("colorSource", static_cast<int>(source));
+  program->SetUniformi("clipShape", this->Clip.shape);
+  program->SetUniform3f("clipMin", this->Clip.min);
+  program->SetUniform3f("clipMax", this->Clip.max);
+  program->SetUniform3f("clipNormal", this->Clip.normal);
+  program->SetUniform2f("clipRange", this->Clip.range);
+  program->SetUniformi("clipInvert", this->Clip.invert ? 1 : 0);
+  program->SetUniformi("clipDim", this->Clip.dim ? 1 : 0);
+  const bool filterPrediction = this->FilterPrediction >= 0 && !this->Prediction.empty();
+  program->SetUniformi("filterTruth", this->FilterTruth);
+  program->SetUniformi("filterPrediction", filterPrediction ? this->FilterPrediction : -1);
   window->GetState()->vtkglPointSize(this->PointSize);
 
   const bool subset = this->DrawSubset && !this->Subset.empty() && this->SubsetUploaded;

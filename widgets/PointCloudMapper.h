@@ -20,6 +20,7 @@
 #include <vtkMapper.h>
 #include <vtkNew.h>
 
+#include "core/labels/ClipRegion.h"
 #include "core/util/Array.h"
 
 #include <chrono>
@@ -79,6 +80,18 @@ public:
   /// RGB per class id and whether the class is drawn (alpha 0 = hidden): 4 * 256 bytes.
   void SetPalette(const std::uint8_t* rgbaPerClass);
 
+  /// Points outside the region are not drawn (or drawn dimmed, ClipRegion::dimOutside); tested
+  /// per vertex in the shader, so changing it costs no upload.
+  void SetClip(const trestle::ClipRegion& region);
+  /// Draws only the points whose label is `truth` (-1: any) and whose prediction is `predicted`
+  /// (-1: any; ignored without a prediction): a cell of the confusion matrix.
+  void SetCellFilter(int truth, int predicted)
+  {
+    this->FilterTruth = truth;
+    this->FilterPrediction = predicted;
+    this->Modified();
+  }
+
   /// Point indices drawn in budget mode (sorted ascending for memory locality).
   void SetSubset(std::vector<std::uint32_t> indices);
   std::size_t GetSubsetSize() const { return this->Subset.size(); }
@@ -134,6 +147,14 @@ private:
   bool PredictionUploaded = false;
   ColorSource Source = ColorSource::Rgba;
   float Palette[256][4] = {};
+  struct ClipUniforms
+  {
+    int shape = 0; ///< 0 none, 1 box, 2 slab (as the shader reads it)
+    float min[3] = { 0, 0, 0 }, max[3] = { 0, 0, 0 }, normal[3] = { 0, 0, 1 };
+    float range[2] = { 0, 0 };
+    bool invert = false, dim = false;
+  } Clip;
+  int FilterTruth = -1, FilterPrediction = -1;
 
   std::vector<std::uint32_t> Subset;
   bool DrawSubset = false;

@@ -89,6 +89,29 @@ inline std::uint8_t rampIndex(double v, double lo, double invSpan)
 }
 } // namespace
 
+std::array<std::uint8_t, 3> PointColorizer::rampColor(ColorMode mode, double t)
+{
+  t = std::clamp(t == t ? t : 0.0, 0.0, 1.0);
+  const auto index = static_cast<std::uint8_t>(t * 255);
+  switch (mode)
+  {
+    case ColorMode::Intensity:
+    {
+      const auto g = static_cast<std::uint8_t>(40 + index * 215 / 255);
+      return { g, g, g };
+    }
+    case ColorMode::Confidence:
+      return { static_cast<std::uint8_t>(t < 0.5 ? 230 : 230 * (1 - t) * 2),
+               static_cast<std::uint8_t>(t < 0.5 ? 60 + 340 * t : 230),
+               40 };
+    default:
+    {
+      static const auto ramp = elevationRamp();
+      return ramp[index];
+    }
+  }
+}
+
 PointColorizer::PointColorizer(const PointCloud& cloud, const ClassSchema& schema)
   : cloud_(cloud)
 {

@@ -52,6 +52,11 @@ public:
   /// Elevation/intensity ranges the ramps span.
   std::pair<double, double> elevationRange() const noexcept { return elevationRange_; }
   std::pair<double, double> intensityRange() const noexcept { return intensityRange_; }
+  /// Height above ground the height mode's ramp spans (metres).
+  std::pair<double, double> heightRange() const noexcept { return heightRange_; }
+  /// The colour a ramp mode (intensity, elevation, confidence, height, features) gives at
+  /// `t` in [0, 1] of its range, as the points get it (for legends).
+  static std::array<std::uint8_t, 3> rampColor(ColorMode mode, double t);
 
   /// Colours every point into rgba (4 * cloud.size() bytes), in parallel.
   void colorizeAll(std::uint8_t* rgba) const;

@@ -8,11 +8,13 @@ add_library(trestle_gui STATIC
   JobRunner.cpp
   MainWindow.cpp
   MainWindowSession.cpp
+  MainWindowTools.cpp
   PreferencesDialog.cpp
   ProjectController.cpp
   RecentFiles.cpp
   ReviewPanel.cpp
   ReviewStatistics.cpp
+  StartScreen.cpp
   Screenshot.cpp
   StrokeScript.cpp
   UncertaintyQueue.cpp)

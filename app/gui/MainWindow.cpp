@@ -6,9 +6,12 @@
 #include "ProjectController.h"
 #include "RecentFiles.h"
 #include "ReviewPanel.h"
+#include "StartScreen.h"
 #include "core/cloud/PointCloud.h"
 #include "widgets/BrushTool.h"
+#include "widgets/ClassPalette.h"
 #include "widgets/ClassVisibilityActions.h"
+#include "widgets/ClipActions.h"
 #include "widgets/CloudView.h"
 #include "widgets/ColorMode.h"
 
@@ -113,6 +116,7 @@ MainWindow::MainWindow(QWidget* parent)
   review_ = new ReviewPanel(document_, this);
   addDockWidget(Qt::RightDockWidgetArea, review_);
   createBrush();
+  createToolBars();
 
   createFileMenu();
   createEditMenu();
@@ -121,6 +125,10 @@ MainWindow::MainWindow(QWidget* parent)
   createJobsMenu();
   createReviewMenu();
   createHelpMenu();
+  start_ = new StartScreen(recent_, view_);
+  connect(start_, &StartScreen::openRequested, this, &MainWindow::openFile);
+  connect(start_, &StartScreen::openDialogRequested, this, &MainWindow::showOpenDialog);
+  start_->raise();
 
   fileLabel_ = new QLabel(this);
   countLabel_ = new QLabel(this);
@@ -231,13 +239,17 @@ MainWindow::MainWindow(QWidget* parent)
           this,
           [this](std::uint32_t superpoint)
           {
-            view_->flyToSuperpoint(1, superpoint);
+            // Framed in context: the superpoint with a good part of the bridge around it.
+            const auto b = view_->localBounds();
+            const double extent = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
+            view_->flyToSuperpoint(1, superpoint, std::max(8.0, 0.2 * extent));
             statusBar()->showMessage(
               tr("Superpoint %1 (level 1), confidence %2")
                 .arg(superpoint)
                 .arg(document_->superpointConfidence().at(superpoint), 0, 'f', 2),
               8000);
           });
+  connectTools();
   updateColorActions();
   updateActions();
   updateStatus();
@@ -499,6 +511,8 @@ void MainWindow::createViewMenu()
           this,
           [this] { view_->resetView(); });
   createClassVisibilityMenu(viewMenu->addMenu(tr("Show c&lasses")));
+  createClipMenu(viewMenu->addMenu(tr("Cl&ip")));
+  createOverlayActions(viewMenu);
   viewMenu->addSeparator();
   QAction* reviewToggle = review_->toggleViewAction();
   reviewToggle->setObjectName("actionShowReview");
@@ -511,8 +525,7 @@ void MainWindow::createViewMenu()
 void MainWindow::createClassVisibilityMenu(QMenu* menu)
 {
   // widgets' hide/solo actions (Shift+F1.. hide, Ctrl+Shift+F1.. solo, Shift+F12 all).
-  auto* visibility = new widgets::ClassVisibilityActions(view_, this);
-  visibility->setSchema(document_->schema());
+  widgets::ClassVisibilityActions* visibility = visibility_;
   auto fill = [menu, visibility]
   {
     menu->clear();
@@ -576,6 +589,21 @@ void MainWindow::createReviewMenu()
                             tr("Fly to the least confident superpoint not yet reviewed"));
   connect(next, &QAction::triggered, this, &MainWindow::nextUncertain);
   review_->setNextAction(next);
+  QAction* previous = addAction(reviewMenu,
+                                "actionPreviousUncertain",
+                                tr("&Previous uncertain"),
+                                QKeySequence(Qt::SHIFT | Qt::Key_N),
+                                tr("Go back one superpoint along the walk of uncertain ones"));
+  connect(previous, &QAction::triggered, this, &MainWindow::previousUncertain);
+  review_->setPreviousAction(previous);
+  connect(addAction(reviewMenu,
+                    "actionShowAllCells",
+                    tr("Show &all points"),
+                    QKeySequence(Qt::ALT | Qt::Key_M),
+                    tr("Drop the confusion matrix cell filter")),
+          &QAction::triggered,
+          this,
+          [this] { view_->setCellFilter(std::nullopt); });
 }
 
 void MainWindow::createHelpMenu()
@@ -708,6 +736,7 @@ void MainWindow::openJob(const QString& source, widgets::CloudLoader::Job job)
 
 void MainWindow::beginLoad(const QString& source)
 {
+  saveThumbnail();
   loadStartedMs_ = QDateTime::currentMSecsSinceEpoch();
   progress_ = new QProgressDialog(
     tr("Loading %1").arg(QFileInfo(source).fileName()), tr("Cancel"), 0, 1000, this);
@@ -747,7 +776,11 @@ void MainWindow::showDocumentCloud()
 {
   source_ = document_->source();
   view_->setCloud(document_->cloud());
+  start_->setVisible(!view_->hasCloud());
   retargetBrush();
+  palette_->recount();
+  palette_->refresh();
+  clip_->refresh();
   updateTitle();
   updateColorActions();
   updateActions();
@@ -881,6 +914,7 @@ void MainWindow::closeEvent(QCloseEvent* event)
       return;
     }
   }
+  saveThumbnail();
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
   settings.setValue("window/state", saveState());

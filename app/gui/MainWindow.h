@@ -26,7 +26,11 @@ class SuperpointIndex;
 
 namespace trestle::widgets
 {
+class BrushBar;
 class BrushTool;
+class ClassPalette;
+class ClassVisibilityActions;
+class ClipActions;
 class CloudView;
 enum class ColorMode;
 } // namespace trestle::widgets
@@ -40,6 +44,7 @@ class JobRunner;
 class ProjectController;
 class RecentFiles;
 class ReviewPanel;
+class StartScreen;
 
 class MainWindow : public QMainWindow
 {
@@ -58,6 +63,10 @@ public:
   ReviewPanel* reviewPanel() const { return review_; }
   widgets::BrushTool* brushTool() const { return brush_; }
   JobProgressWidget* jobProgress() const { return jobProgress_; }
+  StartScreen* startScreen() const { return start_; }
+  widgets::ClassPalette* classPalette() const { return palette_; }
+  widgets::BrushBar* brushBar() const { return brushBar_; }
+  widgets::ClipActions* clipActions() const { return clip_; }
   /// The file (or source name) of the cloud shown; empty when none is.
   const QString& currentSource() const { return source_; }
   /// An action of the menus by object name ("actionPartition", "actionSaveProject" ...).
@@ -85,8 +94,10 @@ public Q_SLOTS:
   bool runTrain();
   /// Starts an export to `file` in the background; false when it cannot start.
   bool exportTo(ExportKind kind, const QString& file);
-  /// Flies to the least confident unreviewed superpoint (N).
+  /// Flies to the least confident unreviewed superpoint (N), or forward again along the walk.
   void nextUncertain();
+  /// One step back along the walk of uncertain superpoints (Shift+N).
+  void previousUncertain();
 
 Q_SIGNALS:
   /// A load ended: with the cloud shown, an error dialog, or a cancel.
@@ -115,6 +126,14 @@ private:
                              CloudStatus status);
   void loadProject(const QString& file, const QString& cloudOverride);
   void createBrush();
+  /// The class palette and brush toolbars, the clip and overlay actions (MainWindowTools.cpp).
+  void createToolBars();
+  void createClipMenu(QMenu* menu);
+  void createOverlayActions(QMenu* menu);
+  void connectTools();
+  void applyProjectClip(const std::string& text);
+  /// Keeps a small picture of the view for the start screen's recent files.
+  void saveThumbnail();
   void retargetBrush();
   void updateBrushStatus();
   QAction* addAction(QMenu* menu,
@@ -152,6 +171,11 @@ private:
   ProjectController* project_ = nullptr;
   ReviewPanel* review_ = nullptr;
   widgets::BrushTool* brush_ = nullptr;
+  widgets::ClassVisibilityActions* visibility_ = nullptr;
+  widgets::ClassPalette* palette_ = nullptr;
+  widgets::BrushBar* brushBar_ = nullptr;
+  widgets::ClipActions* clip_ = nullptr;
+  StartScreen* start_ = nullptr;
   RecentFiles* recent_ = nullptr;
   QProgressDialog* progress_ = nullptr;
   JobProgressWidget* jobProgress_ = nullptr;

@@ -398,8 +398,10 @@ void MainWindow::loadProject(const QString& file, const QString& cloudOverride)
                      ProjectController::read(projectFile, cloudOverride, progress));
                    return [this, loaded]
                    {
+                     const std::string clip = loaded->clipState;
                      project_->install(std::move(*loaded));
                      showDocumentCloud();
+                     applyProjectClip(clip);
                      recent_->add(project_->projectPath());
                      Q_EMIT projectOpened();
                    };

@@ -19,6 +19,9 @@ namespace trestle::gui
 {
 namespace
 {
+/// Project metadata key of the view's clip region (ClipRegion text form, world coordinates).
+constexpr const char* kClipKey = "view.clip";
+
 std::filesystem::path toPath(const QString& path)
 {
   return std::filesystem::path(path.toStdString());
@@ -132,8 +135,27 @@ void ProjectController::writeDocumentBlobs(ProjectFile& project) const
     project.storeBlob(blob::kPrediction, cloud->prediction(), cloud->size());
     storeFloats(project, blob::kSuperpointConfidence, document_->superpointConfidence());
   }
+  project.setMetadata(kClipKey, clipState_);
   project.setMetadata("schema", document_->schema().name());
   project.setMetadata("trestle.version", QCoreApplication::applicationVersion().toStdString());
+}
+
+void ProjectController::setClipState(const std::string& text)
+{
+  if (text == clipState_)
+    return;
+  clipState_ = text;
+  if (!project_)
+    return;
+  try
+  {
+    project_->setMetadata(kClipKey, clipState_);
+  }
+  catch (const std::exception& e)
+  {
+    Q_EMIT journalFailed(tr("The clip region could not be written to %1: %2.")
+                           .arg(projectPath(), QString::fromUtf8(e.what())));
+  }
 }
 
 void ProjectController::saveAs(const QString& path)
@@ -284,6 +306,7 @@ LoadedProject ProjectController::read(const QString& projectPath,
     }
     loaded.prediction = std::move(data);
   }
+  loaded.clipState = project.metadata(kClipKey).value_or(std::string());
   auto [edits, applied] = project.loadHistory();
   loaded.edits = std::move(edits);
   loaded.applied = applied;
@@ -301,6 +324,7 @@ void ProjectController::install(LoadedProject loaded)
     document_->setPrediction(std::move(*loaded.prediction));
   document_->restoreHistory(std::move(loaded.baseLabels), std::move(loaded.edits), loaded.applied);
   project_ = std::make_unique<ProjectFile>(ProjectFile::open(toPath(loaded.projectPath)));
+  clipState_ = loaded.clipState;
   if (loaded.relocatedCloud)
     project_->setCloud(*loaded.relocatedCloud);
   setModified(false);

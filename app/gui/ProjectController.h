@@ -36,6 +36,8 @@ struct LoadedProject
   std::vector<LabelEdit> edits;
   std::size_t applied = 0;
   std::optional<PredictionData> prediction;
+  /// The view's clip region in ClipRegion's text form ("" when the project has none).
+  std::string clipState;
   /// Set when the cloud was read from another file than the project names (relocation).
   std::optional<CloudReference> relocatedCloud;
 };
@@ -75,6 +77,11 @@ public:
   /// Installs a read project into the document and makes it the live journal (GUI thread).
   void install(LoadedProject loaded);
 
+  /// The view's clip region (ClipRegion's text form), kept with the project: written at once to
+  /// the live project and with every Save As; install() takes the project's.
+  void setClipState(const std::string& text);
+  const std::string& clipState() const { return clipState_; }
+
   /// Milliseconds the latest journal write took, and the longest so far (-1 before any).
   double lastJournalMilliseconds() const { return lastJournalMs_; }
   double maxJournalMilliseconds() const { return maxJournalMs_; }
@@ -101,6 +108,7 @@ private:
   QFuture<CloudReference> cloudReference_;
   QString referencedSource_;
   bool modified_ = false;
+  std::string clipState_;
   double lastJournalMs_ = -1;
   double maxJournalMs_ = -1;
 };

@@ -4,6 +4,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QMenu>
+#include <QCryptographicHash>
 #include <QSettings>
 
 namespace trestle::gui
@@ -39,12 +40,24 @@ void RecentFiles::add(const QString& file)
     list.removeLast();
   QSettings().setValue(kKey, list);
   rebuildMenu();
+  Q_EMIT changed();
 }
 
 void RecentFiles::clear()
 {
   QSettings().remove(kKey);
   rebuildMenu();
+  Q_EMIT changed();
+}
+
+QString RecentFiles::thumbnailPath(const QString& file)
+{
+  // Beside the settings, named by a hash of the absolute path.
+  const QString folder = QFileInfo(QSettings().fileName()).absolutePath() + "/thumbnails";
+  const QByteArray key =
+    QCryptographicHash::hash(QFileInfo(file).absoluteFilePath().toUtf8(), QCryptographicHash::Sha1)
+      .toHex();
+  return folder + "/" + QString::fromLatin1(key) + ".png";
 }
 
 void RecentFiles::rebuildMenu()

@@ -23,8 +23,13 @@ public:
   void add(const QString& file);
   void clear();
 
+  /// Where the small picture of a recent file's view is kept (it may not exist).
+  static QString thumbnailPath(const QString& file);
+
 Q_SIGNALS:
   void openRequested(const QString& file);
+  /// The list changed (add, clear).
+  void changed();
 
 private:
   void rebuildMenu();

@@ -29,6 +29,15 @@ std::optional<std::uint32_t> UncertaintyQueue::next()
   return superpoint;
 }
 
+std::vector<std::uint32_t> UncertaintyQueue::upcoming(std::size_t count) const
+{
+  std::vector<std::uint32_t> out;
+  for (std::size_t k = cursor_; k < order_.size() && out.size() < count; ++k)
+    if (!reviewed_[order_[k]])
+      out.push_back(order_[k]);
+  return out;
+}
+
 void UncertaintyQueue::markReviewed(std::uint32_t superpoint)
 {
   if (superpoint >= reviewed_.size() || reviewed_[superpoint])

@@ -19,6 +19,8 @@ public:
   /// The least confident superpoint not yet reviewed, now marked reviewed; nullopt when all are.
   std::optional<std::uint32_t> next();
   void markReviewed(std::uint32_t superpoint);
+  /// The next `count` superpoints next() would hand out, in order (none marked).
+  std::vector<std::uint32_t> upcoming(std::size_t count) const;
   bool isReviewed(std::uint32_t superpoint) const;
   std::size_t reviewedCount() const noexcept { return reviewedCount_; }
   std::size_t size() const noexcept { return order_.size(); }

@@ -4,11 +4,13 @@
 // selection, growing to superpoints, label bytes, upload, VTK's render traversal). The software
 // rasterizer's time to finish that frame is reported apart (brush.view.frame_software_gl): on a
 // GPU it overlaps the next event; under Xvfb (llvmpipe) it dominates and says nothing of the
-// brush.
+// brush. The same stroke is timed again with a clip box across the deck
+// (brush.view.clip.*, and its median as a ratio of the unclipped one).
 
 #include "BrushViewBench.h"
 
 #include "BenchUtil.h"
+#include "core/labels/ClipRegion.h"
 #include "core/labels/LabelHistory.h"
 #include "widgets/BrushTool.h"
 #include "widgets/CloudView.h"
@@ -121,10 +123,18 @@ int runBrushViewBench(const BenchContext& context,
     if (hoverHits == 0)
       ++failures; // the deck fills the middle of the window
 
-    // One stroke: press (reads the depth buffer once), then dabs along a line.
-    std::vector<double> eventToDraw, frameMs;
-    std::size_t fewestDrawn = cloud->size();
+    // One stroke: press (reads the depth buffer once), then dabs along a line. Run twice in the
+    // same window: without clipping, then (after undoing it) with a clip box that cuts through
+    // the brushed deck, so the clip's cost is measured against the same strokes.
+    std::vector<double> frameMs;
     std::vector<double> uploadBytes;
+    std::size_t fewestDrawn = cloud->size();
+    struct StrokeFigures
+    {
+      std::vector<double> eventToDraw;
+      double pressMs = 0, releaseMs = 0;
+      std::size_t points = 0;
+    };
     auto timedEvent = [&](QEvent::Type type, QPointF at, Qt::MouseButtons buttons)
     {
       const std::uint64_t frames = view.frameCount();
@@ -141,22 +151,66 @@ int runBrushViewBench(const BenchContext& context,
       return latency;
     };
     const QPointF start(cx - 150, cy);
-    const double pressMs = timedEvent(QEvent::MouseButtonPress, start, Qt::LeftButton);
-    for (int k = 1; k <= options.dabs; ++k)
+    auto stroke = [&]
     {
-      const double latency =
-        timedEvent(QEvent::MouseMove, start + QPointF(300.0 * k / options.dabs, 0), Qt::LeftButton);
-      if (latency >= 0)
-        eventToDraw.push_back(latency);
-    }
-    const auto releaseStart = Clock::now();
-    send(QEvent::MouseButtonRelease, start + QPointF(300, 0), Qt::NoButton);
-    const double releaseMs = ms(Clock::now() - releaseStart);
-    view.finishDrawing();
-    const std::size_t strokePoints =
-      history.canUndo() ? history.edits()[history.appliedCount() - 1].points.size() : 0;
+      StrokeFigures f;
+      const std::size_t before = history.appliedCount();
+      f.pressMs = timedEvent(QEvent::MouseButtonPress, start, Qt::LeftButton);
+      for (int k = 1; k <= options.dabs; ++k)
+      {
+        const double latency = timedEvent(
+          QEvent::MouseMove, start + QPointF(300.0 * k / options.dabs, 0), Qt::LeftButton);
+        if (latency >= 0)
+          f.eventToDraw.push_back(latency);
+      }
+      const auto releaseStart = Clock::now();
+      send(QEvent::MouseButtonRelease, start + QPointF(300, 0), Qt::NoButton);
+      f.releaseMs = ms(Clock::now() - releaseStart);
+      view.finishDrawing();
+      f.points = history.appliedCount() > before
+                   ? history.edits()[history.appliedCount() - 1].points.size()
+                   : 0;
+      return f;
+    };
+    const StrokeFigures plain = stroke();
+    const double pressMs = plain.pressMs, releaseMs = plain.releaseMs;
+    const std::vector<double>& eventToDraw = plain.eventToDraw;
+    const std::size_t strokePoints = plain.points;
     if (strokePoints == 0 || eventToDraw.empty() || fewestDrawn != cloud->size())
       ++failures; // every brush frame draws the whole cloud, not the budget
+
+    // The clip: the framed stretch, its top at the middle of the deck's height band, so the
+    // stroke paints the points below and the box's faces cross the brushed superpoints.
+    if (history.canUndo())
+      tool.undo();
+    view.finishDrawing();
+    ClipRegion clipBox;
+    {
+      const auto b = view.localBounds();
+      clipBox.shape = ClipRegion::Shape::Box;
+      clipBox.boxMin = { midX - 15, b[2], b[4] };
+      clipBox.boxMax = { midX + 15, b[3], b[4] + 0.75 * (b[5] - b[4]) };
+    }
+    view.setClipRegion(clipBox);
+    view.finishDrawing();
+    const StrokeFigures clipped = stroke();
+    if (clipped.points == 0 || clipped.eventToDraw.empty())
+      ++failures;
+    else
+    {
+      const LabelEdit& edit = history.edits()[history.appliedCount() - 1];
+      for (std::uint32_t p : edit.points)
+        if (!clipBox.contains(xyz[3 * std::size_t(p)], xyz[3 * std::size_t(p) + 1],
+                              xyz[3 * std::size_t(p) + 2]))
+        {
+          ++failures; // the clip did not protect the points outside it
+          break;
+        }
+    }
+    if (history.canUndo())
+      tool.undo();
+    view.setClipRegion(ClipRegion());
+    view.finishDrawing();
 
     // Undo of a 100-superpoint level-1 stroke, through the tool (labels, colours, draw).
     const std::vector<std::uint32_t> points = index.expand(1, tiles100);
@@ -208,6 +262,13 @@ int runBrushViewBench(const BenchContext& context,
     report("brush.view.dab_frame_points", double(fewestDrawn), "points");
     report("brush.view.dab_upload.median", median(uploadBytes) / 1024.0, "KiB");
     report("brush.view.stroke_release_commit", releaseMs, "ms");
+    report("brush.view.clip.dab_event_to_draw.median", median(clipped.eventToDraw), "ms");
+    report("brush.view.clip.dab_event_to_draw.p95", percentile(clipped.eventToDraw, 0.95), "ms");
+    report("brush.view.clip.dabs", double(clipped.eventToDraw.size()), "events");
+    report("brush.view.clip.stroke_points", double(clipped.points), "points");
+    report("brush.view.clip.dab_median_ratio",
+           median(eventToDraw) > 0 ? median(clipped.eventToDraw) / median(eventToDraw) : 0.0,
+           "x unclipped");
     report("brush.view.stroke_points", double(strokePoints), "points");
     report("brush.view.undo_100_level1_event_to_draw.median", median(undoMs), "ms");
     report("brush.view.undo_100_level1_event_to_draw.p95", percentile(undoMs, 0.95), "ms");

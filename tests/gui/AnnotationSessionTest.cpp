@@ -38,20 +38,7 @@ namespace
 {
 using testing::WindowFixture;
 
-constexpr std::size_t kPoints = 40'000;
-
-/// One partition of the kPoints synthetic bridge (seed 5) for the tests that need superpoints
-/// but do not test the partition job.
-const Partition& cachedPartition()
-{
-  static const Partition partition = []
-  {
-    PartitionParameters parameters;
-    parameters.threads = 1;
-    return computePartition(testing::makeSyntheticBridge(kPoints, 5), parameters);
-  }();
-  return partition;
-}
+constexpr std::size_t kPoints = WindowFixture::kBridgePoints;
 
 class AnnotationSessionTest : public WindowFixture
 {
@@ -59,35 +46,11 @@ protected:
   /// Opens the synthetic bridge from a PLY file and gives it the cached partition.
   void openPartitioned(const QString& name = "bridge.ply")
   {
-    ply_ = writeSyntheticPly(name, kPoints);
-    ASSERT_TRUE(openAndWait(ply_));
-    auto partition = std::make_shared<Partition>(cachedPartition());
-    auto index = std::make_shared<SuperpointIndex>(*partition);
-    document()->setPartition(partition, index);
+    ply_ = openPartitionedBridge(name);
+    ASSERT_FALSE(ply_.isEmpty());
   }
 
-  /// A fake prediction: the true labels with every 5th level-1 superpoint shifted by one class,
-  /// confidence rising with the superpoint id (so the least confident is superpoint 0).
-  void installPrediction()
-  {
-    const auto& index = *document()->index();
-    const std::uint32_t count = index.superpointCount(1);
-    gui::PredictionData prediction;
-    const std::size_t n = document()->cloud()->size();
-    prediction.pointClass.resize(n);
-    prediction.pointConfidence.resize(n);
-    prediction.superpointConfidence.resize(count);
-    for (std::uint32_t s = 0; s < count; ++s)
-      prediction.superpointConfidence[s] = 0.3f + 0.6f * s / count;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const std::uint32_t s = index.superpointOf(static_cast<std::uint32_t>(i), 1);
-      const std::uint8_t label = document()->cloud()->labels()[i];
-      prediction.pointClass[i] = s % 5 == 0 ? static_cast<std::uint8_t>((label + 1) % 4) : label;
-      prediction.pointConfidence[i] = prediction.superpointConfidence[s];
-    }
-    document()->setPrediction(std::move(prediction));
-  }
+  void installPrediction() { installFakePrediction(); }
 
   QString ply_;
 };

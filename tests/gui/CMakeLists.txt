@@ -2,6 +2,7 @@
 # Tests are listed at test time (PRE_TEST), which needs no display; without one they skip.
 add_executable(gui_tests
   AnnotationSessionTest.cpp
+  AnnotatorWindowTest.cpp
   DesktopHabitsTest.cpp
   EndToEndTest.cpp
   GuiTestMain.cpp

@@ -115,5 +115,16 @@ TEST(UncertaintyQueue, LeastConfidentFirstEachOnceSkippingReviewed)
   EXPECT_EQ(queue.reviewedCount(), 5u);
 }
 
+TEST(UncertaintyQueue, UpcomingListsWhatNextWouldGiveWithoutTakingIt)
+{
+  UncertaintyQueue queue;
+  queue.reset({ 0.9f, 0.2f, 0.5f, 0.1f, 0.7f });
+  queue.markReviewed(1);
+  EXPECT_EQ(queue.upcoming(3), (std::vector<std::uint32_t>{ 3, 2, 4 }));
+  EXPECT_EQ(queue.reviewedCount(), 1u);
+  EXPECT_EQ(queue.next(), std::optional<std::uint32_t>(3));
+  EXPECT_EQ(queue.upcoming(10), (std::vector<std::uint32_t>{ 2, 4, 0 }));
+}
+
 } // namespace
 } // namespace trestle::gui

@@ -8,6 +8,8 @@
 #include "MainWindow.h"
 #include "SyntheticBridge.h"
 #include "core/io/CloudIO.h"
+#include "core/labels/SuperpointIndex.h"
+#include "core/partition/HierarchicalPartition.h"
 #include "core/util/Progress.h"
 #include "widgets/CloudView.h"
 
@@ -24,6 +26,10 @@ namespace trestle::testing
 
 class WindowFixture : public ::testing::Test
 {
+public:
+  /// Points of the synthetic bridge the session tests open (seed 5).
+  static constexpr std::size_t kBridgePoints = 40'000;
+
 protected:
   static constexpr int kJobTimeoutMs = 240000;
 
@@ -113,6 +119,55 @@ protected:
       kJobTimeoutMs);
     QObject::disconnect(connection);
     return inTime && opened;
+  }
+
+  /// One partition of the kBridgePoints synthetic bridge (seed 5) for the tests that need
+  /// superpoints but do not test the partition job.
+  static const Partition& cachedPartition()
+  {
+    static const Partition partition = []
+    {
+      PartitionParameters parameters;
+      parameters.threads = 1;
+      return computePartition(makeSyntheticBridge(kBridgePoints, 5), parameters);
+    }();
+    return partition;
+  }
+
+  /// Opens the synthetic bridge from a PLY file and gives it the cached partition; returns the
+  /// file (empty on failure).
+  QString openPartitionedBridge(const QString& name = "bridge.ply")
+  {
+    const QString ply = writeSyntheticPly(name, kBridgePoints);
+    if (!openAndWait(ply))
+      return QString();
+    auto partition = std::make_shared<Partition>(cachedPartition());
+    auto index = std::make_shared<SuperpointIndex>(*partition);
+    document()->setPartition(partition, index);
+    return ply;
+  }
+
+  /// A fake prediction: the true labels with every 5th level-1 superpoint shifted by one class,
+  /// confidence rising with the superpoint id (so the least confident is superpoint 0).
+  void installFakePrediction()
+  {
+    const auto& index = *document()->index();
+    const std::uint32_t count = index.superpointCount(1);
+    gui::PredictionData prediction;
+    const std::size_t n = document()->cloud()->size();
+    prediction.pointClass.resize(n);
+    prediction.pointConfidence.resize(n);
+    prediction.superpointConfidence.resize(count);
+    for (std::uint32_t s = 0; s < count; ++s)
+      prediction.superpointConfidence[s] = 0.3f + 0.6f * s / count;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const std::uint32_t s = index.superpointOf(static_cast<std::uint32_t>(i), 1);
+      const std::uint8_t label = document()->cloud()->labels()[i];
+      prediction.pointClass[i] = s % 5 == 0 ? static_cast<std::uint8_t>((label + 1) % 4) : label;
+      prediction.pointConfidence[i] = prediction.superpointConfidence[s];
+    }
+    document()->setPrediction(std::move(prediction));
   }
 
   QMessageBox* dialog(const char* objectName) const
