@@ -12,8 +12,9 @@
 // The cloud shown by the view must have a class column (PointCloud::ensureLabels) and the
 // history must edit exactly that column.
 //
-// Points of hidden classes (CloudView::setHiddenClasses) and points outside the view's clip
-// region (CloudView::setClipRegion) are never painted, see-through or not.
+// Points the view does not draw are never painted, see-through or not: hidden classes
+// (CloudView::setHiddenClasses), points outside the clip region (CloudView::setClipRegion) and
+// points outside the confusion-matrix cell shown (CloudView::setCellFilter).
 //
 // Interaction (brush on): left-drag paints (circle mode) or draws an outline that is filled on
 // release (lasso mode); Escape during a stroke drops it; Ctrl+wheel changes the radius. Other

@@ -308,7 +308,6 @@ void BrushBar::refresh()
     const QSignalBlocker block(circle_);
     circle_->setChecked(!s.lasso);
   }
-  circle_->setEnabled(brush_->toggleAction()->isEnabled());
   {
     const QSignalBlocker block(radius_);
     radius_->setValue(static_cast<int>(std::lround(s.radius)));

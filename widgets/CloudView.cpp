@@ -243,8 +243,6 @@ CloudView::CloudView(QWidget* parent)
   d_->marker->SetOrientationMarker(d_->axes);
   d_->marker->SetInteractor(d_->window->GetInteractor());
   d_->marker->SetViewport(0.88, 0.0, 1.0, 0.16);
-  d_->marker->SetEnabled(1);
-  d_->marker->InteractiveOff();
 
   d_->legend = new ViewLegend(d_->vtkWidget);
   d_->legend->move(10, 10);

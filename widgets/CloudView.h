@@ -134,7 +134,8 @@ public:
   /// False for points the cell filter leaves out (the point's current label and prediction).
   bool passesCellFilter(std::uint32_t point) const;
 
-  /// The legend of the colour mode (bottom left) and the axes marker (bottom right).
+  /// The legend of the colour mode (bottom left, shown by default; a Qt overlay, so not in
+  /// renderImage) and the axes marker (bottom right, drawn by VTK; off by default).
   void setLegendVisible(bool on);
   bool isLegendVisible() const;
   QWidget* legendWidget() const;

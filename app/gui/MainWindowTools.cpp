@@ -22,6 +22,7 @@
 #include <QFileInfo>
 #include <QMenu>
 #include <QOpenGLWidget>
+#include <QToolBar>
 #include <QSettings>
 #include <QStatusBar>
 
@@ -87,8 +88,29 @@ void MainWindow::createOverlayActions(QMenu* menu)
             QSettings().setValue("view/axesMarker", on);
           });
   QMenu* bars = menu->addMenu(tr("&Toolbars"));
-  for (QToolBar* bar : { static_cast<QToolBar*>(palette_), static_cast<QToolBar*>(brushBar_) })
-    bars->addAction(bar->toggleViewAction());
+  struct Bar
+  {
+    QToolBar* bar;
+    const char* name;
+    QKeySequence key;
+    QString tip;
+  };
+  const Bar entries[] = {
+    { palette_, "actionShowClassPalette", QKeySequence(Qt::CTRL | Qt::Key_F9),
+      tr("Show or hide the class palette") },
+    { brushBar_, "actionShowBrushBar", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F9),
+      tr("Show or hide the brush toolbar (level, mode, radius)") },
+  };
+  for (const Bar& entry : entries)
+  {
+    QAction* toggle = entry.bar->toggleViewAction();
+    toggle->setObjectName(QString::fromLatin1(entry.name));
+    toggle->setShortcut(entry.key);
+    toggle->setShortcutContext(Qt::WindowShortcut);
+    toggle->setToolTip(entry.tip);
+    toggle->setStatusTip(entry.tip);
+    bars->addAction(toggle);
+  }
 }
 
 void MainWindow::connectTools()

@@ -451,6 +451,8 @@ TEST_F(AnnotatorWindowTest, StartScreenListsRecentFilesWithPicturesAndOpensTheDe
   QApplication::setActiveWindow(window_.get());
   start = window_->startScreen();
   ASSERT_TRUE(start->isVisible());
+  QDir().mkpath(QStringLiteral(TRESTLE_BINARY_DIR "/tests/gui/images"));
+  window_->grab().save(QStringLiteral(TRESTLE_BINARY_DIR "/tests/gui/images/start-screen.png"));
   QListWidget* recent = start->recentList();
   ASSERT_EQ(recent->count(), 2);
   EXPECT_EQ(recent->item(0)->text(), "second.ply");
