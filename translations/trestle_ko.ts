@@ -173,7 +173,7 @@
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="+62"/>
+        <location filename="../app/gui/main.cpp" line="+78"/>
         <source>Trestle - annotation and review of bridge point clouds.
 Opens FILE (PLY, LAS, LAZ, PCD, XYZ/TXT/CSV, or a .trestle project) when given. Mouse: left drag rotates, middle drag pans, wheel zooms; Help &gt; Keyboard shortcuts lists the keys.
 
@@ -262,7 +262,7 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
         <translation>편집 %1이(가) 점군에 없는 점을 가리킵니다</translation>
     </message>
     <message>
-        <location filename="../app/gui/AnnotationJobs.cpp" line="+85"/>
+        <location filename="../app/gui/AnnotationJobs.cpp" line="+81"/>
         <source>there is no cloud to partition</source>
         <translation>분할할 점군이 없습니다</translation>
     </message>
@@ -319,7 +319,7 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
         <translation>내보낼 점군이 없습니다</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location line="+63"/>
         <source>there is no prediction to evaluate (Jobs &gt; Predict)</source>
         <translation>평가할 예측 결과가 없습니다 (작업 &gt; 예측)</translation>
     </message>
@@ -332,6 +332,20 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
         <location line="+1"/>
         <source>model prediction</source>
         <translation>모델 예측</translation>
+    </message>
+</context>
+<context>
+    <name>trestle::gui::ClassBars</name>
+    <message>
+        <location filename="../app/gui/ReviewPanel.cpp" line="+506"/>
+        <source>%1: IoU %2, %3 points changed</source>
+        <translation>%1: IoU %2, 변경된 점 %3개</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <location line="+23"/>
+        <source>%1 changed</source>
+        <translation>%1개 변경</translation>
     </message>
 </context>
 <context>
@@ -368,7 +382,7 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
 <context>
     <name>trestle::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/MainWindow.cpp" line="+52"/>
+        <location filename="../app/gui/MainWindow.cpp" line="+56"/>
         <source>&amp;RGB</source>
         <translation>RGB(&amp;R)</translation>
     </message>
@@ -384,7 +398,7 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
     </message>
     <message>
         <location line="+2"/>
-        <location filename="../app/gui/MainWindowSession.cpp" line="+135"/>
+        <location filename="../app/gui/MainWindowSession.cpp" line="+136"/>
         <source>&amp;Class</source>
         <translation>클래스(&amp;C)</translation>
     </message>
@@ -434,13 +448,13 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
         <translation>수직성(&amp;V)</translation>
     </message>
     <message>
-        <location line="+20"/>
-        <location line="+712"/>
+        <location line="+23"/>
+        <location line="+742"/>
         <source>Trestle</source>
         <translation>Trestle</translation>
     </message>
     <message>
-        <location line="-653"/>
+        <location line="-678"/>
         <source>%1 finished</source>
         <translation>%1 완료</translation>
     </message>
@@ -466,12 +480,12 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
         <translation>프로젝트가 갱신되지 않았습니다</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+11"/>
         <source>Superpoint %1 (level 1), confidence %2</source>
         <translation>슈퍼포인트 %1 (레벨 1), 신뢰도 %2</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+43"/>
         <source>&amp;File</source>
         <translation>파일(&amp;F)</translation>
     </message>
@@ -686,12 +700,17 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
         <translation>클래스 표시(&amp;L)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+1"/>
+        <source>Cl&amp;ip</source>
+        <translation>클리핑(&amp;I)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Show or hide the review panel</source>
         <translation>검토 패널을 보이거나 숨깁니다</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+24"/>
         <source>&amp;Jobs</source>
         <translation>작업(&amp;J)</translation>
     </message>
@@ -751,7 +770,27 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
         <translation>아직 검토하지 않은 슈퍼포인트 중 신뢰도가 가장 낮은 곳으로 이동합니다</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+5"/>
+        <source>&amp;Previous uncertain</source>
+        <translation>이전 불확실 항목(&amp;P)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Go back one superpoint along the walk of uncertain ones</source>
+        <translation>불확실한 슈퍼포인트 순회에서 한 단계 뒤로 갑니다</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Show &amp;all points</source>
+        <translation>모든 점 표시(&amp;A)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Drop the confusion matrix cell filter</source>
+        <translation>혼동 행렬 셀 필터를 해제합니다</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>&amp;Help</source>
         <translation>도움말(&amp;H)</translation>
     </message>
@@ -872,7 +911,7 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
         <translation>사용 중: 실행 중인 작업이나 불러오기가 끝날 때까지 기다리십시오</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>Loading %1</source>
         <translation>%1 불러오는 중</translation>
     </message>
@@ -892,7 +931,7 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
         <translation>%1초 만에 불러옴</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+24"/>
         <source>Cannot open point cloud</source>
         <translation>점군을 열 수 없습니다</translation>
     </message>
@@ -1001,12 +1040,12 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
     </message>
     <message>
         <location line="+42"/>
-        <location line="+265"/>
+        <location line="+267"/>
         <source>Busy: %1 is running</source>
         <translation>사용 중: %1 실행 중</translation>
     </message>
     <message>
-        <location line="-254"/>
+        <location line="-256"/>
         <source>%1 cannot start.</source>
         <translation>%1을(를) 시작할 수 없습니다.</translation>
     </message>
@@ -1134,7 +1173,7 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
         <translation>프로젝트 %1 열기</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+19"/>
         <source>Opening %1</source>
         <translation>%1 여는 중</translation>
     </message>
@@ -1172,6 +1211,61 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
         <location line="+6"/>
         <source>Saved %1</source>
         <translation>%1 저장됨</translation>
+    </message>
+    <message>
+        <location filename="../app/gui/MainWindowTools.cpp" line="+60"/>
+        <source>Le&amp;gend</source>
+        <translation>범례(&amp;G)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Show what the colours of the current mode mean</source>
+        <translation>현재 색상 모드의 색이 무엇을 뜻하는지 표시합니다</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>&amp;Axes marker</source>
+        <translation>좌표축 표시(&amp;A)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Show the x, y, z axes in a corner of the view</source>
+        <translation>뷰 모서리에 x, y, z 축을 표시합니다</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&amp;Toolbars</source>
+        <translation>도구 모음(&amp;T)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Show or hide the class palette</source>
+        <translation>클래스 팔레트를 표시하거나 숨깁니다</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Show or hide the brush toolbar (level, mode, radius)</source>
+        <translation>브러시 도구 모음(레벨, 모드, 반경)을 표시하거나 숨깁니다</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>Every point shown</source>
+        <translation>모든 점 표시됨</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Showing only points labelled %1 and predicted %2 (Alt+M shows all)</source>
+        <translation>레이블이 %1이고 예측이 %2인 점만 표시 중 (Alt+M: 모두 표시)</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>The project&apos;s clip region was not restored: %1</source>
+        <translation>프로젝트의 클리핑 영역을 복원하지 못했습니다: %1</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>This is the first superpoint of the walk</source>
+        <translation>순회의 첫 번째 슈퍼포인트입니다</translation>
     </message>
 </context>
 <context>
@@ -1250,12 +1344,17 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
 <context>
     <name>trestle::gui::ProjectController</name>
     <message>
-        <location filename="../app/gui/ProjectController.cpp" line="+113"/>
+        <location filename="../app/gui/ProjectController.cpp" line="+116"/>
         <source>The edit could not be written to %1: %2. It is kept in memory; save the project elsewhere (File &gt; Save Project As).</source>
         <translation>편집 내용을 %1에 기록할 수 없습니다: %2. 편집 내용은 메모리에 남아 있으니 프로젝트를 다른 곳에 저장하십시오 (파일 &gt; 다른 이름으로 프로젝트 저장).</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+40"/>
+        <source>The clip region could not be written to %1: %2.</source>
+        <translation>클리핑 영역을 %1에 기록하지 못했습니다: %2.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>there is no cloud to save</source>
         <translation>저장할 점군이 없습니다</translation>
     </message>
@@ -1288,7 +1387,7 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
 <context>
     <name>trestle::gui::RecentFiles</name>
     <message>
-        <location filename="../app/gui/RecentFiles.cpp" line="+59"/>
+        <location filename="../app/gui/RecentFiles.cpp" line="+72"/>
         <source>&amp;%1 %2</source>
         <translation>&amp;%1 %2</translation>
     </message>
@@ -1306,57 +1405,105 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
 <context>
     <name>trestle::gui::ReviewPanel</name>
     <message>
-        <location filename="../app/gui/ReviewPanel.cpp" line="+23"/>
+        <location filename="../app/gui/ReviewPanel.cpp" line="-522"/>
         <source>n/a</source>
         <translation>해당 없음</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+10"/>
+        <location line="+1"/>
+        <source>%1 M</source>
+        <translation>%1 M</translation>
+    </message>
+    <message>
+        <location line="+29"/>
         <source>Review</source>
         <translation>검토</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+20"/>
+        <source>&lt;b&gt;Confusion&lt;/b&gt; (rows: labels, columns: prediction)</source>
+        <translation>&lt;b&gt;혼동 행렬&lt;/b&gt; (행: 레이블, 열: 예측)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Counts</source>
+        <translation>개수</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Row %</source>
+        <translation>행 %</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Each cell as a share of its row: where the points of a label went</source>
+        <translation>각 셀을 행에 대한 비율로: 한 레이블의 점들이 어디로 갔는지</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Show all points</source>
+        <translation>모든 점 표시</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Drop the matrix cell filter: every point is shown again</source>
+        <translation>행렬 셀 필터를 해제합니다: 모든 점이 다시 표시됩니다</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Points by current label (rows) and prediction (columns); click a cell to show only its points</source>
+        <translation>현재 레이블(행)과 예측(열)별 점 수; 셀을 클릭하면 그 점들만 표시합니다</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+314"/>
         <source>unlabelled</source>
         <translation>미분류</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-308"/>
+        <location line="+243"/>
         <source>other</source>
         <translation>기타</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>IoU</source>
-        <translation>IoU</translation>
+        <location line="-241"/>
+        <source>predicted %1</source>
+        <translation>%1(으)로 예측</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>Points by current label (rows) and prediction (columns); IoU per class of the prediction against the current labels</source>
-        <translation>현재 레이블(행)과 예측(열)별 점 수, 현재 레이블 대비 예측의 클래스별 IoU</translation>
+        <location line="+1"/>
+        <source>predicted as no class of the schema</source>
+        <translation>스키마의 어느 클래스로도 예측되지 않음</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+17"/>
+        <source>&lt;b&gt;IoU per class&lt;/b&gt; and points changed</source>
+        <translation>&lt;b&gt;클래스별 IoU&lt;/b&gt; 및 변경된 점</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&lt;b&gt;Least confident superpoints&lt;/b&gt;</source>
+        <translation>&lt;b&gt;신뢰도가 가장 낮은 슈퍼포인트&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The walk through the least confident superpoints: N goes on, Shift+N goes back, a click flies to one</source>
+        <translation>신뢰도가 가장 낮은 슈퍼포인트 순회: N은 다음, Shift+N은 이전, 클릭하면 그곳으로 이동합니다</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Previous</source>
+        <translation>이전</translation>
+    </message>
+    <message>
+        <location line="-44"/>
         <source>%1 %2</source>
         <translation>%1 %2</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>Confusion matrix (rows: labels, columns: prediction)</source>
-        <translation>혼동 행렬 (행: 레이블, 열: 예측)</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Points of each class whose label differs from the labels the session started with</source>
-        <translation>세션을 시작할 때와 레이블이 달라진 점의 클래스별 수</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Points changed</source>
-        <translation>바뀐 점</translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="+47"/>
         <source>Next most uncertain</source>
         <translation>다음 불확실 항목</translation>
     </message>
@@ -1366,12 +1513,32 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
         <translation>아직 검토하지 않은 슈퍼포인트 중 신뢰도가 가장 낮은 곳으로 이동합니다</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+53"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location line="+69"/>
+        <location line="+8"/>
+        <source>Back (%1)</source>
+        <translation>뒤로 (%1)</translation>
+    </message>
+    <message>
+        <location line="+94"/>
+        <source>%1 points (%2 of the row)</source>
+        <translation>점 %1개 (행의 %2)</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>Superpoint %1, confidence %2 (seen)</source>
+        <translation>슈퍼포인트 %1, 신뢰도 %2 (확인함)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Superpoint %1, confidence %2</source>
+        <translation>슈퍼포인트 %1, 신뢰도 %2</translation>
+    </message>
+    <message>
+        <location line="+56"/>
         <source>No cloud.</source>
         <translation>점군이 없습니다.</translation>
     </message>
@@ -1397,9 +1564,126 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
     </message>
 </context>
 <context>
+    <name>trestle::gui::StartScreen</name>
+    <message>
+        <location filename="../app/gui/StartScreen.cpp" line="+29"/>
+        <source>&lt;h1&gt;Trestle&lt;/h1&gt;&lt;p&gt;Annotate and review bridge point clouds, superpoint by superpoint.&lt;/p&gt;</source>
+        <translation>&lt;h1&gt;Trestle&lt;/h1&gt;&lt;p&gt;교량 점군을 슈퍼포인트 단위로 주석하고 검토합니다.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Open a point cloud or project... (Ctrl+O)</source>
+        <translation>점군 또는 프로젝트 열기... (Ctrl+O)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>PLY, LAS, LAZ, PCD, XYZ/TXT/CSV or a Trestle project; dropping a file on the window opens it too</source>
+        <translation>PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 Trestle 프로젝트; 창에 파일을 끌어다 놓아도 열립니다</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Open the demo bridge</source>
+        <translation>데모 교량 열기</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A simulated girder bridge with its labels, to try every tool on</source>
+        <translation>레이블이 있는 시뮬레이션 거더교로, 모든 도구를 시험해 볼 수 있습니다</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&lt;b&gt;Recent files&lt;/b&gt;</source>
+        <translation>&lt;b&gt;최근 파일&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+49"/>
+        <source>(none yet)</source>
+        <translation>(아직 없음)</translation>
+    </message>
+</context>
+<context>
+    <name>trestle::widgets::BrushBar</name>
+    <message>
+        <location filename="../widgets/ClassPalette.cpp" line="+225"/>
+        <location line="+6"/>
+        <source>Brush</source>
+        <translation>브러시</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source> Level </source>
+        <translation> 레벨 </translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Raw</source>
+        <translation>개별 점</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>1</source>
+        <translation>1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>2</source>
+        <translation>2</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>3</source>
+        <translation>3</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source> Mode </source>
+        <translation> 모드 </translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Circle</source>
+        <translation>원형</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Paint with the circle (%1 toggles the lasso)</source>
+        <translation>원형 브러시로 칠합니다 (%1: 올가미 전환)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Lasso</source>
+        <translation>올가미</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>See-through</source>
+        <translation>투과</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source> Radius </source>
+        <translation> 반경 </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Brush radius in pixels ([ and ], or Ctrl+wheel over the view)</source>
+        <translation>브러시 반경(픽셀) ([ 와 ], 또는 뷰 위에서 Ctrl+휠)</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Which points the brush may repaint (Ctrl+Alt+A any, Ctrl+Alt+1.. only that class)</source>
+        <translation>브러시가 다시 칠할 수 있는 점 (Ctrl+Alt+A 모두, Ctrl+Alt+1.. 해당 클래스만)</translation>
+    </message>
+</context>
+<context>
     <name>trestle::widgets::BrushTool</name>
     <message>
-        <location filename="../widgets/BrushTool.cpp" line="+162"/>
+        <location filename="../widgets/BrushTool.cpp" line="+170"/>
         <source>&amp;Brush</source>
         <translation>브러시(&amp;B)</translation>
     </message>
@@ -1534,7 +1818,7 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
         <translation>작업이 실행 중이어서 지금은 레이블을 바꿀 수 없습니다.</translation>
     </message>
     <message>
-        <location line="+220"/>
+        <location line="+240"/>
         <source>Nothing to paint: open a cloud first.</source>
         <translation>칠할 대상이 없습니다. 먼저 점군을 여십시오.</translation>
     </message>
@@ -1545,9 +1829,39 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
     </message>
 </context>
 <context>
+    <name>trestle::widgets::ClassPalette</name>
+    <message>
+        <location filename="../widgets/ClassPalette.cpp" line="-226"/>
+        <source>Classes</source>
+        <translation>클래스</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Click a class to paint with it; Shift+click hides it, Ctrl+click shows it alone</source>
+        <translation>클래스를 클릭하면 그 클래스로 칠합니다; Shift+클릭은 숨기기, Ctrl+클릭은 그 클래스만 표시</translation>
+    </message>
+    <message>
+        <location line="+46"/>
+        <source>unlabelled</source>
+        <translation>미분류</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Paint &quot;%1&quot; (%2). Shift+click: hide or show it; Ctrl+click: show it alone (again: every class).</source>
+        <translation>&quot;%1&quot; 칠하기 (%2). Shift+클릭: 숨기기/표시; Ctrl+클릭: 이 클래스만 표시 (다시 누르면 모든 클래스).</translation>
+    </message>
+    <message>
+        <location line="+76"/>
+        <source>%1  (%2)
+%3 points</source>
+        <translation>%1  (%2)
+점 %3개</translation>
+    </message>
+</context>
+<context>
     <name>trestle::widgets::ClassVisibilityActions</name>
     <message>
-        <location filename="../widgets/ClassVisibilityActions.cpp" line="+17"/>
+        <location filename="../widgets/ClassVisibilityActions.cpp" line="+18"/>
         <source>Show &amp;all classes</source>
         <translation>모든 클래스 표시(&amp;A)</translation>
     </message>
@@ -1578,11 +1892,204 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
     </message>
 </context>
 <context>
+    <name>trestle::widgets::ClipActions</name>
+    <message>
+        <location filename="../widgets/ClipActions.cpp" line="+30"/>
+        <source>Clip &amp;box</source>
+        <translation>클리핑 상자(&amp;B)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Show and paint only the points inside a box (the middle of the cloud at first)</source>
+        <translation>상자 안의 점만 표시하고 칠합니다 (처음에는 점군의 가운데)</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Clip &amp;slab</source>
+        <translation>클리핑 슬래브(&amp;S)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Show and paint only the points between two horizontal planes (the lower half of the cloud at first: what lies under a deck)</source>
+        <translation>두 수평면 사이의 점만 표시하고 칠합니다 (처음에는 점군 높이의 아래쪽 절반: 상판 아래에 있는 것)</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>&amp;Invert clip</source>
+        <translation>클리핑 반전(&amp;I)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Keep the points outside the box or slab instead</source>
+        <translation>대신 상자나 슬래브 바깥의 점을 남깁니다</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&amp;Paint only inside the clip (show the rest dimmed)</source>
+        <translation>클리핑 안쪽만 칠하기 (나머지는 흐리게 표시)(&amp;P)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Draw the points outside the clip dimmed, as context; the brush still paints only inside</source>
+        <translation>클리핑 바깥의 점을 맥락으로 흐리게 그립니다; 브러시는 여전히 안쪽만 칠합니다</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Upper face up</source>
+        <translation>윗면 위로</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Upper face down</source>
+        <translation>윗면 아래로</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Lower face up</source>
+        <translation>아랫면 위로</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Lower face down</source>
+        <translation>아랫면 아래로</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Move along -x</source>
+        <translation>-x 방향으로 이동</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Move along +x</source>
+        <translation>+x 방향으로 이동</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Move along +y</source>
+        <translation>+y 방향으로 이동</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Move along -y</source>
+        <translation>-y 방향으로 이동</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Grow</source>
+        <translation>키우기</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Shrink</source>
+        <translation>줄이기</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 (the clip box or slab)</source>
+        <translation>%1 (클리핑 상자 또는 슬래브)</translation>
+    </message>
+</context>
+<context>
     <name>trestle::widgets::CloudLoader</name>
     <message>
         <location filename="../widgets/CloudLoader.cpp" line="+31"/>
         <source>%1: the file holds no points</source>
         <translation>%1: 파일에 점이 없습니다</translation>
+    </message>
+</context>
+<context>
+    <name>trestle::widgets::ViewLegend</name>
+    <message>
+        <location filename="../widgets/ViewLegend.cpp" line="+54"/>
+        <source>Class</source>
+        <translation>클래스</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Prediction</source>
+        <translation>예측</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>unlabelled</source>
+        <translation>미분류</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Error</source>
+        <translation>오류</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>prediction differs from the label</source>
+        <translation>예측이 레이블과 다름</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>agrees, or unlabelled</source>
+        <translation>일치, 또는 미분류</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Confidence</source>
+        <translation>신뢰도</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 unsure</source>
+        <translation>%1 불확실</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 sure</source>
+        <translation>%1 확실</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Elevation</source>
+        <translation>표고</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+14"/>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <location line="-9"/>
+        <source>Intensity</source>
+        <translation>반사 강도</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Height above ground</source>
+        <translation>지면 위 높이</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Linearity</source>
+        <translation>선형성</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Planarity</source>
+        <translation>평면성</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Scattering</source>
+        <translation>산란도</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Verticality</source>
+        <translation>수직성</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <location line="+62"/>
+        <source> (hidden)</source>
+        <translation> (숨김)</translation>
     </message>
 </context>
 </TS>
