@@ -7,6 +7,7 @@
 #include "TerminalProgress.h"
 
 #include "core/io/CloudIO.h"
+#include "core/model/CloudSegmentation.h"
 #include "core/model/SuperpointTransformer.h"
 #include "core/partition/HierarchicalPartition.h"
 #include "core/partition/PartitionFile.h"
@@ -68,8 +69,8 @@ public:
         cloud = readCloud(cloud_, {}, &progress);
       }
       partition = readPartition(partition_);
-      const std::string differences = partitionRecipeDifferences(partition.parameters,
-        partitionParametersFromJson(model.partitionParametersJson()));
+      const std::string differences =
+        partitionRecipeDifferences(partition.parameters, modelPartitionParameters(model));
       if (!differences.empty())
         std::fprintf(stderr,
           "trestle-cli infer: warning: %s was not partitioned the way the model was trained: %s; "
@@ -77,8 +78,7 @@ public:
           partition_.c_str(), differences.c_str());
     }
     else
-      partition = partitionFor(cloud_,
-        partitionParametersFromJson(model.partitionParametersJson()), quiet_, &cloud);
+      partition = partitionFor(cloud_, modelPartitionParameters(model), quiet_, &cloud);
     if (cloud.empty())
       throw FileError(cloud_, "holds no points");
     if (partition.voxels.pointToVoxel.size() != cloud.size())
@@ -93,11 +93,7 @@ public:
       prediction = model.predict(partition, &progress);
       progress.finish();
     }
-    cloud.ensurePrediction();
-    if (Column* old = cloud.findColumn("confidence"))
-      cloud.takeColumn(old->name());
-    float* confidence = cloud.addColumn("confidence", ScalarType::Float32).as<float>();
-    applyPrediction(partition, prediction, cloud.prediction(), confidence);
+    addPredictionColumns(cloud, partition, prediction);
     const auto predicted = std::chrono::steady_clock::now();
     {
       TerminalProgress progress(quiet_);
