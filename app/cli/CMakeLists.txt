@@ -11,6 +11,7 @@ add_executable(trestle-cli
   ModelInputs.cpp
   TrainCommand.cpp
   InferCommand.cpp
+  BatchCommand.cpp
   SceneCommand.cpp
   SimulateCommand.cpp
   DatasetCommand.cpp
