@@ -17,6 +17,8 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   # PNG previews of generated datasets (trestle-cli dataset --preview)
   zlib1g-dev
+  # the Slurm test of trestle-cli batch: a one-node cluster on localhost (tests/slurm)
+  slurm-wlm munge
   # fuzzing (libFuzzer ships with clang)
   clang-14 libclang-rt-14-dev
   # headless GUI tests and screenshots

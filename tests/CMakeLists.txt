@@ -22,6 +22,7 @@ set(TRESTLE_SHARED_DATA "${_shared}" CACHE PATH "Folder of real point clouds use
 
 add_subdirectory(core)
 add_subdirectory(cli)
+add_subdirectory(batch)
 if(TRESTLE_BUILD_GUI)
   add_subdirectory(gui)
   add_subdirectory(packaging)
