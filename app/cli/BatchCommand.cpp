@@ -71,17 +71,18 @@ private:
   int lastPercent_ = -1;
 };
 
-/// Minutes from "90", "1:30:00" or "2-00:00:00" (Slurm's --time forms). Throws Error.
+/// Minutes from "90" (minutes), "1:30:00" (H:MM:SS) or "2-00:00:00" (D-HH:MM:SS), rounded up.
+/// Slurm reads "M:SS" as minutes and seconds, so two-field forms are refused. Throws Error.
 int parseMinutes(const std::string& text)
 {
   std::smatch m;
   static const std::regex minutes(R"(^\d+$)");
-  static const std::regex hms(R"(^(?:(\d+)-)?(\d+):(\d\d)(?::(\d\d))?$)");
+  static const std::regex hms(R"(^(?:(\d+)-)?(\d+):(\d\d):(\d\d)$)");
   if (std::regex_match(text, minutes))
     return std::stoi(text);
   if (std::regex_match(text, m, hms))
     return (m[1].matched ? std::stoi(m[1]) * 1440 : 0) + std::stoi(m[2]) * 60 + std::stoi(m[3]) +
-      (m[4].matched && std::stoi(m[4]) > 0 ? 1 : 0);
+      (std::stoi(m[4]) > 0 ? 1 : 0);
   throw Error("--time '" + text + "' is not minutes, H:MM:SS or D-HH:MM:SS");
 }
 
@@ -240,7 +241,7 @@ public:
     app.add_flag("--dry-run", dryRun_, "slurm: write the sbatch script, do not submit it");
     app.add_option("--partition", partition_, "slurm: partition (default: the cluster's)");
     app.add_option("--time", time_,
-      "slurm: time limit per bridge, minutes or H:MM:SS (default from the largest cloud: "
+      "slurm: time limit per bridge, minutes, H:MM:SS or D-HH:MM:SS (default from the largest cloud: "
       "4x the measured time per point on one core, at least 10 minutes)");
     app.add_option("--mem", mem_,
       "slurm: memory per bridge, 4096M or 4G (default from the largest cloud: 2x the measured "
@@ -321,6 +322,7 @@ public:
       fs::path script;
       if (!toRun.empty())
         std::printf("Slurm resources per bridge: %s\n", describeResources(options.slurm).c_str());
+      std::fflush(stdout);
       ranOk = runSlurmEngine(plan, options, display.observer(), &script);
       if (dryRun_)
       {

@@ -13,7 +13,7 @@ int main(int argc, char** argv)
   using namespace trestle;
   CLI::App app{ "trestle-cli " TRESTLE_VERSION
                 " - headless jobs on bridge point clouds: inspect, convert, partition, simulate, "
-                "train, infer, evaluate.",
+                "train, infer, evaluate, batch inventories.",
     "trestle-cli" };
   app.set_version_flag("--version", "trestle-cli " TRESTLE_VERSION);
   app.require_subcommand(1);

@@ -55,8 +55,18 @@ BridgeResult gather(const BatchPlan& plan, int i, const fs::path& outDir, const 
   const BridgePaths paths = bridgePaths(outDir, entry.name);
   if (std::optional<BridgeResult> r = readResult(paths.result))
     return *r;
+  std::string why = how + " without a result";
+  // The bridge process's own last words say why when it could not write its result (a full
+  // disk, say).
+  std::ifstream log(paths.log);
+  std::string line, last;
+  while (std::getline(log, line))
+    if (line.find_first_not_of(" \t\r") != std::string::npos)
+      last = line;
+  if (!last.empty())
+    why += " (" + firstLines(last, 300) + ")";
   return recordFailure(entry, outDir, plan.keys[i],
-    how + " without a result; its log: " + paths.log.lexically_relative(outDir).generic_string());
+    why + "; its log: " + paths.log.lexically_relative(outDir).generic_string());
 }
 
 } // namespace

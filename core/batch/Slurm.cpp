@@ -11,11 +11,12 @@ namespace trestle::batch
 namespace
 {
 
-/// Measured for `trestle-cli batch --run-one` on generated bridges (docs/benchmarks.md, "Batch"):
-/// peak resident bytes per point above a fixed base, and seconds per point on one core.
-constexpr double kBaseBytes = 450e6;
-constexpr double kBytesPerPoint = 1200.0;
-constexpr double kSecondsPerPoint = 12e-6;
+/// Measured for `trestle-cli batch` bridge processes on generated bridges (docs/benchmarks.md,
+/// "Batch"): peak resident bytes = base + per point (0.2 M and 3.5 M points), and seconds per
+/// point of a bridge with 2 threads on a shared 2-core machine.
+constexpr double kBaseBytes = 260e6;
+constexpr double kBytesPerPoint = 182.0;
+constexpr double kSecondsPerPoint = 11e-6;
 
 std::string quoteShell(const std::string& s)
 {
@@ -126,7 +127,7 @@ std::string sbatchScript(const SlurmJobScript& job)
   for (const std::string& a : job.runOneArguments)
     s += " " + quoteShell(a);
   s += " --threads \"${SLURM_CPUS_PER_TASK:-" + std::to_string(r.cpusPerTask) + "}\"";
-  s += " --run-one \"$name\"\n";
+  s += " --quiet --run-one \"$name\" > " + quoteShell(job.logDir.string()) + "/\"$name.log\" 2>&1\n";
   return s;
 }
 

@@ -21,11 +21,10 @@ struct SlurmResources
   int cpusPerTask = 0; ///< --cpus-per-task
 };
 
-/// Per-bridge resources for the largest cloud (`maxCloudBytes` on disk, `maxPoints` points
-/// estimated from it): memory from the peak resident size per point measured for
-/// `trestle-cli batch` (see docs/benchmarks.md), with a safety factor of 2 and a floor of 1 GB;
-/// time from the measured seconds per point on one core with a factor of 4 (a slower or shared
-/// node) and a floor of 10 minutes; 2 CPUs.
+/// Per-bridge resources for the largest cloud (`maxPoints`, estimated from its file size):
+/// memory from the peak resident size per point measured for `trestle-cli batch` (see
+/// docs/benchmarks.md), with a safety factor of 2 and a floor of 1 GB; time from the measured
+/// seconds per point with a factor of 4 (a slower node) and a floor of 10 minutes; 2 CPUs.
 SlurmResources defaultSlurmResources(std::uint64_t maxPoints);
 
 /// Points a cloud file of `bytes` holds at most, from its format's smallest record (the
@@ -42,7 +41,7 @@ struct SlurmJobScript
   std::vector<std::string> runOneArguments; ///< after `batch`, before `--run-one NAME`
   std::vector<std::string> names; ///< every bridge, manifest order (array index -> name)
   std::vector<int> indices; ///< the tasks to run
-  std::filesystem::path logDir; ///< slurm-%A_%a.log files
+  std::filesystem::path logDir; ///< NAME.log (the bridge process), slurm-%A_%a.log (Slurm's)
   SlurmResources resources;
 };
 

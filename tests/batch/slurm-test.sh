@@ -36,8 +36,10 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 # Six small bridges of different seeds; b1-b3 are evaluated against their own class column.
 mkdir -p "$work/clouds"
 echo "name,path,truth" > "$work/manifest.csv"
+# b2, the one cancelled, is larger so that it is still running when scancel reaches it.
 for i in 0 1 2 3 4 5; do
-  "$cli" simulate "seed:$((i + 40))" --mode sampling --points 30000 --seed "$i" \
+  points=30000; [ "$i" -eq 2 ] && points=400000
+  "$cli" simulate "seed:$((i + 40))" --mode sampling --points "$points" --seed "$i" \
     --out "$work/clouds/b$i.ply" -q >/dev/null
   truth=""; [ "$i" -ge 1 ] && [ "$i" -le 3 ] && truth=class
   echo "b$i,clouds/b$i.ply,$truth" >> "$work/manifest.csv"
@@ -75,7 +77,8 @@ grep -q '"bridges_failed": 1,' "$work/slurm-out/inventory.json" || fail "invento
 grep -Eq '^b2,failed,.*CANCELLED' "$csv" || fail "inventory.csv does not name b2 as cancelled"
 for n in b0 b1 b3 b4 b5; do grep -q "^$n,ok," "$csv" || fail "inventory.csv: $n not ok"; done
 grep -q '^all bridges with a truth,pooled' "$csv" || fail "inventory.csv: no pooled IoU"
-grep -q 'logs/b2.log' "$work/slurm-out/inventory.html" || fail "inventory.html: no log link for b2"
+grep -q "href='logs/b2.log'" "$work/slurm-out/inventory.html" || fail "inventory.html: no log link for b2"
+[ -f "$work/slurm-out/logs/b2.log" ] || fail "no log of the cancelled bridge"
 grep -q "b2" "$work/slurm-out/inventory.html"
 for n in b0 b1 b3 b4 b5; do
   [ -s "$work/slurm-out/bridges/$n/$n.trestle" ] || fail "no project for $n"

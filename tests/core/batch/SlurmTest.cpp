@@ -32,7 +32,8 @@ TEST(Slurm, ScriptHasTheResourcesTheArrayAndTheBridgeRun)
   EXPECT_NE(s.find("names=( 'a' 'b' 'it'\\''s' )"), std::string::npos);
   EXPECT_NE(s.find("'/opt/trestle/bin/trestle-cli' batch '/w/list.txt' '--out' '/w/out dir'"),
     std::string::npos);
-  EXPECT_NE(s.find("--run-one \"$name\""), std::string::npos);
+  EXPECT_NE(s.find("--quiet --run-one \"$name\" > '/w/out dir/logs'/\"$name.log\" 2>&1"),
+    std::string::npos);
   job.resources.partition.clear();
   EXPECT_EQ(sbatchScript(job).find("--partition"), std::string::npos);
 }
