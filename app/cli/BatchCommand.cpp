@@ -242,7 +242,7 @@ public:
     app.add_option("--partition", partition_, "slurm: partition (default: the cluster's)");
     app.add_option("--time", time_,
       "slurm: time limit per bridge, minutes, H:MM:SS or D-HH:MM:SS (default from the largest cloud: "
-      "4x the measured time per point on one core, at least 10 minutes)");
+      "4x the measured time per point, at least 10 minutes)");
     app.add_option("--mem", mem_,
       "slurm: memory per bridge, 4096M or 4G (default from the largest cloud: 2x the measured "
       "peak per point, at least 1 GB)");
@@ -256,6 +256,13 @@ public:
                                          "engine's task runs)")
       ->group(""); // internal
     app.add_flag("--quiet,-q", quiet_, "No progress output");
+    app.footer(
+      "Every bridge runs as its own process (trestle-cli batch --run-one NAME), here or as a Slurm "
+      "array task, so both engines write the same bytes for the same threads per bridge. A rerun "
+      "skips bridges whose outputs are complete for the same cloud, truth and model checksums; "
+      "bridges that failed stay failed until --retry-failed. Exit code 1 when any bridge failed "
+      "or could not run; the report and the summary say which and why. Open a bridge's project "
+      "with trestle FILE.trestle or File > Open Project.");
   }
 
   int run() override
