@@ -48,8 +48,10 @@ std::vector<std::string> bridgeCommand(const EngineOptions& options, const std::
   return argv;
 }
 
-/// The result a finished bridge left, or a failure naming how it ended.
-BridgeResult gather(const BatchPlan& plan, int i, const fs::path& outDir, const std::string& how)
+/// The result a finished bridge left, or a failure naming how it ended and the logs there are
+/// (the bridge process's, and `otherLog` such as Slurm's own for the task).
+BridgeResult gather(const BatchPlan& plan, int i, const fs::path& outDir, const std::string& how,
+  const fs::path& otherLog = {})
 {
   const BridgeEntry& entry = plan.manifest.bridges[i];
   const BridgePaths paths = bridgePaths(outDir, entry.name);
@@ -65,8 +67,16 @@ BridgeResult gather(const BatchPlan& plan, int i, const fs::path& outDir, const 
       last = line;
   if (!last.empty())
     why += " (" + firstLines(last, 300) + ")";
-  return recordFailure(entry, outDir, plan.keys[i],
-    why + "; its log: " + paths.log.lexically_relative(outDir).generic_string());
+  std::vector<std::string> logs;
+  std::error_code ec;
+  for (const fs::path& f : { paths.log, otherLog })
+    if (!f.empty() && fs::exists(f, ec))
+      logs.push_back(f.lexically_relative(outDir).generic_string());
+  if (logs.size() == 1)
+    why += "; its log: " + logs[0];
+  else if (logs.size() == 2)
+    why += "; its logs: " + logs[0] + ", " + logs[1];
+  return recordFailure(entry, outDir, plan.keys[i], why);
 }
 
 } // namespace
@@ -359,7 +369,8 @@ bool runSlurmEngine(BatchPlan& plan, const EngineOptions& options, const BatchOb
     const auto it = states.find(i);
     const std::string how = "Slurm task " + id + "_" + std::to_string(i) + " ended " +
       (it != states.end() ? it->second : std::string("(state unknown to sacct and scontrol)"));
-    finish(i, gather(plan, i, options.outDir, how));
+    const fs::path slurmLog = options.outDir / "logs" / ("slurm-" + id + "_" + std::to_string(i) + ".log");
+    finish(i, gather(plan, i, options.outDir, how, slurmLog));
   }
   return allOk;
 }

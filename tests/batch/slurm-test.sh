@@ -54,10 +54,12 @@ set +e
   --poll 0.3 > "$work/slurm.out" 2>&1 &
 batch_pid=$!
 set -e
+# Cancel task 2 once its bridge process has started (its log exists), so it dies mid-run.
 victim=""
 for _ in $(seq 1 600); do
   victim=$(squeue -h -o '%i %T' 2>/dev/null | awk '$1 ~ /_2$/ && $2 == "RUNNING" {print $1}')
-  [ -n "$victim" ] && break
+  [ -n "$victim" ] && [ -e "$work/slurm-out/logs/b2.log" ] && break
+  victim=""
   sleep 0.1
 done
 [ -n "$victim" ] || fail "array task 2 never ran"
