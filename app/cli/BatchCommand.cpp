@@ -358,7 +358,8 @@ public:
           100 * r.lowConfidenceShare, r.stats.meanConfidence);
       else
         std::printf("  %-24s FAILED: %s%s\n", r.name.c_str(), r.error.c_str(),
-          r.log.empty() ? "" : (" (log: " + r.log + ")").c_str());
+          r.log.empty() || r.error.find(r.log) != std::string::npos ? ""
+                                                                   : (" (log: " + r.log + ")").c_str());
     }
     if (inventory.pooled && inventory.pooled->meanIou)
       std::printf("pooled mIoU over the bridges with a truth: %.2f %%\n",
