@@ -176,15 +176,8 @@ std::string girderTypeNames()
 
 BridgeParameters BridgeParameters::randomVaried(std::uint64_t seed)
 {
-  SceneRandom r(mixSeed(seed ^ 0xfa411e5ull));
-  const double family = r.uniform();
-  return randomVaried(seed, family < 0.15    ? GirderType::IGirder
-                            : family < 0.27  ? GirderType::TGirder
-                            : family < 0.39  ? GirderType::BoxGirder
-                            : family < 0.55  ? GirderType::Slab
-                            : family < 0.71  ? GirderType::SteelPlateGirder
-                            : family < 0.855 ? GirderType::DeckArch
-                                             : GirderType::ThroughTruss);
+  // Every family once in each run of 7 consecutive seeds.
+  return randomVaried(seed, kFamilies[stratifiedChoice(seed, 7, 0xfa411e5ull)].second);
 }
 
 namespace
@@ -227,27 +220,20 @@ void drawSpans(BridgeParameters& p, SceneRandom& r)
     p.length += s;
 }
 
-ParapetType drawParapet(SceneRandom& r, GirderType family)
+// Every parapet type once in each run of 6 consecutive seeds (a truss's, inside it, is a curb
+// barrier or a railing).
+ParapetType drawParapet(std::uint64_t seed, GirderType family)
 {
-  const double u = r.uniform();
-  if (family == GirderType::ThroughTruss) // inside the trusses: a curb barrier or a railing
-    return u < 0.5 ? ParapetType::ConcreteBarrier : ParapetType::SteelRailing;
-  return u < 0.25   ? ParapetType::ConcreteBarrier
-         : u < 0.42 ? ParapetType::SteelRailing
-         : u < 0.57 ? ParapetType::SolidWall
-         : u < 0.70 ? ParapetType::MeshFence
-         : u < 0.82 ? ParapetType::NoiseWall
-                    : ParapetType::PedestrianRailing;
+  const int pick = stratifiedChoice(seed, 6, 0x9a4a9e7ull);
+  if (family == GirderType::ThroughTruss)
+    return pick % 2 ? ParapetType::SteelRailing : ParapetType::ConcreteBarrier;
+  return static_cast<ParapetType>(pick);
 }
 
-PierType drawPier(SceneRandom& r)
+// Every pier type once in each run of 5 consecutive seeds.
+PierType drawPier(std::uint64_t seed)
 {
-  const double u = r.uniform();
-  return u < 0.2    ? PierType::SingleColumn
-         : u < 0.45 ? PierType::MultiColumn
-         : u < 0.65 ? PierType::WallPier
-         : u < 0.8  ? PierType::Hammerhead
-                    : PierType::PileBent;
+  return static_cast<PierType>(stratifiedChoice(seed, 5, 0x91e7ull));
 }
 } // namespace
 
@@ -255,7 +241,6 @@ BridgeParameters BridgeParameters::randomVaried(std::uint64_t seed, GirderType f
 {
   BridgeParameters p = random(seed); // trees, buildings, vehicles, lamps, deck details
   SceneRandom r(mixSeed(seed ^ 0xfa411e5ull));
-  r.uniform(); // the family draw of randomVaried(seed)
   p.girderType = familyType;
   const bool arch = familyType == GirderType::DeckArch, truss = familyType == GirderType::ThroughTruss;
   p.voidedSlab = familyType == GirderType::Slab && r.chance(0.4);
@@ -269,11 +254,14 @@ BridgeParameters BridgeParameters::randomVaried(std::uint64_t seed, GirderType f
     p.width = r.uniform(6.0, 14.0);
 
   // What the bridge crosses, and how high above it.
+  // Pile bents stand in shallow water or on low ground, not in a deep valley.
+  p.pierType = drawPier(seed);
   const double crossing = r.uniform();
   p.crossing = arch            ? Crossing::Valley
                : crossing < 0.35 ? Crossing::Road
                : crossing < 0.65 ? Crossing::River
                : crossing < 0.8  ? Crossing::Railway
+               : p.pierType == PierType::PileBent ? Crossing::River
                                  : Crossing::Valley;
   switch (p.crossing)
   {
@@ -308,7 +296,7 @@ BridgeParameters BridgeParameters::randomVaried(std::uint64_t seed, GirderType f
     p.trussHeight = std::clamp(maxSpan / 7.0 + r.uniform(-0.5, 0.5), 5.0, 9.0);
 
   // Parapets and what stands on the deck.
-  p.parapetType = drawParapet(r, familyType);
+  p.parapetType = drawParapet(seed, familyType);
   p.parapetHeight = p.parapetType == ParapetType::NoiseWall ? r.uniform(2.0, 4.0)
                     : p.parapetType == ParapetType::MeshFence ? r.uniform(1.2, 2.0)
                                                                : r.uniform(0.8, 1.2);
@@ -322,7 +310,6 @@ BridgeParameters BridgeParameters::randomVaried(std::uint64_t seed, GirderType f
     p.lampSpacing = 0; // no lamps stand on a fence, nor inside a truss
 
   // Substructure.
-  p.pierType = drawPier(r);
   p.columnsPerPier = p.pierType == PierType::MultiColumn ? std::clamp(static_cast<int>(p.width / 6.0) + 1, 2, 6)
                      : p.pierType == PierType::PileBent  ? std::clamp(static_cast<int>(p.width / 1.8), 3, 14)
                                                          : 1;

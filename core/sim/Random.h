@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <utility>
 
 namespace trestle::sim
 {
@@ -81,5 +82,20 @@ public:
 private:
   std::mt19937_64 engine_;
 };
+
+/// One of n choices for `seed`, stratified over consecutive seeds: seeds k*n ... k*n + n-1 take
+/// every choice once, in an order shuffled per block (by `salt`). A dataset of consecutive seeds
+/// then holds each choice within one of its share, where independent draws could miss one.
+inline int stratifiedChoice(std::uint64_t seed, int n, std::uint64_t salt)
+{
+  const auto count = static_cast<std::uint64_t>(n);
+  SceneRandom r(mixSeed((seed / count) ^ salt));
+  int order[64];
+  for (int i = 0; i < n; ++i)
+    order[i] = i;
+  for (int i = n - 1; i > 0; --i) // Fisher-Yates
+    std::swap(order[i], order[r.integer(0, i)]);
+  return order[seed % count];
+}
 
 } // namespace trestle::sim

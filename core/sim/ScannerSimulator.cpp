@@ -548,7 +548,8 @@ ScanOptions drawScanOptions(std::uint64_t seed, const std::string& sensor)
   SceneRandom r(mixSeed(seed ^ 0x5e7507ull));
   ScanOptions o;
   o.seed = seed;
-  const int pick = r.integer(0, static_cast<int>(list.size()) - 1);
+  // Every sensor once in each run of as many consecutive seeds as there are sensors.
+  const int pick = stratifiedChoice(seed, static_cast<int>(list.size()), 0x5e7507ull);
   o.sensor = sensor.empty() ? list[static_cast<std::size_t>(pick)].name : sensor;
   const auto logUniform = [&r](double lo, double hi) { return lo * std::pow(hi / lo, r.uniform()); };
   const double altitude = r.uniform(), density = logUniform(5, 50), step = logUniform(0.03, 0.15);
@@ -563,12 +564,13 @@ ScanOptions drawScanOptions(std::uint64_t seed, const std::string& sensor)
   }
   else if (kind == SensorKind::Terrestrial)
     o.angularStepDeg = step;
-  // A survey of a bridge is cut to its surroundings (an airborne tile closer, 5-15 m, as its
-  // sparse points on a deck would otherwise be lost among the ground's); the close UAV flight
-  // keeps what it saw.
+  // A survey of a bridge is cut to its surroundings: a mapping flight's (airborne, nadir
+  // rosette) closer, 5-15 m, as its points on a deck would otherwise be lost among the ground's;
+  // the close UAV flight keeps what it saw.
   const double margin = r.uniform(20, 60);
+  const bool mapping = kind == SensorKind::Airborne || o.sensor == std::string("livox");
   if (kind != SensorKind::Spinning)
-    o.crop = kind == SensorKind::Airborne ? 5 + 0.25 * (margin - 20) : margin;
+    o.crop = mapping ? 5 + 0.25 * (margin - 20) : margin;
   // Registered clouds are thinned as a SLAM map or a TLS registration would leave them, to a
   // voxel drawn per bridge: 3-10 cm for the UAV sensors (about 100-1,100 points/m² on a
   // surface), 2-6 cm for the stations (300-2,500 points/m²); ALS is sparse already (5-50).

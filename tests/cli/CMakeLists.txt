@@ -69,10 +69,11 @@ trestle_cli_test(dataset_unknown_family ARGS dataset --count 1 --family truss --
 # --- scene: the varied families ------------------------------------------------------------------
 trestle_cli_test(scene_deck_arch ARGS scene --seed 3 --family deck-arch --out arch.ply
   EXPECT "deck arch under [0-9]+ deck girders" "arch rise" "crossing valley" "wrote [0-9]+ faces")
-trestle_cli_test(scene_mix_curved ARGS scene --seed 1002 --mix default --out curved.ply
-  EXPECT "curve radius -537.00" "spill-through abutments")
+trestle_cli_test(scene_mix_curved ARGS scene --seed 10 --mix default --out curved.ply
+  EXPECT "curve radius -220.80")
 trestle_cli_test(scene_unknown_family ARGS scene --seed 3 --family truss --out never.ply
   EXIT 1 EXPECT "unknown bridge family 'truss'" "through-truss" REJECT "wrote")
 trestle_cli_test(dataset_mix_tally ARGS dataset --count 3 --seed 1000 --mix default --mode sampling --density 2 --out ds-mix
-  EXPECT "family: I girder 1; box girder 1; slab 1" "crossing: railway 1; river 1; road 1"
-    "alignment: curved 1; skewed 1; straight 1" "class shares by sensor" "sampling +[0-9.]+")
+  EXPECT "family: T girder 1; deck arch 1; steel plate girder 1" "crossing: river 1; road 1; valley 1"
+    "parapet: mesh fence 1; noise wall 1; pedestrian railing on a sidewalk 1" "class shares by sensor"
+    "sampling +[0-9.]+")
