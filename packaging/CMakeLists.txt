@@ -4,6 +4,9 @@ install(FILES ${PROJECT_SOURCE_DIR}/resources/desktop/org.trestle.Trestle.deskto
   DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/desktop/org.trestle.Trestle.metainfo.xml
   DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+# The .trestle project type (shared-mime-info); the desktop entry lists it.
+install(FILES ${PROJECT_SOURCE_DIR}/resources/desktop/org.trestle.Trestle.mime.xml
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages RENAME org.trestle.Trestle.xml)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/trestle.svg
   DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 foreach(size 16 32 48 64 128 256)

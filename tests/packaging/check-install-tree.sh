@@ -16,12 +16,19 @@ need() { [ -s "$prefix/$1" ] || fail "missing $1"; }
 
 for f in bin/trestle bin/trestle-cli \
   share/applications/org.trestle.Trestle.desktop share/metainfo/org.trestle.Trestle.metainfo.xml \
+  share/mime/packages/org.trestle.Trestle.xml \
   share/icons/hicolor/scalable/apps/trestle.svg \
   share/man/man1/trestle.1.gz share/man/man1/trestle-cli.1.gz \
   share/trestle/schemas/bridge-4class.json share/trestle/translations/trestle_ko.qm \
   share/trestle/demo/demo-bridge.ply share/doc/trestle/copyright; do
   need "$f"
 done
+
+# The project type: declared with its glob, and opened by the desktop entry.
+grep -q 'glob pattern="\*.trestle"' "$prefix/share/mime/packages/org.trestle.Trestle.xml" 2>/dev/null ||
+  fail "the MIME package does not declare *.trestle"
+grep -q '^MimeType=.*application/x-trestle-project;' "$prefix/share/applications/org.trestle.Trestle.desktop" ||
+  fail "the desktop entry does not open application/x-trestle-project"
 
 # Shipped models (resources/models, when the source tree has them) go to share/trestle/models.
 if [ -n "$source" ]; then
