@@ -165,10 +165,12 @@ void addBarrier(MeshBuilder& b, const BridgeParameters& p, double side, double x
   }
 }
 
-void addBridgeStructure(const BridgeParameters& p, LabelledMesh& mesh)
+namespace
 {
-  MeshBuilder b(mesh);
-  b.setMaxSegment(alignmentMaxSegment(p));
+// Deck with cross-fall and girders (or the arch or truss that carries the deck); returns the
+// girders' centre lines across the bridge (empty for a slab or a truss).
+std::vector<double> addSuperstructure(MeshBuilder& b, const BridgeParameters& p)
+{
   const double halfW = 0.5 * p.width;
   const double halfL = 0.5 * p.length;
   const double zGb = p.clearance;
@@ -241,21 +243,28 @@ void addBridgeStructure(const BridgeParameters& p, LabelledMesh& mesh)
   }
   if (p.girderType == GirderType::DeckArch)
     addDeckArch(b, p);
+  return girderY;
+}
 
-  // ---- parapets on the bridge -----------------------------------------------------------------
-  b.setClass(kParapet, parapetMaterial(p.parapetType));
-  for (double side : { -1.0, 1.0 })
-    addBarrier(b, p, side, -deckEnd, deckEnd, p.parapetBaseZ());
-  addDeckFurniture(b, p);
-
-  // ---- substructure: piers, caps, footings ----------------------------------------------------
-  b.setClass(kSubstructure, SurfaceMaterial::Concrete);
-  const double zCapBottom = zGb - p.capHeight;
-  const double supportHalf = p.girderType == GirderType::BoxGirder
+// Half the width of the bearing line the piers and abutments carry.
+double supportHalfWidth(const BridgeParameters& p, const std::vector<double>& girderY)
+{
+  const double halfW = 0.5 * p.width;
+  return p.girderType == GirderType::BoxGirder
     ? 0.5 * p.width * (1.0 - 0.45 / p.girderCount) // boxes sit inside the width
     : p.girderType == GirderType::ThroughTruss ? trussHalfSpacing(p) + 0.5
     : girderY.empty() ? std::max(1.0, halfW - 0.5) // a slab rests on its full width
                       : std::max(std::fabs(girderY.front()), std::fabs(girderY.back())) + 0.6;
+}
+
+// Piers with caps and footings.
+void addPiers(MeshBuilder& b, const BridgeParameters& p, double supportHalf)
+{
+  const double zGb = p.clearance;
+  const std::vector<double> piers = p.pierPositions();
+  // ---- substructure: piers, caps, footings ----------------------------------------------------
+  b.setClass(kSubstructure, SurfaceMaterial::Concrete);
+  const double zCapBottom = zGb - p.capHeight;
   for (double xp : piers)
   {
     const double cw = 0.5 * p.capWidth;
@@ -319,8 +328,15 @@ void addBridgeStructure(const BridgeParameters& p, LabelledMesh& mesh)
       }
     }
   }
+}
 
-  // ---- abutments with backwall and wing walls (partly buried in the embankment) --------------
+// Abutments with backwall and wing walls, partly buried in the embankment.
+void addAbutments(MeshBuilder& b, const BridgeParameters& p, double supportHalf)
+{
+  const double halfW = 0.5 * p.width;
+  const double halfL = 0.5 * p.length;
+  const double zGb = p.clearance;
+  const double zDt = p.deckTopZ();
   for (double s : { -1.0, 1.0 })
   {
     const double front = s * halfL;
@@ -358,6 +374,21 @@ void addBridgeStructure(const BridgeParameters& p, LabelledMesh& mesh)
         lo(y0, y1), hi(y0, y1));
     }
   }
+}
+} // namespace
+
+void addBridgeStructure(const BridgeParameters& p, LabelledMesh& mesh)
+{
+  MeshBuilder b(mesh);
+  b.setMaxSegment(alignmentMaxSegment(p));
+  const std::vector<double> girderY = addSuperstructure(b, p);
+  b.setClass(kParapet, parapetMaterial(p.parapetType));
+  for (double side : { -1.0, 1.0 })
+    addBarrier(b, p, side, -p.deckEndX(), p.deckEndX(), p.parapetBaseZ());
+  addDeckFurniture(b, p);
+  const double supportHalf = supportHalfWidth(p, girderY);
+  addPiers(b, p, supportHalf);
+  addAbutments(b, p, supportHalf);
 }
 
 BridgeScene generateBridgeScene(const BridgeParameters& parameters)

@@ -22,3 +22,8 @@ add_test(NAME packaging.install_tree
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check-install-tree.sh ${PROJECT_BINARY_DIR}
     ${PROJECT_SOURCE_DIR})
 set_tests_properties(packaging.install_tree PROPERTIES LABELS packaging TIMEOUT 300)
+
+# House rules: core/geometry does not include core/partition, core includes neither Qt nor VTK,
+# no core function grows past 120 lines (packaging/check-house.sh).
+add_test(NAME packaging.house_rules COMMAND bash ${PROJECT_SOURCE_DIR}/packaging/check-house.sh)
+set_tests_properties(packaging.house_rules PROPERTIES LABELS packaging TIMEOUT 60)
