@@ -36,7 +36,6 @@ namespace
 namespace fs = std::filesystem;
 using namespace trestle::batch;
 
-constexpr const char* kShippedModel = "models/bridge-spt.tmodel";
 
 /// A bridge process's progress for its parent: "progress F STAGE" lines on stdout.
 class LineProgress final : public Progress
@@ -267,7 +266,7 @@ public:
 
   int run() override
   {
-    const fs::path modelFile = fs::absolute(model_.empty() ? shippedModel() : fs::path(model_));
+    const fs::path modelFile = fs::absolute(requireModelFile(model_, "batch"));
     const fs::path outDir = fs::absolute(out_);
     if (std::fabs(lowConfidence_ * kConfidenceBins - std::round(lowConfidence_ * kConfidenceBins)) > 1e-6)
       throw Error("--low-confidence " + std::to_string(lowConfidence_) +
@@ -371,14 +370,6 @@ public:
   }
 
 private:
-  static fs::path shippedModel()
-  {
-    if (const auto found = findDataFile(kShippedModel))
-      return *found;
-    throw Error(std::string("batch: no --model given and the shipped model (") + kShippedModel +
-      ") is in none of the data folders (share/trestle, resources/, $TRESTLE_DATA_DIR)");
-  }
-
   int runOneBridge(const fs::path& modelFile, const fs::path& outDir)
   {
     const Manifest manifest = readManifest(manifest_);

@@ -26,18 +26,6 @@ namespace trestle::cli
 namespace
 {
 
-constexpr const char* kShippedModel = "models/bridge-spt.tmodel";
-
-/// The shipped model: $TRESTLE_DATA_DIR, share/trestle beside the binary (installed) or the
-/// source tree's resources/ (a build that was not installed), as core/util/DataPaths finds them.
-std::filesystem::path shippedModel()
-{
-  if (const auto found = findDataFile(kShippedModel))
-    return *found;
-  throw Error(std::string("infer: no --model given and the shipped model (") + kShippedModel +
-    ") is in none of the data folders (share/trestle, resources/, $TRESTLE_DATA_DIR)");
-}
-
 class InferCommand final : public CliCommand
 {
 public:
@@ -57,7 +45,7 @@ public:
     setModelThreadCount(threads_);
     retainFreedMemory();
     const auto started = std::chrono::steady_clock::now();
-    const std::filesystem::path modelFile = model_.empty() ? shippedModel() : std::filesystem::path(model_);
+    const std::filesystem::path modelFile = requireModelFile(model_, "infer");
     const SuperpointTransformer model =
       SuperpointTransformer::load(modelFile, &ClassSchema::bridge4());
     PointCloud cloud;

@@ -53,17 +53,8 @@ void recountLabelHistogram(Partition& partition,
 
 std::optional<QString> findModelFile()
 {
-  if (const char* configured = std::getenv("TRESTLE_MODEL"); configured && *configured)
-    return QString::fromLocal8Bit(configured);
-  if (const auto shipped = findDataFile("models/bridge-spt.tmodel"))
-    return QString::fromStdString(shipped->string());
-  for (const auto& folder : dataDirectories())
-  {
-    const QDir models(QString::fromStdString((folder / "models").string()));
-    const QStringList found = models.entryList({ "*.tmodel" }, QDir::Files, QDir::Name);
-    if (!found.isEmpty())
-      return models.filePath(found.front());
-  }
+  if (const auto found = trestle::findModelFile())
+    return QString::fromStdString(found->string());
   return std::nullopt;
 }
 

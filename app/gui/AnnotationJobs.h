@@ -15,8 +15,8 @@ namespace trestle::gui
 
 class AnnotationDocument;
 
-/// The shipped (or configured) model file: $TRESTLE_MODEL, then models/bridge-spt.tmodel, then
-/// any models/*.tmodel in the data folders (core/util DataPaths). Nullopt when there is none.
+/// The model the window uses, by the rule every front end shares (trestle::findModelFile in
+/// core/util/DataPaths.h; --model sets $TRESTLE_MODEL). Nullopt when there is none.
 std::optional<QString> findModelFile();
 
 /// Threads a job may use: all cores but one, so the GUI thread always has a core.
