@@ -328,7 +328,8 @@ BridgeParameters BridgeParameters::randomVaried(std::uint64_t seed, GirderType f
   const double crossingSpanLength = p.spanLengths[static_cast<std::size_t>(p.crossingSpan)];
   p.crossingWidth = std::max(3.0, std::min(r.uniform(5.0, 12.0), crossingSpanLength - 4.0));
 
-  // Alignment: skew for girders and slabs, a curve for the continuous ones and slabs.
+  // Alignment: girders and slabs may be skewed or curved (a simply supported span on a curve
+  // is a chord of it, as real ones are built).
   const double alignment = r.uniform();
   const double sign = r.chance(0.5) ? 1.0 : -1.0;
   // A skew shifts a support's ends along the bridge by width · tan θ; keep that under half the
@@ -337,7 +338,7 @@ BridgeParameters BridgeParameters::randomVaried(std::uint64_t seed, GirderType f
   const double maxSkew = std::atan(0.5 * minSpan / p.width) * 180.0 / 3.14159265358979323846;
   if (!arch && !truss && alignment < 0.25)
     p.skewDegrees = sign * std::min(r.uniform(10.0, 40.0), maxSkew);
-  else if (!arch && !truss && (p.continuous || familyType == GirderType::Slab) && alignment < 0.5)
+  else if (!arch && !truss && alignment < 0.45)
     p.curveRadius = sign * r.uniform(std::max(150.0, 1.2 * p.length), 600.0);
 
   // Surroundings beyond the paper's.

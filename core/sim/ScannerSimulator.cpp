@@ -564,13 +564,16 @@ ScanOptions drawScanOptions(std::uint64_t seed, const std::string& sensor)
   }
   else if (kind == SensorKind::Terrestrial)
     o.angularStepDeg = step;
-  // A survey of a bridge is cut to its surroundings: a mapping flight's (airborne, nadir
-  // rosette) closer, 5-15 m, as its points on a deck would otherwise be lost among the ground's;
-  // the close UAV flight keeps what it saw.
+  // A survey of a bridge is cut to its surroundings, 20-60 m; a mapping flight's closer (ALS
+  // 5-15 m, nadir rosette 10-30 m), as its points on a deck would otherwise be lost among the
+  // ground's; the close UAV flight keeps what it saw.
   const double margin = r.uniform(20, 60);
-  const bool mapping = kind == SensorKind::Airborne || o.sensor == std::string("livox");
-  if (kind != SensorKind::Spinning)
-    o.crop = mapping ? 5 + 0.25 * (margin - 20) : margin;
+  if (kind == SensorKind::Airborne)
+    o.crop = 5 + 0.25 * (margin - 20);
+  else if (o.sensor == std::string("livox"))
+    o.crop = 10 + 0.5 * (margin - 20);
+  else if (kind != SensorKind::Spinning)
+    o.crop = margin;
   // Registered clouds are thinned as a SLAM map or a TLS registration would leave them, to a
   // voxel drawn per bridge: 3-10 cm for the UAV sensors (about 100-1,100 points/m² on a
   // surface), 2-6 cm for the stations (300-2,500 points/m²); ALS is sparse already (5-50).

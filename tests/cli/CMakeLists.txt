@@ -69,8 +69,8 @@ trestle_cli_test(dataset_unknown_family ARGS dataset --count 1 --family truss --
 # --- scene: the varied families ------------------------------------------------------------------
 trestle_cli_test(scene_deck_arch ARGS scene --seed 3 --family deck-arch --out arch.ply
   EXPECT "deck arch under [0-9]+ deck girders" "arch rise" "crossing valley" "wrote [0-9]+ faces")
-trestle_cli_test(scene_mix_curved ARGS scene --seed 10 --mix default --out curved.ply
-  EXPECT "curve radius -220.80")
+trestle_cli_test(scene_mix_curved ARGS scene --seed 13 --mix default --out curved.ply
+  EXPECT "curve radius -181.06")
 trestle_cli_test(scene_unknown_family ARGS scene --seed 3 --family truss --out never.ply
   EXIT 1 EXPECT "unknown bridge family 'truss'" "through-truss" REJECT "wrote")
 trestle_cli_test(dataset_mix_tally ARGS dataset --count 3 --seed 1000 --mix default --mode sampling --density 2 --out ds-mix
