@@ -31,42 +31,14 @@ ClipActions::ClipActions(CloudView* view, QObject* parent)
               QKeySequence(Qt::Key_C),
               tr("Show and paint only the points inside a box (the middle of the cloud at first)"));
   box_->setCheckable(true);
-  connect(box_,
-          &QAction::triggered,
-          this,
-          [this](bool on)
-          {
-            ClipRegion r;
-            if (on)
-            {
-              const auto b = view_->localBounds();
-              r = ClipRegion::boxIn(b.data(), 0.5);
-              r.invert = view_->clipRegion().invert;
-              r.dimOutside = view_->clipRegion().dimOutside;
-            }
-            view_->setClipRegion(r);
-          });
+  connect(box_, &QAction::triggered, this, [this](bool on) { startClip(on, &ClipRegion::boxIn); });
   slab_ = make("actionClipSlab",
                tr("Clip &slab"),
                QKeySequence(Qt::SHIFT | Qt::Key_C),
                tr("Show and paint only the points between two horizontal planes (the lower half "
                   "of the cloud at first: what lies under a deck)"));
   slab_->setCheckable(true);
-  connect(slab_,
-          &QAction::triggered,
-          this,
-          [this](bool on)
-          {
-            ClipRegion r;
-            if (on)
-            {
-              const auto b = view_->localBounds();
-              r = ClipRegion::slabIn(b.data(), 0.5);
-              r.invert = view_->clipRegion().invert;
-              r.dimOutside = view_->clipRegion().dimOutside;
-            }
-            view_->setClipRegion(r);
-          });
+  connect(slab_, &QAction::triggered, this, [this](bool on) { startClip(on, &ClipRegion::slabIn); });
   invert_ = make("actionClipInvert",
                  tr("&Invert clip"),
                  QKeySequence(Qt::ALT | Qt::Key_C),
@@ -155,6 +127,19 @@ void ClipActions::refresh()
   dim_->setEnabled(r.active());
   for (QAction* a : nudges_)
     a->setEnabled(r.active());
+}
+
+void ClipActions::startClip(bool on, ClipRegion (*make)(const double[6], double))
+{
+  ClipRegion r;
+  if (on)
+  {
+    const auto b = view_->localBounds();
+    r = make(b.data(), 0.5);
+    r.invert = view_->clipRegion().invert;
+    r.dimOutside = view_->clipRegion().dimOutside;
+  }
+  view_->setClipRegion(r);
 }
 
 void ClipActions::nudgeFace(bool upper, double sign)

@@ -14,6 +14,8 @@
 //   Alt+Home / Alt+End      grow / shrink the box or slab on every side
 // A nudge is 2 % of the cloud's extent along that axis.
 
+#include "core/labels/ClipRegion.h"
+
 #include <QList>
 #include <QObject>
 
@@ -46,6 +48,8 @@ public Q_SLOTS:
   void refresh();
 
 private:
+  /// Turns the clip off, or on as `make(bounds, 0.5)` of the cloud, keeping invert and dimming.
+  void startClip(bool on, ClipRegion (*make)(const double[6], double));
   void nudgeFace(bool upper, double sign);
   void nudgeMove(int axis, double sign);
   void nudgeGrow(double sign);

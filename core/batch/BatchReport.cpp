@@ -1,6 +1,7 @@
 #include "core/batch/BatchReport.h"
 
 #include "core/eval/ConfusionMatrix.h"
+#include "core/eval/ReportWriters.h"
 #include "core/util/AtomicFile.h"
 #include "core/util/Error.h"
 
@@ -17,22 +18,6 @@ using nlohmann::json;
 
 namespace
 {
-
-std::string escapeHtml(const std::string& s)
-{
-  std::string out;
-  for (char c : s)
-    switch (c)
-    {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  return out;
-}
 
 std::string csvField(const std::string& s)
 {

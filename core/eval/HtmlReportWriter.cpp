@@ -12,24 +12,7 @@ namespace trestle
 namespace
 {
 
-std::string escape(const std::string& s)
-{
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s)
-  {
-    switch (c)
-    {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string escape(const std::string& s) { return escapeHtml(s); }
 
 std::string format(const char* fmt, double v)
 {
@@ -251,6 +234,23 @@ color:#666;text-align:center}details{margin:12px 0}summary{cursor:pointer;font-w
       " %</summary><p class='note'>truth: " + escape(c.truthSource) + "<br>prediction: " +
       escape(c.predictionSource) + "</p>" + section(c.matrix, c.metrics) + "</details>";
   return html + "</body></html>\n";
+}
+
+std::string escapeHtml(const std::string& text)
+{
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text)
+    switch (c)
+    {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  return out;
 }
 
 } // namespace trestle

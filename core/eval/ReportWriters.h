@@ -24,6 +24,8 @@ enum class ReportFormat
 std::string reportToJson(const EvaluationReport& report);
 std::string reportToCsv(const EvaluationReport& report);
 std::string reportToHtml(const EvaluationReport& report);
+/// `text` with & < > " ' escaped, for HTML text and attribute values (every HTML report uses it).
+std::string escapeHtml(const std::string& text);
 
 /// The format for a file name's extension (.json, .csv, .html/.htm); throws Error otherwise.
 ReportFormat reportFormatFor(const std::filesystem::path& file);
