@@ -19,16 +19,6 @@ using nlohmann::json;
 namespace
 {
 
-std::string csvField(const std::string& s)
-{
-  if (s.find_first_of(",\"\n\r") == std::string::npos)
-    return s;
-  std::string out = "\"";
-  for (char c : s)
-    out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
 std::string fixed(double v, int digits)
 {
   char buf[64];

@@ -8,8 +8,6 @@
 
 namespace trestle
 {
-namespace
-{
 
 std::string csvField(const std::string& s)
 {
@@ -24,6 +22,9 @@ std::string csvField(const std::string& s)
   }
   return out + "\"";
 }
+
+namespace
+{
 
 std::string percent(const std::optional<double>& v)
 {

@@ -26,6 +26,8 @@ std::string reportToCsv(const EvaluationReport& report);
 std::string reportToHtml(const EvaluationReport& report);
 /// `text` with & < > " ' escaped, for HTML text and attribute values (every HTML report uses it).
 std::string escapeHtml(const std::string& text);
+/// `text` as one CSV field (RFC 4180: quoted when it holds a comma, quote or line break).
+std::string csvField(const std::string& text);
 
 /// The format for a file name's extension (.json, .csv, .html/.htm); throws Error otherwise.
 ReportFormat reportFormatFor(const std::filesystem::path& file);
