@@ -25,19 +25,24 @@ ArchGeometry archGeometry(const BridgeParameters& p)
   a.rise = p.archRise;
   // The crown's rib top touches the deck girders' undersides.
   a.springZ = p.clearance - a.ribHalfDepth - a.rise;
-  const double rib = 0.5 * p.width - std::max(1.5, 0.2 * p.width);
-  a.ribY = p.width >= 14 ? std::vector<double>{ -rib, 0.0, rib } : std::vector<double>{ -rib, rib };
   return a;
+}
+
+std::vector<double> archRibY(const BridgeParameters& p)
+{
+  const double rib = 0.5 * p.width - std::max(1.5, 0.2 * p.width);
+  return p.width >= 14 ? std::vector<double>{ -rib, 0.0, rib } : std::vector<double>{ -rib, rib };
 }
 
 void addDeckArch(MeshBuilder& b, const BridgeParameters& p)
 {
   const ArchGeometry a = archGeometry(p);
+  const std::vector<double> ribY = archRibY(p);
   const double x0 = a.centreX - a.halfSpan, x1 = a.centreX + a.halfSpan;
   b.setClass(kSuperstructure, SurfaceMaterial::Concrete);
   // Ribs as chains of straight pieces about 1 m long.
   const int pieces = std::max(8, static_cast<int>(std::ceil(2 * a.halfSpan)));
-  for (const double y : a.ribY)
+  for (const double y : ribY)
     for (int k = 0; k < pieces; ++k)
     {
       const double xa = x0 + (x1 - x0) * k / pieces, xb = x0 + (x1 - x0) * (k + 1) / pieces;
@@ -53,18 +58,18 @@ void addDeckArch(MeshBuilder& b, const BridgeParameters& p)
     const double top = a.ribZ(x) + a.ribHalfDepth;
     if (deckUnder - top < 0.4)
       continue;
-    for (const double y : a.ribY)
+    for (const double y : ribY)
       b.box({ x - 0.25, y - 0.35, top - 0.1 }, { x + 0.25, y + 0.35, deckUnder + 0.02 });
     // A cross beam on the columns, under the girders.
-    b.box({ x - 0.3, a.ribY.front() - 0.35, deckUnder - 0.5 }, { x + 0.3, a.ribY.back() + 0.35, deckUnder });
+    b.box({ x - 0.3, ribY.front() - 0.35, deckUnder - 0.5 }, { x + 0.3, ribY.back() + 0.35, deckUnder });
   }
   // Struts between the ribs about every 10 m.
   const int struts = std::max(2, static_cast<int>(std::round(2 * a.halfSpan / 10.0)));
   for (int k = 1; k < struts; ++k)
   {
     const double x = x0 + (x1 - x0) * k / struts, z = a.ribZ(x);
-    for (std::size_t i = 0; i + 1 < a.ribY.size(); ++i)
-      b.beam({ x, a.ribY[i] + a.ribHalfWidth, z }, { x, a.ribY[i + 1] - a.ribHalfWidth, z }, 0.25, 0.35);
+    for (std::size_t i = 0; i + 1 < ribY.size(); ++i)
+      b.beam({ x, ribY[i] + a.ribHalfWidth, z }, { x, ribY[i + 1] - a.ribHalfWidth, z }, 0.25, 0.35);
   }
   // Springing blocks (skewbacks), set into the valley's slopes.
   b.setClass(kSubstructure, SurfaceMaterial::Concrete);
@@ -72,8 +77,8 @@ void addDeckArch(MeshBuilder& b, const BridgeParameters& p)
   {
     // 2.5 m outwards (away from the arch's centre), 0.8 m inwards.
     const bool left = xs < a.centreX;
-    b.box({ left ? xs - 2.5 : xs - 0.8, a.ribY.front() - 1.5, a.springZ - 3.0 },
-      { left ? xs + 0.8 : xs + 2.5, a.ribY.back() + 1.5, a.springZ + 1.2 });
+    b.box({ left ? xs - 2.5 : xs - 0.8, ribY.front() - 1.5, a.springZ - 3.0 },
+      { left ? xs + 0.8 : xs + 2.5, ribY.back() + 1.5, a.springZ + 1.2 });
   }
 }
 

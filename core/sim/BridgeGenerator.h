@@ -51,14 +51,16 @@ struct ArchGeometry
 {
   double centreX = 0, halfSpan = 0, springZ = 0, rise = 0;
   double ribHalfWidth = 0.5, ribHalfDepth = 0.6;
-  std::vector<double> ribY;
   double ribZ(double x) const noexcept
   {
     const double u = (x - centreX) / halfSpan;
     return springZ + rise * (1.0 - u * u);
   }
 };
+/// Allocation-free: the ground height of a valley scene evaluates it at every terrain vertex.
 ArchGeometry archGeometry(const BridgeParameters& p);
+/// Where the arch's ribs run across the bridge (two, or three on a deck 14 m wide or more).
+std::vector<double> archRibY(const BridgeParameters& p);
 
 // The superstructure families beyond girders and slabs (BridgeFamilies.cpp), and what stands
 // on a deck besides its parapets (DeckFurniture.cpp), and the background beyond the paper's

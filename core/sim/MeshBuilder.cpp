@@ -27,6 +27,17 @@ double cross(const Vec2& o, const Vec2& a, const Vec2& b)
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
 }
 
+/// The unit vector from a to b; false when they coincide.
+bool unitDirection(const Vec3& a, const Vec3& b, Vec3& w)
+{
+  const Vec3 d{ b.x - a.x, b.y - a.y, b.z - a.z };
+  const double len = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+  if (len <= 0)
+    return false;
+  w = { d.x / len, d.y / len, d.z / len };
+  return true;
+}
+
 bool insideTriangle(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c)
 {
   return cross(a, b, p) > 1e-12 && cross(b, c, p) > 1e-12 && cross(c, a, p) > 1e-12;
@@ -200,11 +211,9 @@ void MeshBuilder::cylinder(Vec3 base, double r0, double r1, double height, int s
 
 void MeshBuilder::tube(Vec3 a, Vec3 b, double radius, int segments)
 {
-  const Vec3 d{ b.x - a.x, b.y - a.y, b.z - a.z };
-  const double len = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-  if (len <= 0)
+  Vec3 w;
+  if (!unitDirection(a, b, w))
     return;
-  const Vec3 w{ d.x / len, d.y / len, d.z / len };
   Vec3 u = std::fabs(w.z) < 0.9 ? Vec3{ -w.y, w.x, 0 } : Vec3{ 1, 0, 0 };
   const double ul = std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
   u = { u.x / ul, u.y / ul, u.z / ul };
@@ -231,11 +240,9 @@ void MeshBuilder::tube(Vec3 a, Vec3 b, double radius, int segments)
 
 void MeshBuilder::beam(Vec3 a, Vec3 b, double halfWidth, double halfDepth)
 {
-  const Vec3 d{ b.x - a.x, b.y - a.y, b.z - a.z };
-  const double len = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-  if (len <= 0)
+  Vec3 w;
+  if (!unitDirection(a, b, w))
     return;
-  const Vec3 w{ d.x / len, d.y / len, d.z / len };
   // u: horizontal, across the member; v = w x u, in the vertical plane through the member.
   const double h = std::sqrt(w.x * w.x + w.y * w.y);
   const Vec3 u = h > 1e-9 ? Vec3{ -w.y / h, w.x / h, 0 } : Vec3{ 0, 1, 0 };
