@@ -139,7 +139,7 @@ PointColorizer::PointColorizer(const PointCloud& cloud, const ClassSchema& schem
   else
     rgb_ = { nullptr, nullptr, nullptr };
 
-  intensity_ = findColumnNamed(cloud, { "intensity", "scalar_intensity", "i" });
+  intensity_ = cloud.intensityColumn();
   if (intensity_)
     intensityRange_ = percentileRange(
       cloud.size(), [&](std::size_t i) { return intensity_->get(i); }, 0.01, 0.99);

@@ -1,8 +1,10 @@
-// trestle-cli convert IN OUT: any supported format to any (LAZ included), every column kept.
+// trestle-cli convert IN OUT: any supported format to any (LAZ included), every column kept;
+// --thin V keeps one point per V-metre cell.
 
 #include "CliCommand.h"
 #include "TerminalProgress.h"
 
+#include "core/geometry/VoxelGrid.h"
 #include "core/io/CloudIO.h"
 #include "core/util/Error.h"
 
@@ -33,6 +35,10 @@ public:
       ->check(CLI::Range(0, 12));
     app.add_option("--laz-chunk-size", lazChunk_, "LAZ: points per compressed chunk")
       ->check(CLI::Range(1, 100000000));
+    app.add_option("--thin", thin_,
+         "Keep one point per cell of this many metres (the point nearest the cell's centre): "
+         "the density of a sparser scan")
+      ->check(CLI::PositiveNumber);
     app.add_flag("--quiet,-q", quiet_, "No progress output");
   }
 
@@ -64,6 +70,14 @@ public:
     ProgressSpan readPart(&progress, 0.0, 0.6), writePart(&progress, 0.6, 1.0);
     progress.setStage("Reading " + in_);
     PointCloud cloud = readCloud(in_, ro, &readPart);
+    if (thin_ > 0)
+    {
+      const std::size_t before = cloud.size();
+      cloud = cloud.subset(thinToVoxel(cloud, thin_));
+      if (!quiet_)
+        std::fprintf(stderr, "thinned %zu points to %zu (one per %g m cell)\n", before,
+          cloud.size(), thin_);
+    }
     progress.setStage("Writing " + out_);
     writeCloud(cloud, out_, wo, &writePart);
     progress.finish();
@@ -75,6 +89,7 @@ public:
 
 private:
   std::string in_, out_, format_, inFormat_;
+  double thin_ = 0;
   std::string plyEncoding_ = "binary";
   std::string pcdEncoding_ = "binary";
   std::string delimiter_ = "space";

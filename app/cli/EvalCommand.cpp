@@ -1,15 +1,20 @@
 // trestle-cli eval --truth A --pred B [--truth C --pred D ...] --report OUT.json|.csv|.html:
 // confusion matrix, per-class IoU (Eq. 5), mIoU, accuracy, per cloud and over all clouds.
+// --bridge-codes / --background-codes score against an agency's classification (bridge or
+// not, TruthCodes.h); --truth-class scores a scan of one component.
 
 #include "CliCommand.h"
 #include "TerminalProgress.h"
 
 #include "core/cloud/ClassSchema.h"
 #include "core/eval/EvaluationReport.h"
+#include "core/eval/Reliability.h"
 #include "core/eval/ReportWriters.h"
+#include "core/eval/TruthCodes.h"
 #include "core/io/CloudIO.h"
 #include "core/util/Error.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -59,6 +64,15 @@ public:
       ->required();
     app.add_option("--report", reports_, "Report file(s): .json, .csv or .html (repeatable)");
     app.add_option("--schema", schemaFile_, "Class schema JSON (default: bridge-4class)");
+    app.add_option("--bridge-codes", bridgeCodes_,
+      "Truth is an agency's classification: these codes are the bridge (e.g. 17,26); every "
+      "predicted class but background counts as bridge");
+    app.add_option("--background-codes", backgroundCodes_,
+      "With --bridge-codes: truth codes that are background (e.g. 1,2,3,4,5,6,9); other codes "
+      "are left out");
+    app.add_option("--truth-class", truthClass_,
+      "Every truth point is this class (a scan of one component, e.g. substructure); --truth "
+      "then needs no class column");
     app.add_flag("--quiet,-q", quiet_, "No progress output");
   }
 
@@ -69,15 +83,40 @@ public:
         std::to_string(pred_.size()) + " --pred; give them in pairs");
     for (const std::string& r : reports_)
       reportFormatFor(r); // refuse a bad extension before reading any cloud
-    const ClassSchema schema =
+    const ClassSchema predictedSchema =
       schemaFile_.empty() ? ClassSchema::bridge4() : ClassSchema::fromFile(schemaFile_);
+    const bool byCodes = !bridgeCodes_.empty();
+    if (byCodes == backgroundCodes_.empty())
+      throw Error("eval: --bridge-codes and --background-codes go together");
+    if (byCodes && !truthClass_.empty())
+      throw Error("eval: --truth-class and --bridge-codes are two different truths; give one");
+    TruthCodeMapping mapping;
+    if (byCodes)
+      mapping = { parseCodeList(bridgeCodes_, "--bridge-codes"),
+        parseCodeList(backgroundCodes_, "--background-codes") };
+    std::uint8_t truthClass = 255;
+    if (!truthClass_.empty())
+    {
+      const ClassInfo* c = predictedSchema.findByName(truthClass_);
+      if (!c)
+        throw Error("eval: --truth-class '" + truthClass_ + "' is not a class of " +
+          predictedSchema.name());
+      truthClass = c->id;
+    }
+    const ClassSchema& schema = byCodes ? bridgeOrBackgroundSchema() : predictedSchema;
     EvaluationReport report(schema);
+    Reliability pooled;
     for (std::size_t i = 0; i < truth_.size(); ++i)
     {
       PointCloud truth, pred;
       {
         TerminalProgress progress(quiet_);
         truth = readCloud(truth_[i], {}, &progress);
+      }
+      if (truthClass != 255)
+      {
+        truth.allocateLabels();
+        std::fill_n(truth.labels(), truth.size(), truthClass);
       }
       if (!truth.hasLabels())
         throw FileError(truth_[i], "has no class column (class, label, classification, ...) "
@@ -103,12 +142,41 @@ public:
       for (const CloudEvaluation& done : report.clouds())
         if (done.name == name)
           name += " #" + std::to_string(i + 1);
-      report.addCloud(name, truth_[i],
-        pred_[i] + " (" + field + ")", truth.labels(), truth.size(), predicted, pred.size());
+      if (byCodes)
+      {
+        const std::vector<std::uint8_t> t = mapTruthCodes(truth.labels(), truth.size(), mapping);
+        const std::vector<std::uint8_t> p =
+          mergeBridgeClasses(predicted, pred.size(), predictedSchema);
+        report.addCloud(name, truth_[i], pred_[i] + " (" + field + ", bridge classes merged)",
+          t.data(), t.size(), p.data(), p.size());
+      }
+      else
+        report.addCloud(name, truth_[i],
+          pred_[i] + " (" + field + ")", truth.labels(), truth.size(), predicted, pred.size());
       printMetrics(report.clouds().back().name, report.clouds().back().metrics);
+      if (!byCodes && pred.hasPrediction())
+        if (const Column* confidence = pred.findColumn("confidence"))
+        {
+          Reliability cloud;
+          for (std::size_t k = 0; k < truth.size(); ++k)
+            if (schema.find(truth.labels()[k]))
+            {
+              const double c = confidence->get(k);
+              const double right = truth.labels()[k] == predicted[k] ? 1.0 : 0.0;
+              cloud.add(c, 1.0, right);
+              pooled.add(c, 1.0, right);
+            }
+          std::printf("  confidence: expected calibration error %.2f %% (%d bins)\n",
+            100.0 * cloud.expectedCalibrationError(), cloud.bins());
+        }
     }
     if (report.clouds().size() > 1)
+    {
       printMetrics("all clouds", report.totalMetrics());
+      if (pooled.totalWeight() > 0)
+        std::printf("  confidence: expected calibration error %.2f %% (%d bins)\n",
+          100.0 * pooled.expectedCalibrationError(), pooled.bins());
+    }
     for (const std::string& r : reports_)
     {
       writeReport(report, r);
@@ -122,6 +190,7 @@ private:
   std::vector<std::string> pred_;
   std::vector<std::string> reports_;
   std::string schemaFile_;
+  std::string bridgeCodes_, backgroundCodes_, truthClass_;
   bool quiet_ = false;
 };
 

@@ -48,6 +48,8 @@ public:
     const std::filesystem::path modelFile = requireModelFile(model_, "infer");
     const SuperpointTransformer model =
       SuperpointTransformer::load(modelFile, &ClassSchema::bridge4());
+    if (const std::string warning = modelRecipeWarning(model); !warning.empty())
+      std::fprintf(stderr, "trestle-cli infer: warning: %s\n", warning.c_str());
     PointCloud cloud;
     Partition partition;
     if (!partition_.empty())

@@ -7,6 +7,7 @@
 #include "ModelInputs.h"
 
 #include "core/eval/SegmentationMetrics.h"
+#include "core/model/Calibration.h"
 #include "core/model/ModelTrainer.h"
 #include "core/model/PartitionEvaluation.h"
 #include "core/model/SuperpointTransformer.h"
@@ -58,6 +59,9 @@ public:
     app.add_option("--voxel", partition_.voxelSize, "Voxel size when partitioning clouds");
     app.add_option("--lambda", partition_.lambdas, "Regularisation per level when partitioning")
       ->delimiter(',');
+    app.add_flag("--no-calibrate", noCalibrate_,
+      "Keep the softmax uncalibrated (by default the best model's temperature is fitted on the "
+      "validation clouds)");
     app.add_flag("--quiet,-q", quiet_, "No progress output");
   }
 
@@ -109,19 +113,23 @@ public:
     ModelTrainer trainer(model, options_);
     int startEpoch = 0;
     double best = -1;
+    double previousSeconds = 0; // training time of the run being resumed
     if (resume_ && !init_.empty())
     {
       const nlohmann::json manifest = nlohmann::json::parse(model.trainingManifestJson());
       startEpoch = manifest.value("epochs_done", 0);
       best = manifest.value("best_validation_miou", -1.0);
+      previousSeconds = manifest.value("training_seconds", 0.0);
       trainer.setEpochsDone(startEpoch);
     }
     std::printf("model: %zu parameters; %zu training, %zu validation clouds\n",
       model.parameterCount(), trainSet.size(), valSet.size());
     const auto started = std::chrono::steady_clock::now();
+    auto epochStarted = started;
     for (int epoch = startEpoch; epoch < options_.epochs; ++epoch)
     {
       const EpochStats stats = trainer.trainEpoch(trainPointers);
+      std::string classIous;
       std::optional<double> miou;
       nlohmann::json metrics;
       if (!valSet.empty())
@@ -135,17 +143,27 @@ public:
         metrics["overall_accuracy"] =
           m.overallAccuracy ? nlohmann::json(*m.overallAccuracy) : nlohmann::json(nullptr);
         for (const ClassMetrics& c : m.classes)
+        {
           metrics["iou"][c.name] = c.iou ? nlohmann::json(*c.iou) : nlohmann::json(nullptr);
+          char cell[64];
+          std::snprintf(cell, sizeof cell, "%s%s %s", classIous.empty() ? "" : ", ",
+            c.name.c_str(), c.iou ? std::to_string(100.0 * *c.iou).substr(0, 5).c_str() : "n/a");
+          classIous += cell;
+        }
         metrics["epoch"] = stats.epoch;
       }
+      const auto now = std::chrono::steady_clock::now();
       const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        previousSeconds + std::chrono::duration<double>(now - started).count();
+      const double epochSeconds = std::chrono::duration<double>(now - epochStarted).count();
+      epochStarted = now;
       std::printf("epoch %4d  lr %.2e  loss %.4f (level 1 %.4f, level 2 %.4f)  train acc %.2f %%",
         stats.epoch, stats.learningRate, stats.loss, stats.level1Loss, stats.level2Loss,
         100.0 * stats.level1Accuracy);
       if (!valSet.empty())
-        std::printf("  val mIoU %s", miou ? std::to_string(100.0 * *miou).c_str() : "n/a");
-      std::printf("  %.0f s\n", seconds);
+        std::printf("  val mIoU %s (%s)", miou ? std::to_string(100.0 * *miou).c_str() : "n/a",
+          classIous.c_str());
+      std::printf("  %.0f s (total %.0f s)\n", epochSeconds, seconds);
       std::fflush(stdout);
 
       nlohmann::json manifest{ { "train", trainFiles }, { "validation", valFiles },
@@ -154,6 +172,9 @@ public:
         { "seed", options_.seed }, { "augment", options_.augment },
         { "voxels_per_superpoint", model.config().voxelsPerSuperpoint },
         { "intensity_dropout", options_.augment ? options_.intensityDropout : 0.0 },
+        { "intensity_shuffle", options_.augment ? options_.intensityShuffle : 0.0 },
+        { "intensity_remap", options_.augment ? options_.intensityRemap : 0.0 },
+        { "mirror", options_.augment && options_.mirror },
         { "class_weights", trainer.classWeights() },
         { "weight_decay", options_.weightDecay }, { "crop_radius", options_.cropRadius },
         { "crops_per_cloud", options_.cropRadius > 0 ? options_.cropsPerCloud : 0 },
@@ -174,10 +195,34 @@ public:
     }
     std::printf("best validation mIoU %s; model: %s\n",
       best >= 0 ? std::to_string(100.0 * best).c_str() : "n/a", out_.c_str());
+    if (!valSet.empty() && !noCalibrate_)
+      calibrate(valSet, schema);
     return 0;
   }
 
 private:
+  /// Fits the saved best model's softmax temperature on the validation clouds (Calibration.h)
+  /// and saves it again with the fit in its validation metrics.
+  void calibrate(const std::vector<Partition>& valSet, const ClassSchema& schema) const
+  {
+    SuperpointTransformer best = SuperpointTransformer::load(out_, &schema);
+    best.setTemperature(1.0);
+    CalibrationData data;
+    for (const Partition& p : valSet)
+      addCalibrationData(p, best.predict(p), schema, data);
+    const TemperatureFit fit = fitTemperature(data);
+    best.setTemperature(fit.temperature);
+    nlohmann::json metrics = nlohmann::json::parse(best.validationMetricsJson());
+    metrics["calibration"] = { { "temperature", fit.temperature },
+      { "ece_before", fit.eceBefore }, { "ece_after", fit.eceAfter },
+      { "nll_before", fit.nllBefore }, { "nll_after", fit.nllAfter } };
+    best.setValidationMetricsJson(metrics.dump());
+    best.save(out_);
+    std::printf("calibration on the validation clouds: temperature %.3f, expected calibration "
+                "error %.2f %% -> %.2f %%\n",
+      fit.temperature, 100.0 * fit.eceBefore, 100.0 * fit.eceAfter);
+  }
+
   /// The partition recipe as JSON, without the thread count (it does not change the recipe).
   static std::string comparableParameters(PartitionParameters p)
   {
@@ -198,6 +243,7 @@ private:
   bool resume_ = false;
   bool noAugment_ = false;
   bool noBalance_ = false;
+  bool noCalibrate_ = false;
   bool quiet_ = false;
   int threads_ = 0;
   TrainingOptions options_;

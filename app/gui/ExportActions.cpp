@@ -21,14 +21,6 @@ namespace trestle::gui
 {
 namespace
 {
-const Column* findIntensity(const PointCloud& cloud)
-{
-  for (const char* name : { "intensity", "scalar_intensity", "Intensity", "scalar_Intensity" })
-    if (const Column* c = cloud.findColumn(name))
-      return c;
-  return nullptr;
-}
-
 /// Positions, intensity (converted to `intensityType`) and the given class column.
 std::shared_ptr<PointCloud> labelledCopy(const PointCloud& source,
                                          const std::uint8_t* labels,
@@ -42,7 +34,7 @@ std::shared_ptr<PointCloud> labelledCopy(const PointCloud& source,
   out->setOrigin(source.origin());
   std::memcpy(out->xyz(), source.xyz(), n * 3 * sizeof(float));
   Column& intensity = out->addColumn(intensityName, intensityType);
-  const Column* input = findIntensity(source);
+  const Column* input = source.intensityColumn();
   intensity.visit(
     [&](auto* to)
     {

@@ -3,6 +3,7 @@
 #include "core/util/Parallel.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <type_traits>
@@ -69,6 +70,64 @@ const Column* PointCloud::findColumn(const std::string& name) const noexcept
     if (c.name() == name)
       return &c;
   return nullptr;
+}
+
+const Column* PointCloud::intensityColumn() const noexcept
+{
+  auto equalsIgnoringCase = [](const std::string& a, const char* b)
+  {
+    std::size_t i = 0;
+    for (; i < a.size() && b[i]; ++i)
+      if (std::tolower(static_cast<unsigned char>(a[i])) != b[i])
+        return false;
+    return i == a.size() && !b[i];
+  };
+  for (const char* name : { "intensity", "scalar_intensity", "i" })
+    for (const auto& c : columns_)
+      if (equalsIgnoringCase(c.name(), name))
+        return &c;
+  return nullptr;
+}
+
+PointCloud PointCloud::subset(const std::vector<std::uint32_t>& points) const
+{
+  PointCloud out;
+  out.origin_ = origin_;
+  out.metadata_ = metadata_;
+  out.labelOrigin_ = labelOrigin_;
+  out.predictionOrigin_ = predictionOrigin_;
+  const std::size_t n = points.size();
+  out.size_ = n;
+  out.xyz_.resize(3 * n);
+  auto gatherBytes = [&points, n](const std::uint8_t* from, std::uint8_t* to, std::size_t width)
+  {
+    parallelForBlocks(n,
+      [&](std::size_t b, std::size_t e)
+      {
+        for (std::size_t i = b; i < e; ++i)
+          std::memcpy(to + i * width, from + static_cast<std::size_t>(points[i]) * width, width);
+      },
+      1 << 14);
+  };
+  gatherBytes(reinterpret_cast<const std::uint8_t*>(xyz_.data()),
+    reinterpret_cast<std::uint8_t*>(out.xyz_.data()), 3 * sizeof(float));
+  if (hasLabels())
+  {
+    out.labels_.resize(n);
+    gatherBytes(labels_.data(), out.labels_.data(), 1);
+  }
+  if (hasPrediction())
+  {
+    out.prediction_.resize(n);
+    gatherBytes(prediction_.data(), out.prediction_.data(), 1);
+  }
+  for (const Column& c : columns_)
+  {
+    Column& copy = out.columns_.emplace_back(c.name(), c.type(), n);
+    gatherBytes(static_cast<const std::uint8_t*>(c.data()), static_cast<std::uint8_t*>(copy.data()),
+      scalarSize(c.type()));
+  }
+  return out;
 }
 
 Column& PointCloud::addColumn(const std::string& name, ScalarType type)

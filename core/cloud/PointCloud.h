@@ -75,6 +75,9 @@ public:
   std::vector<Column>& columns() noexcept { return columns_; }
   Column* findColumn(const std::string& name) noexcept;
   const Column* findColumn(const std::string& name) const noexcept;
+  /// The intensity attribute, by the one rule every reader of it follows: the first column
+  /// named "intensity", "scalar_intensity" (CloudCompare) or "i", in any case; null when none.
+  const Column* intensityColumn() const noexcept;
   /// Adds an uninitialised column of size(); throws if the name is taken.
   Column& addColumn(const std::string& name, ScalarType type);
   /// Removes and returns the column (for turning an attribute into labels).
@@ -83,6 +86,10 @@ public:
   /// Free-form facts readers keep for writers (LAS scale, PLY comments, CRS ...).
   std::map<std::string, std::string>& metadata() noexcept { return metadata_; }
   const std::map<std::string, std::string>& metadata() const noexcept { return metadata_; }
+
+  /// A copy holding only the given points, in the given order (indices < size()), with every
+  /// column, the labels, the prediction and the metadata.
+  PointCloud subset(const std::vector<std::uint32_t>& points) const;
 
   /// Bounding box in world coordinates (computed in parallel).
   Bounds bounds() const;

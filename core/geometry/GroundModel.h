@@ -25,7 +25,7 @@ namespace trestle
 struct GroundParameters
 {
   double cellSize = 1.0; ///< metres; raised automatically so that the grid has <= 2048^2 cells
-  double openingRadius = 12.0; ///< metres; objects narrower than twice this are not ground
+  double openingRadius = kDefaultGroundOpeningRadius; ///< metres (GroundMethod.h)
   /// metres; a cell whose lowest point is within this of the opened surface is ground itself
   double groundTolerance = 1.0;
   GroundMethod method = GroundMethod::Terrain;

@@ -9,10 +9,10 @@
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace trestle
@@ -60,18 +60,56 @@ struct Box
   }
 };
 
-const Column* findIntensity(const PointCloud& cloud)
+/// Intensity as its rank in the cloud, 0..1. Sensors record intensity on scales of their own
+/// (8-bit, 16-bit, calibrated reflectance, gain-dependent) and a few saturated returns stretch any
+/// min-max range, so the model reads ranks: over up to 2^20 evenly spaced finite values, each
+/// distinct value's mid-rank (ties share the middle of their run) divided by the sample size
+/// less one; values between two sampled ones interpolate. Unchanged by any increasing rescaling.
+class IntensityRanks
 {
-  for (const Column& c : cloud.columns())
+public:
+  explicit IntensityRanks(const Column& column)
   {
-    std::string lower = c.name();
-    std::transform(lower.begin(), lower.end(), lower.begin(),
-      [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-    if (lower == "intensity" || lower == "scalar_intensity")
-      return &c;
+    const std::size_t n = column.size();
+    const std::size_t step = std::max<std::size_t>(1, n >> 20);
+    std::vector<double> sample;
+    sample.reserve(n / step + 1);
+    for (std::size_t i = 0; i < n; i += step)
+    {
+      const double v = column.get(i);
+      if (std::isfinite(v))
+        sample.push_back(v);
+    }
+    std::sort(sample.begin(), sample.end());
+    if (sample.size() < 2 || sample.front() == sample.back())
+      return; // no usable intensity: every voxel keeps 0
+    const double last = static_cast<double>(sample.size() - 1);
+    for (std::size_t i = 0; i < sample.size();)
+    {
+      std::size_t j = i;
+      while (j < sample.size() && sample[j] == sample[i])
+        ++j;
+      values_.push_back(sample[i]);
+      ranks_.push_back(0.5 * static_cast<double>(i + j - 1) / last);
+      i = j;
+    }
   }
-  return nullptr;
-}
+  bool usable() const noexcept { return !values_.empty(); }
+  double operator()(double v) const noexcept
+  {
+    const auto it = std::lower_bound(values_.begin(), values_.end(), v);
+    if (it == values_.end())
+      return ranks_.back();
+    const std::size_t j = static_cast<std::size_t>(it - values_.begin());
+    if (*it == v || j == 0)
+      return ranks_[j];
+    const double t = (v - values_[j - 1]) / (values_[j] - values_[j - 1]);
+    return ranks_[j - 1] + t * (ranks_[j] - ranks_[j - 1]);
+  }
+
+private:
+  std::vector<double> values_, ranks_;
+};
 
 } // namespace
 
@@ -187,17 +225,11 @@ VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress)
     voxels.labelHistogram.assign(std::size_t(count) * (voxels.classCount + 1), 0);
   }
 
-  const Column* intensityColumn = findIntensity(cloud);
-  double iLo = 0, iScale = 0;
+  const Column* intensityColumn = cloud.intensityColumn();
+  std::optional<IntensityRanks> intensityRank;
   if (intensityColumn)
-  {
-    auto [lo, hi] = intensityColumn->range();
-    if (std::isfinite(lo) && std::isfinite(hi) && hi > lo)
-    {
-      iLo = lo;
-      iScale = 1.0 / (hi - lo);
-    }
-  }
+    intensityRank.emplace(*intensityColumn);
+  const bool hasIntensity = intensityRank && intensityRank->usable();
   const int bins = voxels.classCount + 1;
 
   parallelForBlocks(count,
@@ -219,12 +251,12 @@ VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress)
             const int l = labels[p];
             ++voxels.labelHistogram[v * bins + voxels.histogramBin(l)];
           }
-          if (iScale > 0)
+          if (hasIntensity)
           {
             const double value = intensityColumn->get(p);
             if (std::isfinite(value))
             {
-              iSum += (value - iLo) * iScale;
+              iSum += (*intensityRank)(value);
               ++iCount;
             }
           }
@@ -239,6 +271,68 @@ VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress)
     1 << 14);
   reportProgress(progress, 1.0);
   return voxels;
+}
+
+std::vector<std::uint32_t> thinToVoxel(const PointCloud& cloud, double voxelSize)
+{
+  if (!(voxelSize > 0) || !std::isfinite(voxelSize))
+    throw Error("voxel size must be a positive number of metres");
+  const std::size_t n = cloud.size();
+  if (n >= std::numeric_limits<std::uint32_t>::max())
+    throw Error("cannot thin more than 4294967294 points in one cloud");
+  std::vector<std::uint32_t> kept;
+  if (n == 0)
+    return kept;
+  const float* xyz = cloud.xyz();
+  float lo[3] = { xyz[0], xyz[1], xyz[2] };
+  for (std::size_t i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a)
+    {
+      if (!std::isfinite(xyz[3 * i + a]))
+        throw Error("the cloud has points with non-finite (NaN or infinite) coordinates");
+      lo[a] = std::min(lo[a], xyz[3 * i + a]);
+    }
+  // Cell key and squared distance to the cell centre per point; sort by (key, distance, index).
+  struct Candidate
+  {
+    std::uint64_t key;
+    float distance2;
+    std::uint32_t point;
+  };
+  std::vector<Candidate> candidates(n);
+  const double inv = 1.0 / voxelSize;
+  parallelForBlocks(n,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t i = b; i < e; ++i)
+      {
+        std::uint64_t key = 0;
+        double d2 = 0;
+        for (int a = 0; a < 3; ++a)
+        {
+          const double t = (xyz[3 * i + a] - lo[a]) * inv;
+          const auto cell = static_cast<std::uint64_t>(t);
+          if (cell >= kMaxVoxelCellsPerAxis)
+            throw Error("the cloud is too wide for a " + std::to_string(voxelSize) + " m grid");
+          key |= spreadBits(cell) << a;
+          const double off = t - static_cast<double>(cell) - 0.5;
+          d2 += off * off;
+        }
+        candidates[i] = { key, static_cast<float>(d2), static_cast<std::uint32_t>(i) };
+      }
+    },
+    1 << 14);
+  tbb::parallel_sort(candidates.begin(), candidates.end(),
+    [](const Candidate& a, const Candidate& b)
+    {
+      return a.key < b.key ||
+        (a.key == b.key && (a.distance2 < b.distance2 || (a.distance2 == b.distance2 && a.point < b.point)));
+    });
+  for (std::size_t i = 0; i < n; ++i)
+    if (i == 0 || candidates[i].key != candidates[i - 1].key)
+      kept.push_back(candidates[i].point);
+  std::sort(kept.begin(), kept.end());
+  return kept;
 }
 
 } // namespace trestle

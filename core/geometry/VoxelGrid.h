@@ -19,9 +19,15 @@ inline constexpr std::uint32_t kMaxVoxelCellsPerAxis = 1u << 21;
 /// Builds the voxel grid of `cloud`. Throws Error for an empty cloud, non-finite coordinates,
 /// a non-positive voxel size, more than 2^32 - 1 points, or a cloud so wide that an axis would
 /// need more than kMaxVoxelCellsPerAxis cells (the message gives the smallest usable size).
-/// Intensity is taken from a column named "intensity" (any case), normalised by its finite
-/// range; non-finite intensities are left out of the mean. The label histogram holds
+/// Intensity is taken from PointCloud::intensityColumn() as each point's rank in the cloud
+/// (0..1, robust to the sensor's scale and to saturated returns); non-finite intensities are
+/// left out of the mean. The label histogram holds
 /// classCount + 1 bins where classCount = 1 + the largest label below kUnlabelled.
 VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress = nullptr);
+
+/// Thinning to one point per cell of a `voxelSize` grid: the point nearest its cell's centre,
+/// indices in increasing order (pass them to PointCloud::subset). The density of a sparser
+/// sensor, with every kept point a measured one. Throws Error as voxelize does.
+std::vector<std::uint32_t> thinToVoxel(const PointCloud& cloud, double voxelSize);
 
 } // namespace trestle

@@ -41,7 +41,7 @@ struct VoxelSet
   std::vector<std::uint32_t> pointCount;
   /// Mean position of the voxel's raw points, local cloud coordinates, xyz interleaved (3 * count).
   std::vector<float> xyz;
-  /// Mean intensity normalised to [0, 1] (0 when the cloud has none).
+  /// Mean intensity rank (0..1, VoxelGrid.h) of the voxel's points, [0, 1] (0 when the cloud has none).
   std::vector<float> intensity;
   /// kVoxelFeatureCount floats per voxel, VoxelFeature order.
   std::vector<float> features;

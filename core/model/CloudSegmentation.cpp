@@ -13,6 +13,16 @@ PartitionParameters modelPartitionParameters(const SuperpointTransformer& model)
   return partitionParametersFromJson(model.partitionParametersJson());
 }
 
+std::string modelRecipeWarning(const SuperpointTransformer& model)
+{
+  const std::string differences =
+    partitionRecipeDifferences(modelPartitionParameters(model), PartitionParameters{});
+  if (differences.empty())
+    return {};
+  return "the model was trained on an older partition recipe and predicts on superpoints cut "
+         "its own way (" + differences + "); retrain it to share the default partition";
+}
+
 CloudSegmentation segmentCloud(const PointCloud& cloud, const SuperpointTransformer& model,
   Progress* progress, int partitionThreads)
 {

@@ -6,6 +6,8 @@
 #include "core/model/SuperpointTransformer.h"
 #include "core/partition/Partition.h"
 
+#include <string>
+
 namespace trestle
 {
 
@@ -14,6 +16,10 @@ class Progress;
 
 /// The partition parameters stored in the model (the recipe its training partitions used).
 PartitionParameters modelPartitionParameters(const SuperpointTransformer& model);
+
+/// Empty when the model was trained on the default partition recipe (the one the brush and the
+/// GUI use); otherwise a sentence saying that it predicts on its own, older recipe and how.
+std::string modelRecipeWarning(const SuperpointTransformer& model);
 
 struct CloudSegmentation
 {

@@ -67,7 +67,8 @@ json configToJson(const ModelConfig& c)
     { "feed_forward_multiplier", c.feedForwardMultiplier }, { "level1_blocks", c.level1Blocks },
     { "level2_blocks", c.level2Blocks }, { "decoder_blocks", c.decoderBlocks },
     { "elevation_scale", c.elevationScale }, { "voxels_per_superpoint", c.voxelsPerSuperpoint },
-    { "max_neighbours", c.maxNeighbours } };
+    { "max_neighbours", c.maxNeighbours }, { "feature_version", c.featureVersion },
+    { "temperature", c.temperature } };
 }
 
 ModelConfig configFromJson(const json& j)
@@ -86,13 +87,17 @@ ModelConfig configFromJson(const json& j)
   // Files from before the field pooled every voxel at prediction.
   c.voxelsPerSuperpoint = j.value("voxels_per_superpoint", 0);
   c.maxNeighbours = j.value("max_neighbours", 0);
+  c.featureVersion = j.value("feature_version", 1);
+  c.temperature = j.value("temperature", 1.0);
   auto inRange = [](int v, int lo, int hi) { return v >= lo && v <= hi; };
   if (!inRange(c.pointHidden, 1, 4096) || !inRange(c.pointDim, 1, 4096) ||
     !inRange(c.dim, 1, 4096) || !inRange(c.heads, 1, 256) || c.dim % c.heads != 0 ||
     !inRange(c.adjacencyHidden, 1, 4096) || !inRange(c.feedForwardMultiplier, 1, 16) ||
     !inRange(c.level1Blocks, 0, 64) || !inRange(c.level2Blocks, 0, 64) ||
     !inRange(c.decoderBlocks, 0, 64) || !(c.elevationScale > 0) ||
-    !inRange(c.voxelsPerSuperpoint, 0, 1 << 20) || !inRange(c.maxNeighbours, 0, 1 << 20))
+    !inRange(c.voxelsPerSuperpoint, 0, 1 << 20) || !inRange(c.maxNeighbours, 0, 1 << 20) ||
+    !inRange(c.featureVersion, 1, kFeatureVersion) ||
+    !(c.temperature >= 0.01 && c.temperature <= 100.0))
     throw Error("network shape in the header is out of range");
   return c;
 }
@@ -144,8 +149,8 @@ void SuperpointTransformer::save(const std::filesystem::path& file) const
     { "format_version", kFormatVersion },
     { "schema", { { "name", impl_->schema.name() }, { "fingerprint", impl_->schema.fingerprint() },
                   { "classes", classes } } },
-    { "input_features", { { "voxel", modelVoxelInputNames() },
-                          { "superpoint", modelSuperpointInputNames() },
+    { "input_features", { { "voxel", modelVoxelInputNames(impl_->config.featureVersion) },
+                          { "superpoint", modelSuperpointInputNames(impl_->config.featureVersion) },
                           { "edge", modelEdgeInputNames() } } },
     { "network", configToJson(impl_->config) }, { "parameter_count", parameterCount() },
     { "partition_parameters", parseEmbedded(impl_->partitionParameters) },
@@ -214,9 +219,12 @@ SuperpointTransformer SuperpointTransformer::load(const std::filesystem::path& f
       throw Error("it was trained for class schema " + describeSchema(schemaJson) +
         ", not for " + describeSchema(wanted));
     }
+    impl->config = configFromJson(header.at("network"));
+    const int features = impl->config.featureVersion;
     const json& inputs = header.at("input_features");
-    if (inputs.at("voxel").get<std::vector<std::string>>() != modelVoxelInputNames() ||
-      inputs.at("superpoint").get<std::vector<std::string>>() != modelSuperpointInputNames() ||
+    if (inputs.at("voxel").get<std::vector<std::string>>() != modelVoxelInputNames(features) ||
+      inputs.at("superpoint").get<std::vector<std::string>>() !=
+        modelSuperpointInputNames(features) ||
       inputs.at("edge").get<std::vector<std::string>>() != modelEdgeInputNames())
       throw Error("it reads input features " + inputs.dump() +
         " that differ from the ones this Trestle computes");
@@ -230,7 +238,6 @@ SuperpointTransformer SuperpointTransformer::load(const std::filesystem::path& f
       if (impl->schema.fingerprint() != schemaJson.at("fingerprint").get<std::string>())
         throw Error("its class schema is inconsistent");
     }
-    impl->config = configFromJson(header.at("network"));
     impl->partitionParameters = header.at("partition_parameters").dump();
     impl->trainingManifest = header.at("training_manifest").dump();
     impl->validationMetrics = header.at("validation_metrics").dump();

@@ -213,10 +213,16 @@ EpochStats ModelTrainer::trainEpoch(const std::vector<const Partition*>& clouds,
       aug.jitter = o.jitter;
       aug.seed = st.rng();
       aug.dropIntensity = unit(st.rng) < o.intensityDropout;
+      const double change = unit(st.rng);
+      aug.shuffleIntensity = change < o.intensityShuffle;
+      aug.remapIntensity = !aug.shuffleIntensity && change < o.intensityShuffle + o.intensityRemap
+        ? st.rng() | 1
+        : 0;
+      aug.mirror = o.mirror && unit(st.rng) < 0.5;
     }
     const SceneFeatures scene =
       assembleScene(partition, impl.schema, impl.config.elevationScale, aug,
-        impl.config.maxNeighbours);
+        impl.config.maxNeighbours, impl.config.featureVersion);
     if (scene.level1.labelHistogram.empty())
       throw Error("training needs labelled clouds; a partition has no label histograms");
     lap("assembly");

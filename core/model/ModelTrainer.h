@@ -29,6 +29,12 @@ struct TrainingOptions
   double jitter = 0.01; ///< std-dev of noise on voxel inputs
   /// Probability that a cloud's intensity input is zeroed for a step (augmentation).
   double intensityDropout = 0.3;
+  /// Probabilities that a step's intensity is shuffled between voxels, or passed through a random
+  /// non-monotone map (another sensor's idea of brightness); drawn after the dropout.
+  double intensityShuffle = 0.1;
+  double intensityRemap = 0.3;
+  /// Mirror half of the steps (y -> -y).
+  bool mirror = true;
   /// Weights each class's terms of Eq. 4 by 1 / sqrt(its share of the labelled training points)
   /// (normalised so the point-weighted mean weight is 1): rare parapets count for more.
   bool balanceClasses = true;

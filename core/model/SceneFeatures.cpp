@@ -46,18 +46,26 @@ void groupBy(const std::uint32_t* groupOf, std::size_t n, std::uint32_t groups,
   }
 }
 
-/// A counter-based hash → standard normal, so jitter does not depend on evaluation order.
+/// SplitMix64 finaliser.
+std::uint64_t mix64(std::uint64_t z)
+{
+  z += 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+/// A counter-based hash of (seed, index): augmentation that does not depend on evaluation order.
+std::uint64_t counterHash(std::uint64_t seed, std::uint64_t index)
+{
+  return mix64(seed ^ mix64(index));
+}
+
+/// A counter-based hash → standard normal.
 float gaussianNoise(std::uint64_t seed, std::uint64_t index, int channel)
 {
-  auto mix = [](std::uint64_t z)
-  {
-    z += 0x9e3779b97f4a7c15ull;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  };
-  const std::uint64_t a = mix(seed ^ mix(index * 16 + static_cast<std::uint64_t>(channel)));
-  const std::uint64_t b = mix(a);
+  const std::uint64_t a = counterHash(seed, index * 16 + static_cast<std::uint64_t>(channel));
+  const std::uint64_t b = mix64(a);
   const double u1 = (static_cast<double>(a >> 11) + 0.5) / 9007199254740992.0;
   const double u2 = static_cast<double>(b >> 11) / 9007199254740992.0;
   return static_cast<float>(std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2));
@@ -148,8 +156,9 @@ void buildEdges(const PartitionLevel& level, const LevelInputs& inputs, const Au
         const double dx = cb[0] - ca[0], dy = cb[1] - ca[1], dz = cb[2] - ca[2];
         const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
         const double inv = d > 1e-9 ? 1.0 / d : 0.0;
-        f[0] = static_cast<float>((c * dx - s * dy) * inv);
-        f[1] = static_cast<float>((s * dx + c * dy) * inv);
+        const double my = aug.mirror ? -dy : dy;
+        f[0] = static_cast<float>((c * dx - s * my) * inv);
+        f[1] = static_cast<float>((s * dx + c * my) * inv);
         f[2] = static_cast<float>(dz * inv);
         f[3] = static_cast<float>(std::log1p(d * aug.scale));
         f[4] = std::clamp(inputs.logSize[b] - inputs.logSize[a], -8.0f, 8.0f) / 4.0f;
@@ -197,7 +206,7 @@ void buildSuperpointRows(const PartitionLevel& level, LevelInputs& inputs,
       r = cloudSphere[3];
     }
     const double dx = (inputs.centroid[3 * p] - cx) / r;
-    const double dy = (inputs.centroid[3 * p + 1] - cy) / r;
+    const double dy = (inputs.centroid[3 * p + 1] - cy) / r * (aug.mirror ? -1.0 : 1.0);
     const double dz = (inputs.centroid[3 * p + 2] - cz) / r;
     f[5] = static_cast<float>(c * dx - s * dy);
     f[6] = static_cast<float>(s * dx + c * dy);
@@ -251,8 +260,10 @@ void validatePartition(const Partition& partition)
 }
 
 SceneFeatures assembleScene(const Partition& partition, const ClassSchema& schema,
-  double elevationScale, const Augmentation& augmentation, int maxNeighbours)
+  double elevationScale, const Augmentation& augmentation, int maxNeighbours, int featureVersion)
 {
+  if (featureVersion < 1 || featureVersion > kFeatureVersion)
+    throw Error("unknown model feature version " + std::to_string(featureVersion));
   const int classCount = static_cast<int>(schema.size());
   validatePartition(partition);
   const VoxelSet& voxels = partition.voxels;
@@ -260,6 +271,7 @@ SceneFeatures assembleScene(const Partition& partition, const ClassSchema& schem
   const PartitionLevel& l2 = partition.levels[1];
   SceneFeatures scene;
   scene.classCount = classCount;
+  scene.featureVersion = featureVersion;
   scene.elevationScale = elevationScale;
   scene.augmentation = augmentation;
   scene.level1.count = l1.count;
@@ -270,13 +282,24 @@ SceneFeatures assembleScene(const Partition& partition, const ClassSchema& schem
   groupBy(l2.parent.data(), l1.count, l2.count, scene.level2Offsets, &scene.level1ByParent,
     nullptr);
 
+  // Sizes: voxels per superpoint (version 2) or raw points (version 1).
+  std::vector<double> level1Voxels(l1.count), level2Voxels(l2.count, 0.0);
+  for (std::uint32_t p = 0; p < l1.count; ++p)
+  {
+    level1Voxels[p] = static_cast<double>(scene.voxelOffsets[p + 1] - scene.voxelOffsets[p]);
+    level2Voxels[l2.parent[p]] += level1Voxels[p];
+  }
   for (LevelInputs* level : { &scene.level1, &scene.level2 })
   {
-    const PartitionLevel& source = level == &scene.level1 ? l1 : l2;
+    const bool first = level == &scene.level1;
+    const PartitionLevel& source = first ? l1 : l2;
+    const std::vector<double>& voxelCount = first ? level1Voxels : level2Voxels;
     level->centroid = source.centroid;
     level->logSize.resize(level->count);
     for (std::uint32_t p = 0; p < level->count; ++p)
-      level->logSize[p] = static_cast<float>(std::log1p(static_cast<double>(source.pointCount[p])));
+      level->logSize[p] = static_cast<float>(std::log1p(featureVersion >= 2
+          ? voxelCount[p]
+          : static_cast<double>(source.pointCount[p])));
     level->radius.assign(level->count, static_cast<float>(0.5 * voxels.voxelSize));
   }
   // Radii: farthest voxel from the centroid, at every level (one pass over the voxels).
@@ -302,6 +325,10 @@ SceneFeatures assembleScene(const Partition& partition, const ClassSchema& schem
 
   buildSuperpointRows(l2, scene.level2, nullptr, nullptr, cloudSphere, elevationScale,
     augmentation);
+  if (featureVersion >= 2)
+    for (std::uint32_t q = 0; q < scene.level2.count; ++q)
+      std::fill_n(&scene.level2.features[static_cast<std::size_t>(q) * kSuperpointInputCount + 5],
+        3, 0.0f);
   buildSuperpointRows(l1, scene.level1, &scene.level1Parent, &scene.level2, cloudSphere,
     elevationScale, augmentation);
   buildEdges(l1, scene.level1, augmentation, maxNeighbours, scene.level1);
@@ -364,6 +391,16 @@ void assembleVoxelInputs(const Partition& partition, const SceneFeatures& scene,
   const double c = std::cos(aug.rotation), s = std::sin(aug.rotation);
   const bool hasIntensity = !voxels.intensity.empty();
   const float elevationFactor = static_cast<float>(aug.scale / scene.elevationScale);
+  // The random intensity map: knots at 0, 0.25, ..., 1 with values drawn from the seed.
+  std::array<float, 5> knots{};
+  for (int k = 0; k < 5; ++k)
+    knots[k] = static_cast<float>((counterHash(aug.remapIntensity, k) >> 11) / 9007199254740992.0);
+  auto remap = [&knots](float value)
+  {
+    const float t = std::clamp(value, 0.0f, 1.0f) * 4.0f;
+    const int k = std::min(3, static_cast<int>(t));
+    return knots[k] + (knots[k + 1] - knots[k]) * (t - static_cast<float>(k));
+  };
   for (std::size_t i = 0; i < n; ++i)
   {
     const std::uint32_t v = voxelIds[i];
@@ -372,9 +409,17 @@ void assembleVoxelInputs(const Partition& partition, const SceneFeatures& scene,
     const float* x = &voxels.xyz[3 * static_cast<std::size_t>(v)];
     const float* centre = &scene.level1.centroid[3 * static_cast<std::size_t>(p)];
     const float inv = 1.0f / scene.level1.radius[p];
-    const float dx = (x[0] - centre[0]) * inv, dy = (x[1] - centre[1]) * inv;
+    const float dx = (x[0] - centre[0]) * inv;
+    const float dy = (x[1] - centre[1]) * inv * (aug.mirror ? -1.0f : 1.0f);
     float* row = out + i * kVoxelInputCount;
-    row[0] = hasIntensity && !aug.dropIntensity ? voxels.intensity[v] : 0.0f;
+    row[0] = 0.0f;
+    if (hasIntensity && !aug.dropIntensity)
+    {
+      const std::uint32_t source = aug.shuffleIntensity
+        ? static_cast<std::uint32_t>(counterHash(aug.seed ^ 0x5bd1e995ull, v) % voxels.count)
+        : v;
+      row[0] = aug.remapIntensity ? remap(voxels.intensity[source]) : voxels.intensity[source];
+    }
     row[1] = f[0];
     row[2] = f[1];
     row[3] = f[2];

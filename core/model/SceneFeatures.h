@@ -6,8 +6,9 @@
 //
 // Positions are made scale-free the way the reference SPT does: a voxel's offset from its level-1
 // centroid is divided by that superpoint's radius, a level-1 centroid's offset from its level-2
-// parent by the parent's radius, a level-2 centroid's offset from the cloud centroid by the cloud
-// radius; sizes and radii enter as logarithms. Edges carry the unit direction between centroids,
+// parent by the parent's radius; sizes (in voxels) and radii enter as logarithms. Feature
+// version 1 also gave a level-2 centroid's offset from the cloud centroid over the cloud radius
+// and sized superpoints by raw points, neither of which means the same on another sensor's tile. Edges carry the unit direction between centroids,
 // log(1 + distance), the log size ratio and |cos| of the normal angle; every superpoint also
 // attends to itself (a self edge, flagged), so isolated superpoints are well defined.
 
@@ -30,9 +31,16 @@ struct Augmentation
   double scale = 1; ///< multiplies metric quantities (elevation, radii, distances)
   double jitter = 0; ///< std-dev of Gaussian noise added to voxel inputs
   std::uint64_t seed = 0; ///< seeds the jitter (a hash of seed and voxel id: order independent)
+  /// Mirrors y before the rotation (a bridge and its mirror image are both bridges).
+  bool mirror = false;
   /// Intensity input set to 0, as for a cloud without intensity (clouds from other sensors, TLS
   /// exports with xyz only): the model must not depend on it alone.
   bool dropIntensity = false;
+  /// Every voxel reads the intensity of another voxel drawn by hash: intensity that says nothing.
+  bool shuffleIntensity = false;
+  /// > 0: intensity passed through a random piecewise-linear map (5 knots drawn from this seed,
+  /// not monotone), as another sensor ranks the same materials differently.
+  std::uint64_t remapIntensity = 0;
   /// Centre (xyz) and radius of the whole cloud when assembling a training crop of it
   /// (TrainingCrop.h); radius 0 = the partition's own.
   std::array<double, 4> cloudSphere{ 0.0, 0.0, 0.0, 0.0 };
@@ -44,7 +52,8 @@ struct LevelInputs
   std::vector<float> features; ///< count * kSuperpointInputCount
   std::vector<float> centroid; ///< count * 3, local cloud coordinates
   std::vector<float> radius; ///< count, metres (at least half a voxel)
-  std::vector<float> logSize; ///< count, log(1 + raw points)
+  /// count, log(1 + voxels) (feature version 2) or log(1 + raw points) (version 1)
+  std::vector<float> logSize;
   /// Directed edges (both directions of each undirected graph edge, plus a self edge per
   /// superpoint), sorted by source; edgeOffsets[s]..edgeOffsets[s+1] are the edges of s.
   std::vector<std::int64_t> edgeSource;
@@ -59,6 +68,7 @@ struct LevelInputs
 struct SceneFeatures
 {
   int classCount = 0;
+  int featureVersion = kFeatureVersion;
   double elevationScale = 10.0;
   Augmentation augmentation;
   LevelInputs level1;
@@ -83,8 +93,10 @@ void validatePartition(const Partition& partition);
 /// maxNeighbours > 0 keeps, per superpoint, only the edges to its nearest maxNeighbours
 /// neighbours (plus the self edge): attention cost is per edge, and a level-1 superpoint of a
 /// dense bridge cloud can touch dozens.
+/// featureVersion selects the inputs (ModelConfig.h: kFeatureVersion for new models).
 SceneFeatures assembleScene(const Partition& partition, const ClassSchema& schema,
-  double elevationScale, const Augmentation& augmentation = {}, int maxNeighbours = 0);
+  double elevationScale, const Augmentation& augmentation = {}, int maxNeighbours = 0,
+  int featureVersion = kFeatureVersion);
 
 /// Up to `cap` voxels of every level-1 superpoint (all when it has fewer, or cap <= 0), spread
 /// evenly over its voxels in scene.voxelOrder; grouped by superpoint. Deterministic: prediction

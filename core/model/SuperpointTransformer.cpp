@@ -265,6 +265,13 @@ SuperpointTransformer& SuperpointTransformer::operator=(SuperpointTransformer&&)
 const ClassSchema& SuperpointTransformer::schema() const noexcept { return impl_->schema; }
 const ModelConfig& SuperpointTransformer::config() const noexcept { return impl_->config; }
 
+void SuperpointTransformer::setTemperature(double temperature)
+{
+  if (!(temperature >= 0.01 && temperature <= 100.0))
+    throw Error("a softmax temperature must lie in [0.01, 100]");
+  impl_->config.temperature = temperature;
+}
+
 std::size_t SuperpointTransformer::parameterCount() const
 {
   std::size_t n = 0;
@@ -301,7 +308,7 @@ SuperpointPrediction SuperpointTransformer::predict(const Partition& partition,
     clock = now;
   };
   const SceneFeatures scene = assembleScene(partition, impl_->schema,
-    impl_->config.elevationScale, {}, impl_->config.maxNeighbours);
+    impl_->config.elevationScale, {}, impl_->config.maxNeighbours, impl_->config.featureVersion);
   lap("assembly");
   model::SptNetworkImpl& network = *impl_->network;
   network.eval();
@@ -316,7 +323,9 @@ SuperpointPrediction SuperpointTransformer::predict(const Partition& partition,
   if (const char* file = std::getenv("TRESTLE_MODEL_PROFILE"))
     profile = std::make_unique<torch::autograd::profiler::RecordProfile>(file);
   const torch::Tensor probabilities =
-    torch::softmax(network.forward(pooled, tensors).level1Logits, 1).to(torch::kCPU).contiguous();
+    torch::softmax(network.forward(pooled, tensors).level1Logits / impl_->config.temperature, 1)
+      .to(torch::kCPU)
+      .contiguous();
   profile.reset();
   lap("transformer");
   SuperpointPrediction out;

@@ -52,6 +52,9 @@ public:
 
   const ClassSchema& schema() const noexcept;
   const ModelConfig& config() const noexcept;
+  /// Sets the softmax temperature of level 1 (ModelConfig::temperature; Calibration.h fits it).
+  /// Throws Error outside [0.01, 100].
+  void setTemperature(double temperature);
   std::size_t parameterCount() const;
   /// Every weight, in parameter order (for comparing two models).
   std::vector<float> flatParameters() const;

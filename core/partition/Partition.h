@@ -78,7 +78,7 @@ struct PartitionParameters
   /// Scale of the elevation (metres) in the cut-pursuit signal; the shape features are in [0, 1].
   double elevationScale = 0.1;
   double groundCellSize = 1.0; ///< metres, XY cell of the ground model's lowest-point grid
-  double groundOpeningRadius = 12.0; ///< metres, objects narrower than twice this are not ground
+  double groundOpeningRadius = kDefaultGroundOpeningRadius; ///< metres (GroundMethod.h)
   GroundMethod groundMethod = GroundMethod::Terrain;
   /// metres; RANSAC ground: a cell's lowest point within this of the plane is an inlier
   double groundRansacThreshold = 0.5;

@@ -1,107 +1,165 @@
 #!/usr/bin/env bash
-# Rebuilds the shipped model and runs the README's model experiments (paper Tables 4 and 7 on
-# our synthetic data). Long: hours on 2 shared cores. Data stays outside git in $DATA.
+# Rebuilds the shipped model and measures how it holds on clouds it was not trained on. Long: the
+# data take about an hour, training is budgeted at under 2.5 h on 2 cores. Data stay outside git
+# in $DATA; every step skips what it already made, and `shipped` resumes an interrupted run.
 #
-#   tests/bench/model-experiments.sh [data|shipped|eval|table7|table4|all]
+#   tests/bench/model-experiments.sh [data|shipped|eval|real|density|loso|all]
 #
-# Seeds: training bridges 1000-1007, validation 2000-2001, held-out test 3000-3002 (never used
-# for training or validation). Every bridge is partitioned once (.tpart); training reads the
-# partitions, and the model records their recipe so `infer` partitions a new cloud the same way.
+# Bridges come from the varied generator (`dataset --mix default`: every family, sensor and
+# density): training seeds 1000-1063, validation 2000-2005, held-out test 3000-3013 (never used
+# for training, validation or calibration). Every cloud is partitioned once with the default
+# recipe, the one the brush uses, so a prediction and a correction share superpoints.
 set -euo pipefail
 BIN=${BIN:-$(cd "$(dirname "$0")/../.." && pwd)/build/bin}
 DATA=${DATA:-/work/data/model}
+REAL=${REAL:-$(cd "$(dirname "$0")/../.." && pwd)/../shared/data/real}
 CLI="$BIN/trestle-cli"
-VOXEL=0.1
-# The shipped model's partition recipe: plain distance edge weights, no fine verticality, an
-# isotropic spatial term (what partitions were before crease weights and the vertical factor
-# became the defaults; the model header records it), whole voxels (no contact refinement).
-RECIPE=(--voxel $VOXEL --crease-k 0 --fine-verticality 0 --vertical-factor 1 --refine-contacts false)
+THREADS=${THREADS:-2}
 mkdir -p "$DATA" && cd "$DATA"
 step=${1:-all}
 
-partition() # cloud out [extra options]
+partition() # cloud out
 {
-  local cloud=$1 out=$2; shift 2
-  [ -f "$out" ] || "$CLI" partition "$cloud" "${RECIPE[@]}" "$@" --out "$out" -q
+  [ -f "$2" ] || "$CLI" partition "$1" --out "$2" --threads "$THREADS" -q
 }
 
-# Training settings of the shipped model (see the README for what each one is for).
-TRAIN_OPTS=(--max-voxels 16 --neighbours 12 --threads 1 --seed 1 --crop-radius 20 --crops-per-cloud 12)
+# Training settings of the shipped model (README "Model"): 64 bridges, 4 crops of 20 m radius
+# per bridge and epoch, the cosine schedule over EPOCHS.
+EPOCHS=${EPOCHS:-16}
+TRAIN_OPTS=(--max-voxels 16 --neighbours 12 --threads "$THREADS" --seed 1 --crop-radius 20
+  --crops-per-cloud 4 --lr 1e-3)
 
 data()
 {
-  [ -f uav-train/manifest.json ] || "$CLI" dataset --mode uav --count 8 --seed 1000 --out uav-train -q
-  [ -f uav-val/manifest.json ] || "$CLI" dataset --mode uav --count 2 --seed 2000 --out uav-val -q
-  [ -f uav-test/manifest.json ] || "$CLI" dataset --mode uav --count 3 --seed 3000 --out uav-test -q
-  mkdir -p part01 lists
+  [ -f train/manifest.json ] || "$CLI" dataset --mix default --count 64 --seed 1000 --out train -q
+  [ -f val/manifest.json ] || "$CLI" dataset --mix default --count 6 --seed 2000 --out val -q
+  [ -f test/manifest.json ] || "$CLI" dataset --mix default --count 14 --seed 3000 --out test -q
+  mkdir -p part lists
   for set in train val test; do
-    for cloud in uav-$set/bridge_*.ply; do
+    for cloud in "$set"/bridge_*.ply; do
       [[ $cloud == *.scene.ply ]] && continue
-      partition "$cloud" "part01/${set}_$(basename "$cloud" .ply | sed 's/bridge_//').tpart"
+      partition "$cloud" "part/${set}_$(basename "$cloud" .ply | sed 's/bridge_//').tpart"
     done
   done
-  ls "$DATA"/part01/train_*.tpart > lists/train-uav.txt
-  ls "$DATA"/part01/val_*.tpart > lists/val-uav.txt
+  ls "$DATA"/part/train_*.tpart > lists/train.txt
+  ls "$DATA"/part/val_*.tpart > lists/val.txt
 }
 
 shipped()
 {
   mkdir -p runs
-  "$CLI" train --train lists/train-uav.txt --val lists/val-uav.txt --epochs 50 --lr 8e-4 \
-    "${TRAIN_OPTS[@]}" --out runs/bridge-spt.tmodel | tee runs/bridge-spt.log
+  local resume=()
+  [ -f runs/bridge-spt.tmodel.last ] && resume=(--init runs/bridge-spt.tmodel.last --resume)
+  "$CLI" train --train lists/train.txt --val lists/val.txt --epochs "$EPOCHS" "${TRAIN_OPTS[@]}" \
+    "${resume[@]}" --out runs/bridge-spt.tmodel | tee -a runs/bridge-spt.log
 }
 
-evaluate() # model partition-dir tag -> eval/<tag>.html/.json and per-bridge figures
+# The sensor and family of a test bridge, from its manifest entry.
+draw_of() # index -> "sensor family"
 {
-  local model=$1 dir=$2 tag=$3 args=()
+  python3 -c 'import json, sys
+b = json.load(open("test/manifest.json"))["bridges"][int(sys.argv[1])]
+print(b["sensor"], b["draw"]["family"].replace(" ", "-"))' "$1"
+}
+
+evaluate() # model tag -> eval/<tag>-*.txt: all test bridges, per sensor, per family
+{
+  local model=$1 tag=$2
   mkdir -p eval pred
-  for i in 000 001 002; do
-    "$CLI" infer "uav-test/bridge_$i.ply" --model "$model" --partition "$dir/test_$i.tpart" \
-      --out "pred/$tag-test_$i.ply" -q > "pred/$tag-test_$i.txt"
-    args+=(--truth "uav-test/bridge_$i.ply" --pred "pred/$tag-test_$i.ply")
+  local -A bySensor byFamily
+  local all=()
+  for tpart in part/test_*.tpart; do
+    local i; i=$(basename "$tpart" .tpart | sed 's/test_//')
+    local cloud="test/bridge_$i.ply" out="pred/$tag-test_$i.ply"
+    [ -f "$out" ] || "$CLI" infer "$cloud" --model "$model" --partition "$tpart" --out "$out" -q \
+      > "pred/$tag-test_$i.txt"
+    read -r sensor family < <(draw_of "$((10#$i))")
+    bySensor[$sensor]+=" --truth $cloud --pred $out"
+    byFamily[$family]+=" --truth $cloud --pred $out"
+    all+=(--truth "$cloud" --pred "$out")
   done
-  "$CLI" eval "${args[@]}" --report "eval/$tag.html" --report "eval/$tag.json" -q \
-    | tee "eval/$tag.txt"
-  rm -f pred/$tag-test_*.ply
+  "$CLI" eval "${all[@]}" --report "eval/$tag-all.json" -q > "eval/$tag-all.txt"
+  for s in "${!bySensor[@]}"; do
+    # shellcheck disable=SC2086
+    "$CLI" eval ${bySensor[$s]} -q > "eval/$tag-sensor-$s.txt"
+  done
+  for f in "${!byFamily[@]}"; do
+    # shellcheck disable=SC2086
+    "$CLI" eval ${byFamily[$f]} -q > "eval/$tag-family-$f.txt"
+  done
+  summary "$tag"
 }
 
-# The experiments are short runs (4 training bridges, 10 epochs of 8 crops each, last epoch, no
-# validation), both sides alike; the shipped model's run is far longer.
-SHORT_OPTS=(--epochs 10 --lr 8e-4 --max-voxels 16 --neighbours 12 --threads 1 --seed 1 --crop-radius 20 --crops-per-cloud 8)
-
-table7() # 4 sampled vs 4 simulated training bridges (same scenes), no validation, last epoch
+summary() # tag: one line per group, mIoU and parapet IoU of the pooled points
 {
-  [ -f sampling-train/manifest.json ] || "$CLI" dataset --mode sampling --count 4 --seed 1000 --out sampling-train -q
-  mkdir -p part01s runs
-  for i in 0 1 2 3; do partition sampling-train/bridge_00$i.ply part01s/train_00$i.tpart; done
-  "$CLI" train --train part01s/train_00{0,1,2,3}.tpart "${SHORT_OPTS[@]}" \
-    --out runs/t7-sampling.tmodel | tee runs/t7-sampling.log
-  "$CLI" train --train part01/train_00{0,1,2,3}.tpart "${SHORT_OPTS[@]}" \
-    --out runs/t7-uav.tmodel | tee runs/t7-uav.log
-  evaluate runs/t7-sampling.tmodel part01 t7-sampling
-  evaluate runs/t7-uav.tmodel part01 t7-uav
+  for f in eval/"$1"-*.txt; do
+    local block; block=$(awk '/^all clouds/{p=1} p' "$f"); [ -n "$block" ] || block=$(cat "$f")
+    printf '%-40s %s | parapet %s\n' "$(basename "$f" .txt)" \
+      "$(grep -m1 -o 'mIoU [0-9.]* %' <<< "$block")" \
+      "$(awk '$1=="parapet"{print $2}' <<< "$block" | tail -1)"
+  done | tee "eval/$1-summary.txt"
 }
 
-table4() # lambda settings: 4 training bridges, short runs, last epoch, test partitions alike
+demo() # model tag: the bundled demo bridge
 {
-  for setting in "0.05,0.1,0.2:lam005" "0.1,0.2,0.4:lam01" "0.2,0.4,0.8:lam02"; do
-    IFS=: read -r lambdas dir <<< "$setting"
-    mkdir -p "$dir"
-    for i in 0 1 2 3; do partition uav-train/bridge_00$i.ply "$dir/train_00$i.tpart" --lambda "$lambdas"; done
-    # (lam01 is part01's recipe; partitioning again keeps the loop simple)
-    for i in 0 1 2; do partition uav-test/bridge_00$i.ply "$dir/test_00$i.tpart" --lambda "$lambdas"; done
-    "$CLI" train --train "$dir"/train_00{0,1,2,3}.tpart "${SHORT_OPTS[@]}" \
-      --out "runs/t4-$dir.tmodel" | tee "runs/t4-$dir.log"
-    evaluate "runs/t4-$dir.tmodel" "$dir" "t4-$dir"
+  local demo; demo=$(cd "$(dirname "$0")/../.." 2>/dev/null && pwd)/resources/demo/demo-bridge.ply
+  [ -f "$demo" ] || demo=$BIN/../../resources/demo/demo-bridge.ply
+  "$CLI" infer "$demo" --model "$1" --out "pred/$2-demo.ply" -q > /dev/null
+  "$CLI" eval --truth "$demo" --pred "pred/$2-demo.ply" -q | tee "eval/$2-demo.txt"
+}
+
+real() # model tag: the real clouds (airborne tiles against the agency's deck code, TLS piers)
+{
+  local model=$1 tag=$2
+  mkdir -p eval pred
+  for tile in ahn3-delft-1 ahn3-delft-2 ign-0299; do
+    "$CLI" infer "$REAL/airborne-bridges/$tile.laz" --model "$model" --out "pred/$tag-$tile.ply" -q \
+      > /dev/null
+    "$CLI" eval --truth "$REAL/airborne-bridges/$tile.laz" --pred "pred/$tag-$tile.ply" \
+      --bridge-codes 17,26 --background-codes 2,3,4,5,6 -q | tee "eval/$tag-real-$tile.txt"
   done
+  for pier in pier_1 pier_2; do
+    "$CLI" infer "$REAL/bridge-pier-tls/$pier.txt" --model "$model" --out "pred/$tag-$pier.ply" -q \
+      > /dev/null
+    "$CLI" eval --truth "$REAL/bridge-pier-tls/$pier.txt" --pred "pred/$tag-$pier.ply" \
+      --truth-class substructure -q | tee "eval/$tag-real-$pier.txt"
+  done
+}
+
+density() # model tag: test bridge 000 voxel-thinned to 0.05 / 0.1 / 0.2 / 0.4 m
+{
+  local model=$1 tag=$2
+  mkdir -p thin
+  for v in 0.05 0.1 0.2 0.4; do
+    [ -f "thin/test_000-$v.ply" ] || "$CLI" convert test/bridge_000.ply "thin/test_000-$v.ply" \
+      --thin "$v" -q
+    "$CLI" infer "thin/test_000-$v.ply" --model "$model" --out "pred/$tag-thin-$v.ply" -q > /dev/null
+    "$CLI" eval --truth "thin/test_000-$v.ply" --pred "pred/$tag-thin-$v.ply" -q \
+      > "eval/$tag-thin-$v.txt"
+    printf 'voxel %s m: %s\n' "$v" "$(grep -m1 -o 'mIoU [0-9.]* %' "eval/$tag-thin-$v.txt")"
+  done | tee "eval/$tag-density.txt"
+}
+
+loso() # leave one sensor out: train without the rosette (livox) bridges, test on them
+{
+  mkdir -p runs
+  python3 -c 'import json
+for i, b in enumerate(json.load(open("train/manifest.json"))["bridges"]):
+    if not b["sensor"].startswith("livox"):
+        print(f"part/train_{i:03d}.tpart")' > lists/train-no-livox.txt
+  [ -f runs/no-livox.tmodel ] || "$CLI" train --train lists/train-no-livox.txt --val lists/val.txt \
+    --epochs "$EPOCHS" "${TRAIN_OPTS[@]}" --out runs/no-livox.tmodel | tee runs/no-livox.log
+  evaluate runs/no-livox.tmodel no-livox
 }
 
 case $step in
   data) data ;;
   shipped) shipped ;;
-  eval) evaluate runs/bridge-spt.tmodel part01 shipped ;;
-  table7) table7 ;;
-  table4) table4 ;;
-  all) data; shipped; evaluate runs/bridge-spt.tmodel part01 shipped; table7; table4 ;;
-  *) echo "usage: $0 [data|shipped|eval|table7|table4|all]" >&2; exit 2 ;;
+  eval) evaluate runs/bridge-spt.tmodel shipped; demo runs/bridge-spt.tmodel shipped ;;
+  real) real runs/bridge-spt.tmodel shipped ;;
+  density) density runs/bridge-spt.tmodel shipped ;;
+  loso) loso ;;
+  all) data; shipped; evaluate runs/bridge-spt.tmodel shipped; demo runs/bridge-spt.tmodel shipped
+    real runs/bridge-spt.tmodel shipped; density runs/bridge-spt.tmodel shipped ;;
+  *) echo "usage: $0 [data|shipped|eval|real|density|loso|all]" >&2; exit 2 ;;
 esac

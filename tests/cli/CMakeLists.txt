@@ -54,7 +54,8 @@ trestle_cli_test(convert_missing_laz ARGS convert no-such-file.laz out.las
 # --- simulate and dataset sensors ----------------------------------------------------------------
 trestle_cli_test(simulate_unknown_sensor ARGS simulate seed:1 --sensor velodyne --out never.ply
   EXIT 1 EXPECT "unknown sensor 'velodyne'" "livox-oblique" REJECT "points in")
-trestle_cli_test(simulate_als ARGS simulate seed:2 --sensor als --density 8 --out als.ply -q)
+trestle_cli_test(simulate_als ARGS simulate seed:2 --sensor als --density 8 --out als.ply -q
+  FIXTURES_SETUP als_cloud)
 trestle_cli_test(simulate_als_density_out_of_range ARGS simulate seed:2 --sensor als --density 900 --out never.ply
   EXIT 1 EXPECT "0.5 to 200")
 trestle_cli_test(dataset_sensor_and_mix ARGS dataset --count 1 --sensor tls --mix default --out never
@@ -77,3 +78,18 @@ trestle_cli_test(dataset_mix_tally ARGS dataset --count 3 --seed 1000 --mix defa
   EXPECT "family: T girder 1; deck arch 1; steel plate girder 1" "crossing: river 1; road 1; valley 1"
     "parapet: mesh fence 1; noise wall 1; pedestrian railing on a sidewalk 1" "class shares by sensor"
     "sampling +[0-9.]+")
+
+# --- eval against other truths, thinning -----------------------------------------------------------
+# The simulated cloud's own classes read as agency codes: 1-3 are the bridge, 0 background; the
+# same cloud as the prediction must then score a perfect bridge.
+trestle_cli_test(eval_bridge_codes ARGS eval --truth als.ply --pred als.ply --bridge-codes 1,2,3
+  --background-codes 0 -q
+  EXPECT "bridge +100.000" "background +100.000" FIXTURES_REQUIRED als_cloud)
+trestle_cli_test(eval_truth_class ARGS eval --truth als.ply --pred als.ply --truth-class parapet -q
+  EXPECT "parapet +[0-9]\\.[0-9]+ " REJECT "parapet +100" FIXTURES_REQUIRED als_cloud)
+trestle_cli_test(eval_bad_codes ARGS eval --truth als.ply --pred als.ply --bridge-codes 17,x
+  --background-codes 2 EXIT 1 EXPECT "'x' is not a class code")
+trestle_cli_test(eval_codes_alone ARGS eval --truth als.ply --pred als.ply --bridge-codes 17
+  EXIT 1 EXPECT "go together")
+trestle_cli_test(convert_thin ARGS convert --thin 2 als.ply als-thin.ply
+  EXPECT "thinned [0-9]+ points to [0-9]+ \\(one per 2 m cell\\)" FIXTURES_REQUIRED als_cloud)

@@ -74,6 +74,54 @@ TEST(VoxelGrid, NormalisesIntensityAndSkipsNaN)
   EXPECT_FLOAT_EQ(v.intensity[v.pointToVoxel[2]], 1.f);
 }
 
+TEST(VoxelGrid, IntensityIsARankUnchangedByTheSensorsScale)
+{
+  // Ten voxels of intensities 0..9 and one saturated return: min-max would squeeze the ten into
+  // [0, 0.0002]; as ranks they stay spread evenly, and rescaling the column (8-bit vs 16-bit)
+  // changes nothing.
+  std::vector<std::array<float, 3>> points;
+  for (int i = 0; i < 11; ++i)
+    points.push_back({ static_cast<float>(i), 0, 0 });
+  PointCloud c = cloudOf(points);
+  PointCloud scaled = cloudOf(points);
+  float* a = c.addColumn("intensity", ScalarType::Float32).as<float>();
+  float* b = scaled.addColumn("scalar_Intensity", ScalarType::Float32).as<float>();
+  for (int i = 0; i < 10; ++i)
+  {
+    a[i] = static_cast<float>(i);
+    b[i] = 257.0f * static_cast<float>(i) + 3.0f;
+  }
+  a[10] = 65535.0f;
+  b[10] = 65535.0f * 300.0f;
+  const VoxelSet v = voxelize(c, 0.5);
+  const VoxelSet w = voxelize(scaled, 0.5);
+  ASSERT_EQ(v.count, 11u);
+  for (int i = 0; i < 11; ++i)
+  {
+    const float q = v.intensity[v.pointToVoxel[i]];
+    EXPECT_NEAR(q, i / 10.0f, 1e-6) << i;
+    EXPECT_FLOAT_EQ(w.intensity[w.pointToVoxel[i]], q) << i;
+  }
+}
+
+TEST(VoxelGrid, ThinsToThePointNearestEachCellCentre)
+{
+  // Cell [0, 1)^3 holds three points, the second nearest its centre; cell x in [2, 3) one point.
+  PointCloud c = cloudOf({ { 0.1f, 0.1f, 0.1f }, { 0.45f, 0.55f, 0.5f }, { 0.9f, 0.5f, 0.5f },
+    { 2.2f, 0.1f, 0.1f } });
+  c.ensureLabels();
+  for (int i = 0; i < 4; ++i)
+    c.labels()[i] = static_cast<std::uint8_t>(i);
+  const std::vector<std::uint32_t> kept = thinToVoxel(c, 1.0);
+  ASSERT_EQ(kept, (std::vector<std::uint32_t>{ 1, 3 }));
+  const PointCloud thin = c.subset(kept);
+  ASSERT_EQ(thin.size(), 2u);
+  EXPECT_FLOAT_EQ(thin.xyz()[3], 2.2f);
+  EXPECT_EQ(thin.labels()[0], 1);
+  EXPECT_EQ(thin.labels()[1], 3);
+  EXPECT_THROW(thinToVoxel(c, 0.0), Error);
+}
+
 TEST(VoxelGrid, RefusesUnusableInput)
 {
   EXPECT_THROW(voxelize(PointCloud{}, 0.05), Error);
