@@ -69,6 +69,11 @@ public:
     }
     else
       partition = partitionFor(cloud_, modelPartitionParameters(model), quiet_, &cloud);
+    if (!cloud.empty() && !cloud.intensityColumn())
+      std::fprintf(stderr,
+        "trestle-cli infer: note: '%s' has no intensity column; the model reads none there "
+        "(it was trained with intensity hidden, shuffled or remapped in part of its steps)\n",
+        cloud_.c_str());
     if (cloud.empty())
       throw FileError(cloud_, "holds no points");
     if (partition.voxels.pointToVoxel.size() != cloud.size())

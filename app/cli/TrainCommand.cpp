@@ -146,8 +146,12 @@ public:
         {
           metrics["iou"][c.name] = c.iou ? nlohmann::json(*c.iou) : nlohmann::json(nullptr);
           char cell[64];
-          std::snprintf(cell, sizeof cell, "%s%s %s", classIous.empty() ? "" : ", ",
-            c.name.c_str(), c.iou ? std::to_string(100.0 * *c.iou).substr(0, 5).c_str() : "n/a");
+          if (c.iou)
+            std::snprintf(cell, sizeof cell, "%s%s %.2f", classIous.empty() ? "" : ", ",
+              c.name.c_str(), 100.0 * *c.iou);
+          else
+            std::snprintf(cell, sizeof cell, "%s%s n/a", classIous.empty() ? "" : ", ",
+              c.name.c_str());
           classIous += cell;
         }
         metrics["epoch"] = stats.epoch;
@@ -161,8 +165,12 @@ public:
         stats.epoch, stats.learningRate, stats.loss, stats.level1Loss, stats.level2Loss,
         100.0 * stats.level1Accuracy);
       if (!valSet.empty())
-        std::printf("  val mIoU %s (%s)", miou ? std::to_string(100.0 * *miou).c_str() : "n/a",
-          classIous.c_str());
+      {
+        if (miou)
+          std::printf("  val mIoU %.2f (%s)", 100.0 * *miou, classIous.c_str());
+        else
+          std::printf("  val mIoU n/a (%s)", classIous.c_str());
+      }
       std::printf("  %.0f s (total %.0f s)\n", epochSeconds, seconds);
       std::fflush(stdout);
 

@@ -3,6 +3,7 @@
 #include "AnnotationDocument.h"
 #include "core/cloud/PointCloud.h"
 #include "core/labels/SuperpointIndex.h"
+#include "core/model/CloudSegmentation.h"
 #include "core/model/ModelTrainer.h"
 #include "core/model/SuperpointTransformer.h"
 #include "core/partition/HierarchicalPartition.h"
@@ -11,6 +12,7 @@
 #include "core/util/Progress.h"
 
 #include <QDir>
+#include <QtGlobal>
 #include <QThread>
 #include <algorithm>
 #include <cstdlib>
@@ -112,6 +114,14 @@ JobRunner::Work makePredictJob(AnnotationDocument& document, const QString& mode
     if (!network)
       network = std::make_shared<SuperpointTransformer>(
         SuperpointTransformer::load(model.toStdString(), &schema));
+    // The brush and the prediction share this partition; a model trained on another recipe
+    // still predicts, less well, and says so.
+    const std::string differences =
+      partitionRecipeDifferences(partition->parameters, modelPartitionParameters(*network));
+    if (!differences.empty())
+      qWarning("Predict: the model was trained on superpoints cut another way (%s); "
+               "predictions may be poorer. Retrain it on the default partition.",
+               differences.c_str());
     auto data = std::make_shared<PredictionData>(predictPoints(*network, *partition, progress));
     return [target, cloud, partition, data]
     {

@@ -294,10 +294,31 @@ std::string cloudPositionChecksum(const PointCloud& cloud)
   return text;
 }
 
+void refuseGeographicCoordinates(const PointCloud& cloud)
+{
+  if (cloud.size() < 100)
+    return;
+  const Bounds b = cloud.bounds();
+  const double dx = b.max[0] - b.min[0], dy = b.max[1] - b.min[1], dz = b.max[2] - b.min[2];
+  const bool lonLat = b.min[0] >= -180 && b.max[0] <= 360 && b.min[1] >= -90 && b.max[1] <= 90;
+  // A few hundredths of a unit across and tens of units tall: longitude and latitude in
+  // degrees, heights in metres (a metric scan that thin and tall would be a wire).
+  if (lonLat && std::max(dx, dy) < 1.0 && dz > 20.0 * std::max(dx, dy))
+  {
+    char text[256];
+    std::snprintf(text, sizeof text,
+      "the cloud spans %.4g x %.4g in x and y but %.4g in z: its x and y look like degrees of "
+      "longitude and latitude. Superpoint features are in metres; reproject the cloud to a "
+      "metric coordinate system (UTM or a national grid) first", dx, dy, dz);
+    throw Error(text);
+  }
+}
+
 Partition computePartition(const PointCloud& cloud, const PartitionParameters& parameters,
   Progress* progress, PartitionReport* timings)
 {
   validatePartitionParameters(parameters);
+  refuseGeographicCoordinates(cloud);
   std::unique_ptr<tbb::global_control> threadLimit;
   if (parameters.threads > 0)
     threadLimit = std::make_unique<tbb::global_control>(

@@ -53,6 +53,10 @@ struct PartitionReport
 Partition computePartition(const PointCloud& cloud, const PartitionParameters& parameters,
   Progress* progress = nullptr, PartitionReport* report = nullptr);
 
+/// Throws Error when the cloud's x and y look like degrees (longitude / latitude: a few
+/// hundredths across, tens of metres tall); computePartition calls it, features are metric.
+void refuseGeographicCoordinates(const PointCloud& cloud);
+
 /// Fails with Error naming the first unusable parameter.
 void validatePartitionParameters(const PartitionParameters& parameters);
 

@@ -66,6 +66,9 @@ evaluate() # model tag -> eval/<tag>-*.txt: all test bridges, per sensor, per fa
 {
   local model=$1 tag=$2
   mkdir -p eval pred
+  for cloud in test/bridge_*.ply; do # (the data step makes these; here for a partial run)
+    [[ $cloud == *.scene.ply ]] || partition "$cloud" "part/test_$(basename "$cloud" .ply | sed 's/bridge_//').tpart"
+  done
   local -A bySensor byFamily
   local all=()
   for tpart in part/test_*.tpart; do
@@ -115,8 +118,12 @@ real() # model tag: the real clouds (airborne tiles against the agency's deck co
   for tile in ahn3-delft-1 ahn3-delft-2 ign-0299; do
     "$CLI" infer "$REAL/airborne-bridges/$tile.laz" --model "$model" --out "pred/$tag-$tile.ply" -q \
       > /dev/null
+    # Bridge IoU: every scored point that is not the deck is a negative (unclassified and water
+    # too); background kept: the share of ground, vegetation and building points left background.
     "$CLI" eval --truth "$REAL/airborne-bridges/$tile.laz" --pred "pred/$tag-$tile.ply" \
-      --bridge-codes 17,26 --background-codes 2,3,4,5,6 -q | tee "eval/$tag-real-$tile.txt"
+      --bridge-codes 17,26 --background-codes 1,2,3,4,5,6,9 -q | tee "eval/$tag-real-$tile.txt"
+    "$CLI" eval --truth "$REAL/airborne-bridges/$tile.laz" --pred "pred/$tag-$tile.ply" \
+      --bridge-codes 17,26 --background-codes 2,3,4,5,6 -q > "eval/$tag-real-$tile-kept.txt"
   done
   for pier in pier_1 pier_2; do
     "$CLI" infer "$REAL/bridge-pier-tls/$pier.txt" --model "$model" --out "pred/$tag-$pier.ply" -q \
@@ -126,17 +133,18 @@ real() # model tag: the real clouds (airborne tiles against the agency's deck co
   done
 }
 
-density() # model tag: test bridge 000 voxel-thinned to 0.05 / 0.1 / 0.2 / 0.4 m
+density() # model tag: a dense held-out bridge (VLP-16, 3.6 M points) thinned to 0.05 ... 0.4 m
 {
-  local model=$1 tag=$2
+  local model=$1 tag=$2 b=${DENSITY_BRIDGE:-008}
   mkdir -p thin
   for v in 0.05 0.1 0.2 0.4; do
-    [ -f "thin/test_000-$v.ply" ] || "$CLI" convert test/bridge_000.ply "thin/test_000-$v.ply" \
+    [ -f "thin/test_$b-$v.ply" ] || "$CLI" convert test/bridge_$b.ply "thin/test_$b-$v.ply" \
       --thin "$v" -q
-    "$CLI" infer "thin/test_000-$v.ply" --model "$model" --out "pred/$tag-thin-$v.ply" -q > /dev/null
-    "$CLI" eval --truth "thin/test_000-$v.ply" --pred "pred/$tag-thin-$v.ply" -q \
+    "$CLI" infer "thin/test_$b-$v.ply" --model "$model" --out "pred/$tag-thin-$v.ply" -q > /dev/null
+    "$CLI" eval --truth "thin/test_$b-$v.ply" --pred "pred/$tag-thin-$v.ply" -q \
       > "eval/$tag-thin-$v.txt"
-    printf 'voxel %s m: %s\n' "$v" "$(grep -m1 -o 'mIoU [0-9.]* %' "eval/$tag-thin-$v.txt")"
+    printf 'bridge %s thinned to %s m: %s\n' "$b" "$v" \
+      "$(grep -m1 -o 'mIoU [0-9.]* %' "eval/$tag-thin-$v.txt")"
   done | tee "eval/$tag-density.txt"
 }
 

@@ -93,3 +93,6 @@ trestle_cli_test(eval_codes_alone ARGS eval --truth als.ply --pred als.ply --bri
   EXIT 1 EXPECT "go together")
 trestle_cli_test(convert_thin ARGS convert --thin 2 als.ply als-thin.ply
   EXPECT "thinned [0-9]+ points to [0-9]+ \\(one per 2 m cell\\)" FIXTURES_REQUIRED als_cloud)
+# Longitude / latitude in degrees: refused before any feature is computed.
+trestle_cli_test(partition_degrees ARGS partition ${CLI_DATA}/lonlat-degrees.xyz --out never.tpart
+  EXIT 1 EXPECT "look like degrees" "reproject" REJECT "superpoints")
