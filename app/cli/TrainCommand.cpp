@@ -11,6 +11,7 @@
 #include "core/model/ModelTrainer.h"
 #include "core/model/PartitionEvaluation.h"
 #include "core/model/SuperpointTransformer.h"
+#include "core/model/TrainingCrop.h"
 #include "core/util/Error.h"
 
 #include <nlohmann/json.hpp>
@@ -243,6 +244,10 @@ private:
     Partition p = partitionFor(file, partition_, quiet_);
     if (needLabels && p.voxels.labelHistogram.empty())
       throw FileError(file, "has no class labels to train or validate on");
+    // Training reads at most voxelsPerSuperpoint voxels of a superpoint per step; keeping half
+    // as many again leaves it a random choice and fits many bridges in memory.
+    const int perSuperpoint = config_.voxelsPerSuperpoint > 0 ? config_.voxelsPerSuperpoint : 16;
+    compactForTraining(p, std::max(24, perSuperpoint + perSuperpoint / 2));
     return p;
   }
 

@@ -283,10 +283,15 @@ SceneFeatures assembleScene(const Partition& partition, const ClassSchema& schem
     nullptr);
 
   // Sizes: voxels per superpoint (version 2) or raw points (version 1).
+  // The partition's own counts when it has them (a partition compacted for training keeps the
+  // full ones there), else the voxels present.
   std::vector<double> level1Voxels(l1.count), level2Voxels(l2.count, 0.0);
+  const bool counted = l1.voxelCount.size() == l1.count;
   for (std::uint32_t p = 0; p < l1.count; ++p)
   {
-    level1Voxels[p] = static_cast<double>(scene.voxelOffsets[p + 1] - scene.voxelOffsets[p]);
+    level1Voxels[p] = counted
+      ? static_cast<double>(l1.voxelCount[p])
+      : static_cast<double>(scene.voxelOffsets[p + 1] - scene.voxelOffsets[p]);
     level2Voxels[l2.parent[p]] += level1Voxels[p];
   }
   for (LevelInputs* level : { &scene.level1, &scene.level2 })

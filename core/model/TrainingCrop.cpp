@@ -122,4 +122,91 @@ Partition cropPartition(const Partition& partition, double x, double y, double r
   return out;
 }
 
+void compactForTraining(Partition& partition, int maxVoxels)
+{
+  VoxelSet& voxels = partition.voxels;
+  voxels.pointToVoxel.clear();
+  voxels.pointToVoxel.shrink_to_fit();
+  if (partition.levels.size() > 2)
+    partition.levels.resize(2);
+  if (partition.levels.size() < 2 || maxVoxels < 1)
+    return;
+  PartitionLevel& l1 = partition.levels[0];
+  PartitionLevel& l2 = partition.levels[1];
+  // True sizes before any voxel goes (SceneFeatures reads them).
+  if (l1.voxelCount.size() != l1.count)
+  {
+    l1.voxelCount.assign(l1.count, 0);
+    for (std::uint32_t v = 0; v < voxels.count; ++v)
+      ++l1.voxelCount[l1.parent[v]];
+  }
+  if (l2.voxelCount.size() != l2.count)
+  {
+    l2.voxelCount.assign(l2.count, 0);
+    for (std::uint32_t p = 0; p < l1.count; ++p)
+      l2.voxelCount[l2.parent[p]] += l1.voxelCount[p];
+  }
+  // Voxels grouped by superpoint (counting sort keeps voxel order within a superpoint).
+  std::vector<std::uint32_t> offsets(static_cast<std::size_t>(l1.count) + 1, 0), order(voxels.count);
+  for (std::uint32_t v = 0; v < voxels.count; ++v)
+    ++offsets[l1.parent[v] + 1];
+  for (std::uint32_t s = 0; s < l1.count; ++s)
+    offsets[s + 1] += offsets[s];
+  {
+    std::vector<std::uint32_t> cursor(offsets.begin(), offsets.end() - 1);
+    for (std::uint32_t v = 0; v < voxels.count; ++v)
+      order[cursor[l1.parent[v]]++] = v;
+  }
+  const std::size_t bins = voxels.labelHistogram.empty() ? 0 : static_cast<std::size_t>(voxels.classCount) + 1;
+  std::vector<std::uint8_t> keep(voxels.count, 1);
+  const auto k = static_cast<std::uint32_t>(maxVoxels);
+  for (std::uint32_t s = 0; s < l1.count; ++s)
+  {
+    const std::uint32_t begin = offsets[s], n = offsets[s + 1] - begin;
+    if (n <= k)
+      continue;
+    const float* c = &l1.centroid[3 * static_cast<std::size_t>(s)];
+    std::uint32_t far = 0;
+    float farthest = -1;
+    for (std::uint32_t i = 0; i < n; ++i)
+    {
+      const float* x = &voxels.xyz[3 * static_cast<std::size_t>(order[begin + i])];
+      const float d = (x[0] - c[0]) * (x[0] - c[0]) + (x[1] - c[1]) * (x[1] - c[1]) +
+        (x[2] - c[2]) * (x[2] - c[2]);
+      if (d > farthest)
+      {
+        farthest = d;
+        far = i;
+      }
+    }
+    for (std::uint32_t i = 0; i < n; ++i)
+      keep[order[begin + i]] = 0;
+    keep[order[begin + far]] = 1;
+    for (std::uint32_t j = 0; j + 1 < k; ++j) // the middle of each of k - 1 equal runs
+      keep[order[begin + (2 * j + 1) * n / (2 * (k - 1))]] = 1;
+    // Everything dropped goes to the farthest voxel.
+    const std::uint32_t sink = order[begin + far];
+    for (std::uint32_t i = 0; i < n; ++i)
+    {
+      const std::uint32_t v = order[begin + i];
+      if (keep[v])
+        continue;
+      voxels.pointCount[sink] += voxels.pointCount[v];
+      for (std::size_t b = 0; b < bins; ++b)
+        voxels.labelHistogram[sink * bins + b] += voxels.labelHistogram[v * bins + b];
+    }
+  }
+  std::vector<std::uint32_t> kept;
+  for (std::uint32_t v = 0; v < voxels.count; ++v)
+    if (keep[v])
+      kept.push_back(v);
+  voxels.pointCount = gather(voxels.pointCount, kept, 1);
+  voxels.xyz = gather(voxels.xyz, kept, 3);
+  voxels.intensity = gather(voxels.intensity, kept, 1);
+  voxels.features = gather(voxels.features, kept, kVoxelFeatureCount);
+  voxels.labelHistogram = gather(voxels.labelHistogram, kept, bins);
+  l1.parent = gather(l1.parent, kept, 1);
+  voxels.count = static_cast<std::uint32_t>(kept.size());
+}
+
 } // namespace trestle

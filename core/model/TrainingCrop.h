@@ -23,4 +23,14 @@ std::array<double, 4> cloudSphereOf(const Partition& partition);
 /// training only. Levels above 2 are dropped.
 Partition cropPartition(const Partition& partition, double x, double y, double radius);
 
+/// Shrinks a labelled partition to what training reads, in place: no raw-point map, levels 1
+/// and 2 only, and at most `maxVoxels` voxels per level-1 superpoint (the one farthest from its
+/// centroid, so the superpoint's radius is unchanged, and others spread evenly over the rest).
+/// A dropped voxel's raw points and labels move to a kept voxel of the same superpoint, so every
+/// superpoint's label histogram, and a prediction's confusion matrix, stay exact; voxel counts
+/// per superpoint stay those of the full partition (PartitionLevel::voxelCount). The point
+/// stage samples fewer voxels than this per superpoint, so it sees what it would have seen;
+/// 64 bridges of 5 cm voxels fit in memory this way (about 1 voxel a raw point).
+void compactForTraining(Partition& partition, int maxVoxels);
+
 } // namespace trestle

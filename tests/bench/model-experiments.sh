@@ -25,7 +25,7 @@ partition() # cloud out
 
 # Training settings of the shipped model (README "Model"): 64 bridges, 4 crops of 20 m radius
 # per bridge and epoch, the cosine schedule over EPOCHS.
-EPOCHS=${EPOCHS:-16}
+EPOCHS=${EPOCHS:-8}
 TRAIN_OPTS=(--max-voxels 16 --neighbours 12 --threads "$THREADS" --seed 1 --crop-radius 20
   --crops-per-cloud 4 --lr 1e-3)
 

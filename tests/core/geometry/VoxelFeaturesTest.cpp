@@ -128,7 +128,9 @@ TEST(VoxelFeatures, FewerVoxelsThanNeighboursAndIdenticalPoints)
 TEST(GroundModel, FollowsRollingTerrainUnderADeck)
 {
   // Terrain z = 2 sin(x / 15) over 120 x 40 m and a 12 m wide deck 8 m above it that hides
-  // the ground under it (no ground points there).
+  // the ground under it (no ground points there). A 12 m opening follows the swell; the
+  // default 25 m opening (wide enough for airborne decks, next test) flattens its crests: that
+  // is a known limit (README), measured here so that a better ground model shows up.
   std::vector<float> xyz;
   for (float x = 0; x < 120; x += 0.5f)
     for (float y = -20; y < 20; y += 0.5f)
@@ -138,12 +140,36 @@ TEST(GroundModel, FollowsRollingTerrainUnderADeck)
       else
         xyz.insert(xyz.end(), { x, y, 2 * std::sin(x / 15) });
     }
+  auto worstError = [&](double openingRadius)
+  {
+    GroundParameters parameters;
+    parameters.openingRadius = openingRadius;
+    GroundModel ground(xyz.data(), xyz.size() / 3, parameters);
+    double worst = 0;
+    for (float x = 5; x < 115; x += 1.3f)
+      for (float y : { -15.f, 0.f, 4.f, 15.f })
+        worst = std::max(worst, double(std::abs(ground.heightAt(x, y) - 2 * std::sin(x / 15))));
+    return worst;
+  };
+  EXPECT_LT(worstError(12.0), 0.7) << "a single plane would be off by up to 2 m here";
+  EXPECT_LT(worstError(kDefaultGroundOpeningRadius), 2.05) << "no worse than flattening the swell";
+}
+
+TEST(GroundModel, KeepsAWideAirborneDeckAboveTheGround)
+{
+  // An airborne view: flat ground at 0 with a 30 m wide, 200 m long deck 6 m up and no return
+  // under it. A 12 m opening takes the deck's middle for ground; the default must not.
+  std::vector<float> xyz;
+  for (float x = 0; x < 200; x += 0.5f)
+    for (float y = -60; y < 60; y += 0.5f)
+      xyz.insert(xyz.end(), { x, y, std::abs(y) < 15 && x > 20 && x < 180 ? 6.f : 0.f });
   GroundModel ground(xyz.data(), xyz.size() / 3, {});
-  double worst = 0;
-  for (float x = 5; x < 115; x += 1.3f)
-    for (float y : { -15.f, 0.f, 4.f, 15.f })
-      worst = std::max(worst, double(std::abs(ground.heightAt(x, y) - 2 * std::sin(x / 15))));
-  EXPECT_LT(worst, 0.7) << "a single plane would be off by up to 2 m here";
+  for (float x : { 40.f, 100.f, 160.f })
+    EXPECT_LT(std::abs(ground.heightAt(x, 0)), 0.5) << x;
+  GroundParameters narrow;
+  narrow.openingRadius = 12.0;
+  GroundModel narrowGround(xyz.data(), xyz.size() / 3, narrow);
+  EXPECT_GT(narrowGround.heightAt(100, 0), 5.0) << "the case the default opening is for";
 }
 
 TEST(VoxelFeatures, CreaseFactorWeakensEdgesBetweenPerpendicularSurfaces)

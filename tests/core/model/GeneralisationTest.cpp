@@ -4,6 +4,8 @@
 #include "SyntheticPartition.h"
 
 #include "core/model/Calibration.h"
+#include "core/model/PartitionEvaluation.h"
+#include "core/model/TrainingCrop.h"
 #include "core/model/SceneFeatures.h"
 #include "core/model/SuperpointTransformer.h"
 #include "core/util/Error.h"
@@ -117,6 +119,34 @@ TEST(FeatureVersion, OldModelFilesStillLoadAndNewOnesRecordTheirVersion)
   EXPECT_DOUBLE_EQ(again.config().temperature, 1.7);
   EXPECT_THROW(fresh.setTemperature(0.0), Error);
   std::filesystem::remove(file);
+}
+
+TEST(TrainingCrop, CompactionKeepsLabelsSizesAndRadiiOfEverySuperpoint)
+{
+  const test::SyntheticScene scene = test::makeToyBridge(4, 0.25);
+  Partition compact = scene.partition;
+  compactForTraining(compact, 3);
+  EXPECT_LT(compact.voxels.count, scene.partition.voxels.count);
+  EXPECT_TRUE(compact.voxels.pointToVoxel.empty());
+  EXPECT_NO_THROW(validatePartition(compact));
+  const SceneFeatures full = assembleScene(scene.partition, ClassSchema::bridge4(), 10.0);
+  const SceneFeatures small = assembleScene(compact, ClassSchema::bridge4(), 10.0);
+  EXPECT_EQ(small.level1.labelHistogram, full.level1.labelHistogram);
+  EXPECT_EQ(small.level2.labelHistogram, full.level2.labelHistogram);
+  EXPECT_EQ(small.level1.logSize, full.level1.logSize);
+  EXPECT_EQ(small.level1.radius, full.level1.radius);
+  for (std::uint32_t s = 0; s < small.level1.count; ++s)
+    EXPECT_LE(small.voxelOffsets[s + 1] - small.voxelOffsets[s], 3);
+  // A prediction scores the same on both.
+  SuperpointPrediction prediction;
+  prediction.classCount = 4;
+  for (std::uint32_t s = 0; s < full.level1.count; ++s)
+    prediction.classId.push_back(static_cast<std::uint8_t>(s % 4));
+  const ConfusionMatrix a = evaluateOnPartition(scene.partition, prediction, ClassSchema::bridge4());
+  const ConfusionMatrix b = evaluateOnPartition(compact, prediction, ClassSchema::bridge4());
+  for (int t = 0; t < 4; ++t)
+    for (int p = 0; p < 4; ++p)
+      EXPECT_EQ(a.count(t, p), b.count(t, p)) << t << " " << p;
 }
 
 TEST(Calibration, TemperatureCoolsAnOverconfidentModel)
