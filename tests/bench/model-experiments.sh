@@ -10,9 +10,10 @@
 # for training, validation or calibration). Every cloud is partitioned once with the default
 # recipe, the one the brush uses, so a prediction and a correction share superpoints.
 set -euo pipefail
-BIN=${BIN:-$(cd "$(dirname "$0")/../.." && pwd)/build/bin}
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+BIN=${BIN:-$ROOT/build/bin}
 DATA=${DATA:-/work/data/model}
-REAL=${REAL:-$(cd "$(dirname "$0")/../.." && pwd)/../shared/data/real}
+REAL=${REAL:-$ROOT/../shared/data/real}
 CLI="$BIN/trestle-cli"
 THREADS=${THREADS:-2}
 mkdir -p "$DATA" && cd "$DATA"
@@ -105,8 +106,7 @@ summary() # tag: one line per group, mIoU and parapet IoU of the pooled points
 
 demo() # model tag: the bundled demo bridge
 {
-  local demo; demo=$(cd "$(dirname "$0")/../.." 2>/dev/null && pwd)/resources/demo/demo-bridge.ply
-  [ -f "$demo" ] || demo=$BIN/../../resources/demo/demo-bridge.ply
+  local demo=$ROOT/resources/demo/demo-bridge.ply
   "$CLI" infer "$demo" --model "$1" --out "pred/$2-demo.ply" -q > /dev/null
   "$CLI" eval --truth "$demo" --pred "pred/$2-demo.ply" -q | tee "eval/$2-demo.txt"
 }

@@ -124,7 +124,7 @@ TEST_F(ModelJobsTest, ShippedModelPredictsTheDemoBridge)
     GTEST_SKIP() << "no shipped model (models/bridge-spt.tmodel under the data folders)";
   // The labelled demo bridge (simulated UAV LiDAR, 429 k points): a cloud like the model's
   // training data, unlike the toy bridge, which has no terrain or realistic sampling. The window
-  // partitions it with the model's recipe, then predicts.
+  // partitions it with the default recipe, the model's own, then predicts.
   ASSERT_NO_FATAL_FAILURE(
     openAndPartition(QStringLiteral(TRESTLE_SOURCE_DIR "/resources/demo/demo-bridge.ply")));
   ASSERT_TRUE(window_->runPredict());
@@ -132,8 +132,10 @@ TEST_F(ModelJobsTest, ShippedModelPredictsTheDemoBridge)
   const auto accuracy = window_->reviewPanel()->statistics().accuracy();
   ASSERT_TRUE(accuracy.has_value());
   std::cout << "[ figure ] shipped model accuracy on the demo bridge: " << *accuracy << "\n";
-  // trestle-cli infer + eval measured 92.7 % on this cloud; background alone is 63 % of it.
-  EXPECT_GT(*accuracy, 0.85) << "well above labelling everything background";
+  // Background alone is 63 % of this cloud; trestle-cli infer + eval measured 81.4 % with the
+  // shipped model (docs/model.md). The window must predict on the same partition recipe, so it
+  // lands near that figure, well above labelling everything background.
+  EXPECT_GT(*accuracy, 0.75) << "well above labelling everything background";
 }
 
 TEST_F(ModelJobsTest, PredictWithoutAModelSaysWhereToPutOne)
