@@ -71,6 +71,17 @@ json configToJson(const ModelConfig& c)
     { "temperature", c.temperature } };
 }
 
+/// Throws Error unless the header's input lists are those of the model's feature version.
+void requireKnownInputs(const json& inputs, int featureVersion)
+{
+  if (inputs.at("voxel").get<std::vector<std::string>>() != modelVoxelInputNames(featureVersion) ||
+    inputs.at("superpoint").get<std::vector<std::string>>() !=
+      modelSuperpointInputNames(featureVersion) ||
+    inputs.at("edge").get<std::vector<std::string>>() != modelEdgeInputNames())
+    throw Error("it reads input features " + inputs.dump() +
+      " that differ from the ones this Trestle computes");
+}
+
 ModelConfig configFromJson(const json& j)
 {
   ModelConfig c;
@@ -220,14 +231,7 @@ SuperpointTransformer SuperpointTransformer::load(const std::filesystem::path& f
         ", not for " + describeSchema(wanted));
     }
     impl->config = configFromJson(header.at("network"));
-    const int features = impl->config.featureVersion;
-    const json& inputs = header.at("input_features");
-    if (inputs.at("voxel").get<std::vector<std::string>>() != modelVoxelInputNames(features) ||
-      inputs.at("superpoint").get<std::vector<std::string>>() !=
-        modelSuperpointInputNames(features) ||
-      inputs.at("edge").get<std::vector<std::string>>() != modelEdgeInputNames())
-      throw Error("it reads input features " + inputs.dump() +
-        " that differ from the ones this Trestle computes");
+    requireKnownInputs(header.at("input_features"), impl->config.featureVersion);
     if (requiredSchema)
       impl->schema = *requiredSchema;
     else

@@ -41,6 +41,22 @@ struct ModelTrainer::State
 namespace
 {
 
+/// One step's random augmentation (the cloud sphere of a crop is set by the caller).
+void drawAugmentation(const TrainingOptions& o, std::mt19937_64& rng, Augmentation& aug)
+{
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  aug.rotation = 2.0 * 3.141592653589793 * unit(rng);
+  aug.scale = 1.0 + o.maxScaleChange * (2.0 * unit(rng) - 1.0);
+  aug.jitter = o.jitter;
+  aug.seed = rng();
+  aug.dropIntensity = unit(rng) < o.intensityDropout;
+  const double change = unit(rng);
+  aug.shuffleIntensity = change < o.intensityShuffle;
+  aug.remapIntensity =
+    !aug.shuffleIntensity && change < o.intensityShuffle + o.intensityRemap ? rng() | 1 : 0;
+  aug.mirror = o.mirror && unit(rng) < 0.5;
+}
+
 /// Up to `cap` random voxels of every level-1 superpoint, grouped by superpoint.
 void sampleVoxels(const SceneFeatures& scene, int cap, std::mt19937_64& rng,
   std::vector<std::uint32_t>& voxels, std::vector<std::int64_t>& offsets)
@@ -206,20 +222,7 @@ EpochStats ModelTrainer::trainEpoch(const std::vector<const Partition*>& clouds,
     }
     const Partition& partition = o.cropRadius > 0 ? crop : whole;
     if (o.augment)
-    {
-      std::uniform_real_distribution<double> unit(0.0, 1.0);
-      aug.rotation = 2.0 * 3.141592653589793 * unit(st.rng);
-      aug.scale = 1.0 + o.maxScaleChange * (2.0 * unit(st.rng) - 1.0);
-      aug.jitter = o.jitter;
-      aug.seed = st.rng();
-      aug.dropIntensity = unit(st.rng) < o.intensityDropout;
-      const double change = unit(st.rng);
-      aug.shuffleIntensity = change < o.intensityShuffle;
-      aug.remapIntensity = !aug.shuffleIntensity && change < o.intensityShuffle + o.intensityRemap
-        ? st.rng() | 1
-        : 0;
-      aug.mirror = o.mirror && unit(st.rng) < 0.5;
-    }
+      drawAugmentation(o, st.rng, aug);
     const SceneFeatures scene =
       assembleScene(partition, impl.schema, impl.config.elevationScale, aug,
         impl.config.maxNeighbours, impl.config.featureVersion);

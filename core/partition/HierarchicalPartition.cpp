@@ -294,6 +294,18 @@ std::string cloudPositionChecksum(const PointCloud& cloud)
   return text;
 }
 
+namespace
+{
+/// TBB's worker limit for one run (null = all cores).
+std::unique_ptr<tbb::global_control> threadLimitFor(int threads)
+{
+  if (threads <= 0)
+    return nullptr;
+  return std::make_unique<tbb::global_control>(
+    tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+}
+} // namespace
+
 void refuseGeographicCoordinates(const PointCloud& cloud)
 {
   if (cloud.size() < 100)
@@ -319,10 +331,7 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
 {
   validatePartitionParameters(parameters);
   refuseGeographicCoordinates(cloud);
-  std::unique_ptr<tbb::global_control> threadLimit;
-  if (parameters.threads > 0)
-    threadLimit = std::make_unique<tbb::global_control>(
-      tbb::global_control::max_allowed_parallelism, std::size_t(parameters.threads));
+  const std::unique_ptr<tbb::global_control> threadLimit = threadLimitFor(parameters.threads);
 
   const std::size_t levels = parameters.lambdas.size();
   // Progress: voxels 10 %, features 30 %, levels the rest (level 1 dominates).
