@@ -91,13 +91,8 @@ TEST(Augmentation, MirrorFlipsYAndIntensityChangesStayInRange)
 TEST(FeatureVersion, OldModelFilesStillLoadAndNewOnesRecordTheirVersion)
 {
   const auto file = std::filesystem::temp_directory_path() / "trestle-model-v1.tmodel";
-  ModelConfig old;
+  ModelConfig old = test::smallModelConfig();
   old.featureVersion = 1;
-  old.dim = 8;
-  old.pointDim = 8;
-  old.pointHidden = 8;
-  old.adjacencyHidden = 8;
-  old.heads = 2;
   SuperpointTransformer(ClassSchema::bridge4(), old).save(file);
   {
     std::ifstream in(file, std::ios::binary);

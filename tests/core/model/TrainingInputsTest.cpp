@@ -22,19 +22,7 @@ namespace trestle
 namespace
 {
 
-ModelConfig smallConfig()
-{
-  ModelConfig c;
-  c.pointHidden = 8;
-  c.pointDim = 8;
-  c.dim = 8;
-  c.heads = 2;
-  c.adjacencyHidden = 8;
-  c.level1Blocks = 1;
-  c.level2Blocks = 1;
-  c.decoderBlocks = 1;
-  return c;
-}
+ModelConfig smallConfig() { return test::smallModelConfig(); }
 
 const bool kOneThread = []
 {
