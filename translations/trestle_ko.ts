@@ -1224,13 +1224,13 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
     </message>
     <message>
         <location line="+14"/>
-        <source>&amp;Axes marker</source>
-        <translation>좌표축 표시(&amp;A)</translation>
+        <source>&amp;Orientation gizmo</source>
+        <translation>방향 기즈모(&amp;O)</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Show the x, y, z axes in a corner of the view</source>
-        <translation>뷰 모서리에 x, y, z 축을 표시합니다</translation>
+        <source>Show the axes in a corner of the view; click an axis to look along it, drag to turn the camera</source>
+        <translation>뷰 모서리에 좌표축을 표시합니다. 축을 클릭하면 그 축 방향으로 보고, 끌면 카메라가 회전합니다</translation>
     </message>
     <message>
         <location line="+12"/>

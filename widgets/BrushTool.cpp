@@ -20,6 +20,7 @@
 #include <bitset>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace trestle::widgets
 {
@@ -34,6 +35,7 @@ constexpr std::size_t kMaxHighlightPoints = 6000;
 struct BrushTool::Internals
 {
   CloudView* view = nullptr;
+  bool gizmoPress = false; ///< the left button went down on the orientation gizmo
   /// The view's render widget; guarded, because the view may be deleted before the tool.
   QPointer<QWidget> surface;
   BrushOverlay* overlay = nullptr;
@@ -759,6 +761,11 @@ bool BrushTool::eventFilter(QObject* watched, QEvent* event)
       auto* mouse = static_cast<QMouseEvent*>(event);
       if (mouse->button() != Qt::LeftButton)
         return false;
+      if (d_->view->orientationMarkerRect().contains(mouse->pos()))
+      {
+        d_->gizmoPress = true; // the orientation gizmo takes its own clicks and drags
+        return false;
+      }
       d_->surface->setFocus(Qt::MouseFocusReason);
       beginStroke(mouse->localPos());
       return true; // a refused stroke does not turn into a camera rotation either
@@ -788,6 +795,8 @@ bool BrushTool::eventFilter(QObject* watched, QEvent* event)
     {
       auto* mouse = static_cast<QMouseEvent*>(event);
       if (mouse->button() != Qt::LeftButton)
+        return false;
+      if (std::exchange(d_->gizmoPress, false))
         return false;
       if (d_->stroke)
         finishStroke();

@@ -9,6 +9,7 @@
 #include "widgets/PointColorizer.h"
 #include "widgets/ViewLegend.h"
 
+#include <QMouseEvent>
 #include <QStringList>
 #include <QSurfaceFormat>
 #include <QTimer>
@@ -16,14 +17,16 @@
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <vtkActor.h>
-#include <vtkAxesActor.h>
 #include <vtkCellArray.h>
-#include <vtkOrientationMarkerWidget.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkCamera.h>
+#include <vtkCameraOrientationRepresentation.h>
+#include <vtkCameraOrientationWidget.h>
+#include <vtkPropCollection.h>
+#include <vtkTransform.h>
 #include <vtkCommand.h>
 #include <vtkEDLShading.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -74,8 +77,10 @@ struct CloudView::Internals
   vtkNew<vtkPolyDataMapper> outlineMapper;
   vtkNew<vtkActor> outlineActor;
   vtkNew<vtkRenderer> overlayRenderer;
-  vtkNew<vtkAxesActor> axes;
-  vtkNew<vtkOrientationMarkerWidget> marker;
+  // The orientation gizmo: a click on an axis handle looks along that axis, a drag turns the
+  // camera.
+  vtkNew<vtkCameraOrientationWidget> marker;
+  std::optional<QPoint> markerPress;
   ViewLegend* legend = nullptr;
   ClipRegion clip;
   std::optional<CloudView::Cell> cell;
@@ -238,11 +243,20 @@ CloudView::CloudView(QWidget* parent)
   d_->style->AddObserver(vtkCommand::StartInteractionEvent, this, &CloudView::startInteraction);
   d_->style->AddObserver(vtkCommand::EndInteractionEvent, this, &CloudView::endInteraction);
 
-  d_->axes->SetTotalLength(1, 1, 1);
-  d_->axes->SetShaftTypeToLine();
-  d_->marker->SetOrientationMarker(d_->axes);
-  d_->marker->SetInteractor(d_->window->GetInteractor());
-  d_->marker->SetViewport(0.88, 0.0, 1.0, 0.16);
+  d_->marker->SetParentRenderer(d_->renderer);
+  d_->marker->AnimateOff(); // an animation would draw twenty budget frames for one click
+  d_->marker->CreateDefaultRepresentation();
+  if (auto* rep = vtkCameraOrientationRepresentation::SafeDownCast(d_->marker->GetRepresentation()))
+  {
+    rep->AnchorToLowerRight();
+    rep->SetSize(110, 110);
+  }
+  // VTK 9.1 fits the gizmo's square only when the window is resized; fit it before every frame
+  // (a few multiplications), so it is in its corner from the first one.
+  d_->window->AddObserver(vtkCommand::StartEvent, d_->marker.GetPointer(),
+    &vtkCameraOrientationWidget::SquareResize);
+  // A press on the gizmo is VTK's; its release tells a click (snap) from a drag (turn).
+  d_->vtkWidget->installEventFilter(this);
 
   d_->legend = new ViewLegend(d_->vtkWidget);
   d_->legend->move(10, 10);
@@ -652,9 +666,95 @@ QWidget* CloudView::legendWidget() const
 void CloudView::setOrientationMarkerVisible(bool on)
 {
   d_->marker->SetEnabled(on ? 1 : 0);
-  if (on)
-    d_->marker->InteractiveOff();
   d_->window->Render();
+}
+
+QPoint CloudView::orientationHandlePosition(int axis, bool positive) const
+{
+  vtkRenderer* gizmo = d_->marker->GetDefaultRenderer();
+  if (!gizmo || axis < 0 || axis > 2 || !isOrientationMarkerVisible())
+    return { -1, -1 };
+  // The gizmo turns with the view's camera; each axis has a handle at either end.
+  auto* rep = vtkCameraOrientationRepresentation::SafeDownCast(d_->marker->GetRepresentation());
+  double unit[3] = { 0, 0, 0 };
+  unit[axis] = positive ? 1.0 : -1.0;
+  double direction[3];
+  rep->GetTransform()->TransformVector(unit, direction);
+  // The handle is the actor whose centre lies furthest along that direction (the shafts and
+  // the container are centred on the origin).
+  vtkNew<vtkPropCollection> props;
+  rep->GetActors(props);
+  double world[4] = { 0, 0, 0, 1 }, bestCosine = 0.95;
+  props->InitTraversal();
+  while (vtkProp* prop = props->GetNextProp())
+  {
+    const double* b = prop->GetBounds();
+    if (!b)
+      continue;
+    const double c[3] = { (b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2 };
+    const double norm = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    if (norm < 0.2)
+      continue;
+    const double cosine = (c[0] * direction[0] + c[1] * direction[1] + c[2] * direction[2]) / norm;
+    if (cosine > bestCosine)
+      bestCosine = cosine, world[0] = c[0], world[1] = c[1], world[2] = c[2];
+  }
+  if (bestCosine == 0.95)
+    return { -1, -1 };
+  gizmo->SetWorldPoint(world);
+  gizmo->WorldToDisplay();
+  double display[3];
+  gizmo->GetDisplayPoint(display);
+  const double ratio = d_->vtkWidget->devicePixelRatioF();
+  return { static_cast<int>(std::lround(display[0] / ratio)),
+    static_cast<int>(std::lround((d_->window->GetSize()[1] - 1 - display[1]) / ratio)) };
+}
+
+QRect CloudView::orientationMarkerRect() const
+{
+  vtkRenderer* gizmo = d_->marker->GetDefaultRenderer();
+  if (!gizmo || !isOrientationMarkerVisible())
+    return {};
+  const double* v = gizmo->GetViewport();
+  const int* size = d_->window->GetSize();
+  const double ratio = d_->vtkWidget->devicePixelRatioF();
+  const double left = v[0] * size[0] / ratio, right = v[2] * size[0] / ratio;
+  const double top = (1.0 - v[3]) * size[1] / ratio, bottom = (1.0 - v[1]) * size[1] / ratio;
+  return QRect(QPoint(static_cast<int>(left), static_cast<int>(top)),
+    QPoint(static_cast<int>(right) - 1, static_cast<int>(bottom) - 1));
+}
+
+bool CloudView::eventFilter(QObject* watched, QEvent* event)
+{
+  if (watched != d_->vtkWidget)
+    return false;
+  if (event->type() == QEvent::MouseButtonPress)
+  {
+    auto* mouse = static_cast<QMouseEvent*>(event);
+    d_->markerPress.reset();
+    if (mouse->button() == Qt::LeftButton && orientationMarkerRect().contains(mouse->pos()))
+    {
+      d_->markerPress = mouse->pos();
+      startInteraction();
+    }
+  }
+  else if (event->type() == QEvent::MouseButtonRelease && d_->markerPress)
+  {
+    const bool click =
+      (static_cast<QMouseEvent*>(event)->pos() - *d_->markerPress).manhattanLength() <= 3;
+    d_->markerPress.reset();
+    // After VTK has seen the release (it turns the camera to the clicked axis then).
+    QMetaObject::invokeMethod(this, click ? &CloudView::frameAfterSnap : &CloudView::endInteraction,
+      Qt::QueuedConnection);
+  }
+  return false;
+}
+
+void CloudView::frameAfterSnap()
+{
+  // The gizmo has turned the camera to look along the clicked axis: frame the whole cloud from
+  // there, as the standard views do.
+  resetView();
 }
 
 bool CloudView::isOrientationMarkerVisible() const

@@ -14,6 +14,8 @@
 #include "widgets/ColorMode.h"
 
 #include <QImage>
+#include <QPoint>
+#include <QRect>
 #include <QWidget>
 
 #include <array>
@@ -135,12 +137,19 @@ public:
   bool passesCellFilter(std::uint32_t point) const;
 
   /// The legend of the colour mode (bottom left, shown by default; a Qt overlay, so not in
-  /// renderImage) and the axes marker (bottom right, drawn by VTK; off by default).
+  /// renderImage) and the orientation gizmo (bottom right, drawn by VTK; off by default): a
+  /// click on one of its six axis handles looks along that axis and frames the cloud, a drag
+  /// on it turns the camera.
   void setLegendVisible(bool on);
   bool isLegendVisible() const;
   QWidget* legendWidget() const;
   void setOrientationMarkerVisible(bool on);
   bool isOrientationMarkerVisible() const;
+  /// Where the gizmo's handle of an axis (0 x, 1 y, 2 z) is drawn, in the coordinates of
+  /// renderWidget(); (-1, -1) when the gizmo is hidden.
+  QPoint orientationHandlePosition(int axis, bool positive) const;
+  /// The square the gizmo takes in renderWidget() (empty when hidden): the brush leaves it be.
+  QRect orientationMarkerRect() const;
 
   /// Points drawn while the camera moves (the whole cloud when it has fewer).
   void setPointBudget(std::size_t budget);
@@ -193,6 +202,9 @@ Q_SIGNALS:
 private:
   void startInteraction();
   void endInteraction();
+  bool eventFilter(QObject* watched, QEvent* event) override;
+  /// After a click on the gizmo's handle: the whole cloud framed from the new direction.
+  void frameAfterSnap();
   void drawFullCloud();
 
   struct Internals;

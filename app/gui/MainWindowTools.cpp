@@ -73,9 +73,10 @@ void MainWindow::createOverlayActions(QMenu* menu)
           });
   QAction* axes = addAction(menu,
                             "actionAxesMarker",
-                            tr("&Axes marker"),
+                            tr("&Orientation gizmo"),
                             QKeySequence(Qt::SHIFT | Qt::Key_F9),
-                            tr("Show the x, y, z axes in a corner of the view"));
+                            tr("Show the axes in a corner of the view; click an axis to look "
+                               "along it, drag to turn the camera"));
   axes->setCheckable(true);
   axes->setChecked(settings.value("view/axesMarker", true).toBool());
   view_->setOrientationMarkerVisible(axes->isChecked());

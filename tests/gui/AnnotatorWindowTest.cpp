@@ -2,7 +2,8 @@
 // (click paints, Shift+click hides, Ctrl+click solos, live counts) and the brush bar, clipping
 // (hidden points neither drawn nor painted, nudges, kept with the project), the review panel
 // (fits its dock, a cell click filters the view, the walk with N / Shift+N), the legend and the
-// axes marker, and screenshots of each against baselines at 1600x1000 and 1280x800.
+// orientation gizmo (a click on an axis looks along it, the brush leaves it be), and
+// screenshots of each against baselines at 1600x1000 and 1280x800.
 
 #include "ImageCompare.h"
 #include "ProjectController.h"
@@ -20,11 +21,13 @@
 #include "widgets/ViewLegend.h"
 
 #include <QAction>
+#include <cmath>
 #include <QComboBox>
 #include <QDir>
 #include <QFileInfo>
 #include <QHeaderView>
 #include <QListWidget>
+#include <QMouseEvent>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QSpinBox>
@@ -65,6 +68,14 @@ protected:
     window_->resize(size);
     QTest::qWait(100);
     QApplication::processEvents();
+  }
+
+  /// A mouse event delivered as the window system would (through the widget's handlers).
+  static void send(QWidget* target, QEvent::Type type, const QPoint& at, Qt::MouseButton button,
+                   Qt::MouseButtons held)
+  {
+    QMouseEvent event(type, at, target->mapToGlobal(at), button, held, Qt::NoModifier);
+    QApplication::sendEvent(target, &event);
   }
 
   const LabelEdit* lastEdit() const
@@ -426,6 +437,72 @@ TEST_F(AnnotatorWindowTest, LegendFollowsTheColourModeAndTheAxesMarkerToggles)
   EXPECT_TRUE(view()->isOrientationMarkerVisible());
   QTest::keyClick(window_.get(), Qt::Key_F9, Qt::ShiftModifier);
   EXPECT_FALSE(view()->isOrientationMarkerVisible());
+}
+
+TEST_F(AnnotatorWindowTest, GizmoClickLooksAlongThatAxisFramesTheCloudAndPaintsNothing)
+{
+  ASSERT_FALSE(openPartitionedBridge().isEmpty());
+  view()->setOrientationMarkerVisible(true);
+  widgets::BrushTool* brush = window_->brushTool();
+  brush->setEnabled(true);
+  view()->renderImage();
+  QWidget* surface = view()->renderWidget();
+  const QRect gizmo = view()->orientationMarkerRect();
+  ASSERT_FALSE(gizmo.isEmpty());
+  EXPECT_TRUE(surface->rect().contains(gizmo)) << "inside the view";
+  const std::size_t editsBefore = document()->history()->appliedCount();
+
+  auto click = [&](int axis, bool positive)
+  {
+    const QPoint at = view()->orientationHandlePosition(axis, positive);
+    EXPECT_TRUE(gizmo.contains(at)) << "handle " << axis << " at " << at.x() << "," << at.y();
+    send(surface, QEvent::MouseMove, at, Qt::NoButton, Qt::NoButton);
+    send(surface, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+    send(surface, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
+    QTest::qWait(20);
+  };
+  auto alongAxis = [&](int axis)
+  {
+    const std::array<double, 3> d = view()->viewDirection();
+    return std::abs(std::abs(d[axis]) - 1.0) < 1e-9;
+  };
+  // Framed: every point of the cloud inside the window.
+  auto wholeCloudInView = [&]
+  {
+    const ViewProjection projection = view()->viewProjection();
+    const float* xyz = document()->cloud()->xyz();
+    for (std::uint32_t p = 0; p < document()->cloud()->size(); ++p)
+    {
+      const WindowPoint w = projection.project(xyz[3 * p], xyz[3 * p + 1], xyz[3 * p + 2]);
+      if (!(w.x >= 0 && w.y >= 0 && w.x < projection.width() && w.y < projection.height()))
+        return false;
+    }
+    return true;
+  };
+
+  view()->setStandardView(widgets::StandardView::Iso);
+  ASSERT_FALSE(alongAxis(2));
+  click(2, true);
+  EXPECT_TRUE(alongAxis(2)) << "looking down the z axis";
+  EXPECT_TRUE(wholeCloudInView());
+  click(0, true);
+  EXPECT_TRUE(alongAxis(0)) << "looking along the x axis";
+  EXPECT_TRUE(wholeCloudInView());
+  click(1, false);
+  EXPECT_TRUE(alongAxis(1)) << "looking along the y axis";
+  EXPECT_EQ(document()->history()->appliedCount(), editsBefore)
+    << "a click on the gizmo is not a brush stroke";
+
+  // Away from the gizmo the same press paints.
+  const QPoint centre = surface->rect().center();
+  send(surface, QEvent::MouseMove, centre, Qt::NoButton, Qt::NoButton);
+  send(surface, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
+  send(surface, QEvent::MouseButtonRelease, centre, Qt::LeftButton, Qt::NoButton);
+  QTest::qWait(20);
+  EXPECT_EQ(document()->history()->appliedCount(), editsBefore + 1);
+
+  view()->setOrientationMarkerVisible(false);
+  EXPECT_TRUE(view()->orientationMarkerRect().isEmpty());
 }
 
 TEST_F(AnnotatorWindowTest, StartScreenListsRecentFilesWithPicturesAndOpensTheDemo)
