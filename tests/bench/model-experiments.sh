@@ -3,7 +3,7 @@
 # data take about an hour, training is budgeted at under 2.5 h on 2 cores. Data stay outside git
 # in $DATA; every step skips what it already made, and `shipped` resumes an interrupted run.
 #
-#   tests/bench/model-experiments.sh [data|shipped|eval|real|density|loso|all]
+#   tests/bench/model-experiments.sh [data|thinned|shipped|eval|real|density|loso|all]
 #
 # Bridges come from the varied generator (`dataset --mix default`: every family, sensor and
 # density): training seeds 1000-1063, validation 2000-2005, held-out test 3000-3013 (never used
@@ -24,11 +24,11 @@ partition() # cloud out
   [ -f "$2" ] || "$CLI" partition "$1" --out "$2" --threads "$THREADS" -q
 }
 
-# Training settings of the shipped model (README "Model"): 64 bridges, 4 crops of 20 m radius
-# per bridge and epoch, the cosine schedule over EPOCHS.
-EPOCHS=${EPOCHS:-8}
+# Training settings of the shipped model (README "Model"): 64 bridges and their 64 thinned
+# copies, 2 crops of 20 m radius per cloud and epoch, the cosine schedule over EPOCHS.
+EPOCHS=${EPOCHS:-20}
 TRAIN_OPTS=(--max-voxels 16 --neighbours 12 --threads "$THREADS" --seed 1 --crop-radius 20
-  --crops-per-cloud 4 --lr 1e-3)
+  --crops-per-cloud 2 --lr 1e-3)
 
 data()
 {
@@ -42,8 +42,27 @@ data()
       partition "$cloud" "part/${set}_$(basename "$cloud" .ply | sed 's/bridge_//').tpart"
     done
   done
-  ls "$DATA"/part/train_*.tpart > lists/train.txt
+  thinned
+  ls "$DATA"/part/train_*.tpart "$DATA"/part/thin_*.tpart > lists/train.txt
   ls "$DATA"/part/val_*.tpart > lists/val.txt
+}
+
+# A sparser copy of every training bridge, one point per 0.1, 0.2 or 0.4 m cell in turn: the
+# densities of far-off terrestrial returns and airborne tiles, which the simulated sensors
+# reach only in part. Each copy is partitioned on its own, as a user's sparse cloud would be.
+thinned()
+{
+  mkdir -p thin part
+  local voxels=(0.1 0.2 0.4) i=0
+  for cloud in train/bridge_*.ply; do
+    [[ $cloud == *.scene.ply ]] && continue
+    local n; n=$(basename "$cloud" .ply | sed 's/bridge_//')
+    local v=${voxels[$((i % 3))]} out="thin/train_$n.ply"
+    i=$((i + 1))
+    [ -f "part/thin_$n.tpart" ] && continue
+    [ -f "$out" ] || "$CLI" convert "$cloud" "$out" --thin "$v" -q
+    partition "$out" "part/thin_$n.tpart"
+  done
 }
 
 shipped()
@@ -148,13 +167,13 @@ density() # model tag: a dense held-out bridge (VLP-16, 3.6 M points) thinned to
   done | tee "eval/$tag-density.txt"
 }
 
-loso() # leave one sensor out: train without the rosette (livox) bridges, test on them
+loso() # leave one sensor out: train without the rosette (livox) bridges and their thinned copies, test on them
 {
   mkdir -p runs
   python3 -c 'import json
 for i, b in enumerate(json.load(open("train/manifest.json"))["bridges"]):
     if not b["sensor"].startswith("livox"):
-        print(f"part/train_{i:03d}.tpart")' > lists/train-no-livox.txt
+        print(f"part/train_{i:03d}.tpart\npart/thin_{i:03d}.tpart")' > lists/train-no-livox.txt
   [ -f runs/no-livox.tmodel ] || "$CLI" train --train lists/train-no-livox.txt --val lists/val.txt \
     --epochs "$EPOCHS" "${TRAIN_OPTS[@]}" --out runs/no-livox.tmodel | tee runs/no-livox.log
   evaluate runs/no-livox.tmodel no-livox
@@ -162,6 +181,7 @@ for i, b in enumerate(json.load(open("train/manifest.json"))["bridges"]):
 
 case $step in
   data) data ;;
+  thinned) thinned ;;
   shipped) shipped ;;
   eval) evaluate runs/bridge-spt.tmodel shipped; demo runs/bridge-spt.tmodel shipped ;;
   real) real runs/bridge-spt.tmodel shipped ;;
@@ -169,5 +189,5 @@ case $step in
   loso) loso ;;
   all) data; shipped; evaluate runs/bridge-spt.tmodel shipped; demo runs/bridge-spt.tmodel shipped
     real runs/bridge-spt.tmodel shipped; density runs/bridge-spt.tmodel shipped ;;
-  *) echo "usage: $0 [data|shipped|eval|real|density|loso|all]" >&2; exit 2 ;;
+  *) echo "usage: $0 [data|thinned|shipped|eval|real|density|loso|all]" >&2; exit 2 ;;
 esac
