@@ -35,7 +35,7 @@ constexpr std::size_t kMaxHighlightPoints = 6000;
 struct BrushTool::Internals
 {
   CloudView* view = nullptr;
-  bool gizmoPress = false; ///< the left button went down on the orientation gizmo
+  bool gizmoPress = false; ///< the left button went down on the gizmo or a clip handle
   /// The view's render widget; guarded, because the view may be deleted before the tool.
   QPointer<QWidget> surface;
   BrushOverlay* overlay = nullptr;
@@ -761,9 +761,9 @@ bool BrushTool::eventFilter(QObject* watched, QEvent* event)
       auto* mouse = static_cast<QMouseEvent*>(event);
       if (mouse->button() != Qt::LeftButton)
         return false;
-      if (d_->view->orientationMarkerRect().contains(mouse->pos()))
+      if (d_->view->takesPress(mouse->pos()))
       {
-        d_->gizmoPress = true; // the orientation gizmo takes its own clicks and drags
+        d_->gizmoPress = true; // the orientation gizmo and the clip handles take their own drags
         return false;
       }
       d_->surface->setFocus(Qt::MouseFocusReason);

@@ -12,7 +12,8 @@
 //   Alt+Shift+PgUp / PgDown move the lower face up / down
 //   Alt+arrows              move the whole box along x (left, right) and y (up, down)
 //   Alt+Home / Alt+End      grow / shrink the box or slab on every side
-// A nudge is 2 % of the cloud's extent along that axis.
+// A nudge is 2 % of the cloud's extent along that axis. In the view, the region has handles to
+// drag (CloudView): one per face of a box, one per plane of a slab, and one in the middle.
 
 #include "core/labels/ClipRegion.h"
 

@@ -22,6 +22,8 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkBoxRepresentation.h>
+#include <vtkBoxWidget2.h>
 #include <vtkCamera.h>
 #include <vtkCameraOrientationRepresentation.h>
 #include <vtkCameraOrientationWidget.h>
@@ -81,6 +83,10 @@ struct CloudView::Internals
   // camera.
   vtkNew<vtkCameraOrientationWidget> marker;
   std::optional<QPoint> markerPress;
+  // Handles to drag the clip's faces (and its centre, to move a box).
+  vtkNew<vtkBoxWidget2> clipHandles;
+  vtkNew<vtkBoxRepresentation> clipRep;
+  bool clipDragging = false;
   ViewLegend* legend = nullptr;
   ClipRegion clip;
   std::optional<CloudView::Cell> cell;
@@ -163,6 +169,7 @@ struct CloudView::Internals
     else
       drawn = false;
     outlineActor->SetVisibility(drawn && cloud);
+    placeClipHandles(cloud != nullptr);
     if (!drawn)
       return;
     for (int c = 0; c < 8; ++c)
@@ -170,6 +177,106 @@ struct CloudView::Internals
         (c & 4) ? hi[2] : lo[2]);
     outlinePoints->Modified();
     outline->Modified();
+  }
+
+  /// The handles on the clip's faces, unless the user is dragging one (the drag moves them
+  /// itself). A box has a handle on each face and one in the middle; a slab is drawn as a box
+  /// in VTK's two-plane mode, turned so that its planes are the slab's, with a handle on each
+  /// plane and one in the middle.
+  void placeClipHandles(bool shown)
+  {
+    if (clipDragging)
+      return;
+    if (!shown || !clip.active())
+    {
+      clipHandles->SetEnabled(0);
+      return;
+    }
+    vtkNew<vtkTransform> turn; // local x along the slab's normal; identity for a box
+    double b[6];
+    if (clip.shape == ClipRegion::Shape::Box)
+    {
+      for (int a = 0; a < 3; ++a)
+        b[2 * a] = clip.boxMin[a], b[2 * a + 1] = clip.boxMax[a];
+      clipRep->SetTwoPlaneMode(false);
+    }
+    else
+    {
+      const auto frame = slabFrame(clip.normal);
+      double m[16] = { 0 };
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          m[4 * r + c] = frame[c][r];
+      m[15] = 1;
+      turn->SetMatrix(m);
+      // Across the slab: the cloud's bounding box seen along the two other frame axes.
+      b[0] = clip.slabMin, b[1] = clip.slabMax;
+      for (int a = 1; a < 3; ++a)
+      {
+        b[2 * a] = std::numeric_limits<double>::max(), b[2 * a + 1] = -b[2 * a];
+        for (int corner = 0; corner < 8; ++corner)
+        {
+          const double x = bounds[corner & 1], y = bounds[2 + ((corner >> 1) & 1)],
+                       z = bounds[4 + ((corner >> 2) & 1)];
+          const double d = frame[a][0] * x + frame[a][1] * y + frame[a][2] * z;
+          b[2 * a] = std::min(b[2 * a], d), b[2 * a + 1] = std::max(b[2 * a + 1], d);
+        }
+      }
+      clipRep->SetTwoPlaneMode(true);
+    }
+    for (int a = 0; a < 3; ++a) // a flat box would leave its faces' handles on one another
+      if (b[2 * a + 1] - b[2 * a] < 1e-3)
+        b[2 * a + 1] = b[2 * a] + 1e-3;
+    clipRep->PlaceWidget(b);
+    clipRep->SetTransform(turn);
+    clipHandles->SetEnabled(1);
+  }
+
+  /// The slab's normal and two unit vectors across it (a right-handed frame).
+  static std::array<std::array<double, 3>, 3> slabFrame(const std::array<double, 3>& normal)
+  {
+    const std::array<double, 3>& n = normal;
+    std::array<double, 3> u = std::abs(n[2]) < 0.9 ? std::array<double, 3>{ -n[1], n[0], 0 }
+                                                   : std::array<double, 3>{ 0, n[2], -n[1] };
+    const double un = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    for (double& c : u)
+      c /= un;
+    const std::array<double, 3> v{ n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2],
+      n[0] * u[1] - n[1] * u[0] };
+    return { n, u, v };
+  }
+
+  /// The clip the handles now show (the hexahedron's corners and face centres, in world
+  /// coordinates): a box's corners, or a slab's two planes.
+  ClipRegion clipFromHandles() const
+  {
+    vtkNew<vtkPolyData> hex;
+    clipRep->GetPolyData(hex);
+    ClipRegion region = clip;
+    vtkPoints* p = hex->GetPoints();
+    if (clip.shape == ClipRegion::Shape::Box)
+    {
+      for (int a = 0; a < 3; ++a)
+        region.boxMin[a] = std::numeric_limits<double>::max(), region.boxMax[a] = -region.boxMin[a];
+      for (vtkIdType c = 0; c < 8; ++c)
+        for (int a = 0; a < 3; ++a)
+        {
+          region.boxMin[a] = std::min(region.boxMin[a], p->GetPoint(c)[a]);
+          region.boxMax[a] = std::max(region.boxMax[a], p->GetPoint(c)[a]);
+        }
+    }
+    else
+    {
+      // Points 8 and 9 are the centres of the -x and +x faces: the slab's planes.
+      double lo[3], hi[3];
+      p->GetPoint(8, lo);
+      p->GetPoint(9, hi);
+      region.slabMin = clip.normal[0] * lo[0] + clip.normal[1] * lo[1] + clip.normal[2] * lo[2];
+      region.slabMax = clip.normal[0] * hi[0] + clip.normal[1] * hi[1] + clip.normal[2] * hi[2];
+      if (region.slabMin > region.slabMax)
+        std::swap(region.slabMin, region.slabMax);
+    }
+    return region;
   }
 
   /// Fills the RGBA buffer for the current mode when it needs one.
@@ -255,6 +362,28 @@ CloudView::CloudView(QWidget* parent)
   // (a few multiplications), so it is in its corner from the first one.
   d_->window->AddObserver(vtkCommand::StartEvent, d_->marker.GetPointer(),
     &vtkCameraOrientationWidget::SquareResize);
+  d_->clipRep->SetPlaceFactor(1.0);
+  d_->clipRep->OutlineCursorWiresOff();
+  d_->clipRep->HandlesOn();
+  d_->clipRep->GetOutlineProperty()->SetOpacity(0.0); // the yellow outline is drawn above
+  d_->clipRep->GetSelectedOutlineProperty()->SetOpacity(0.0);
+  // Unlit and large: eye-dome lighting darkens what stands alone in depth.
+  d_->clipRep->SetHandleSize(7.0);
+  d_->clipRep->GetHandleProperty()->SetColor(1.0, 0.9, 0.2);
+  d_->clipRep->GetHandleProperty()->LightingOff();
+  d_->clipRep->GetSelectedHandleProperty()->SetColor(1.0, 1.0, 1.0);
+  d_->clipRep->GetSelectedHandleProperty()->LightingOff();
+  d_->clipRep->GetFaceProperty()->SetOpacity(0.0);
+  d_->clipHandles->SetInteractor(d_->window->GetInteractor());
+  // In the cloud's renderer: picking the middle handle fails in the overlay layer.
+  d_->clipHandles->SetDefaultRenderer(d_->renderer);
+  d_->clipHandles->SetRepresentation(d_->clipRep);
+  d_->clipHandles->RotationEnabledOff();
+  d_->clipHandles->ScalingEnabledOff();
+  d_->clipHandles->AddObserver(vtkCommand::StartInteractionEvent, this, &CloudView::startClipDrag);
+  d_->clipHandles->AddObserver(vtkCommand::InteractionEvent, this, &CloudView::clipDragged);
+  d_->clipHandles->AddObserver(vtkCommand::EndInteractionEvent, this, &CloudView::endClipDrag);
+
   // A press on the gizmo is VTK's; its release tells a click (snap) from a drag (turn).
   d_->vtkWidget->installEventFilter(this);
 
@@ -722,6 +851,62 @@ QRect CloudView::orientationMarkerRect() const
   const double top = (1.0 - v[3]) * size[1] / ratio, bottom = (1.0 - v[1]) * size[1] / ratio;
   return QRect(QPoint(static_cast<int>(left), static_cast<int>(top)),
     QPoint(static_cast<int>(right) - 1, static_cast<int>(bottom) - 1));
+}
+
+bool CloudView::takesPress(const QPoint& at) const
+{
+  if (orientationMarkerRect().contains(at))
+    return true;
+  if (!d_->clipHandles->GetEnabled())
+    return false;
+  const double ratio = d_->vtkWidget->devicePixelRatioF();
+  const int x = static_cast<int>(std::lround(at.x() * ratio));
+  const int y = d_->window->GetSize()[1] - 1 - static_cast<int>(std::lround(at.y() * ratio));
+  const int state = d_->clipRep->ComputeInteractionState(x, y, 0);
+  return state >= vtkBoxRepresentation::MoveF0 && state <= vtkBoxRepresentation::Translating;
+}
+
+QPoint CloudView::clipHandlePosition(int handle) const
+{
+  if (!d_->clipHandles->GetEnabled() || handle < 0 || handle > 6)
+    return { -1, -1 };
+  // The hexahedron's points 8-13 are its face centres (-x, +x, -y, +y, -z, +z), 14 its centre.
+  vtkNew<vtkPolyData> hex;
+  d_->clipRep->GetPolyData(hex);
+  double world[4] = { 0, 0, 0, 1 };
+  hex->GetPoints()->GetPoint(8 + handle, world);
+  d_->renderer->SetWorldPoint(world);
+  d_->renderer->WorldToDisplay();
+  double display[3];
+  d_->renderer->GetDisplayPoint(display);
+  const double ratio = d_->vtkWidget->devicePixelRatioF();
+  return { static_cast<int>(std::lround(display[0] / ratio)),
+    static_cast<int>(std::lround((d_->window->GetSize()[1] - 1 - display[1]) / ratio)) };
+}
+
+void CloudView::startClipDrag()
+{
+  d_->clipDragging = true;
+  startInteraction();
+}
+
+void CloudView::clipDragged()
+{
+  const ClipRegion region = d_->clipFromHandles();
+  if (region == d_->clip)
+    return;
+  d_->clip = region;
+  d_->mapper->SetClip(region);
+  d_->updateOutline();
+  Q_EMIT clipRegionChanged();
+}
+
+void CloudView::endClipDrag()
+{
+  d_->clipDragging = false;
+  clipDragged();
+  d_->updateOutline(); // a slab's handles back across the whole cloud
+  endInteraction();
 }
 
 bool CloudView::eventFilter(QObject* watched, QEvent* event)

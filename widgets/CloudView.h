@@ -148,8 +148,14 @@ public:
   /// Where the gizmo's handle of an axis (0 x, 1 y, 2 z) is drawn, in the coordinates of
   /// renderWidget(); (-1, -1) when the gizmo is hidden.
   QPoint orientationHandlePosition(int axis, bool positive) const;
-  /// The square the gizmo takes in renderWidget() (empty when hidden): the brush leaves it be.
+  /// The square the gizmo takes in renderWidget() (empty when hidden).
   QRect orientationMarkerRect() const;
+  /// A left press at `at` (renderWidget() coordinates) is for the gizmo or a clip handle, not
+  /// for the brush.
+  bool takesPress(const QPoint& at) const;
+  /// Where a clip handle is drawn in renderWidget(): 0-5 the faces -x, +x, -y, +y, -z, +z (a
+  /// slab: 0 and 1 are its lower and upper plane), 6 the middle; (-1, -1) when there is none.
+  QPoint clipHandlePosition(int handle) const;
 
   /// Points drawn while the camera moves (the whole cloud when it has fewer).
   void setPointBudget(std::size_t budget);
@@ -203,6 +209,9 @@ private:
   void startInteraction();
   void endInteraction();
   bool eventFilter(QObject* watched, QEvent* event) override;
+  void startClipDrag();
+  void clipDragged();
+  void endClipDrag();
   /// After a click on the gizmo's handle: the whole cloud framed from the new direction.
   void frameAfterSnap();
   void drawFullCloud();

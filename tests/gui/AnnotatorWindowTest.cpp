@@ -278,6 +278,76 @@ TEST_F(AnnotatorWindowTest, ClipHidesPointsFromViewAndBrushNudgesAndIsSavedWithT
   }
 }
 
+TEST_F(AnnotatorWindowTest, ClipHandlesDragTheBoxFacesAndTheSlabPlanesWithoutPainting)
+{
+  ASSERT_FALSE(openPartitionedBridge().isEmpty());
+  view()->setStandardView(widgets::StandardView::Front); // z up the screen, x across
+  widgets::BrushTool* brush = window_->brushTool();
+  brush->setEnabled(true);
+  QWidget* surface = view()->renderWidget();
+  const std::size_t editsBefore = document()->history()->appliedCount();
+  int changes = 0;
+  QObject::connect(view(), &CloudView::clipRegionChanged, [&] { ++changes; });
+  auto drag = [&](int handle, const QPoint& by)
+  {
+    view()->renderImage();
+    const QPoint from = view()->clipHandlePosition(handle);
+    EXPECT_TRUE(surface->rect().contains(from)) << "handle " << handle;
+    EXPECT_TRUE(view()->takesPress(from)) << "handle " << handle << " is the handles', not the brush's";
+    send(surface, QEvent::MouseMove, from, Qt::NoButton, Qt::NoButton);
+    send(surface, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+    for (int step = 1; step <= 4; ++step)
+      send(surface, QEvent::MouseMove, from + by * step / 4, Qt::NoButton, Qt::LeftButton);
+    send(surface, QEvent::MouseButtonRelease, from + by, Qt::LeftButton, Qt::NoButton);
+    QTest::qWait(20);
+  };
+
+  // C: the box. Dragging its +z face up raises its top and nothing else.
+  QTest::keyClick(window_.get(), Qt::Key_C);
+  const ClipRegion box = view()->clipRegion();
+  ASSERT_EQ(box.shape, ClipRegion::Shape::Box);
+  EXPECT_FALSE(view()->takesPress(surface->rect().topLeft() + QPoint(5, 5)))
+    << "away from the handles the brush paints";
+  drag(5, QPoint(0, -30));
+  const ClipRegion raised = view()->clipRegion();
+  EXPECT_GT(raised.boxMax[2], box.boxMax[2] + 0.1);
+  EXPECT_NEAR(raised.boxMin[2], box.boxMin[2], 1e-6);
+  for (int a = 0; a < 2; ++a)
+  {
+    EXPECT_NEAR(raised.boxMin[a], box.boxMin[a], 1e-6);
+    EXPECT_NEAR(raised.boxMax[a], box.boxMax[a], 1e-6);
+  }
+  // The middle handle moves the whole box (from an oblique view: seen along an axis, the
+  // middle handle hides behind two face handles).
+  view()->setStandardView(widgets::StandardView::Iso);
+  drag(6, QPoint(40, 0));
+  const ClipRegion moved = view()->clipRegion();
+  EXPECT_GT(std::abs(moved.boxMin[0] - raised.boxMin[0]) + std::abs(moved.boxMin[1] - raised.boxMin[1]), 0.1);
+  for (int a = 0; a < 3; ++a)
+    EXPECT_NEAR(moved.boxMax[a] - moved.boxMin[a], raised.boxMax[a] - raised.boxMin[a], 1e-6)
+      << "moved, not resized";
+  EXPECT_GE(changes, 2);
+
+  // Shift+C: the slab. Its upper plane's handle, dragged down, lowers that plane only; the
+  // handles stay across the whole cloud.
+  view()->setStandardView(widgets::StandardView::Front);
+  QTest::keyClick(window_.get(), Qt::Key_C, Qt::ShiftModifier);
+  const ClipRegion slab = view()->clipRegion();
+  ASSERT_EQ(slab.shape, ClipRegion::Shape::Slab);
+  const int gap = view()->clipHandlePosition(0).y() - view()->clipHandlePosition(1).y();
+  ASSERT_GT(gap, 10) << "the planes apart on screen";
+  drag(1, QPoint(0, gap / 2));
+  const ClipRegion lowered = view()->clipRegion();
+  EXPECT_NEAR(lowered.slabMax, (slab.slabMin + slab.slabMax) / 2, 0.1 * (slab.slabMax - slab.slabMin))
+    << "the plane followed the mouse half way down";
+  EXPECT_GT(lowered.slabMax, lowered.slabMin);
+  EXPECT_NEAR(lowered.slabMin, slab.slabMin, 1e-6);
+  EXPECT_EQ(lowered.normal, slab.normal);
+  EXPECT_EQ(document()->history()->appliedCount(), editsBefore) << "a handle drag paints nothing";
+  QTest::keyClick(window_.get(), Qt::Key_C, Qt::ShiftModifier);
+  EXPECT_EQ(view()->clipHandlePosition(6), QPoint(-1, -1)) << "no clip, no handles";
+}
+
 TEST_F(AnnotatorWindowTest, ReviewMatrixFitsItsDockAndACellClickFiltersTheView)
 {
   ASSERT_FALSE(openPartitionedBridge().isEmpty());
