@@ -436,21 +436,10 @@ std::size_t dissolveStrips(const std::vector<std::uint32_t>& examined,
   return dissolved;
 }
 
-/// One pass over the border voxels of the graph's vertices (voxels split by an earlier pass
-/// are not examined again), adding to `result`. With `near`, only voxels among the nearest
-/// neighbours of those voxels are examined (a later pass: elsewhere nothing changed). The
-/// voxels whose points changed superpoint, and the voxels split off, go to `changed`.
-void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph& graph,
-  std::vector<std::uint32_t>& component, std::uint32_t& componentCount,
-  const ContactRefinementParameters& parameters, const std::vector<std::uint32_t>* near,
-  std::vector<std::uint32_t>& changed, ContactRefinementResult& result, Progress* progress)
+/// Voxels with a graph neighbour in another superpoint (the graph stores each edge once).
+std::vector<char> borderVoxels(const AdjacencyGraph& graph, const std::vector<std::uint32_t>& component,
+  std::uint32_t n)
 {
-  const std::uint32_t n = voxels.count;
-  const VoxelCloudAdaptor adaptor{ voxels.xyz.data(), n };
-  const VoxelTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-  const std::size_t query = std::min<std::size_t>(std::size_t(parameters.neighbours) + 1, n);
-
-  // Voxels with a graph neighbour in another superpoint (the graph stores each edge once).
   std::vector<char> border(n, 0);
   for (std::uint32_t u = 0; u < graph.vertexCount; ++u)
     for (std::uint64_t k = graph.offsets[u]; k < graph.offsets[u + 1]; ++k)
@@ -459,328 +448,348 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
       if (component[u] != component[t])
         border[u] = border[t] = 1;
     }
-  std::vector<char> nearChange(near ? n : 0, 0);
-  if (near)
-  {
-    // Keep the border voxels near a change only (2 = border and near).
-    std::vector<std::uint32_t> found(near->size() * query, kNone);
-    tbb::enumerable_thread_specific<std::vector<float>> distances;
-    parallelForBlocks(near->size(),
-      [&](std::size_t b, std::size_t e)
-      {
-        throwIfCancelled(progress);
-        std::vector<float>& dist = distances.local();
-        dist.resize(query);
-        for (std::size_t j = b; j < e; ++j)
-          tree.knnSearch(&voxels.xyz[3 * std::size_t((*near)[j])], query, &found[j * query], dist.data());
-      },
-      256);
-    for (std::uint32_t u : found)
-      if (u != kNone)
-      {
-        if (border[u])
-          border[u] = 2;
-        nearChange[u] = 1;
-      }
-  }
-  const char wanted = near ? 2 : 1;
-  const SuperpointPlanes planes = superpointPlanes(voxels, graph, component, componentCount, progress);
-  // Strip candidates: small superpoints, all of whose voxels are examined; in a later pass,
-  // only those with a voxel near a change (elsewhere the decision would be the same).
-  std::vector<char> touched(componentCount, near ? 0 : 1);
-  if (near)
+  return border;
+}
+
+/// A later pass: the voxels among the nearest neighbours of those that changed (returned as
+/// flags); border voxels among them are marked 2 (border and near).
+std::vector<char> markNearChanges(const VoxelSet& voxels, const VoxelTree& tree, std::size_t query,
+  const std::vector<std::uint32_t>& near, std::vector<char>& border, Progress* progress)
+{
+  std::vector<char> nearChange(voxels.count, 0);
+  std::vector<std::uint32_t> found(near.size() * query, kNone);
+  tbb::enumerable_thread_specific<std::vector<float>> distances;
+  parallelForBlocks(near.size(),
+    [&](std::size_t b, std::size_t e)
+    {
+      throwIfCancelled(progress);
+      std::vector<float>& dist = distances.local();
+      dist.resize(query);
+      for (std::size_t j = b; j < e; ++j)
+        tree.knnSearch(&voxels.xyz[3 * std::size_t(near[j])], query, &found[j * query], dist.data());
+    },
+    256);
+  for (std::uint32_t u : found)
+    if (u != kNone)
+    {
+      if (border[u])
+        border[u] = 2;
+      nearChange[u] = 1;
+    }
+  return nearChange;
+}
+
+/// The voxels one pass examines, and their raw points grouped by voxel.
+struct ExaminedVoxels
+{
+  std::vector<char> candidate; ///< per superpoint: a strip candidate (every voxel examined)
+  std::vector<std::uint32_t> examined;
+  std::vector<std::uint64_t> first; ///< examined[j]'s points are points[first[j], first[j + 1])
+  std::vector<std::uint32_t> points;
+};
+
+/// Strip candidates are small superpoints, all of whose voxels are examined; in a later pass
+/// only those with a voxel near a change (elsewhere the decision would be the same). Border
+/// voxels (`wanted`: 1, or 2 in a later pass) are examined when they hold two points or more or
+/// belong to a planar superpoint.
+ExaminedVoxels selectExamined(const VoxelSet& voxels, const std::vector<std::uint32_t>& component,
+  std::uint32_t componentCount, const SuperpointPlanes& planes,
+  const ContactRefinementParameters& parameters, std::vector<char> border, char wanted,
+  std::vector<char> nearChange, bool later)
+{
+  const std::uint32_t n = voxels.count;
+  ExaminedVoxels ex;
+  std::vector<char> touched(componentCount, later ? 0 : 1);
+  if (later)
     for (std::uint32_t v = 0; v < n; ++v)
       if (nearChange[v])
         touched[component[v]] = 1;
   std::vector<char>().swap(nearChange);
-  std::vector<char> candidate(componentCount, 0);
+  ex.candidate.assign(componentCount, 0);
   for (std::uint32_t c = 0; c < componentCount; ++c)
-    candidate[c] = touched[c] && planes.voxelCount[c] <= parameters.stripVoxels;
+    ex.candidate[c] = touched[c] && planes.voxelCount[c] <= parameters.stripVoxels;
   std::vector<char>().swap(touched);
-  // The examined voxels, and their raw points grouped by voxel.
-  std::vector<std::uint32_t> examined;
   std::vector<std::uint32_t> slot(n, kNone);
   for (std::uint32_t v = 0; v < n; ++v)
     if ((border[v] == wanted && (voxels.pointCount[v] >= 2 || planes.planar[component[v]])) ||
-        candidate[component[v]])
+        ex.candidate[component[v]])
     {
-      slot[v] = std::uint32_t(examined.size());
-      examined.push_back(v);
+      slot[v] = std::uint32_t(ex.examined.size());
+      ex.examined.push_back(v);
     }
   std::vector<char>().swap(border);
-  result.stats.examinedVoxels = std::max(result.stats.examinedVoxels, examined.size());
-  if (examined.empty())
-    return;
-  std::vector<std::uint64_t> first(examined.size() + 1, 0);
-  for (std::size_t j = 0; j < examined.size(); ++j)
-    first[j + 1] = first[j] + voxels.pointCount[examined[j]];
-  std::vector<std::uint32_t> points(first.back());
+  if (ex.examined.empty())
+    return ex;
+  ex.first.assign(ex.examined.size() + 1, 0);
+  for (std::size_t j = 0; j < ex.examined.size(); ++j)
+    ex.first[j + 1] = ex.first[j] + voxels.pointCount[ex.examined[j]];
+  ex.points.resize(ex.first.back());
+  std::vector<std::uint64_t> at(ex.first.begin(), ex.first.end() - 1);
+  for (std::size_t i = 0; i < voxels.pointToVoxel.size(); ++i)
   {
-    std::vector<std::uint64_t> at(first.begin(), first.end() - 1);
-    for (std::size_t i = 0; i < voxels.pointToVoxel.size(); ++i)
+    const std::uint32_t s = slot[voxels.pointToVoxel[i]];
+    if (s != kNone)
+      ex.points[at[s]++] = std::uint32_t(i);
+  }
+  return ex;
+}
+
+/// What deciding a point's superpoint reads: the partition before the pass.
+struct PassInputs
+{
+  const PointCloud& cloud;
+  const VoxelSet& voxels;
+  const std::vector<std::uint32_t>& component;
+  const ContactRefinementParameters& parameters;
+  const VoxelTree& tree;
+  std::size_t query;
+  const SuperpointPlanes& planes;
+  const ExaminedVoxels& ex;
+  /// The strip candidates' points' choices: those of examined voxel j from stripFirst[j].
+  std::vector<std::uint64_t> stripFirst;
+};
+
+/// One thread's buffers for deciding the points of one examined voxel.
+struct DecideScratch : VoxelNeighbours
+{
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> byComponent; // (component, voxel)
+  Sample sample;
+  std::vector<std::pair<std::uint32_t, LocalSurface>> surfaces;
+  std::vector<double> distances; // of one point from each of `surfaces`
+  // The tangents of every blend of one examined voxel (at most `query`: the buffers never
+  // grow while the blends point into them).
+  std::vector<Eigen::Vector3d> tangentPositions, tangentNormals;
+};
+
+/// The end of the run of neighbours byComponent[a, ...) in the same superpoint.
+std::size_t groupEnd(const DecideScratch& s, std::size_t a)
+{
+  std::size_t z = a;
+  while (z < s.byComponent.size() && s.byComponent[z].first == s.byComponent[a].first)
+    ++z;
+  return z;
+}
+
+/// The surface of one superpoint near the voxel, from its neighbours byComponent[a, z): its
+/// plane when it is planar; a line fitted to three or more linear voxels (a railing); else the
+/// blend of their tangent planes.
+LocalSurface surfaceOf(const PassInputs& in, DecideScratch& s, std::size_t a, std::size_t z)
+{
+  const VoxelSet& voxels = in.voxels;
+  const std::uint32_t c = s.byComponent[a].first;
+  if (in.planes.planar[c])
+    return in.planes.surface[c];
+  if (z - a >= 3)
+  {
+    double linearity = 0;
+    for (std::size_t i = a; i < z; ++i)
+      linearity += voxels.features[std::size_t(s.byComponent[i].second) * kVoxelFeatureCount +
+        int(VoxelFeature::Linearity)];
+    if (linearity / double(z - a) > kLinearVoxels)
     {
-      const std::uint32_t s = slot[voxels.pointToVoxel[i]];
-      if (s != kNone)
-        points[at[s]++] = std::uint32_t(i);
+      s.sample.clear();
+      for (std::size_t i = a; i < z; ++i)
+        s.sample.add(voxels, s.byComponent[i].second);
+      return robustFit(s.sample);
     }
   }
-  std::vector<std::uint32_t>().swap(slot);
-
-  // Each examined point's superpoint (decided on the partition before the pass).
-  const float* xyz = cloud.xyz();
-  std::vector<std::uint32_t> target(points.size());
-  // The strip candidates' points' choices: those of examined voxel j from stripFirst[j].
-  std::vector<std::uint64_t> stripFirst(examined.size() + 1, 0);
-  for (std::size_t j = 0; j < examined.size(); ++j)
-    stripFirst[j + 1] = stripFirst[j] + (candidate[component[examined[j]]] ? first[j + 1] - first[j] : 0);
-  std::vector<StripChoices> choices(stripFirst.back());
+  LocalSurface surface;
+  surface.blend.positions = s.tangentPositions.data() + s.tangentPositions.size();
+  surface.blend.normals = s.tangentNormals.data() + s.tangentNormals.size();
+  surface.blend.count = std::uint32_t(z - a);
+  surface.blend.bandwidth = voxels.voxelSize;
+  surface.spread = -1;
+  for (std::size_t i = a; i < z; ++i)
   {
-    struct Scratch : VoxelNeighbours
-    {
-      std::vector<std::pair<std::uint32_t, std::uint32_t>> byComponent; // (component, voxel)
-      Sample sample;
-      std::vector<std::pair<std::uint32_t, LocalSurface>> surfaces;
-      std::vector<double> distances; // of one point from each of `surfaces`
-      // The tangents of every blend of one examined voxel (at most `query`: the buffers never
-      // grow while the blends point into them).
-      std::vector<Eigen::Vector3d> tangentPositions, tangentNormals;
-    };
-    tbb::enumerable_thread_specific<Scratch> scratch;
-    const double bandwidth = voxels.voxelSize;
-    parallelForBlocks(examined.size(),
-      [&](std::size_t b, std::size_t e)
-      {
-        throwIfCancelled(progress);
-        Scratch& s = scratch.local();
-        s.size(query);
-        s.tangentPositions.reserve(query);
-        s.tangentNormals.reserve(query);
-        for (std::size_t j = b; j < e; ++j)
-        {
-          const std::uint32_t v = examined[j];
-          const std::uint32_t own = component[v];
-          const auto point = [&](std::uint64_t k)
-          {
-            const float* q = xyz + 3 * std::size_t(points[k]);
-            return Eigen::Vector3d(q[0], q[1], q[2]);
-          };
-          // The voxel's own superpoint first: when every point lies within the margin of its
-          // surface, no other surface can be closer by more than the margin.
-          const auto settledOn = [&](const LocalSurface& surface)
-          {
-            for (std::uint64_t k = first[j]; k < first[j + 1]; ++k)
-              if (surface.distance(point(k)) > parameters.margin)
-                return false;
-            std::fill(target.begin() + first[j], target.begin() + first[j + 1], own);
-            return true;
-          };
-          const bool strip = candidate[own]; // every point needs the other surfaces
-          if (!strip && planes.planar[own] && settledOn(planes.surface[own]))
-            continue;
-          const std::size_t found =
-            tree.knnSearch(&voxels.xyz[3 * std::size_t(v)], query, s.index.data(), s.dist.data());
-          s.byComponent.clear();
-          for (std::size_t q = 0; q < found; ++q)
-            if (s.index[q] != v)
-              s.byComponent.emplace_back(component[s.index[q]], s.index[q]);
-          std::sort(s.byComponent.begin(), s.byComponent.end());
-          s.tangentPositions.clear();
-          s.tangentNormals.clear();
-          // The surface of one superpoint near the voxel, from its neighbours byComponent[a, z):
-          // its plane when it is planar; a line fitted to three or more linear voxels (a
-          // railing); else the blend of their tangent planes.
-          auto surfaceOf = [&](std::size_t a, std::size_t z)
-          {
-            const std::uint32_t c = s.byComponent[a].first;
-            if (planes.planar[c])
-              return planes.surface[c];
-            if (z - a >= 3)
-            {
-              double linearity = 0;
-              for (std::size_t i = a; i < z; ++i)
-                linearity += voxels.features[std::size_t(s.byComponent[i].second) * kVoxelFeatureCount +
-                  int(VoxelFeature::Linearity)];
-              if (linearity / double(z - a) > kLinearVoxels)
-              {
-                s.sample.clear();
-                for (std::size_t i = a; i < z; ++i)
-                  s.sample.add(voxels, s.byComponent[i].second);
-                return robustFit(s.sample);
-              }
-            }
-            LocalSurface surface;
-            surface.blend.positions = s.tangentPositions.data() + s.tangentPositions.size();
-            surface.blend.normals = s.tangentNormals.data() + s.tangentNormals.size();
-            surface.blend.count = std::uint32_t(z - a);
-            surface.blend.bandwidth = bandwidth;
-            surface.spread = -1;
-            for (std::size_t i = a; i < z; ++i)
-            {
-              const std::size_t u = s.byComponent[i].second;
-              const float* q = &voxels.xyz[3 * u];
-              const float* f = &voxels.features[u * kVoxelFeatureCount];
-              s.tangentPositions.emplace_back(q[0], q[1], q[2]);
-              s.tangentNormals.emplace_back(f[int(VoxelFeature::NormalX)],
-                f[int(VoxelFeature::NormalY)], f[int(VoxelFeature::NormalZ)]);
-            }
-            return surface;
-          };
-          auto groupEnd = [&](std::size_t a)
-          {
-            std::size_t z = a;
-            while (z < s.byComponent.size() && s.byComponent[z].first == s.byComponent[a].first)
-              ++z;
-            return z;
-          };
-          bool ownFitted = planes.planar[own];
-          LocalSurface ownSurface = planes.surface[own];
-          if (!ownFitted)
-          {
-            for (std::size_t a = 0; a < s.byComponent.size();)
-            {
-              const std::size_t z = groupEnd(a);
-              if (s.byComponent[a].first == own)
-              {
-                ownSurface = surfaceOf(a, z);
-                ownFitted = true;
-              }
-              a = z;
-            }
-            if (!strip && ownFitted && settledOn(ownSurface))
-              continue;
-          }
-          s.surfaces.clear();
-          for (std::size_t a = 0; a < s.byComponent.size();)
-          {
-            const std::size_t z = groupEnd(a);
-            if (s.byComponent[a].first != own)
-              s.surfaces.emplace_back(s.byComponent[a].first, surfaceOf(a, z));
-            a = z;
-          }
-          for (std::uint64_t k = first[j]; k < first[j + 1]; ++k)
-          {
-            const Eigen::Vector3d p = point(k);
-            const double ownDistance =
-              ownFitted ? ownSurface.distance(p) : std::numeric_limits<double>::infinity();
-            double best = std::numeric_limits<double>::infinity();
-            std::size_t bestSurface = 0;
-            s.distances.resize(s.surfaces.size());
-            for (std::size_t i = 0; i < s.surfaces.size(); ++i)
-            {
-              const double d = s.distances[i] = s.surfaces[i].second.distance(p);
-              if (d < best)
-              {
-                best = d;
-                bestSurface = i;
-              }
-            }
-            target[k] = own;
-            if (strip)
-            {
-              StripChoices& choice = choices[stripFirst[j] + (k - first[j])];
-              for (std::size_t i = 0; i < s.surfaces.size(); ++i)
-              {
-                const float d = float(s.distances[i]);
-                int at = kStripChoices;
-                while (at > 0 && (choice[at - 1].superpoint == kNone || choice[at - 1].distance > d))
-                  --at;
-                if (at == kStripChoices)
-                  continue;
-                std::copy_backward(choice.begin() + at, choice.end() - 1, choice.end());
-                choice[at].superpoint = s.surfaces[i].first;
-                choice[at].distance = d;
-                choice[at].explained = d <= std::max(parameters.margin,
-                  kSpreadMargin * s.surfaces[i].second.spreadOnDemand());
-              }
-            }
-            if (!(best + parameters.margin < ownDistance))
-              continue; // the spreads only widen the margin
-            const double ownSpread =
-              ownFitted ? ownSurface.spreadOnDemand() : std::numeric_limits<double>::infinity();
-            const double margin = std::max(parameters.margin,
-              kSpreadMargin * std::min(ownSpread, s.surfaces[bestSurface].second.spreadOnDemand()));
-            if (best + margin < ownDistance)
-              target[k] = s.surfaces[bestSurface].first;
-          }
-        }
-      },
-      256);
+    const std::size_t u = s.byComponent[i].second;
+    const float* q = &voxels.xyz[3 * u];
+    const float* f = &voxels.features[u * kVoxelFeatureCount];
+    s.tangentPositions.emplace_back(q[0], q[1], q[2]);
+    s.tangentNormals.emplace_back(f[int(VoxelFeature::NormalX)], f[int(VoxelFeature::NormalY)],
+      f[int(VoxelFeature::NormalZ)]);
   }
-  throwIfCancelled(progress);
-  if (parameters.stripVoxels > 0)
+  return surface;
+}
+
+/// Each point of examined voxel j against the other superpoints' surfaces in `s.surfaces`: it
+/// moves to the nearest when that is nearer than its own by the margin (widened by the
+/// surfaces' spreads); a strip candidate's point also keeps its kStripChoices nearest.
+void choosePointTargets(const PassInputs& in, DecideScratch& s, std::size_t j, bool ownFitted,
+  LocalSurface& ownSurface, std::vector<std::uint32_t>& target,
+  std::vector<StripChoices>& choices)
+{
+  const ExaminedVoxels& ex = in.ex;
+  const std::uint32_t own = in.component[ex.examined[j]];
+  const bool strip = ex.candidate[own];
+  const double marginFloor = in.parameters.margin;
+  for (std::uint64_t k = ex.first[j]; k < ex.first[j + 1]; ++k)
   {
-    // Each superpoint's voxel bounding box (min xyz, max xyz), widened by kStripExtent voxels.
-    std::vector<float> box(std::size_t(componentCount) * 6);
-    for (std::uint32_t c = 0; c < componentCount; ++c)
-      for (int a = 0; a < 3; ++a)
-      {
-        box[6 * std::size_t(c) + a] = std::numeric_limits<float>::max();
-        box[6 * std::size_t(c) + 3 + a] = std::numeric_limits<float>::lowest();
-      }
-    for (std::uint32_t v = 0; v < n; ++v)
+    const float* q = in.cloud.xyz() + 3 * std::size_t(ex.points[k]);
+    const Eigen::Vector3d p(q[0], q[1], q[2]);
+    const double ownDistance =
+      ownFitted ? ownSurface.distance(p) : std::numeric_limits<double>::infinity();
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t bestSurface = 0;
+    s.distances.resize(s.surfaces.size());
+    for (std::size_t i = 0; i < s.surfaces.size(); ++i)
     {
-      float* b = &box[6 * std::size_t(component[v])];
-      for (int a = 0; a < 3; ++a)
+      const double d = s.distances[i] = s.surfaces[i].second.distance(p);
+      if (d < best)
       {
-        b[a] = std::min(b[a], voxels.xyz[3 * std::size_t(v) + a]);
-        b[3 + a] = std::max(b[3 + a], voxels.xyz[3 * std::size_t(v) + a]);
+        best = d;
+        bestSurface = i;
       }
     }
-    const float widen = float(kStripExtent * voxels.voxelSize);
-    const auto within = [&](std::uint64_t k, std::uint32_t c)
+    target[k] = own;
+    if (strip)
     {
-      const float* q = xyz + 3 * std::size_t(points[k]);
-      const float* b = &box[6 * std::size_t(c)];
-      for (int a = 0; a < 3; ++a)
-        if (q[a] < b[a] - widen || q[a] > b[3 + a] + widen)
-          return false;
-      return true;
-    };
-    result.stats.dissolvedStrips += dissolveStrips(examined, first, component, componentCount,
-      planes.voxelCount, candidate, choices, stripFirst, kStripReach * voxels.voxelSize, within,
-      target);
-  }
-
-  // Apply: the points that leave become new voxels, one per superpoint they go to.
-  const std::uint8_t* labels = cloud.hasLabels() ? cloud.labels() : nullptr;
-  const bool histograms = labels && !voxels.labelHistogram.empty();
-  const int bins = voxels.classCount + 1;
-  auto recount = [&](std::uint32_t v, const std::uint32_t* pts, std::size_t count)
-  {
-    double sum[3] = { 0, 0, 0 };
-    for (std::size_t i = 0; i < count; ++i)
-      for (int a = 0; a < 3; ++a)
-        sum[a] += xyz[3 * std::size_t(pts[i]) + a];
-    for (int a = 0; a < 3; ++a)
-      voxels.xyz[3 * std::size_t(v) + a] = float(sum[a] / double(count));
-    voxels.pointCount[v] = std::uint32_t(count);
-    if (histograms)
-    {
-      std::uint32_t* h = &voxels.labelHistogram[std::size_t(v) * bins];
-      std::fill(h, h + bins, 0u);
-      for (std::size_t i = 0; i < count; ++i)
-        ++h[voxels.histogramBin(labels[pts[i]])];
+      StripChoices& choice = choices[in.stripFirst[j] + (k - ex.first[j])];
+      for (std::size_t i = 0; i < s.surfaces.size(); ++i)
+      {
+        const float d = float(s.distances[i]);
+        int at = kStripChoices;
+        while (at > 0 && (choice[at - 1].superpoint == kNone || choice[at - 1].distance > d))
+          --at;
+        if (at == kStripChoices)
+          continue;
+        std::copy_backward(choice.begin() + at, choice.end() - 1, choice.end());
+        choice[at].superpoint = s.surfaces[i].first;
+        choice[at].distance = d;
+        choice[at].explained =
+          d <= std::max(marginFloor, kSpreadMargin * s.surfaces[i].second.spreadOnDemand());
+      }
     }
-    for (std::size_t i = 0; i < count; ++i)
-      voxels.pointToVoxel[pts[i]] = v;
+    if (!(best + marginFloor < ownDistance))
+      continue; // the spreads only widen the margin
+    const double ownSpread =
+      ownFitted ? ownSurface.spreadOnDemand() : std::numeric_limits<double>::infinity();
+    const double margin = std::max(marginFloor,
+      kSpreadMargin * std::min(ownSpread, s.surfaces[bestSurface].second.spreadOnDemand()));
+    if (best + margin < ownDistance)
+      target[k] = s.surfaces[bestSurface].first;
+  }
+}
+
+/// The points of examined voxel j: each keeps its superpoint or goes to the nearest other
+/// surface among the voxel's neighbours.
+void decideVoxel(const PassInputs& in, DecideScratch& s, std::size_t j,
+  std::vector<std::uint32_t>& target, std::vector<StripChoices>& choices)
+{
+  const ExaminedVoxels& ex = in.ex;
+  const std::uint32_t v = ex.examined[j];
+  const std::uint32_t own = in.component[v];
+  // The voxel's own superpoint first: when every point lies within the margin of its surface,
+  // no other surface can be closer by more than the margin.
+  const auto settledOn = [&](const LocalSurface& surface)
+  {
+    for (std::uint64_t k = ex.first[j]; k < ex.first[j + 1]; ++k)
+    {
+      const float* q = in.cloud.xyz() + 3 * std::size_t(ex.points[k]);
+      if (surface.distance(Eigen::Vector3d(q[0], q[1], q[2])) > in.parameters.margin)
+        return false;
+    }
+    std::fill(target.begin() + ex.first[j], target.begin() + ex.first[j + 1], own);
+    return true;
   };
-  // The voxels to append, counted first so that each array grows once (exactly): the arrays
-  // are as large as the cloud's voxels, and doubling them would raise the peak memory.
-  std::size_t added = 0;
+  const bool strip = ex.candidate[own]; // every point needs the other surfaces
+  if (!strip && in.planes.planar[own] && settledOn(in.planes.surface[own]))
+    return;
+  const std::size_t found =
+    in.tree.knnSearch(&in.voxels.xyz[3 * std::size_t(v)], in.query, s.index.data(), s.dist.data());
+  s.byComponent.clear();
+  for (std::size_t q = 0; q < found; ++q)
+    if (s.index[q] != v)
+      s.byComponent.emplace_back(in.component[s.index[q]], s.index[q]);
+  std::sort(s.byComponent.begin(), s.byComponent.end());
+  s.tangentPositions.clear();
+  s.tangentNormals.clear();
+  bool ownFitted = in.planes.planar[own];
+  LocalSurface ownSurface = in.planes.surface[own];
+  if (!ownFitted)
   {
-    std::vector<std::uint32_t> distinct;
-    for (std::size_t j = 0; j < examined.size(); ++j)
+    for (std::size_t a = 0; a < s.byComponent.size();)
     {
-      const auto begin = target.begin() + first[j], end = target.begin() + first[j + 1];
-      if (std::all_of(begin, end, [&](std::uint32_t t) { return t == component[examined[j]]; }))
-        continue;
-      distinct.assign(begin, end);
-      std::sort(distinct.begin(), distinct.end());
-      added += std::size_t(std::unique(distinct.begin(), distinct.end()) - distinct.begin()) - 1;
+      const std::size_t z = groupEnd(s, a);
+      if (s.byComponent[a].first == own)
+      {
+        ownSurface = surfaceOf(in, s, a, z);
+        ownFitted = true;
+      }
+      a = z;
+    }
+    if (!strip && ownFitted && settledOn(ownSurface))
+      return;
+  }
+  s.surfaces.clear();
+  for (std::size_t a = 0; a < s.byComponent.size();)
+  {
+    const std::size_t z = groupEnd(s, a);
+    if (s.byComponent[a].first != own)
+      s.surfaces.emplace_back(s.byComponent[a].first, surfaceOf(in, s, a, z));
+    a = z;
+  }
+  choosePointTargets(in, s, j, ownFitted, ownSurface, target, choices);
+}
+
+/// Small superpoints that are strips along a contact are dissolved into the surfaces their
+/// points lie on (dissolveStrips), within kStripExtent voxels of those superpoints' boxes.
+std::size_t dissolveSmallStrips(const PassInputs& in, std::uint32_t componentCount,
+  const std::vector<StripChoices>& choices, std::vector<std::uint32_t>& target)
+{
+  const VoxelSet& voxels = in.voxels;
+  const std::uint32_t n = voxels.count;
+  // Each superpoint's voxel bounding box (min xyz, max xyz), widened by kStripExtent voxels.
+  std::vector<float> box(std::size_t(componentCount) * 6);
+  for (std::uint32_t c = 0; c < componentCount; ++c)
+    for (int a = 0; a < 3; ++a)
+    {
+      box[6 * std::size_t(c) + a] = std::numeric_limits<float>::max();
+      box[6 * std::size_t(c) + 3 + a] = std::numeric_limits<float>::lowest();
+    }
+  for (std::uint32_t v = 0; v < n; ++v)
+  {
+    float* b = &box[6 * std::size_t(in.component[v])];
+    for (int a = 0; a < 3; ++a)
+    {
+      b[a] = std::min(b[a], voxels.xyz[3 * std::size_t(v) + a]);
+      b[3 + a] = std::max(b[3 + a], voxels.xyz[3 * std::size_t(v) + a]);
     }
   }
-  // Within the capacity the voxel grid reserved (VoxelSet::capacityFor) nothing moves; past it
-  // the arrays grow with that headroom again, for the next pass.
+  const float widen = float(kStripExtent * voxels.voxelSize);
+  const float* xyz = in.cloud.xyz();
+  const auto within = [&](std::uint64_t k, std::uint32_t c)
+  {
+    const float* q = xyz + 3 * std::size_t(in.ex.points[k]);
+    const float* b = &box[6 * std::size_t(c)];
+    for (int a = 0; a < 3; ++a)
+      if (q[a] < b[a] - widen || q[a] > b[3 + a] + widen)
+        return false;
+    return true;
+  };
+  return dissolveStrips(in.ex.examined, in.ex.first, in.component, componentCount,
+    in.planes.voxelCount, in.ex.candidate, choices, in.stripFirst, kStripReach * voxels.voxelSize,
+    within, target);
+}
+
+/// The voxels the moves will append, counted first so that each array grows once (exactly):
+/// the arrays are as large as the cloud's voxels, and doubling them would raise the peak
+/// memory. Within the capacity the voxel grid reserved (VoxelSet::capacityFor) nothing moves;
+/// past it the arrays grow with that headroom again, for the next pass.
+void reserveForSplits(const ExaminedVoxels& ex, const std::vector<std::uint32_t>& target,
+  VoxelSet& voxels, std::vector<std::uint32_t>& component, bool histograms,
+  ContactRefinementResult& result)
+{
+  std::size_t added = 0;
+  std::vector<std::uint32_t> distinct;
+  for (std::size_t j = 0; j < ex.examined.size(); ++j)
+  {
+    const auto begin = target.begin() + ex.first[j], end = target.begin() + ex.first[j + 1];
+    if (std::all_of(begin, end, [&](std::uint32_t t) { return t == component[ex.examined[j]]; }))
+      continue;
+    distinct.assign(begin, end);
+    std::sort(distinct.begin(), distinct.end());
+    added += std::size_t(std::unique(distinct.begin(), distinct.end()) - distinct.begin()) - 1;
+  }
   const std::size_t total = std::size_t(voxels.count) + added;
   const std::size_t capacity = VoxelSet::capacityFor(total);
   const auto grow = [&](auto& array, std::size_t perVoxel)
@@ -793,82 +802,132 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
   grow(voxels.intensity, 1);
   grow(voxels.features, kVoxelFeatureCount);
   if (histograms)
-    grow(voxels.labelHistogram, bins);
+    grow(voxels.labelHistogram, std::size_t(voxels.classCount + 1));
   grow(component, 1);
   result.splitFrom.reserve(result.splitFrom.size() + added);
+}
+
+/// Voxel v now holds exactly `pts`: its centroid, point count, label histogram and the points'
+/// voxel follow.
+void recountVoxel(const PointCloud& cloud, VoxelSet& voxels, std::uint32_t v,
+  const std::uint32_t* pts, std::size_t count)
+{
+  const float* xyz = cloud.xyz();
+  double sum[3] = { 0, 0, 0 };
+  for (std::size_t i = 0; i < count; ++i)
+    for (int a = 0; a < 3; ++a)
+      sum[a] += xyz[3 * std::size_t(pts[i]) + a];
+  for (int a = 0; a < 3; ++a)
+    voxels.xyz[3 * std::size_t(v) + a] = float(sum[a] / double(count));
+  voxels.pointCount[v] = std::uint32_t(count);
+  if (cloud.hasLabels() && !voxels.labelHistogram.empty())
+  {
+    const int bins = voxels.classCount + 1;
+    std::uint32_t* h = &voxels.labelHistogram[std::size_t(v) * bins];
+    std::fill(h, h + bins, 0u);
+    for (std::size_t i = 0; i < count; ++i)
+      ++h[voxels.histogramBin(cloud.labels()[pts[i]])];
+  }
+  for (std::size_t i = 0; i < count; ++i)
+    voxels.pointToVoxel[pts[i]] = v;
+}
+
+/// Examined voxel j's points grouped by the superpoint they go to: the voxel keeps the points
+/// that stay (when none does, the largest group), each other group becomes a new voxel.
+void splitVoxel(const PointCloud& cloud, VoxelSet& voxels, std::vector<std::uint32_t>& component,
+  std::uint32_t v, std::vector<std::pair<std::uint32_t, std::uint32_t>>& groups,
+  std::vector<std::uint32_t>& pts, std::vector<std::uint32_t>& changed,
+  ContactRefinementResult& result)
+{
+  const std::uint32_t own = component[v];
+  const bool histograms = cloud.hasLabels() && !voxels.labelHistogram.empty();
+  const int bins = voxels.classCount + 1;
+  std::sort(groups.begin(), groups.end());
+  std::uint32_t keep = own;
+  if (std::none_of(groups.begin(), groups.end(), [&](const auto& g) { return g.first == own; }))
+  {
+    std::size_t bestSize = 0;
+    for (std::size_t a = 0; a < groups.size();)
+    {
+      std::size_t z = a;
+      while (z < groups.size() && groups[z].first == groups[a].first)
+        ++z;
+      if (z - a > bestSize)
+      {
+        bestSize = z - a;
+        keep = groups[a].first;
+      }
+      a = z;
+    }
+  }
+  std::size_t pieces = 0;
+  for (std::size_t a = 0; a < groups.size();)
+  {
+    std::size_t z = a;
+    pts.clear();
+    for (; z < groups.size() && groups[z].first == groups[a].first; ++z)
+      pts.push_back(groups[z].second);
+    const std::uint32_t c = groups[a].first;
+    a = z;
+    ++pieces;
+    if (c == keep)
+    {
+      recountVoxel(cloud, voxels, v, pts.data(), pts.size());
+      component[v] = c;
+      continue;
+    }
+    const std::uint32_t nv = voxels.count++;
+    voxels.pointCount.push_back(0);
+    voxels.xyz.insert(voxels.xyz.end(), 3, 0.f);
+    voxels.intensity.push_back(voxels.intensity[v]);
+    for (int f = 0; f < kVoxelFeatureCount; ++f)
+      voxels.features.push_back(voxels.features[std::size_t(v) * kVoxelFeatureCount + f]);
+    if (histograms)
+      voxels.labelHistogram.insert(voxels.labelHistogram.end(), bins, 0u);
+    recountVoxel(cloud, voxels, nv, pts.data(), pts.size());
+    component.push_back(c);
+    result.splitFrom.push_back(v);
+    changed.push_back(nv);
+  }
+  if (pieces > 1)
+    ++result.stats.splitVoxels;
+  else
+    ++result.stats.movedVoxels;
+}
+
+/// Apply: the points that leave become new voxels, one per superpoint they go to.
+void applyTargets(const PointCloud& cloud, VoxelSet& voxels, std::vector<std::uint32_t>& component,
+  const ExaminedVoxels& ex, const std::vector<std::uint32_t>& target,
+  std::vector<std::uint32_t>& changed, ContactRefinementResult& result)
+{
+  reserveForSplits(ex, target, voxels, component, cloud.hasLabels() && !voxels.labelHistogram.empty(),
+    result);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> groups; // (superpoint, point)
   std::vector<std::uint32_t> pts;
-  for (std::size_t j = 0; j < examined.size(); ++j)
+  for (std::size_t j = 0; j < ex.examined.size(); ++j)
   {
-    const std::uint32_t v = examined[j];
+    const std::uint32_t v = ex.examined[j];
     const std::uint32_t own = component[v];
     bool moved = false;
-    for (std::uint64_t k = first[j]; k < first[j + 1]; ++k)
+    for (std::uint64_t k = ex.first[j]; k < ex.first[j + 1]; ++k)
       moved = moved || target[k] != own;
     if (!moved)
       continue;
     changed.push_back(v);
     groups.clear();
-    for (std::uint64_t k = first[j]; k < first[j + 1]; ++k)
+    for (std::uint64_t k = ex.first[j]; k < ex.first[j + 1]; ++k)
     {
-      groups.emplace_back(target[k], points[k]);
+      groups.emplace_back(target[k], ex.points[k]);
       result.stats.movedPoints += target[k] != own;
     }
-    std::sort(groups.begin(), groups.end());
-    // The voxel keeps the points that stay; when none does, the largest group.
-    std::uint32_t keep = own;
-    if (std::none_of(groups.begin(), groups.end(), [&](const auto& g) { return g.first == own; }))
-    {
-      std::size_t bestSize = 0;
-      for (std::size_t a = 0; a < groups.size();)
-      {
-        std::size_t z = a;
-        while (z < groups.size() && groups[z].first == groups[a].first)
-          ++z;
-        if (z - a > bestSize)
-        {
-          bestSize = z - a;
-          keep = groups[a].first;
-        }
-        a = z;
-      }
-    }
-    std::size_t pieces = 0;
-    for (std::size_t a = 0; a < groups.size();)
-    {
-      std::size_t z = a;
-      pts.clear();
-      for (; z < groups.size() && groups[z].first == groups[a].first; ++z)
-        pts.push_back(groups[z].second);
-      const std::uint32_t c = groups[a].first;
-      a = z;
-      ++pieces;
-      if (c == keep)
-      {
-        recount(v, pts.data(), pts.size());
-        component[v] = c;
-        continue;
-      }
-      const std::uint32_t nv = voxels.count++;
-      voxels.pointCount.push_back(0);
-      voxels.xyz.insert(voxels.xyz.end(), 3, 0.f);
-      voxels.intensity.push_back(voxels.intensity[v]);
-      for (int f = 0; f < kVoxelFeatureCount; ++f)
-        voxels.features.push_back(voxels.features[std::size_t(v) * kVoxelFeatureCount + f]);
-      if (histograms)
-        voxels.labelHistogram.insert(voxels.labelHistogram.end(), bins, 0u);
-      recount(nv, pts.data(), pts.size());
-      component.push_back(c);
-      result.splitFrom.push_back(v);
-      changed.push_back(nv);
-    }
-    if (pieces > 1)
-      ++result.stats.splitVoxels;
-    else
-      ++result.stats.movedVoxels;
+    splitVoxel(cloud, voxels, component, v, groups, pts, changed, result);
   }
+}
 
-  // Superpoints left without voxels are dropped.
+/// Superpoints left without voxels are dropped.
+void dropEmptySuperpoints(std::vector<std::uint32_t>& component, std::uint32_t& componentCount,
+  ContactRefinementResult& result)
+{
   std::vector<std::uint32_t> size(componentCount, 0);
   for (std::uint32_t c : component)
     ++size[c];
@@ -884,6 +943,58 @@ void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph&
       c = renumber[c];
     componentCount = next;
   }
+}
+
+/// One pass over the border voxels of the graph's vertices (voxels split by an earlier pass
+/// are not examined again), adding to `result`. With `near`, only voxels among the nearest
+/// neighbours of those voxels are examined (a later pass: elsewhere nothing changed). The
+/// voxels whose points changed superpoint, and the voxels split off, go to `changed`.
+void refineOnce(const PointCloud& cloud, VoxelSet& voxels, const AdjacencyGraph& graph,
+  std::vector<std::uint32_t>& component, std::uint32_t& componentCount,
+  const ContactRefinementParameters& parameters, const std::vector<std::uint32_t>* near,
+  std::vector<std::uint32_t>& changed, ContactRefinementResult& result, Progress* progress)
+{
+  const std::uint32_t n = voxels.count;
+  const VoxelCloudAdaptor adaptor{ voxels.xyz.data(), n };
+  const VoxelTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  const std::size_t query = std::min<std::size_t>(std::size_t(parameters.neighbours) + 1, n);
+
+  std::vector<char> border = borderVoxels(graph, component, n);
+  std::vector<char> nearChange =
+    near ? markNearChanges(voxels, tree, query, *near, border, progress) : std::vector<char>();
+  const SuperpointPlanes planes = superpointPlanes(voxels, graph, component, componentCount, progress);
+  const ExaminedVoxels ex = selectExamined(voxels, component, componentCount, planes, parameters,
+    std::move(border), near ? 2 : 1, std::move(nearChange), near != nullptr);
+  result.stats.examinedVoxels = std::max(result.stats.examinedVoxels, ex.examined.size());
+  if (ex.examined.empty())
+    return;
+
+  // Each examined point's superpoint (decided on the partition before the pass).
+  PassInputs in{ cloud, voxels, component, parameters, tree, query, planes, ex, {} };
+  in.stripFirst.assign(ex.examined.size() + 1, 0);
+  for (std::size_t j = 0; j < ex.examined.size(); ++j)
+    in.stripFirst[j + 1] =
+      in.stripFirst[j] + (ex.candidate[component[ex.examined[j]]] ? ex.first[j + 1] - ex.first[j] : 0);
+  std::vector<std::uint32_t> target(ex.points.size());
+  std::vector<StripChoices> choices(in.stripFirst.back());
+  tbb::enumerable_thread_specific<DecideScratch> scratch;
+  parallelForBlocks(ex.examined.size(),
+    [&](std::size_t b, std::size_t e)
+    {
+      throwIfCancelled(progress);
+      DecideScratch& s = scratch.local();
+      s.size(query);
+      s.tangentPositions.reserve(query);
+      s.tangentNormals.reserve(query);
+      for (std::size_t j = b; j < e; ++j)
+        decideVoxel(in, s, j, target, choices);
+    },
+    256);
+  throwIfCancelled(progress);
+  if (parameters.stripVoxels > 0)
+    result.stats.dissolvedStrips += dissolveSmallStrips(in, componentCount, choices, target);
+  applyTargets(cloud, voxels, component, ex, target, changed, result);
+  dropEmptySuperpoints(component, componentCount, result);
 }
 
 } // namespace
