@@ -200,40 +200,19 @@ double estimateSurfaceNoise(const VoxelSet& voxels, int knn)
   return surfaceNoise(voxels, tree, knn);
 }
 
-void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parameters,
-  AdjacencyGraph* graph, Progress* progress, std::vector<float>* fineVerticality)
+namespace
+{
+
+/// The voxel's shape features from its knn nearest (with inliersOnly, from the inliers of its
+/// own plane within `tolerance`), its small-neighbourhood normal, and its first adjK
+/// neighbours for the adjacency graph (itself excluded).
+void neighbourhoodFeatures(VoxelSet& voxels, const VoxelTree& tree, std::size_t knn,
+  std::size_t adjK, std::size_t fineK, bool inliersOnly, float tolerance,
+  std::vector<std::uint32_t>& nearest, std::vector<std::int8_t>& fineNormal, Progress* progress)
 {
   const std::size_t n = voxels.count;
-  if (n == 0)
-    throw Error("no voxels to compute features on");
-  if (parameters.knn < 1 || parameters.adjacencyK < 1)
-    throw Error("the neighbour counts (knn, adjacency k) must be at least 1");
-  voxels.features.reserve(VoxelSet::capacityFor(n) * kVoxelFeatureCount);
-  voxels.features.resize(n * kVoxelFeatureCount); // every entry is written below
   const float* xyz = voxels.xyz.data();
-
-  const std::size_t knn = std::min<std::size_t>(parameters.knn, n - 1);
-  const std::size_t adjK = std::min<std::size_t>(parameters.adjacencyK, n - 1);
   const std::size_t query = std::max(knn, adjK) + 1; // the voxel itself comes back first
-
-  VoxelCloudAdaptor adaptor{ xyz, n };
-  VoxelTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-  reportProgress(progress, 0.15);
-
-  // The first adjK neighbours of each voxel (itself excluded), for the adjacency graph.
-  std::vector<std::uint32_t> nearest(graph ? n * adjK : 0);
-  // Normals of small neighbourhoods (the voxel and its creaseK nearest), for the crease factor
-  // of the edge weights: near a contact they still belong to one surface, where the knn-PCA
-  // normals blend both.
-  const std::size_t fineK = std::min<std::size_t>(std::max(parameters.creaseK, 0), knn);
-  std::vector<std::int8_t> fineNormal((graph || fineVerticality) && fineK >= 2 ? 3 * n : 0);
-  if (!(parameters.inlierNoiseFactor >= 0) || !std::isfinite(parameters.inlierNoiseFactor))
-    throw Error("the inlier noise factor must be a number >= 0");
-  const bool inliersOnly = parameters.inlierNoiseFactor > 0;
-  const float tolerance = inliersOnly
-    ? float(std::max(kMinInlierTolerance * voxels.voxelSize,
-        parameters.inlierNoiseFactor * surfaceNoise(voxels, tree, parameters.knn)))
-    : 0.f;
   struct Scratch : VoxelNeighbours
   {
     std::vector<std::uint32_t> inliers;
@@ -272,7 +251,7 @@ void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parame
         }
         if (!fineNormal.empty())
           quantisedNormal(xyz, s.index.data(), std::min(used, fineK + 1), &fineNormal[3 * v]);
-        if (graph)
+        if (!nearest.empty())
           for (std::size_t j = 0; j < adjK; ++j)
             nearest[v * adjK + j] = j + 1 < used ? s.index[j + 1] : s.index[used > 1 ? 1 : 0];
       }
@@ -281,6 +260,169 @@ void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parame
         reportProgress(progress, 0.15 + 0.6 * double(total) / double(n));
     },
     1 << 12);
+}
+
+/// The graph's edges from each voxel's adjK nearest. Symmetrised: edge {u, v} is stored under
+/// min(u, v). u keeps its own neighbours v > u; a neighbour w < u is added to w's list unless u
+/// is already among w's own neighbours. Duplicate neighbours (from identical positions) count
+/// once.
+void symmetricEdges(std::size_t n, std::size_t adjK, const std::vector<std::uint32_t>& nearest,
+  AdjacencyGraph& graph)
+{
+  graph.vertexCount = static_cast<std::uint32_t>(n);
+  graph.offsets.assign(n + 1, 0);
+  auto ownsEdge = [&](std::size_t w, std::uint32_t u)
+  {
+    const std::uint32_t* list = &nearest[w * adjK];
+    return std::find(list, list + adjK, u) != list + adjK;
+  };
+  auto repeated = [&](std::size_t u, std::size_t j)
+  {
+    const std::uint32_t* list = &nearest[u * adjK];
+    return std::find(list, list + j, list[j]) != list + j;
+  };
+  std::vector<std::atomic<std::uint32_t>> extra(n);
+  parallelForBlocks(n,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t u = b; u < e; ++u)
+      {
+        std::uint32_t own = 0;
+        for (std::size_t j = 0; j < adjK; ++j)
+        {
+          const std::uint32_t v = nearest[u * adjK + j];
+          if (repeated(u, j))
+            continue;
+          if (v > u)
+            ++own;
+          else if (v < u && !ownsEdge(v, static_cast<std::uint32_t>(u)))
+            extra[v].fetch_add(1, std::memory_order_relaxed);
+        }
+        graph.offsets[u + 1] = own;
+      }
+    });
+  for (std::size_t u = 0; u < n; ++u)
+    graph.offsets[u + 1] += graph.offsets[u] + extra[u].load(std::memory_order_relaxed);
+  decltype(extra)().swap(extra);
+  const std::size_t edges = graph.offsets[n];
+  graph.targets.resize(edges);
+  graph.weights.resize(edges);
+  std::vector<std::atomic<std::uint64_t>> cursor(n);
+  parallelForBlocks(n,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t u = b; u < e; ++u)
+        cursor[u].store(graph.offsets[u], std::memory_order_relaxed);
+    });
+  parallelForBlocks(n,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t u = b; u < e; ++u)
+        for (std::size_t j = 0; j < adjK; ++j)
+        {
+          const std::uint32_t v = nearest[u * adjK + j];
+          if (repeated(u, j))
+            continue;
+          if (v > u)
+            graph.targets[cursor[u].fetch_add(1, std::memory_order_relaxed)] = v;
+          else if (v < u && !ownsEdge(v, static_cast<std::uint32_t>(u)))
+            graph.targets[cursor[v].fetch_add(1, std::memory_order_relaxed)] =
+              static_cast<std::uint32_t>(u);
+        }
+    });
+}
+
+/// Sorted lists make the graph independent of thread timing; then the weights:
+/// 1 / (1 + d / mean d), times the crease factor of the two voxels' small-neighbourhood normals.
+void edgeWeights(const float* xyz, std::size_t n, const std::vector<std::int8_t>& fineNormal,
+  double creaseFloor, AdjacencyGraph& graph)
+{
+  const double totalLength = tbb::parallel_reduce(
+    tbb::blocked_range<std::size_t>(0, n, 1 << 14), 0.0,
+    [&](const tbb::blocked_range<std::size_t>& r, double sum)
+    {
+      for (std::size_t u = r.begin(); u < r.end(); ++u)
+      {
+        std::sort(graph.targets.begin() + graph.offsets[u], graph.targets.begin() + graph.offsets[u + 1]);
+        for (std::uint64_t k = graph.offsets[u]; k < graph.offsets[u + 1]; ++k)
+        {
+          const std::size_t v = graph.targets[k];
+          double d2 = 0;
+          for (int a = 0; a < 3; ++a)
+          {
+            const double d = double(xyz[3 * u + a]) - xyz[3 * v + a];
+            d2 += d * d;
+          }
+          graph.weights[k] = float(std::sqrt(d2));
+          sum += graph.weights[k];
+        }
+      }
+      return sum;
+    },
+    std::plus<double>());
+  const std::size_t edges = graph.offsets[n];
+  graph.meanDistance = edges ? totalLength / double(edges) : 0.0;
+  const double inv = graph.meanDistance > 0 ? 1.0 / graph.meanDistance : 0.0;
+  const double floor = std::clamp(creaseFloor, 0.0, 1.0);
+  parallelForBlocks(n,
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t u = b; u < e; ++u)
+        for (std::uint64_t k = graph.offsets[u]; k < graph.offsets[u + 1]; ++k)
+        {
+          double w = 1.0 / (1.0 + graph.weights[k] * inv);
+          if (!fineNormal.empty())
+          {
+            const std::int8_t* a = &fineNormal[3 * u];
+            const std::int8_t* c = &fineNormal[3 * std::size_t(graph.targets[k])];
+            const double dot =
+              std::abs(double(a[0]) * c[0] + double(a[1]) * c[1] + double(a[2]) * c[2]) /
+              (127.0 * 127.0);
+            w *= floor + (1 - floor) * std::min(1.0, dot) * std::min(1.0, dot);
+          }
+          graph.weights[k] = float(w);
+        }
+    },
+    1 << 12);
+}
+
+} // namespace
+
+void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parameters,
+  AdjacencyGraph* graph, Progress* progress, std::vector<float>* fineVerticality)
+{
+  const std::size_t n = voxels.count;
+  if (n == 0)
+    throw Error("no voxels to compute features on");
+  if (parameters.knn < 1 || parameters.adjacencyK < 1)
+    throw Error("the neighbour counts (knn, adjacency k) must be at least 1");
+  voxels.features.reserve(VoxelSet::capacityFor(n) * kVoxelFeatureCount);
+  voxels.features.resize(n * kVoxelFeatureCount); // every entry is written below
+  const float* xyz = voxels.xyz.data();
+
+  const std::size_t knn = std::min<std::size_t>(parameters.knn, n - 1);
+  const std::size_t adjK = std::min<std::size_t>(parameters.adjacencyK, n - 1);
+
+  VoxelCloudAdaptor adaptor{ xyz, n };
+  VoxelTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  reportProgress(progress, 0.15);
+
+  // The first adjK neighbours of each voxel (itself excluded), for the adjacency graph.
+  std::vector<std::uint32_t> nearest(graph ? n * adjK : 0);
+  // Normals of small neighbourhoods (the voxel and its creaseK nearest), for the crease factor
+  // of the edge weights: near a contact they still belong to one surface, where the knn-PCA
+  // normals blend both.
+  const std::size_t fineK = std::min<std::size_t>(std::max(parameters.creaseK, 0), knn);
+  std::vector<std::int8_t> fineNormal((graph || fineVerticality) && fineK >= 2 ? 3 * n : 0);
+  if (!(parameters.inlierNoiseFactor >= 0) || !std::isfinite(parameters.inlierNoiseFactor))
+    throw Error("the inlier noise factor must be a number >= 0");
+  const bool inliersOnly = parameters.inlierNoiseFactor > 0;
+  const float tolerance = inliersOnly
+    ? float(std::max(kMinInlierTolerance * voxels.voxelSize,
+        parameters.inlierNoiseFactor * surfaceNoise(voxels, tree, parameters.knn)))
+    : 0.f;
+  neighbourhoodFeatures(voxels, tree, knn, adjK, fineK, inliersOnly, tolerance, nearest,
+    fineNormal, progress);
 
   // Elevation above the terrain model.
   {
@@ -307,117 +449,10 @@ void computeVoxelFeatures(VoxelSet& voxels, const VoxelFeatureParameters& parame
   reportProgress(progress, 0.8);
   if (!graph)
     return;
-
-  // Symmetrise: edge {u, v} is stored under min(u, v). u keeps its own neighbours v > u; a
-  // neighbour w < u is added to w's list unless u is already among w's own neighbours.
-  graph->vertexCount = static_cast<std::uint32_t>(n);
-  graph->offsets.assign(n + 1, 0);
-  auto ownsEdge = [&](std::size_t w, std::uint32_t u)
-  {
-    const std::uint32_t* list = &nearest[w * adjK];
-    return std::find(list, list + adjK, u) != list + adjK;
-  };
-  std::vector<std::atomic<std::uint32_t>> extra(n);
-  parallelForBlocks(n,
-    [&](std::size_t b, std::size_t e)
-    {
-      for (std::size_t u = b; u < e; ++u)
-      {
-        std::uint32_t own = 0;
-        for (std::size_t j = 0; j < adjK; ++j)
-        {
-          const std::uint32_t v = nearest[u * adjK + j];
-          // Duplicate neighbours (from identical positions) count once.
-          if (std::find(&nearest[u * adjK], &nearest[u * adjK + j], v) != &nearest[u * adjK + j])
-            continue;
-          if (v > u)
-            ++own;
-          else if (v < u && !ownsEdge(v, static_cast<std::uint32_t>(u)))
-            extra[v].fetch_add(1, std::memory_order_relaxed);
-        }
-        graph->offsets[u + 1] = own;
-      }
-    });
-  for (std::size_t u = 0; u < n; ++u)
-    graph->offsets[u + 1] += graph->offsets[u] + extra[u].load(std::memory_order_relaxed);
-  const std::size_t edges = graph->offsets[n];
-  graph->targets.resize(edges);
-  graph->weights.resize(edges);
-  std::vector<std::atomic<std::uint64_t>> cursor(n);
-  parallelForBlocks(n,
-    [&](std::size_t b, std::size_t e)
-    {
-      for (std::size_t u = b; u < e; ++u)
-        cursor[u].store(graph->offsets[u], std::memory_order_relaxed);
-    });
-  parallelForBlocks(n,
-    [&](std::size_t b, std::size_t e)
-    {
-      for (std::size_t u = b; u < e; ++u)
-        for (std::size_t j = 0; j < adjK; ++j)
-        {
-          const std::uint32_t v = nearest[u * adjK + j];
-          if (std::find(&nearest[u * adjK], &nearest[u * adjK + j], v) != &nearest[u * adjK + j])
-            continue;
-          if (v > u)
-            graph->targets[cursor[u].fetch_add(1, std::memory_order_relaxed)] = v;
-          else if (v < u && !ownsEdge(v, static_cast<std::uint32_t>(u)))
-            graph->targets[cursor[v].fetch_add(1, std::memory_order_relaxed)] =
-              static_cast<std::uint32_t>(u);
-        }
-    });
-  decltype(extra)().swap(extra);
-  decltype(cursor)().swap(cursor);
+  symmetricEdges(n, adjK, nearest, *graph);
   std::vector<std::uint32_t>().swap(nearest);
   throwIfCancelled(progress);
-
-  // Sorted lists make the graph independent of thread timing; then the weights.
-  const double totalLength = tbb::parallel_reduce(
-    tbb::blocked_range<std::size_t>(0, n, 1 << 14), 0.0,
-    [&](const tbb::blocked_range<std::size_t>& r, double sum)
-    {
-      for (std::size_t u = r.begin(); u < r.end(); ++u)
-      {
-        std::sort(graph->targets.begin() + graph->offsets[u], graph->targets.begin() + graph->offsets[u + 1]);
-        for (std::uint64_t k = graph->offsets[u]; k < graph->offsets[u + 1]; ++k)
-        {
-          const std::size_t v = graph->targets[k];
-          double d2 = 0;
-          for (int a = 0; a < 3; ++a)
-          {
-            const double d = double(xyz[3 * u + a]) - xyz[3 * v + a];
-            d2 += d * d;
-          }
-          graph->weights[k] = float(std::sqrt(d2));
-          sum += graph->weights[k];
-        }
-      }
-      return sum;
-    },
-    std::plus<double>());
-  graph->meanDistance = edges ? totalLength / double(edges) : 0.0;
-  const double inv = graph->meanDistance > 0 ? 1.0 / graph->meanDistance : 0.0;
-  const double floor = std::clamp(parameters.creaseFloor, 0.0, 1.0);
-  parallelForBlocks(n,
-    [&](std::size_t b, std::size_t e)
-    {
-      for (std::size_t u = b; u < e; ++u)
-        for (std::uint64_t k = graph->offsets[u]; k < graph->offsets[u + 1]; ++k)
-        {
-          double w = 1.0 / (1.0 + graph->weights[k] * inv);
-          if (!fineNormal.empty())
-          {
-            const std::int8_t* a = &fineNormal[3 * u];
-            const std::int8_t* c = &fineNormal[3 * std::size_t(graph->targets[k])];
-            const double dot =
-              std::abs(double(a[0]) * c[0] + double(a[1]) * c[1] + double(a[2]) * c[2]) /
-              (127.0 * 127.0);
-            w *= floor + (1 - floor) * std::min(1.0, dot) * std::min(1.0, dot);
-          }
-          graph->weights[k] = float(w);
-        }
-    },
-    1 << 12);
+  edgeWeights(xyz, n, fineNormal, parameters.creaseFloor, *graph);
   reportProgress(progress, 1.0);
 }
 
