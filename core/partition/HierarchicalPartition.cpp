@@ -304,6 +304,140 @@ std::unique_ptr<tbb::global_control> threadLimitFor(int threads)
   return std::make_unique<tbb::global_control>(
     tbb::global_control::max_allowed_parallelism, std::size_t(threads));
 }
+
+VoxelFeatureParameters featureParametersOf(const PartitionParameters& parameters)
+{
+  VoxelFeatureParameters fp;
+  fp.knn = parameters.knn;
+  fp.adjacencyK = parameters.adjacencyK;
+  fp.ground.cellSize = parameters.groundCellSize;
+  fp.ground.openingRadius = parameters.groundOpeningRadius;
+  fp.creaseK = parameters.creaseK;
+  fp.creaseFloor = parameters.creaseFloor;
+  fp.inlierNoiseFactor = parameters.inlierNoiseFactor;
+  fp.ground.method = parameters.groundMethod;
+  fp.ground.ransacThreshold = parameters.groundRansacThreshold;
+  return fp;
+}
+
+/// One level's cut-pursuit problem: the graph's vertices (voxels at level 1, weighing 1;
+/// superpoints of the level below after, weighing their voxels) carrying the level's signal.
+struct LevelProblem
+{
+  const PartitionParameters& parameters;
+  std::size_t level;
+  const AdjacencyGraph& graph;
+  const std::vector<float>& weights; ///< empty: every vertex weighs 1
+  const std::vector<float>& raw;
+
+  /// This level's scaled signal (as large as `raw`: it lives only as long as a solve).
+  std::vector<float> signal() const
+  {
+    return scaledSignal(raw, levelValue(parameters.spatialWeights, level),
+      parameters.verticalSpatialFactor, parameters.elevationScale, parameters.fineVerticalityWeight);
+  }
+  /// Cut pursuit's view of `signal` on the graph.
+  CutPursuitProblem on(const std::vector<float>& signal) const
+  {
+    CutPursuitProblem problem;
+    problem.vertexCount = graph.vertexCount;
+    problem.dimension = kSignalDimension;
+    problem.values = signal.data();
+    problem.vertexWeights = weights.empty() ? nullptr : weights.data();
+    problem.graph = &graph;
+    return problem;
+  }
+};
+
+/// The refinement moves voxels out of superpoints: those it left under the minimum size merge
+/// again, as after cut pursuit (Eq. 1 cost, the graph's voxels weighing 1; the split voxels
+/// follow their superpoint). J keeps cut pursuit's figure.
+void mergeAfterRefinement(const LevelProblem& level, double lambda, CutPursuitResult& result)
+{
+  const AdjacencyGraph& graph = level.graph;
+  const double minSize = levelValue(level.parameters.minSizes, level.level);
+  std::vector<std::uint32_t> size(result.componentCount, 0);
+  for (std::uint32_t v = 0; v < graph.vertexCount; ++v)
+    ++size[result.component[v]];
+  if (std::none_of(size.begin(), size.end(), [&](std::uint32_t z) { return z < minSize; }))
+    return;
+  const std::vector<float> signal = level.signal();
+  CutPursuitResult merged;
+  merged.component.assign(result.component.begin(), result.component.begin() + graph.vertexCount);
+  merged.componentCount = result.componentCount;
+  mergeSmallComponents(level.on(signal), lambda, minSize, merged);
+  // Old id -> new id; a superpoint of split voxels only (no graph voxel left) keeps one.
+  std::vector<std::uint32_t> renumber(result.componentCount, kNoSuperpoint);
+  for (std::uint32_t v = 0; v < graph.vertexCount; ++v)
+    renumber[result.component[v]] = merged.component[v];
+  std::uint32_t count = merged.componentCount;
+  for (std::uint32_t& c : renumber)
+    if (c == kNoSuperpoint)
+      c = count++;
+  for (std::uint32_t& c : result.component)
+    c = renumber[c];
+  result.componentCount = count;
+}
+
+/// Level 1's contact refinement: points move to the surface they lie on, splitting voxels. A
+/// split voxel keeps its parent's signal at its own position; the parent's moved too.
+void refineLevelOneContacts(const PointCloud& cloud, const LevelProblem& level, double lambda,
+  VoxelSet& voxels, AdjacencyGraph& graph, std::vector<float>& raw,
+  std::vector<std::uint32_t>& voxelToSp, const double centre[3], CutPursuitResult& result,
+  StageClock& clock, PartitionReport* timings, Progress* progress)
+{
+  const PartitionParameters& parameters = level.parameters;
+  const std::uint32_t before = voxels.count;
+  ContactRefinementParameters rp;
+  rp.neighbours = parameters.knn;
+  rp.passes = parameters.contactPasses;
+  rp.margin = parameters.contactMargin * voxels.voxelSize;
+  rp.stripVoxels =
+    std::uint32_t(std::floor(parameters.contactStrips * levelValue(parameters.minSizes, level.level)));
+  const ContactRefinementResult r =
+    refineContacts(cloud, voxels, graph, result.component, result.componentCount, rp, progress);
+  raw.resize(std::size_t(voxels.count) * kSignalDimension);
+  voxelToSp.resize(voxels.count);
+  for (std::uint32_t j = 0; j < voxels.count - before; ++j)
+  {
+    const std::uint32_t v = before + j, from = r.splitFrom[j];
+    voxelToSp[v] = v;
+    std::copy_n(&raw[std::size_t(from) * kSignalDimension], kSignalDimension,
+      &raw[std::size_t(v) * kSignalDimension]);
+    for (std::uint32_t u : { from, v })
+      for (int a = 0; a < 3; ++a)
+        raw[std::size_t(u) * kSignalDimension + a] = float(voxels.xyz[3 * std::size_t(u) + a] - centre[a]);
+  }
+  if (timings)
+    timings->contactRefinement = r.stats;
+  clock.lap("contact refinement");
+  mergeAfterRefinement(level, lambda, result);
+  clock.lap("minimum size after refinement");
+}
+
+/// The next level's graph and signal: this level's superpoints as vertices weighing what their
+/// members weighed, carrying their members' weighted mean signal (split voxels too).
+void coarsen(AdjacencyGraph& graph, const CutPursuitResult& result, std::vector<float>& weights,
+  std::vector<float>& raw, PartitionLevel& level)
+{
+  AdjacencyGraph reduced = reduceGraph(graph, result.component.data(), result.componentCount);
+  describeGraph(reduced, level);
+  std::vector<double> sum(std::size_t(level.count) * kSignalDimension, 0.0);
+  std::vector<double> w(level.count, 0.0);
+  for (std::uint32_t v = 0; v < std::uint32_t(result.component.size()); ++v)
+  {
+    const std::uint32_t c = result.component[v];
+    const double wv = weights.empty() ? 1.0 : weights[v];
+    w[c] += wv;
+    for (int k = 0; k < kSignalDimension; ++k)
+      sum[std::size_t(c) * kSignalDimension + k] += wv * raw[std::size_t(v) * kSignalDimension + k];
+  }
+  raw.assign(sum.size(), 0.f);
+  for (std::size_t i = 0; i < sum.size(); ++i)
+    raw[i] = float(sum[i] / w[i / kSignalDimension]);
+  weights.assign(w.begin(), w.end());
+  graph = std::move(reduced);
+}
 } // namespace
 
 void refuseGeographicCoordinates(const PointCloud& cloud)
@@ -355,18 +489,8 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
   AdjacencyGraph graph;
   std::vector<float> fineVerticality;
   {
-    VoxelFeatureParameters fp;
-    fp.knn = parameters.knn;
-    fp.adjacencyK = parameters.adjacencyK;
-    fp.ground.cellSize = parameters.groundCellSize;
-    fp.ground.openingRadius = parameters.groundOpeningRadius;
-    fp.creaseK = parameters.creaseK;
-    fp.creaseFloor = parameters.creaseFloor;
-    fp.inlierNoiseFactor = parameters.inlierNoiseFactor;
-    fp.ground.method = parameters.groundMethod;
-    fp.ground.ransacThreshold = parameters.groundRansacThreshold;
     ProgressSpan s = span(0.1, 0.4);
-    computeVoxelFeatures(partition.voxels, fp, &graph, &s, &fineVerticality);
+    computeVoxelFeatures(partition.voxels, featureParametersOf(parameters), &graph, &s, &fineVerticality);
   }
   clock.lap("features and adjacency");
 
@@ -392,29 +516,13 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
     CutPursuitParameters cp;
     cp.lambda = parameters.lambdas[l];
     cp.maxIterations = parameters.maxIterations;
-    // This level's scaled signal (as large as `raw`: it lives only as long as a solve) and
-    // cut pursuit's view of it on `graph`.
-    const auto levelSignal = [&]
-    {
-      return scaledSignal(raw, levelValue(parameters.spatialWeights, l),
-        parameters.verticalSpatialFactor, parameters.elevationScale, parameters.fineVerticalityWeight);
-    };
-    const auto problemOn = [&](const std::vector<float>& signal)
-    {
-      CutPursuitProblem problem;
-      problem.vertexCount = graph.vertexCount;
-      problem.dimension = kSignalDimension;
-      problem.values = signal.data();
-      problem.vertexWeights = weights.empty() ? nullptr : weights.data();
-      problem.graph = &graph;
-      return problem;
-    };
+    const LevelProblem problem{ parameters, l, graph, weights, raw };
     CutPursuitResult result;
     {
-      const std::vector<float> signal = levelSignal();
-      const CutPursuitProblem problem = problemOn(signal);
-      result = solveCutPursuit(problem, cp, &s);
-      mergeSmallComponents(problem, cp.lambda, levelValue(parameters.minSizes, l), result);
+      const std::vector<float> signal = problem.signal();
+      const CutPursuitProblem view = problem.on(signal);
+      result = solveCutPursuit(view, cp, &s);
+      mergeSmallComponents(view, cp.lambda, levelValue(parameters.minSizes, l), result);
     }
     throwIfCancelled(progress);
     if (l == 0 && parameters.refineContacts)
@@ -422,58 +530,8 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
       clock.lap("cut pursuit level 1");
       if (progress)
         progress->setStage("Contact refinement");
-      const std::uint32_t before = voxels.count;
-      ContactRefinementParameters rp;
-      rp.neighbours = parameters.knn;
-      rp.passes = parameters.contactPasses;
-      rp.margin = parameters.contactMargin * voxels.voxelSize;
-      rp.stripVoxels =
-        std::uint32_t(std::floor(parameters.contactStrips * levelValue(parameters.minSizes, l)));
-      const ContactRefinementResult r =
-        refineContacts(cloud, voxels, graph, result.component, result.componentCount, rp, &s);
-      // A split voxel keeps its parent's signal at its own position; the parent's moved too.
-      raw.resize(std::size_t(voxels.count) * kSignalDimension);
-      voxelToSp.resize(voxels.count);
-      for (std::uint32_t j = 0; j < voxels.count - before; ++j)
-      {
-        const std::uint32_t v = before + j, from = r.splitFrom[j];
-        voxelToSp[v] = v;
-        std::copy_n(&raw[std::size_t(from) * kSignalDimension], kSignalDimension,
-          &raw[std::size_t(v) * kSignalDimension]);
-        for (std::uint32_t u : { from, v })
-          for (int a = 0; a < 3; ++a)
-            raw[std::size_t(u) * kSignalDimension + a] = float(voxels.xyz[3 * std::size_t(u) + a] - centre[a]);
-      }
-      if (timings)
-        timings->contactRefinement = r.stats;
-      clock.lap("contact refinement");
-      // The refinement moves voxels out of superpoints: those it left under the minimum size
-      // merge again, as after cut pursuit (Eq. 1 cost, the graph's voxels weighing 1; the
-      // split voxels follow their superpoint). J keeps cut pursuit's figure.
-      const double minSize = levelValue(parameters.minSizes, l);
-      std::vector<std::uint32_t> size(result.componentCount, 0);
-      for (std::uint32_t v = 0; v < graph.vertexCount; ++v)
-        ++size[result.component[v]];
-      if (std::any_of(size.begin(), size.end(), [&](std::uint32_t z) { return z < minSize; }))
-      {
-        const std::vector<float> signal = levelSignal();
-        CutPursuitResult merged;
-        merged.component.assign(result.component.begin(), result.component.begin() + graph.vertexCount);
-        merged.componentCount = result.componentCount;
-        mergeSmallComponents(problemOn(signal), cp.lambda, minSize, merged);
-        // Old id -> new id; a superpoint of split voxels only (no graph voxel left) keeps one.
-        std::vector<std::uint32_t> renumber(result.componentCount, kNoSuperpoint);
-        for (std::uint32_t v = 0; v < graph.vertexCount; ++v)
-          renumber[result.component[v]] = merged.component[v];
-        std::uint32_t count = merged.componentCount;
-        for (std::uint32_t& c : renumber)
-          if (c == kNoSuperpoint)
-            c = count++;
-        for (std::uint32_t& c : result.component)
-          c = renumber[c];
-        result.componentCount = count;
-      }
-      clock.lap("minimum size after refinement");
+      refineLevelOneContacts(cloud, problem, cp.lambda, voxels, graph, raw, voxelToSp, centre,
+        result, clock, timings, &s);
     }
 
     PartitionLevel level;
@@ -486,25 +544,7 @@ Partition computePartition(const PointCloud& cloud, const PartitionParameters& p
     for (auto& sp : voxelToSp)
       sp = level.parent[sp];
     describeLevel(voxels, voxelToSp, level);
-
-    // The next level's graph and signal: superpoints as weighted vertices.
-    AdjacencyGraph reduced = reduceGraph(graph, result.component.data(), result.componentCount);
-    describeGraph(reduced, level);
-    std::vector<double> sum(std::size_t(level.count) * kSignalDimension, 0.0);
-    std::vector<double> w(level.count, 0.0);
-    for (std::uint32_t v = 0; v < std::uint32_t(result.component.size()); ++v) // split voxels too
-    {
-      const std::uint32_t c = result.component[v];
-      const double wv = weights.empty() ? 1.0 : weights[v];
-      w[c] += wv;
-      for (int k = 0; k < kSignalDimension; ++k)
-        sum[std::size_t(c) * kSignalDimension + k] += wv * raw[std::size_t(v) * kSignalDimension + k];
-    }
-    raw.assign(sum.size(), 0.f);
-    for (std::size_t i = 0; i < sum.size(); ++i)
-      raw[i] = float(sum[i] / w[i / kSignalDimension]);
-    weights.assign(w.begin(), w.end());
-    graph = std::move(reduced);
+    coarsen(graph, result, weights, raw, level);
     partition.levels.push_back(std::move(level));
     clock.lap(l == 0 && parameters.refineContacts ? std::string("superpoint graph level 1")
                                                   : std::string("cut pursuit level ") + std::to_string(l + 1));
