@@ -403,7 +403,6 @@ private:
 
 } // namespace
 
-TRESTLE_REGISTER_COMMAND(BatchCommand, "batch", 85,
-  "A bridge inventory: partition, predict and report many clouds, locally or on Slurm");
+TRESTLE_REGISTER_COMMAND(BatchCommand, "batch");
 
 } // namespace trestle::cli

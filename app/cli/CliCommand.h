@@ -1,6 +1,8 @@
 #pragma once
 // One trestle-cli subcommand. Each lives in its own file and registers itself with
-// TRESTLE_REGISTER_COMMAND, so adding a subcommand touches no shared file but CMakeLists.txt.
+// TRESTLE_REGISTER_COMMAND; its name, order and summary are in CommandCatalog.h.
+
+#include "CommandCatalog.h"
 
 #include <CLI/CLI.hpp>
 
@@ -35,6 +37,9 @@ bool registerCommand(CommandEntry entry);
 
 } // namespace trestle::cli
 
-#define TRESTLE_REGISTER_COMMAND(Type, name, order, summary)                                     \
+/// Registers `Type` as the subcommand `name` of the catalog (CommandCatalog.h: its order and
+/// summary are there).
+#define TRESTLE_REGISTER_COMMAND(Type, name)                                                     \
   static const bool kRegistered_##Type = ::trestle::cli::registerCommand(                        \
-    { name, summary, order, [] { return std::unique_ptr<::trestle::cli::CliCommand>(new Type); } })
+    { name, ::trestle::cli::catalogEntry(name)->summary, ::trestle::cli::catalogEntry(name)->order, \
+      [] { return std::unique_ptr<::trestle::cli::CliCommand>(new Type); } })

@@ -101,7 +101,6 @@ private:
 
 } // namespace
 
-TRESTLE_REGISTER_COMMAND(ConvertCommand, "convert", 20,
-  "Convert a point cloud between PLY, LAS, LAZ, PCD and XYZ/TXT/CSV, keeping every field");
+TRESTLE_REGISTER_COMMAND(ConvertCommand, "convert");
 
 } // namespace trestle::cli

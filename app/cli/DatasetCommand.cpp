@@ -269,7 +269,6 @@ private:
 
 } // namespace
 
-TRESTLE_REGISTER_COMMAND(DatasetCommand, "dataset", 62,
-  "A synthetic training set: N generated bridges, their clouds, a manifest and a Table 3 class table");
+TRESTLE_REGISTER_COMMAND(DatasetCommand, "dataset");
 
 } // namespace trestle::cli

@@ -196,7 +196,6 @@ private:
 
 } // namespace
 
-TRESTLE_REGISTER_COMMAND(EvalCommand, "eval", 60,
-  "Confusion matrix, per-class IoU, mIoU and accuracy of predictions against truth clouds");
+TRESTLE_REGISTER_COMMAND(EvalCommand, "eval");
 
 } // namespace trestle::cli

@@ -102,7 +102,6 @@ private:
 
 } // namespace
 
-TRESTLE_REGISTER_COMMAND(FeaturesCommand, "features", 41,
-  "Per-point geometric features (Fig. 4: linearity, planarity, scattering, verticality, elevation)");
+TRESTLE_REGISTER_COMMAND(FeaturesCommand, "features");
 
 } // namespace trestle::cli

@@ -118,7 +118,6 @@ private:
 
 } // namespace
 
-TRESTLE_REGISTER_COMMAND(InferCommand, "infer", 80,
-  "Segment a cloud with a Superpoint Transformer model (pred and confidence columns)");
+TRESTLE_REGISTER_COMMAND(InferCommand, "infer");
 
 } // namespace trestle::cli

@@ -110,7 +110,6 @@ private:
 
 } // namespace
 
-TRESTLE_REGISTER_COMMAND(InfoCommand, "info", 10,
-  "Points, bounding box, fields with ranges and class histogram of a point cloud file");
+TRESTLE_REGISTER_COMMAND(InfoCommand, "info");
 
 } // namespace trestle::cli

@@ -218,7 +218,6 @@ private:
 
 } // namespace
 
-TRESTLE_REGISTER_COMMAND(PartitionCommand, "partition", 40,
-  "Hierarchical superpoint partition (voxels, features, l0 cut pursuit per level) to a file");
+TRESTLE_REGISTER_COMMAND(PartitionCommand, "partition");
 
 } // namespace trestle::cli

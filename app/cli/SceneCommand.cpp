@@ -63,8 +63,6 @@ private:
 
 } // namespace
 
-TRESTLE_REGISTER_COMMAND(SceneCommand, "scene", 60,
-  "Generate a labelled bridge scene (mesh) from a seed: the paper's PSC girder bridges, or "
-  "with --mix default / --family NAME any of the varied families");
+TRESTLE_REGISTER_COMMAND(SceneCommand, "scene");
 
 } // namespace trestle::cli

@@ -237,7 +237,6 @@ private:
 
 } // namespace
 
-TRESTLE_REGISTER_COMMAND(SimulateCommand, "simulate", 61,
-  "Synthetic labelled cloud from a mesh scene: simulated LiDAR (UAV, airborne, terrestrial) or surface sampling");
+TRESTLE_REGISTER_COMMAND(SimulateCommand, "simulate");
 
 } // namespace trestle::cli

@@ -266,7 +266,6 @@ private:
 
 } // namespace
 
-TRESTLE_REGISTER_COMMAND(TrainCommand, "train", 70,
-  "Train the Superpoint Transformer on labelled clouds (loss and validation mIoU per epoch)");
+TRESTLE_REGISTER_COMMAND(TrainCommand, "train");
 
 } // namespace trestle::cli

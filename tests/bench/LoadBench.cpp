@@ -2,7 +2,8 @@
 // class; 20 M points, 340 MB; --quick 1 M) from the page cache, against CloudCompare 2.11 loading
 // the same file in the same run; peak memory of our load against the bytes of the columns held;
 // the load rate of a LAS point format 1 file of the same size; and of an ASCII XYZ file
-// ("x y z intensity class", 2 M points; --quick 200 k).
+// ("x y z intensity class", 2 M points; --quick 200 k). With the reference, also the whole
+// `trestle-cli --version` and `trestle-cli info FILE` commands against CloudCompare's -O.
 #include "BenchClouds.h"
 #include "BenchCommand.h"
 #include "BenchUtil.h"
@@ -102,6 +103,25 @@ private:
     const double cc = median(times);
     report("load.ply.cloudcompare", cc, "s");
     report("load.ply.speedup_vs_cloudcompare", cc / seconds, "x");
+    // What a script meets: the whole `trestle-cli info FILE` command, start-up included,
+    // against CloudCompare opening the same file in the same run.
+    const auto cli = std::filesystem::read_symlink("/proc/self/exe").parent_path() / "trestle-cli";
+    std::vector<double> version, info;
+    for (int i = 0; i < context.repeats; ++i)
+    {
+      const ChildRun v = runChild({ cli.string(), "--version" });
+      const ChildRun r = runChild({ cli.string(), "info", file.string() });
+      if (v.exitCode != 0 || r.exitCode != 0)
+      {
+        std::printf("load.cli: failed (exit codes %d, %d)\n", v.exitCode, r.exitCode);
+        return 1;
+      }
+      version.push_back(v.seconds);
+      info.push_back(r.seconds);
+    }
+    report("load.cli.version", median(version), "s");
+    report("load.cli.info", median(info), "s");
+    report("load.cli.info_speedup_vs_cloudcompare", cc / median(info), "x");
     return 0;
   }
 

@@ -96,3 +96,16 @@ trestle_cli_test(convert_thin ARGS convert --thin 2 als.ply als-thin.ply
 # Longitude / latitude in degrees: refused before any feature is computed.
 trestle_cli_test(partition_degrees ARGS partition ${CLI_DATA}/lonlat-degrees.xyz --out never.tpart
   EXIT 1 EXPECT "look like degrees" "reproject" REJECT "superpoints")
+
+# --- the two binaries ------------------------------------------------------------------------------
+# trestle-cli lists every command and hands the model, simulator and batch ones to
+# trestle-cli-jobs; without that binary beside it (or in ../libexec/trestle) it says so.
+trestle_cli_test(help_lists_every_command ARGS --help
+  EXPECT "info " "partition " "eval " "scene " "train " "infer " "batch ")
+trestle_cli_test(handed_over_help ARGS infer --help EXPECT "Usage: trestle-cli infer" "--model")
+set(_alone ${CMAKE_CURRENT_BINARY_DIR}/alone)
+add_test(NAME cli.jobs_binary_missing
+  COMMAND ${CMAKE_COMMAND} -E env bash -c
+    "rm -rf '${_alone}' && mkdir -p '${_alone}' && cp '$<TARGET_FILE:trestle-cli>' '${_alone}/' && '${_alone}/trestle-cli' infer x.ply; test $? -eq 127 && '${_alone}/trestle-cli' --version")
+set_tests_properties(cli.jobs_binary_missing PROPERTIES LABELS cli TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "trestle-cli-jobs, which is not installed.*trestle-cli [0-9]")
