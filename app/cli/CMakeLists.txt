@@ -11,8 +11,10 @@ add_executable(trestle-cli
   ConvertCommand.cpp
   PartitionCommand.cpp
   FeaturesCommand.cpp
+  ExportCommand.cpp
   EvalCommand.cpp)
-target_link_libraries(trestle-cli PRIVATE trestle_cli_common trestle::core_io trestle::core_partition
+target_link_libraries(trestle-cli PRIVATE trestle_cli_common trestle::core_io trestle::core_project
+  trestle::core_partition
   trestle::core_geometry trestle::core_eval trestle::core_cloud trestle::core_util
   trestle::compile_options CLI11::CLI11)
 target_compile_definitions(trestle-cli PRIVATE TRESTLE_VERSION="${PROJECT_VERSION}" TRESTLE_CLI_FRONT=1)

@@ -26,6 +26,9 @@ inline constexpr CatalogEntry kCommandCatalog[] = {
     "Hierarchical superpoint partition (voxels, features, l0 cut pursuit per level) to a file" },
   { "features", 41, false,
     "Per-point geometric features (Fig. 4: linearity, planarity, scattering, verticality, elevation)" },
+  { "export", 50, false,
+    "A cloud's or a project's labels as SPT PLY, CloudCompare PLY, LAS/LAZ with class codes or a "
+    "label list" },
   { "eval", 60, false,
     "Confusion matrix, per-class IoU, mIoU and accuracy of predictions against truth clouds" },
   { "scene", 60, true,

@@ -1,13 +1,7 @@
 #pragma once
-// File > Export: the corrected labels in the forms other tools read, and the IoU report.
-//
-// - Labelled PLY for the SPT tooling: binary little-endian `x y z intensity class`.
-// - Labelled PLY for CloudCompare: the same with `scalar_intensity scalar_class`, because
-//   CloudCompare 2.11 imports a PLY property as a scalar field only under a `scalar_` name
-//   (measured, see ARCHITECTURE.md).
-// - LAS with the classification field holding the schema's LAS codes.
-// - A plain label list: one class id per line, in point order.
-// - The IoU report of the prediction against the current labels (.html, .json or .csv).
+// File > Export: the corrected labels in the forms other tools read (core/io/LabelExport.h, the
+// service `trestle-cli export` calls too), and the IoU report of the prediction against the
+// current labels (.html, .json or .csv).
 //
 // Each export builds what it writes from a snapshot taken on the GUI thread and writes on a
 // worker (JobRunner), atomically (temporary file + rename), so a failed export leaves no file.

@@ -1,4 +1,4 @@
 trestle_core_module(project
-  SOURCES ProjectFile.cpp EditEncoding.cpp ProjectBlobs.cpp
-  DEPENDS labels cloud util partition
+  SOURCES ProjectFile.cpp EditEncoding.cpp ProjectBlobs.cpp ProjectLabels.cpp
+  DEPENDS labels io cloud util partition
   LIBS SQLite::SQLite3)

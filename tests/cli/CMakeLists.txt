@@ -109,3 +109,16 @@ add_test(NAME cli.jobs_binary_missing
     "rm -rf '${_alone}' && mkdir -p '${_alone}' && cp '$<TARGET_FILE:trestle-cli>' '${_alone}/' && '${_alone}/trestle-cli' infer x.ply; test $? -eq 127 && '${_alone}/trestle-cli' --version")
 set_tests_properties(cli.jobs_binary_missing PROPERTIES LABELS cli TIMEOUT 60
   PASS_REGULAR_EXPRESSION "trestle-cli-jobs, which is not installed.*trestle-cli [0-9]")
+
+# --- export ------------------------------------------------------------------------------------------
+trestle_cli_test(export_las_codes ARGS export als.ply --format las --out als-codes.las -q
+  FIXTURES_REQUIRED als_cloud FIXTURES_SETUP las_codes)
+# The LAS holds only schema codes (17 the deck), so it reads back as class ids.
+trestle_cli_test(info_exported_las ARGS info als-codes.las
+  EXPECT "classification" "superstructure" FIXTURES_REQUIRED las_codes)
+trestle_cli_test(export_label_list ARGS export als.ply --format labels --out als.labels
+  EXPECT "wrote the labels of [0-9]+ points" FIXTURES_REQUIRED als_cloud)
+trestle_cli_test(export_unlabelled ARGS export ${CLI_DATA}/lonlat-degrees.xyz --format spt-ply --out never.ply
+  EXIT 1 EXPECT "has no class column")
+trestle_cli_test(export_bad_format ARGS export als.ply --format shapefile --out never.shp
+  EXIT 105 EXPECT "not in" "cloudcompare-ply" FIXTURES_REQUIRED als_cloud)

@@ -76,7 +76,9 @@ TEST_F(DesktopHabitsTest, EveryMenuActionHasATooltipAndAUniqueKey)
     EXPECT_NE(plain(action->toolTip()), plain(action->text()))
       << path.toStdString() << " has only Qt's default tooltip (its text)";
     if (!keyless.contains(path))
+    {
       EXPECT_FALSE(action->shortcut().isEmpty()) << path.toStdString() << " has no key";
+    }
     for (const QKeySequence& key : action->shortcuts())
     {
       const QString text = key.toString();
@@ -108,7 +110,9 @@ TEST_F(DesktopHabitsTest, QuestionMarkAndF1OpenTheKeyOverlay)
       2000))
       << (which == 0 ? "F1" : "?");
     overlay->close();
-    QTest::qWaitFor([&] { return !window_->findChild<QDialog*>("keyboardShortcutsDialog"); }, 2000);
+    EXPECT_TRUE(QTest::qWaitFor(
+      [&] { return !window_->findChild<QDialog*>("keyboardShortcutsDialog"); }, 2000))
+      << "the overlay closes";
     ++which;
   }
 }

@@ -12,6 +12,7 @@ set(IO_TEST_SOURCES
   PlyRoundTripTest.cpp
   PlyBadInputTest.cpp
   AsciiIOTest.cpp
+  LabelExportTest.cpp
 )
 trestle_add_gtest(io_tests
   SOURCES ${IO_TEST_SOURCES}

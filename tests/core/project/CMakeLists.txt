@@ -1,4 +1,4 @@
 trestle_add_gtest(project_tests
-  SOURCES ProjectFileTest.cpp EditEncodingTest.cpp ProjectBlobsTest.cpp
+  SOURCES ProjectFileTest.cpp EditEncodingTest.cpp ProjectBlobsTest.cpp ProjectLabelsTest.cpp
   LIBS trestle::core_project
   LABELS core)
