@@ -44,9 +44,17 @@ trestle_add_gtest(widgets_tests
 # The binary itself, as docs and scripts use it.
 set(_shots ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
 file(MAKE_DIRECTORY ${_shots})
+# What the binary drew is compared with its baseline (tests/data/gui/screenshot/), as the GUI
+# tests compare theirs.
+add_executable(compare-screenshot CompareScreenshot.cpp ImageCompare.cpp)
+target_link_libraries(compare-screenshot PRIVATE Qt5::Gui GTest::gtest trestle::compile_options)
+target_include_directories(compare-screenshot PRIVATE ${PROJECT_SOURCE_DIR}/tests/gui)
+target_compile_definitions(compare-screenshot PRIVATE
+  TRESTLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TRESTLE_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_test(NAME gui.screenshot
-  COMMAND sh -c "rm -f '${_shots}/small-bridge.png' && \"$0\" --screenshot '${_shots}/small-bridge.png' --size 480x300 '${PROJECT_SOURCE_DIR}/tests/data/gui/small-bridge.ply' && test -s '${_shots}/small-bridge.png'"
-    $<TARGET_FILE:trestle>)
+  COMMAND sh -c "rm -f '${_shots}/small-bridge.png' && \"$0\" --screenshot '${_shots}/small-bridge.png' --size 480x300 '${PROJECT_SOURCE_DIR}/tests/data/gui/small-bridge.ply' && \"$1\" '${_shots}/small-bridge.png' screenshot/small-bridge-480x300"
+    $<TARGET_FILE:trestle> $<TARGET_FILE:compare-screenshot>)
 add_test(NAME gui.screenshot_missing_file_fails
   COMMAND trestle --screenshot ${_shots}/never.png ${_shots}/no-such-cloud.ply)
 set_tests_properties(gui.screenshot_missing_file_fails PROPERTIES WILL_FAIL TRUE)
