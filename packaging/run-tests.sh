@@ -15,5 +15,7 @@ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 cmake --build build-fuzz --target trestle-fuzz -j "$(nproc 2>/dev/null || echo 2)"
 bash packaging/build.sh -DTRESTLE_FUZZ_BIN_DIR="$PWD/build-fuzz/tests/fuzz"
 cd build
-# GUI tests open a real window: give the whole run one virtual X display.
-exec xvfb-run -a -s "-screen 0 1600x1200x24" ctest --output-on-failure --timeout 900 -j 2
+# GUI tests open a real window: give the whole run one virtual X display. A test without a
+# TIMEOUT of its own gets 60 s; the long ones (fuzzing, the benchmark's quick mode, the Slurm
+# batch, the GUI suites) set theirs.
+exec xvfb-run -a -s "-screen 0 1600x1200x24" ctest --output-on-failure --timeout 60 -j 2

@@ -4,7 +4,6 @@
 // ctest of `trestle --screenshot` check what the binary drew, not only that it wrote a file.
 #include "ImageCompare.h"
 
-#include <QGuiApplication>
 #include <QImage>
 
 #include <cstdio>
