@@ -261,12 +261,10 @@ struct ColumnFacts
   std::atomic<bool> notByte{ false }; ///< some value is not an integer in 0..255
 };
 
-PointCloud readAsciiSource(ByteSource& source, Progress* progress)
+/// Refuses what is not a text cloud; the values per row.
+std::size_t checkLayout(const AsciiLayout& layout, const ByteSource& source)
 {
   const std::string& name = source.name();
-  if (progress)
-    progress->setStage("Reading ASCII");
-  const AsciiLayout layout = readLayout(source);
   if (layout.binary)
     throw FileError(name, "is not a text point cloud (it holds binary data)");
   if (layout.columns == 0 && layout.plainHeader)
@@ -286,9 +284,14 @@ PointCloud readAsciiSource(ByteSource& source, Progress* progress)
   if (!layout.names.empty() && layout.names.size() != columns)
     log::warning(name + ": the header names " + std::to_string(layout.names.size()) +
       " columns but rows hold " + std::to_string(columns) + "; unnamed ones are scalar_field_N");
+  return columns;
+}
 
-  // Which field is x, y, z, and what the others are called.
-  std::size_t axis[3] = { 0, 1, 2 };
+/// Which fields are x, y and z (named so in the header, else the first three), and what the
+/// others are called (unique names; R, G, B and class fields may become bytes).
+std::vector<ColumnPlan> planColumns(const AsciiLayout& layout, std::size_t columns, std::size_t axis[3])
+{
+  axis[0] = 0, axis[1] = 1, axis[2] = 2;
   std::vector<std::string> lowerNames;
   for (const auto& n : layout.names)
     lowerNames.push_back(lower(n));
@@ -329,146 +332,157 @@ PointCloud readAsciiSource(ByteSource& source, Progress* progress)
     plan.name = unique;
     plans.push_back(plan);
   }
+  return plans;
+}
 
-  // Pass 1: count rows.
+/// Pass 1: the data rows of the file.
+std::uint64_t countRows(ByteSource& source, const AsciiLayout& layout)
+{
   std::uint64_t rows = 0;
+  LineChunkReader reader(source, layout.dataOffset);
+  const char* b = nullptr;
+  const char* e = nullptr;
+  while (reader.next(b, e))
   {
-    LineChunkReader reader(source, layout.dataOffset);
-    const char* b = nullptr;
-    const char* e = nullptr;
-    while (reader.next(b, e))
-    {
-      auto blocks = splitLineBlocks(b, e, isDataRow);
-      if (!blocks.empty())
-        rows += blocks.back().firstRow + blocks.back().rows;
-    }
+    auto blocks = splitLineBlocks(b, e, isDataRow);
+    if (!blocks.empty())
+      rows += blocks.back().firstRow + blocks.back().rows;
   }
   if (layout.declaredCount && *layout.declaredCount != rows)
-    throw FileError(name, "the header declares " + std::to_string(*layout.declaredCount) +
+    throw FileError(source.name(), "the header declares " + std::to_string(*layout.declaredCount) +
         " points but the file holds " + std::to_string(rows) +
         (rows < *layout.declaredCount ? " (the file is truncated)" : ""));
+  return rows;
+}
 
-  PointCloud cloud;
-  cloud.resize(static_cast<std::size_t>(rows));
-  adviseHugePages(cloud.xyz(), 3 * sizeof(float) * cloud.size());
-  std::vector<Array<double>> values(plans.size());
-  for (auto& v : values)
-  {
-    v = Array<double>(static_cast<std::size_t>(rows));
-    adviseHugePages(v.data(), v.bytes());
-  }
-  std::vector<ColumnFacts> facts(plans.size());
+/// Where pass 2 puts what it parses, and the first bad row it met.
+struct ParseTargets
+{
+  std::size_t columns = 0;
+  char delimiter = 0;
+  std::vector<int> target; ///< per field: -1..-3 = x, y, z; >= 0 = attribute index
+  std::array<double, 3> origin{ 0, 0, 0 };
+  float* xyz = nullptr;
+  const std::vector<ColumnPlan>* plans = nullptr;
+  std::vector<Array<double>>* values = nullptr;
+  std::vector<ColumnFacts>* facts = nullptr;
+  std::mutex errorMutex;
+  std::pair<std::uint64_t, std::string> firstError{ std::numeric_limits<std::uint64_t>::max(), {} };
+};
 
-  if (rows > 0)
+/// One row's fields into the targets; an empty text, or what is wrong with the row.
+std::string parseRow(ParseTargets& t, std::size_t row, const char* lb, const char* le,
+  std::vector<char>& blockNeedsDouble, std::vector<char>& blockNotByte)
+{
+  const char* p = lb;
+  std::size_t f = 0;
+  for (; f < t.columns; ++f)
   {
-    // The origin comes from the first row: the reader keeps millimetres within ~16 km of it.
-    const auto first = splitFields(layout.firstRow, layout.delimiter);
-    std::array<double, 3> origin{ 0, 0, 0 };
-    for (std::size_t k = 0; k < 3; ++k)
+    p = text::skipBlanks(p, le);
+    if (f > 0 && t.delimiter != 0)
     {
-      double v = 0;
-      const char* p = first[axis[k]].data();
-      if (text::parseNumber(p, first[axis[k]].data() + first[axis[k]].size(), v) && std::isfinite(v) &&
-        std::fabs(v) >= 4096)
-        origin[k] = std::round(v);
+      if (p == le || *p != t.delimiter)
+        break;
+      p = text::skipBlanks(p + 1, le);
     }
-    cloud.setOrigin(origin);
-
-    // Where each field of a row goes: -1..-3 = x, y, z; >= 0 = attribute index.
-    std::vector<int> target(columns, 0);
-    for (std::size_t k = 0; k < 3; ++k)
-      target[axis[k]] = -1 - static_cast<int>(k);
-    for (std::size_t c = 0; c < plans.size(); ++c)
-      target[plans[c].field] = static_cast<int>(c);
-
-    std::mutex errorMutex;
-    std::pair<std::uint64_t, std::string> firstError{ std::numeric_limits<std::uint64_t>::max(), {} };
-    const char delimiter = layout.delimiter;
-    float* xyz = cloud.xyz();
-    std::uint64_t done = 0;
-    LineChunkReader reader(source, layout.dataOffset);
-    const char* b = nullptr;
-    const char* e = nullptr;
-    while (reader.next(b, e))
+    const char* start = p;
+    double v = 0;
+    if (!text::parseNumber(p, le, v))
     {
-      auto blocks = splitLineBlocks(b, e, isDataRow);
-      tbb::parallel_for(std::size_t{ 0 }, blocks.size(), [&](std::size_t bi) {
-        std::size_t row = static_cast<std::size_t>(done + blocks[bi].firstRow);
-        std::vector<char> blockNeedsDouble(plans.size(), 0), blockNotByte(plans.size(), 0);
-        forEachLine(blocks[bi].begin, blocks[bi].end, [&](const char* lb, const char* le) {
-          if (!isDataRow(lb, le))
-            return;
-          const char* p = lb;
-          std::size_t f = 0;
-          std::string problem;
-          for (; f < columns; ++f)
-          {
-            p = text::skipBlanks(p, le);
-            if (f > 0 && delimiter != 0)
-            {
-              if (p == le || *p != delimiter)
-                break;
-              p = text::skipBlanks(p + 1, le);
-            }
-            const char* start = p;
-            double v = 0;
-            if (!text::parseNumber(p, le, v))
-            {
-              if (p < le && *p != delimiter)
-                problem = "value " + std::to_string(f + 1) + " is not a number";
-              break;
-            }
-            const int t = target[f];
-            if (t < 0)
-            {
-              const auto k = static_cast<std::size_t>(-1 - t);
-              xyz[3 * row + k] = static_cast<float>(v - origin[k]);
-            }
-            else
-            {
-              const auto c = static_cast<std::size_t>(t);
-              values[c][row] = v;
-              if (!blockNeedsDouble[c])
-              {
-                const double asFloat = static_cast<double>(static_cast<float>(v));
-                blockNeedsDouble[c] = std::isfinite(v) &&
-                  std::fabs(asFloat - v) > halfUnitOfLastDecimal(writtenDecimals(start, p));
-              }
-              if (plans[c].byteCandidate && !blockNotByte[c])
-                blockNotByte[c] = !(v >= 0 && v <= 255 && v == std::floor(v));
-            }
-          }
-          if (problem.empty() && f < columns)
-            problem = "has " + std::to_string(f) + " values, the first row has " + std::to_string(columns);
-          if (problem.empty() && text::skipBlanks(p, le) != le)
-            problem = "has more values than the first row (" + std::to_string(columns) + ")";
-          if (!problem.empty())
-          {
-            std::lock_guard<std::mutex> lock(errorMutex);
-            if (row < firstError.first)
-              firstError = { row, problem };
-          }
-          ++row;
-        });
-        for (std::size_t c = 0; c < plans.size(); ++c)
+      if (p < le && *p != t.delimiter)
+        return "value " + std::to_string(f + 1) + " is not a number";
+      break;
+    }
+    const int target = t.target[f];
+    if (target < 0)
+    {
+      const auto k = static_cast<std::size_t>(-1 - target);
+      t.xyz[3 * row + k] = static_cast<float>(v - t.origin[k]);
+      continue;
+    }
+    const auto c = static_cast<std::size_t>(target);
+    (*t.values)[c][row] = v;
+    if (!blockNeedsDouble[c])
+    {
+      const double asFloat = static_cast<double>(static_cast<float>(v));
+      blockNeedsDouble[c] = std::isfinite(v) &&
+        std::fabs(asFloat - v) > halfUnitOfLastDecimal(writtenDecimals(start, p));
+    }
+    if ((*t.plans)[c].byteCandidate && !blockNotByte[c])
+      blockNotByte[c] = !(v >= 0 && v <= 255 && v == std::floor(v));
+  }
+  if (f < t.columns)
+    return "has " + std::to_string(f) + " values, the first row has " + std::to_string(t.columns);
+  if (text::skipBlanks(p, le) != le)
+    return "has more values than the first row (" + std::to_string(t.columns) + ")";
+  return {};
+}
+
+/// Pass 2: every row, blocks of lines in parallel.
+void parseRows(ByteSource& source, const AsciiLayout& layout, std::uint64_t rows, ParseTargets& t,
+  Progress* progress)
+{
+  const std::size_t attributes = t.plans->size();
+  std::uint64_t done = 0;
+  LineChunkReader reader(source, layout.dataOffset);
+  const char* b = nullptr;
+  const char* e = nullptr;
+  while (reader.next(b, e))
+  {
+    auto blocks = splitLineBlocks(b, e, isDataRow);
+    tbb::parallel_for(std::size_t{ 0 }, blocks.size(), [&](std::size_t bi) {
+      std::size_t row = static_cast<std::size_t>(done + blocks[bi].firstRow);
+      std::vector<char> blockNeedsDouble(attributes, 0), blockNotByte(attributes, 0);
+      forEachLine(blocks[bi].begin, blocks[bi].end, [&](const char* lb, const char* le) {
+        if (!isDataRow(lb, le))
+          return;
+        const std::string problem = parseRow(t, row, lb, le, blockNeedsDouble, blockNotByte);
+        if (!problem.empty())
         {
-          if (blockNeedsDouble[c])
-            facts[c].needsDouble.store(true);
-          if (blockNotByte[c])
-            facts[c].notByte.store(true);
+          std::lock_guard<std::mutex> lock(t.errorMutex);
+          if (row < t.firstError.first)
+            t.firstError = { row, problem };
         }
+        ++row;
       });
-      if (!blocks.empty())
-        done += blocks.back().firstRow + blocks.back().rows;
-      reportProgress(progress, 0.9 * static_cast<double>(done) / static_cast<double>(rows));
-    }
-    if (!firstError.second.empty())
-      throw FileError(name, "row " + std::to_string(firstError.first + 1) + " " + firstError.second);
-    if (done != rows)
-      throw FileError(name, "changed while being read");
+      for (std::size_t c = 0; c < attributes; ++c)
+      {
+        if (blockNeedsDouble[c])
+          (*t.facts)[c].needsDouble.store(true);
+        if (blockNotByte[c])
+          (*t.facts)[c].notByte.store(true);
+      }
+    });
+    if (!blocks.empty())
+      done += blocks.back().firstRow + blocks.back().rows;
+    reportProgress(progress, 0.9 * static_cast<double>(done) / static_cast<double>(rows));
   }
+  if (!t.firstError.second.empty())
+    throw FileError(source.name(), "row " + std::to_string(t.firstError.first + 1) + " " + t.firstError.second);
+  if (done != rows)
+    throw FileError(source.name(), "changed while being read");
+}
 
-  // Each attribute gets the narrowest type that holds what the file wrote.
+/// The origin comes from the first row: the reader keeps millimetres within ~16 km of it.
+std::array<double, 3> originOfFirstRow(const AsciiLayout& layout, const std::size_t axis[3])
+{
+  const auto first = splitFields(layout.firstRow, layout.delimiter);
+  std::array<double, 3> origin{ 0, 0, 0 };
+  for (std::size_t k = 0; k < 3; ++k)
+  {
+    double v = 0;
+    const char* p = first[axis[k]].data();
+    if (text::parseNumber(p, first[axis[k]].data() + first[axis[k]].size(), v) && std::isfinite(v) &&
+      std::fabs(v) >= 4096)
+      origin[k] = std::round(v);
+  }
+  return origin;
+}
+
+/// Each attribute gets the narrowest type that holds what the file wrote.
+void addAttributes(PointCloud& cloud, const std::vector<ColumnPlan>& plans,
+  std::vector<Array<double>>& values, const std::vector<ColumnFacts>& facts)
+{
   for (std::size_t c = 0; c < plans.size(); ++c)
   {
     const bool byte = plans[c].byteCandidate && !facts[c].notByte.load();
@@ -485,6 +499,47 @@ PointCloud readAsciiSource(ByteSource& source, Progress* progress)
     });
     values[c].clear();
   }
+}
+
+PointCloud readAsciiSource(ByteSource& source, Progress* progress)
+{
+  if (progress)
+    progress->setStage("Reading ASCII");
+  const AsciiLayout layout = readLayout(source);
+  const std::size_t columns = checkLayout(layout, source);
+  std::size_t axis[3];
+  const std::vector<ColumnPlan> plans = planColumns(layout, columns, axis);
+  const std::uint64_t rows = countRows(source, layout);
+
+  PointCloud cloud;
+  cloud.resize(static_cast<std::size_t>(rows));
+  adviseHugePages(cloud.xyz(), 3 * sizeof(float) * cloud.size());
+  std::vector<Array<double>> values(plans.size());
+  for (auto& v : values)
+  {
+    v = Array<double>(static_cast<std::size_t>(rows));
+    adviseHugePages(v.data(), v.bytes());
+  }
+  std::vector<ColumnFacts> facts(plans.size());
+  if (rows > 0)
+  {
+    ParseTargets t;
+    t.columns = columns;
+    t.delimiter = layout.delimiter;
+    t.origin = originOfFirstRow(layout, axis);
+    cloud.setOrigin(t.origin);
+    t.target.assign(columns, 0);
+    for (std::size_t k = 0; k < 3; ++k)
+      t.target[axis[k]] = -1 - static_cast<int>(k);
+    for (std::size_t c = 0; c < plans.size(); ++c)
+      t.target[plans[c].field] = static_cast<int>(c);
+    t.xyz = cloud.xyz();
+    t.plans = &plans;
+    t.values = &values;
+    t.facts = &facts;
+    parseRows(source, layout, rows, t, progress);
+  }
+  addAttributes(cloud, plans, values, facts);
   cloud.metadata()["ascii.delimiter"] = delimiterName(layout.delimiter);
   reportProgress(progress, 1.0);
   return cloud;
