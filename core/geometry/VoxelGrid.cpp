@@ -113,17 +113,13 @@ private:
 
 } // namespace
 
-VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress)
+namespace
 {
-  if (!(voxelSize > 0) || !std::isfinite(voxelSize))
-    throw Error("voxel size must be a positive number of metres");
-  const std::size_t n = cloud.size();
-  if (n == 0)
-    throw Error("cannot partition an empty cloud");
-  if (n >= std::numeric_limits<std::uint32_t>::max())
-    throw Error("cannot partition more than 4294967294 points in one cloud");
 
-  const float* xyz = cloud.xyz();
+/// The cloud's bounding box; refuses non-finite coordinates and a cloud too wide for the
+/// voxel size's Morton keys.
+Box checkedBounds(const float* xyz, std::size_t n, double voxelSize)
+{
   const Box box = tbb::parallel_reduce(
     tbb::blocked_range<std::size_t>(0, n, 1 << 16), Box{},
     [&](const tbb::blocked_range<std::size_t>& r, Box b)
@@ -146,7 +142,6 @@ VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress)
     });
   if (!box.finite)
     throw Error("the cloud has points with non-finite (NaN or infinite) coordinates");
-
   double widest = 0;
   for (int a = 0; a < 3; ++a)
     widest = std::max(widest, static_cast<double>(box.max[a]) - box.min[a]);
@@ -159,10 +154,14 @@ VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress)
         << widest / (kMaxVoxelCellsPerAxis - 2) << " m";
     throw Error(msg.str());
   }
-  throwIfCancelled(progress);
+  return box;
+}
 
-  // Sort points by the Morton key of their cell: a voxel is then a run of equal keys, and the
-  // voxels come out in Z-order without any hash map.
+/// Points sorted by the Morton key of their cell: a voxel is then a run of equal keys, and the
+/// voxels come out in Z-order without any hash map.
+std::unique_ptr<KeyedPoint[]> sortedByCell(const float* xyz, std::size_t n, const Box& box,
+  double voxelSize, Progress* progress)
+{
   // Uninitialised on purpose: every entry is written below (zero-filling 16 bytes x 20 M points
   // would only add page faults).
   std::unique_ptr<KeyedPoint[]> keyed(new KeyedPoint[n]);
@@ -185,15 +184,14 @@ VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress)
   reportProgress(progress, 0.2);
   tbb::parallel_sort(keyed.get(), keyed.get() + n);
   reportProgress(progress, 0.6);
+  return keyed;
+}
 
-  std::vector<std::uint32_t> runStart;
-  runStart.reserve(n / 2 + 1);
-  for (std::size_t i = 0; i < n; ++i)
-    if (i == 0 || keyed[i].key != keyed[i - 1].key)
-      runStart.push_back(static_cast<std::uint32_t>(i));
-  const std::uint32_t count = static_cast<std::uint32_t>(runStart.size());
-  runStart.push_back(static_cast<std::uint32_t>(n));
-
+/// The voxel arrays for `count` voxels (with the headroom VoxelSet::capacityFor leaves for the
+/// contact refinement's splits), and the label histograms when the cloud has labels.
+VoxelSet allocateVoxels(const PointCloud& cloud, double voxelSize, std::uint32_t count)
+{
+  const std::size_t n = cloud.size();
   VoxelSet voxels;
   voxels.voxelSize = voxelSize;
   voxels.count = count;
@@ -205,12 +203,9 @@ VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress)
   voxels.xyz.resize(3 * std::size_t(count));
   voxels.intensity.reserve(capacity);
   voxels.intensity.assign(count, 0.f);
-
-  const std::uint8_t* labels = cloud.hasLabels() ? cloud.labels() : nullptr;
-  if (labels)
+  if (const std::uint8_t* labels = cloud.hasLabels() ? cloud.labels() : nullptr)
   {
-    int maxLabel = -1;
-    maxLabel = tbb::parallel_reduce(
+    const int maxLabel = tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, n, 1 << 16), -1,
       [&](const tbb::blocked_range<std::size_t>& r, int m)
       {
@@ -224,15 +219,23 @@ VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress)
     voxels.labelHistogram.reserve(capacity * (voxels.classCount + 1));
     voxels.labelHistogram.assign(std::size_t(count) * (voxels.classCount + 1), 0);
   }
+  return voxels;
+}
 
+/// Each voxel's centroid, point count, label histogram and mean intensity rank from its run of
+/// sorted points.
+void describeVoxels(const PointCloud& cloud, const KeyedPoint* keyed,
+  const std::vector<std::uint32_t>& runStart, VoxelSet& voxels)
+{
+  const float* xyz = cloud.xyz();
+  const std::uint8_t* labels = cloud.hasLabels() ? cloud.labels() : nullptr;
   const Column* intensityColumn = cloud.intensityColumn();
   std::optional<IntensityRanks> intensityRank;
   if (intensityColumn)
     intensityRank.emplace(*intensityColumn);
   const bool hasIntensity = intensityRank && intensityRank->usable();
   const int bins = voxels.classCount + 1;
-
-  parallelForBlocks(count,
+  parallelForBlocks(voxels.count,
     [&](std::size_t b, std::size_t e)
     {
       for (std::size_t v = b; v < e; ++v)
@@ -247,10 +250,7 @@ VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress)
           for (int a = 0; a < 3; ++a)
             sum[a] += xyz[3 * std::size_t(p) + a];
           if (labels)
-          {
-            const int l = labels[p];
-            ++voxels.labelHistogram[v * bins + voxels.histogramBin(l)];
-          }
+            ++voxels.labelHistogram[v * bins + voxels.histogramBin(labels[p])];
           if (hasIntensity)
           {
             const double value = intensityColumn->get(p);
@@ -269,6 +269,31 @@ VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress)
       }
     },
     1 << 14);
+}
+
+} // namespace
+
+VoxelSet voxelize(const PointCloud& cloud, double voxelSize, Progress* progress)
+{
+  if (!(voxelSize > 0) || !std::isfinite(voxelSize))
+    throw Error("voxel size must be a positive number of metres");
+  const std::size_t n = cloud.size();
+  if (n == 0)
+    throw Error("cannot partition an empty cloud");
+  if (n >= std::numeric_limits<std::uint32_t>::max())
+    throw Error("cannot partition more than 4294967294 points in one cloud");
+  const Box box = checkedBounds(cloud.xyz(), n, voxelSize);
+  throwIfCancelled(progress);
+  const std::unique_ptr<KeyedPoint[]> keyed = sortedByCell(cloud.xyz(), n, box, voxelSize, progress);
+  std::vector<std::uint32_t> runStart;
+  runStart.reserve(n / 2 + 1);
+  for (std::size_t i = 0; i < n; ++i)
+    if (i == 0 || keyed[i].key != keyed[i - 1].key)
+      runStart.push_back(static_cast<std::uint32_t>(i));
+  const std::uint32_t count = static_cast<std::uint32_t>(runStart.size());
+  runStart.push_back(static_cast<std::uint32_t>(n));
+  VoxelSet voxels = allocateVoxels(cloud, voxelSize, count);
+  describeVoxels(cloud, keyed.get(), runStart, voxels);
   reportProgress(progress, 1.0);
   return voxels;
 }
