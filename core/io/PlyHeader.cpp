@@ -71,52 +71,130 @@ const char* plyEncodingName(PlyEncoding encoding) noexcept
   return "binary_little_endian";
 }
 
-PlyHeader parsePlyHeader(ByteSource& source)
+namespace
+{
+
+/// The header's text, up to and including its end_header line (read further only for headers
+/// with very many comments).
+std::string_view headerText(ByteSource& source)
 {
   const std::string& name = source.name();
-  auto fail = [&](const std::string& problem) -> FileError { return FileError(name, problem); };
-
-  // Find the end of the header, reading more only for headers with very many comments.
   std::size_t want = kFirstHeaderRead;
-  std::string_view text;
-  std::size_t headerEnd = std::string_view::npos;
   for (;;)
   {
     std::size_t got = want;
     const char* p = source.view(0, got);
-    text = std::string_view(p, got);
+    const std::string_view text(p, got);
     if (text.size() < 4 || text.substr(0, 3) != "ply" || (text[3] != '\n' && text[3] != '\r'))
-      throw fail(got == 0 ? "is empty" : "is not a PLY file (it does not start with 'ply')");
+      throw FileError(name, got == 0 ? "is empty" : "is not a PLY file (it does not start with 'ply')");
     std::size_t at = 0;
     while ((at = text.find("end_header", at)) != std::string_view::npos)
     {
       if (text[at - 1] == '\n')
       {
-        std::size_t eol = text.find('\n', at);
+        const std::size_t eol = text.find('\n', at);
         if (eol != std::string_view::npos)
-        {
-          headerEnd = eol + 1;
-          break;
-        }
+          return text.substr(0, eol + 1);
       }
       at += 10;
     }
-    if (headerEnd != std::string_view::npos)
-      break;
     if (got < want || want >= kMaxHeaderBytes)
-      throw fail("PLY header has no end_header line (truncated or not a PLY file)");
+      throw FileError(name, "PLY header has no end_header line (truncated or not a PLY file)");
     want *= 4;
   }
+}
 
+/// "format <encoding> 1.0"
+PlyEncoding parseFormat(const std::vector<std::string_view>& words, const std::string& where,
+  const std::string& name)
+{
+  if (words.size() != 3)
+    throw FileError(name, where + "expected 'format <encoding> 1.0'");
+  PlyEncoding encoding;
+  if (words[1] == "ascii")
+    encoding = PlyEncoding::Ascii;
+  else if (words[1] == "binary_little_endian")
+    encoding = PlyEncoding::BinaryLittleEndian;
+  else if (words[1] == "binary_big_endian")
+    encoding = PlyEncoding::BinaryBigEndian;
+  else
+    throw FileError(name, where + "unknown PLY encoding '" + std::string(words[1]) + "'");
+  if (words[2].substr(0, 1) != "1")
+    throw FileError(name, where + "unsupported PLY version '" + std::string(words[2]) + "'");
+  return encoding;
+}
+
+/// "element <name> <count>"
+PlyElement parseElement(const std::vector<std::string_view>& words, const std::string& where,
+  const std::string& name)
+{
+  if (words.size() != 3)
+    throw FileError(name, where + "expected 'element <name> <count>'");
+  PlyElement e;
+  e.name = std::string(words[1]);
+  const auto* b = words[2].data();
+  const auto* en = b + words[2].size();
+  auto [ptr, ec] = std::from_chars(b, en, e.count);
+  if (ec != std::errc() || ptr != en)
+    throw FileError(name, where + "invalid count '" + std::string(words[2]) + "' for element '" +
+      e.name + "'");
+  return e;
+}
+
+/// "property <type> <name>" or "property list <count type> <item type> <name>", added to the
+/// last element (a name appears once per element).
+void addProperty(PlyHeader& header, const std::vector<std::string_view>& words,
+  const std::string& where, const std::string& name)
+{
+  if (header.elements.empty())
+    throw FileError(name, where + "property before any element");
+  PlyProperty p;
+  auto typeOf = [&](std::string_view t) {
+    auto type = parseScalarType(t);
+    if (!type)
+      throw FileError(name, where + "unknown property type '" + std::string(t) + "'");
+    return *type;
+  };
+  if (words.size() >= 2 && words[1] == "list")
+  {
+    if (words.size() != 5)
+      throw FileError(name, where + "expected 'property list <count type> <item type> <name>'");
+    p.isList = true;
+    p.countType = typeOf(words[2]);
+    if (isFloating(p.countType))
+      throw FileError(name, where + "list count type must be an integer type");
+    p.type = typeOf(words[3]);
+    p.name = std::string(words[4]);
+  }
+  else
+  {
+    if (words.size() != 3)
+      throw FileError(name, where + "expected 'property <type> <name>'");
+    p.type = typeOf(words[1]);
+    p.name = std::string(words[2]);
+  }
+  auto& props = header.elements.back().properties;
+  if (std::any_of(props.begin(), props.end(), [&](const PlyProperty& q) { return q.name == p.name; }))
+    throw FileError(name, where + "property '" + p.name + "' appears twice in element '" +
+      header.elements.back().name + "'");
+  props.push_back(std::move(p));
+}
+
+} // namespace
+
+PlyHeader parsePlyHeader(ByteSource& source)
+{
+  const std::string& name = source.name();
+  const std::string_view text = headerText(source);
   PlyHeader header;
-  header.bodyOffset = headerEnd;
+  header.bodyOffset = text.size();
   bool haveFormat = false;
   std::size_t lineNumber = 0;
   std::size_t pos = 0;
   bool ended = false;
-  while (pos < headerEnd && !ended)
+  while (pos < text.size() && !ended)
   {
-    std::size_t eol = text.find('\n', pos);
+    const std::size_t eol = text.find('\n', pos);
     std::string_view line = text.substr(pos, eol - pos);
     pos = eol + 1;
     ++lineNumber;
@@ -135,81 +213,24 @@ PlyHeader parsePlyHeader(ByteSource& source)
       header.objInfo.push_back(restOfLine(line, "obj_info"));
     else if (key == "format")
     {
-      if (words.size() != 3)
-        throw fail(where + "expected 'format <encoding> 1.0'");
-      if (words[1] == "ascii")
-        header.encoding = PlyEncoding::Ascii;
-      else if (words[1] == "binary_little_endian")
-        header.encoding = PlyEncoding::BinaryLittleEndian;
-      else if (words[1] == "binary_big_endian")
-        header.encoding = PlyEncoding::BinaryBigEndian;
-      else
-        throw fail(where + "unknown PLY encoding '" + std::string(words[1]) + "'");
-      if (words[2].substr(0, 1) != "1")
-        throw fail(where + "unsupported PLY version '" + std::string(words[2]) + "'");
+      header.encoding = parseFormat(words, where, name);
       haveFormat = true;
     }
     else if (key == "element")
-    {
-      if (words.size() != 3)
-        throw fail(where + "expected 'element <name> <count>'");
-      PlyElement e;
-      e.name = std::string(words[1]);
-      const auto* b = words[2].data();
-      const auto* en = b + words[2].size();
-      auto [ptr, ec] = std::from_chars(b, en, e.count);
-      if (ec != std::errc() || ptr != en)
-        throw fail(where + "invalid count '" + std::string(words[2]) + "' for element '" +
-          e.name + "'");
-      header.elements.push_back(std::move(e));
-    }
+      header.elements.push_back(parseElement(words, where, name));
     else if (key == "property")
-    {
-      if (header.elements.empty())
-        throw fail(where + "property before any element");
-      PlyProperty p;
-      auto typeOf = [&](std::string_view t) {
-        auto type = parseScalarType(t);
-        if (!type)
-          throw fail(where + "unknown property type '" + std::string(t) + "'");
-        return *type;
-      };
-      if (words.size() >= 2 && words[1] == "list")
-      {
-        if (words.size() != 5)
-          throw fail(where + "expected 'property list <count type> <item type> <name>'");
-        p.isList = true;
-        p.countType = typeOf(words[2]);
-        if (isFloating(p.countType))
-          throw fail(where + "list count type must be an integer type");
-        p.type = typeOf(words[3]);
-        p.name = std::string(words[4]);
-      }
-      else
-      {
-        if (words.size() != 3)
-          throw fail(where + "expected 'property <type> <name>'");
-        p.type = typeOf(words[1]);
-        p.name = std::string(words[2]);
-      }
-      auto& props = header.elements.back().properties;
-      if (std::any_of(props.begin(), props.end(), [&](const PlyProperty& q) { return q.name == p.name; }))
-        throw fail(where + "property '" + p.name + "' appears twice in element '" +
-          header.elements.back().name + "'");
-      props.push_back(std::move(p));
-    }
+      addProperty(header, words, where, name);
     else if (key == "end_header")
       ended = true;
     else
-      throw fail(where + "unexpected keyword '" + std::string(key) + "'");
+      throw FileError(name, where + "unexpected keyword '" + std::string(key) + "'");
   }
   if (!haveFormat)
-    throw fail("PLY header has no format line");
-
+    throw FileError(name, "PLY header has no format line");
   const auto vertex = std::find_if(header.elements.begin(), header.elements.end(),
     [](const PlyElement& e) { return e.name == "vertex"; });
   if (vertex == header.elements.end())
-    throw fail("PLY file has no 'vertex' element");
+    throw FileError(name, "PLY file has no 'vertex' element");
   header.vertexElement = static_cast<std::size_t>(vertex - header.elements.begin());
   return header;
 }
