@@ -435,119 +435,128 @@ PointCloud readPcd(const std::filesystem::path& file, Progress* progress)
   }
 }
 
-void writePcd(const PointCloud& cloud,
-              const std::filesystem::path& file,
-              PcdEncoding encoding,
-              Progress* progress)
+namespace
 {
-  const std::size_t n = cloud.size();
-  if (n > 0xffffffffu)
-    throw FileError(file, "has more points than a PCD file can hold");
-  if (progress)
-    progress->setStage("Writing PCD");
-  pcl::PCLPointCloud2 blob;
-  const auto [width, height] = organisation(cloud);
-  blob.width = width;
-  blob.height = height;
-  blob.is_dense = true;
-  blob.point_step = 0;
 
-  // Float x, y, z when the cloud sits at the origin (nothing to lose); doubles otherwise, so that
-  // georeferenced coordinates keep their millimetres.
+/// The PCD fields of a cloud: x, y, z (doubles when the cloud has an origin, so georeferenced
+/// coordinates keep their millimetres), a packed rgb(a) when the colours are bytes, then every
+/// other column and the class columns.
+struct PcdLayout
+{
+  bool doubles = false;
+  const Column* red = nullptr;
+  const Column* green = nullptr;
+  const Column* blue = nullptr;
+  const Column* alpha = nullptr;
+  bool packRgb = false, packAlpha = false;
+  std::size_t rgbOffset = 0;
+  std::vector<OutField> fields;
+  std::vector<Column> converted; ///< class columns widened for PCD
+};
+
+PcdLayout layoutPcd(const PointCloud& cloud, const std::filesystem::path& file,
+  pcl::PCLPointCloud2& blob)
+{
+  PcdLayout l;
   const auto& origin = cloud.origin();
-  const bool doubles = origin[0] != 0 || origin[1] != 0 || origin[2] != 0;
-  const ScalarType positionType = doubles ? ScalarType::Float64 : ScalarType::Float32;
+  l.doubles = origin[0] != 0 || origin[1] != 0 || origin[2] != 0;
+  const ScalarType positionType = l.doubles ? ScalarType::Float64 : ScalarType::Float32;
   for (const char* axis : { "x", "y", "z" })
     addField(blob, axis, positionType);
-
-  const Column* red = cloud.findColumn("red");
-  const Column* green = cloud.findColumn("green");
-  const Column* blue = cloud.findColumn("blue");
-  const Column* alpha = cloud.findColumn("alpha");
-  const bool packRgb = red && green && blue && red->type() == ScalarType::UInt8 &&
-                       green->type() == ScalarType::UInt8 && blue->type() == ScalarType::UInt8;
-  const bool packAlpha = packRgb && alpha && alpha->type() == ScalarType::UInt8;
-  std::size_t rgbOffset = 0;
-  if (packRgb)
+  l.red = cloud.findColumn("red");
+  l.green = cloud.findColumn("green");
+  l.blue = cloud.findColumn("blue");
+  l.alpha = cloud.findColumn("alpha");
+  l.packRgb = l.red && l.green && l.blue && l.red->type() == ScalarType::UInt8 &&
+    l.green->type() == ScalarType::UInt8 && l.blue->type() == ScalarType::UInt8;
+  l.packAlpha = l.packRgb && l.alpha && l.alpha->type() == ScalarType::UInt8;
+  if (l.packRgb)
   {
-    rgbOffset = blob.point_step;
-    addField(
-      blob, packAlpha ? "rgba" : "rgb", packAlpha ? ScalarType::UInt32 : ScalarType::Float32);
+    l.rgbOffset = blob.point_step;
+    addField(blob, l.packAlpha ? "rgba" : "rgb", l.packAlpha ? ScalarType::UInt32 : ScalarType::Float32);
   }
-
-  std::vector<OutField> fields;
-  std::vector<Column> converted;
-  converted.reserve(2);
+  l.converted.reserve(2);
   std::vector<std::string> taken{ "x", "y", "z", "rgb", "rgba" };
   auto isTaken = [&](const std::string& name)
   { return std::find(taken.begin(), taken.end(), name) != taken.end(); };
   for (const Column& c : cloud.columns())
   {
-    if (packRgb && (&c == red || &c == green || &c == blue || (packAlpha && &c == alpha)))
+    if (l.packRgb && (&c == l.red || &c == l.green || &c == l.blue || (l.packAlpha && &c == l.alpha)))
       continue;
     const std::string name = pcdFieldName(c.name());
     if (isTaken(name))
       throw FileError(file, "has two fields named '" + name + "'");
     taken.push_back(name);
     addField(blob, name, c.type());
-    fields.push_back({ name, c.type(), c.data() });
+    l.fields.push_back({ name, c.type(), c.data() });
   }
+  const std::size_t n = cloud.size();
   if (cloud.hasLabels() && !isTaken(pcdFieldName(cloud.labelOrigin().name)))
-    addClassField(blob, fields, cloud.labelOrigin(), cloud.labels(), converted, n);
+    addClassField(blob, l.fields, cloud.labelOrigin(), cloud.labels(), l.converted, n);
   if (cloud.hasPrediction() && !isTaken(pcdFieldName(cloud.predictionOrigin().name)))
-    addClassField(blob, fields, cloud.predictionOrigin(), cloud.prediction(), converted, n);
-  for (std::size_t i = 0, c = 0; i < fields.size(); ++i)
-    if (!fields[i].data)
-      fields[i].data = converted[c++].data();
+    addClassField(blob, l.fields, cloud.predictionOrigin(), cloud.prediction(), l.converted, n);
+  for (std::size_t i = 0, c = 0; i < l.fields.size(); ++i)
+    if (!l.fields[i].data)
+      l.fields[i].data = l.converted[c++].data();
+  return l;
+}
 
+/// The points' bytes in the blob: positions and packed colour per point, then each field.
+void fillPcdBlob(const PointCloud& cloud, const PcdLayout& l, pcl::PCLPointCloud2& blob)
+{
+  const std::size_t n = cloud.size();
   blob.row_step = blob.point_step * blob.width;
   blob.data.resize(static_cast<std::size_t>(blob.point_step) * n);
   std::uint8_t* out = blob.data.data();
   const std::size_t step = blob.point_step;
   const float* xyz = cloud.xyz();
+  const auto& origin = cloud.origin();
   parallelForBlocks(n,
-                    [&](std::size_t b, std::size_t e)
-                    {
-                      for (std::size_t i = b; i < e; ++i)
-                      {
-                        std::uint8_t* r = out + i * step;
-                        for (int k = 0; k < 3; ++k)
-                        {
-                          if (doubles)
-                          {
-                            const double v = origin[k] + static_cast<double>(xyz[3 * i + k]);
-                            std::memcpy(r + 8 * k, &v, 8);
-                          }
-                          else
-                            std::memcpy(r + 4 * k, &xyz[3 * i + k], 4);
-                        }
-                        if (packRgb)
-                        {
-                          std::uint32_t v = std::uint32_t(red->as<std::uint8_t>()[i]) << 16 |
-                                            std::uint32_t(green->as<std::uint8_t>()[i]) << 8 |
-                                            blue->as<std::uint8_t>()[i];
-                          if (packAlpha)
-                            v |= std::uint32_t(alpha->as<std::uint8_t>()[i]) << 24;
-                          std::memcpy(r + rgbOffset, &v, 4);
-                        }
-                      }
-                    });
+    [&](std::size_t b, std::size_t e)
+    {
+      for (std::size_t i = b; i < e; ++i)
+      {
+        std::uint8_t* r = out + i * step;
+        for (int k = 0; k < 3; ++k)
+        {
+          if (l.doubles)
+          {
+            const double v = origin[k] + static_cast<double>(xyz[3 * i + k]);
+            std::memcpy(r + 8 * k, &v, 8);
+          }
+          else
+            std::memcpy(r + 4 * k, &xyz[3 * i + k], 4);
+        }
+        if (l.packRgb)
+        {
+          std::uint32_t v = std::uint32_t(l.red->as<std::uint8_t>()[i]) << 16 |
+            std::uint32_t(l.green->as<std::uint8_t>()[i]) << 8 | l.blue->as<std::uint8_t>()[i];
+          if (l.packAlpha)
+            v |= std::uint32_t(l.alpha->as<std::uint8_t>()[i]) << 24;
+          std::memcpy(r + l.rgbOffset, &v, 4);
+        }
+      }
+    });
   // Fields after x, y, z (and the packed colour) in the order they were added.
-  std::size_t fieldIndex = 3 + (packRgb ? 1 : 0);
-  for (const OutField& f : fields)
+  std::size_t fieldIndex = 3 + (l.packRgb ? 1 : 0);
+  for (const OutField& f : l.fields)
   {
     const std::size_t offset = blob.fields[fieldIndex++].offset;
     const std::size_t size = scalarSize(f.type);
     const auto* src = static_cast<const std::uint8_t*>(f.data);
     parallelForBlocks(n,
-                      [&](std::size_t b, std::size_t e)
-                      {
-                        for (std::size_t i = b; i < e; ++i)
-                          std::memcpy(out + i * step + offset, src + i * size, size);
-                      });
+      [&](std::size_t b, std::size_t e)
+      {
+        for (std::size_t i = b; i < e; ++i)
+          std::memcpy(out + i * step + offset, src + i * size, size);
+      });
   }
-  reportProgress(progress, 0.5);
+}
 
+/// The blob through PCL's writer, with the viewpoint the cloud was read with ("pcd.viewpoint").
+void writePcdBlob(const PointCloud& cloud, const pcl::PCLPointCloud2& blob,
+  const std::filesystem::path& file, PcdEncoding encoding)
+{
   Eigen::Vector4f sensorOrigin = Eigen::Vector4f::Zero();
   Eigen::Quaternionf sensorOrientation = Eigen::Quaternionf::Identity();
   auto vp = cloud.metadata().find("pcd.viewpoint");
@@ -586,6 +595,29 @@ void writePcd(const PointCloud& cloud,
   }
   if (rc < 0)
     throw FileError(file, "could not be written as PCD (PCL reported an error; is the disk full?)");
+}
+
+} // namespace
+
+void writePcd(const PointCloud& cloud,
+              const std::filesystem::path& file,
+              PcdEncoding encoding,
+              Progress* progress)
+{
+  if (cloud.size() > 0xffffffffu)
+    throw FileError(file, "has more points than a PCD file can hold");
+  if (progress)
+    progress->setStage("Writing PCD");
+  pcl::PCLPointCloud2 blob;
+  const auto [width, height] = organisation(cloud);
+  blob.width = width;
+  blob.height = height;
+  blob.is_dense = true;
+  blob.point_step = 0;
+  const PcdLayout layout = layoutPcd(cloud, file, blob);
+  fillPcdBlob(cloud, layout, blob);
+  reportProgress(progress, 0.5);
+  writePcdBlob(cloud, blob, file, encoding);
   reportProgress(progress, 1.0);
 }
 
