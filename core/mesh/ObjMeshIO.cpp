@@ -73,131 +73,96 @@ SurfaceMaterial materialFromName(const std::string& name)
 
 } // namespace
 
-LabelledMesh readObjMesh(const std::filesystem::path& file, const MeshReadOptions& options,
-  MeshReadReport& report, Progress* progress)
+namespace
 {
-  const std::string text = readWholeFile(file);
-  const char* p = text.data();
-  const char* end = p + text.size();
 
-  LabelledMesh mesh;
-  std::vector<std::uint32_t> faceSetOfFace;
+/// What the face lines have built so far: each face's set (group, material, object).
+struct ObjFaceSets
+{
+  std::vector<std::uint32_t> setOfFace;
   std::vector<FaceSet> sets;
-  std::map<std::tuple<std::string, std::string, std::string>, std::uint32_t> setIndex;
+  std::map<std::tuple<std::string, std::string, std::string>, std::uint32_t> index;
   FaceSet current;
   std::uint32_t currentSet = UINT32_MAX;
-  std::vector<long> polygon;
-  std::size_t lineNo = 0;
-  std::size_t nextReport = 1 << 24;
 
-  auto setFor = [&]() {
+  std::uint32_t setForCurrent()
+  {
     if (currentSet != UINT32_MAX)
       return currentSet;
     auto key = std::make_tuple(current.group, current.material, current.object);
-    auto [it, inserted] = setIndex.emplace(key, static_cast<std::uint32_t>(sets.size()));
+    auto [it, inserted] = index.emplace(key, static_cast<std::uint32_t>(sets.size()));
     if (inserted)
       sets.push_back(current);
     return currentSet = it->second;
-  };
-
-  while (p < end)
-  {
-    ++lineNo;
-    const char* lineEnd = static_cast<const char*>(std::memchr(p, '\n', std::size_t(end - p)));
-    if (!lineEnd)
-      lineEnd = end;
-    const char* q = skipSpace(p, lineEnd);
-    if (q < lineEnd && q[0] == '#')
-    {
-      // "# key: value" lines with a plain key are the provenance the writer keeps
-      // (mesh.comments: seed, moving_vehicles ...); other comments are ignored.
-      const char* k = skipSpace(q + 1, lineEnd);
-      const char* colon = k;
-      while (colon < lineEnd && (std::islower(static_cast<unsigned char>(*colon)) ||
-                                  std::isdigit(static_cast<unsigned char>(*colon)) || *colon == '_'))
-        ++colon;
-      if (colon > k && colon + 1 < lineEnd && colon[0] == ':' && colon[1] == ' ')
-      {
-        const char* v = colon + 2;
-        const char* vEnd = lineEnd;
-        while (vEnd > v && (vEnd[-1] == '\r' || vEnd[-1] == ' '))
-          --vEnd;
-        mesh.comments.emplace_back(std::string(k, colon), std::string(v, vEnd));
-      }
-    }
-    else if (q + 1 < lineEnd && q[0] == 'v' && (q[1] == ' ' || q[1] == '\t'))
-    {
-      float xyz[3];
-      q += 2;
-      for (float& c : xyz)
-      {
-        q = skipSpace(q, lineEnd);
-        auto r = std::from_chars(q, lineEnd, c);
-        if (r.ec != std::errc())
-          throw FileError(file, "line " + std::to_string(lineNo) + ": a vertex needs 3 numbers");
-        q = r.ptr;
-      }
-      mesh.addVertex(xyz[0], xyz[1], xyz[2]);
-    }
-    else if (q + 1 < lineEnd && q[0] == 'f' && (q[1] == ' ' || q[1] == '\t'))
-    {
-      polygon.clear();
-      q += 2;
-      while (true)
-      {
-        q = skipSpace(q, lineEnd);
-        if (q >= lineEnd || *q == '\r')
-          break;
-        long index = 0;
-        auto r = std::from_chars(q, lineEnd, index);
-        if (r.ec != std::errc() || index == 0)
-          throw FileError(file, "line " + std::to_string(lineNo) + ": bad face vertex index");
-        // Negative indices count back from the last vertex read so far.
-        const long n = static_cast<long>(mesh.vertexCount());
-        polygon.push_back(index > 0 ? index - 1 : n + index);
-        q = r.ptr;
-        while (q < lineEnd && *q != ' ' && *q != '\t' && *q != '\r') // skip /vt/vn
-          ++q;
-      }
-      if (polygon.size() < 3)
-      {
-        ++report.droppedFaces;
-      }
-      else
-      {
-        if (polygon.size() > 3)
-          ++report.polygonsTriangulated;
-        const std::uint32_t set = setFor();
-        for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
-        {
-          // Out-of-range indices are kept as UINT32_MAX and dropped by removeDegenerateFaces.
-          auto idx = [&](long v) {
-            return v < 0 ? UINT32_MAX : static_cast<std::uint32_t>(std::min<long>(v, UINT32_MAX));
-          };
-          mesh.addTriangle(idx(polygon[0]), idx(polygon[k]), idx(polygon[k + 1]), 0);
-          faceSetOfFace.push_back(set);
-        }
-      }
-    }
-    else if (q + 1 < lineEnd && (q[0] == 'g' || q[0] == 'o') && (q[1] == ' ' || q[1] == '\t'))
-    {
-      (q[0] == 'g' ? current.group : current.object) = restOfLine(q + 2, lineEnd);
-      currentSet = UINT32_MAX;
-    }
-    else if (lineEnd - q > 7 && std::strncmp(q, "usemtl", 6) == 0)
-    {
-      current.material = restOfLine(q + 6, lineEnd);
-      currentSet = UINT32_MAX;
-    }
-    p = lineEnd + 1;
-    if (std::size_t(p - text.data()) > nextReport)
-    {
-      nextReport += 1 << 24;
-      reportProgress(progress, double(p - text.data()) / double(text.size()));
-    }
   }
+};
 
-  // Resolve each face set's class once.
+/// "# key: value" lines with a plain key are the provenance the writer keeps (mesh.comments:
+/// seed, moving_vehicles ...); other comments are ignored.
+void readObjComment(const char* q, const char* lineEnd, LabelledMesh& mesh)
+{
+  const char* k = skipSpace(q + 1, lineEnd);
+  const char* colon = k;
+  while (colon < lineEnd && (std::islower(static_cast<unsigned char>(*colon)) ||
+                              std::isdigit(static_cast<unsigned char>(*colon)) || *colon == '_'))
+    ++colon;
+  if (colon > k && colon + 1 < lineEnd && colon[0] == ':' && colon[1] == ' ')
+  {
+    const char* v = colon + 2;
+    const char* vEnd = lineEnd;
+    while (vEnd > v && (vEnd[-1] == '\r' || vEnd[-1] == ' '))
+      --vEnd;
+    mesh.comments.emplace_back(std::string(k, colon), std::string(v, vEnd));
+  }
+}
+
+/// An "f" line (after "f "): a polygon fanned into triangles of the current face set; fewer
+/// than three vertices drop the face.
+void readObjFace(const char* q, const char* lineEnd, const std::filesystem::path& file,
+  std::size_t lineNo, LabelledMesh& mesh, ObjFaceSets& sets, std::vector<long>& polygon,
+  MeshReadReport& report)
+{
+  polygon.clear();
+  while (true)
+  {
+    q = skipSpace(q, lineEnd);
+    if (q >= lineEnd || *q == '\r')
+      break;
+    long index = 0;
+    auto r = std::from_chars(q, lineEnd, index);
+    if (r.ec != std::errc() || index == 0)
+      throw FileError(file, "line " + std::to_string(lineNo) + ": bad face vertex index");
+    // Negative indices count back from the last vertex read so far.
+    const long n = static_cast<long>(mesh.vertexCount());
+    polygon.push_back(index > 0 ? index - 1 : n + index);
+    q = r.ptr;
+    while (q < lineEnd && *q != ' ' && *q != '\t' && *q != '\r') // skip /vt/vn
+      ++q;
+  }
+  if (polygon.size() < 3)
+  {
+    ++report.droppedFaces;
+    return;
+  }
+  if (polygon.size() > 3)
+    ++report.polygonsTriangulated;
+  const std::uint32_t set = sets.setForCurrent();
+  // Out-of-range indices are kept as UINT32_MAX and dropped by removeDegenerateFaces.
+  auto idx = [&](long v) {
+    return v < 0 ? UINT32_MAX : static_cast<std::uint32_t>(std::min<long>(v, UINT32_MAX));
+  };
+  for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
+  {
+    mesh.addTriangle(idx(polygon[0]), idx(polygon[k]), idx(polygon[k + 1]), 0);
+    sets.setOfFace.push_back(set);
+  }
+}
+
+/// Each face set's class (from its group, material or object name through the class mapping)
+/// and surface material, resolved once and given to its faces.
+void classifyFaceSets(const std::filesystem::path& file, const MeshReadOptions& options,
+  const ObjFaceSets& sets, LabelledMesh& mesh, MeshReadReport& report)
+{
   const ClassSchema& schema = ClassSchema::bridge4();
   ClassMapping mapping;
   if (options.mapping)
@@ -207,11 +172,11 @@ LabelledMesh readObjMesh(const std::filesystem::path& file, const MeshReadOption
   else
     mapping = ClassMapping::identity(schema);
 
-  std::vector<std::uint8_t> setClass(sets.size(), options.defaultClass);
-  std::vector<SurfaceMaterial> setMaterial(sets.size(), SurfaceMaterial::Concrete);
-  for (std::size_t s = 0; s < sets.size(); ++s)
+  std::vector<std::uint8_t> setClass(sets.sets.size(), options.defaultClass);
+  std::vector<SurfaceMaterial> setMaterial(sets.sets.size(), SurfaceMaterial::Concrete);
+  for (std::size_t s = 0; s < sets.sets.size(); ++s)
   {
-    const FaceSet& fs = sets[s];
+    const FaceSet& fs = sets.sets[s];
     std::optional<std::uint8_t> cls;
     if (options.objNames != ObjNameSource::Material)
       cls = mapping.classOf(fs.group);
@@ -232,9 +197,67 @@ LabelledMesh readObjMesh(const std::filesystem::path& file, const MeshReadOption
   auto& mat = mesh.faceMaterial();
   for (std::size_t f = 0; f < cls.size(); ++f)
   {
-    cls[f] = setClass[faceSetOfFace[f]];
-    mat[f] = static_cast<std::uint8_t>(setMaterial[faceSetOfFace[f]]);
+    cls[f] = setClass[sets.setOfFace[f]];
+    mat[f] = static_cast<std::uint8_t>(setMaterial[sets.setOfFace[f]]);
   }
+}
+
+} // namespace
+
+LabelledMesh readObjMesh(const std::filesystem::path& file, const MeshReadOptions& options,
+  MeshReadReport& report, Progress* progress)
+{
+  const std::string text = readWholeFile(file);
+  const char* p = text.data();
+  const char* end = p + text.size();
+  LabelledMesh mesh;
+  ObjFaceSets sets;
+  std::vector<long> polygon;
+  std::size_t lineNo = 0;
+  std::size_t nextReport = 1 << 24;
+  while (p < end)
+  {
+    ++lineNo;
+    const char* lineEnd = static_cast<const char*>(std::memchr(p, '\n', std::size_t(end - p)));
+    if (!lineEnd)
+      lineEnd = end;
+    const char* q = skipSpace(p, lineEnd);
+    if (q < lineEnd && q[0] == '#')
+      readObjComment(q, lineEnd, mesh);
+    else if (q + 1 < lineEnd && q[0] == 'v' && (q[1] == ' ' || q[1] == '\t'))
+    {
+      float xyz[3];
+      q += 2;
+      for (float& c : xyz)
+      {
+        q = skipSpace(q, lineEnd);
+        auto r = std::from_chars(q, lineEnd, c);
+        if (r.ec != std::errc())
+          throw FileError(file, "line " + std::to_string(lineNo) + ": a vertex needs 3 numbers");
+        q = r.ptr;
+      }
+      mesh.addVertex(xyz[0], xyz[1], xyz[2]);
+    }
+    else if (q + 1 < lineEnd && q[0] == 'f' && (q[1] == ' ' || q[1] == '\t'))
+      readObjFace(q + 2, lineEnd, file, lineNo, mesh, sets, polygon, report);
+    else if (q + 1 < lineEnd && (q[0] == 'g' || q[0] == 'o') && (q[1] == ' ' || q[1] == '\t'))
+    {
+      (q[0] == 'g' ? sets.current.group : sets.current.object) = restOfLine(q + 2, lineEnd);
+      sets.currentSet = UINT32_MAX;
+    }
+    else if (lineEnd - q > 7 && std::strncmp(q, "usemtl", 6) == 0)
+    {
+      sets.current.material = restOfLine(q + 6, lineEnd);
+      sets.currentSet = UINT32_MAX;
+    }
+    p = lineEnd + 1;
+    if (std::size_t(p - text.data()) > nextReport)
+    {
+      nextReport += 1 << 24;
+      reportProgress(progress, double(p - text.data()) / double(text.size()));
+    }
+  }
+  classifyFaceSets(file, options, sets, mesh, report);
   return mesh;
 }
 
