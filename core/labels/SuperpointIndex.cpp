@@ -33,6 +33,136 @@ bool allBelow(const std::vector<std::uint32_t>& ids, std::uint32_t limit)
   return ok;
 }
 
+/// Every parent array must cover the level below and point inside the level above.
+void checkLevels(const Partition& partition)
+{
+  std::uint32_t below = partition.voxels.count;
+  for (std::size_t l = 0; l < partition.levels.size(); ++l)
+  {
+    const PartitionLevel& level = partition.levels[l];
+    if (level.parent.size() != below)
+      throw Error("partition level " + std::to_string(l + 1) + " has " +
+                  std::to_string(level.parent.size()) + " parents for " + std::to_string(below) +
+                  " elements below it");
+    if (!allBelow(level.parent, level.count))
+      throw Error("partition level " + std::to_string(l + 1) + " names a superpoint beyond its " +
+                  std::to_string(level.count));
+    below = level.count;
+  }
+}
+
+/// Raw points per level-1 superpoint, counted per block of points so that the scatter can run
+/// in parallel and stay stable (ascending point index within a superpoint). The blocks'
+/// histograms together stay within the point count.
+struct BlockCounts
+{
+  std::size_t blocks = 1, blockSize = 0;
+  std::vector<std::uint32_t> histogram; ///< blocks x level-1 superpoints
+};
+
+BlockCounts countPerBlock(const std::uint32_t* pointToVoxel, const std::uint32_t* voxelParent,
+  std::size_t pointCount, std::uint32_t voxelCount, std::uint32_t count1)
+{
+  BlockCounts c;
+  const std::size_t threads = static_cast<std::size_t>(tbb::this_task_arena::max_concurrency());
+  c.blocks = std::min<std::size_t>(4 * threads, std::max<std::size_t>(1, pointCount >> 18));
+  c.blocks = std::max<std::size_t>(1, std::min(c.blocks, pointCount / std::max<std::uint32_t>(1, count1)));
+  c.blockSize = (pointCount + c.blocks - 1) / std::max<std::size_t>(1, c.blocks);
+  c.histogram.assign(c.blocks * count1, 0);
+  std::atomic<bool> voxelsOk{ true };
+  tbb::parallel_for(std::size_t{ 0 }, c.blocks,
+                    [&](std::size_t b)
+                    {
+                      std::uint32_t* h = c.histogram.data() + b * count1;
+                      const std::size_t first = b * c.blockSize,
+                                        last = std::min(pointCount, first + c.blockSize);
+                      std::uint32_t worst = 0;
+                      for (std::size_t p = first; p < last; ++p)
+                      {
+                        const std::uint32_t v = pointToVoxel[p];
+                        worst = std::max(worst, v);
+                        if (v < voxelCount)
+                          ++h[voxelParent[v]];
+                      }
+                      if (last > first && worst >= voxelCount)
+                        voxelsOk = false;
+                    });
+  if (!voxelsOk)
+    throw Error("partition maps a point to a voxel beyond its " + std::to_string(voxelCount));
+  return c;
+}
+
+/// Sizes bottom-up, then each level's runs top-down: a superpoint's children are laid out one
+/// after the other inside its run, in id order.
+void layOutRuns(const Partition& partition, const BlockCounts& counts,
+  const std::vector<const std::uint32_t*>& parents, std::vector<std::vector<std::uint32_t>>& size,
+  std::vector<std::vector<std::uint32_t>>& begin)
+{
+  const std::size_t levels = partition.levels.size();
+  const std::uint32_t count1 = partition.levels[0].count;
+  begin.resize(levels);
+  size.resize(levels);
+  size[0].assign(count1, 0);
+  for (std::size_t b = 0; b < counts.blocks; ++b)
+    for (std::uint32_t s = 0; s < count1; ++s)
+      size[0][s] += counts.histogram[b * count1 + s];
+  for (std::size_t l = 1; l < levels; ++l)
+  {
+    size[l].assign(partition.levels[l].count, 0);
+    for (std::size_t s = 0; s < size[l - 1].size(); ++s)
+      size[l][parents[l][s]] += size[l - 1][s];
+  }
+  std::vector<std::uint32_t>& top = begin[levels - 1];
+  top.resize(size[levels - 1].size());
+  std::uint32_t position = 0;
+  for (std::size_t s = 0; s < top.size(); ++s)
+  {
+    top[s] = position;
+    position += size[levels - 1][s];
+  }
+  for (std::size_t l = levels - 1; l-- > 0;)
+  {
+    std::vector<std::uint32_t> cursor = begin[l + 1];
+    begin[l].resize(size[l].size());
+    for (std::size_t s = 0; s < size[l].size(); ++s)
+    {
+      std::uint32_t& c = cursor[parents[l + 1][s]];
+      begin[l][s] = c;
+      c += size[l][s];
+    }
+  }
+}
+
+/// Each block scatters its points behind the earlier blocks' points of each superpoint.
+void scatterPoints(BlockCounts& counts, const std::vector<std::uint32_t>& begin1,
+  const std::uint32_t* pointToVoxel, const std::uint32_t* voxelParent, std::size_t pointCount,
+  Array<std::uint32_t>& order)
+{
+  const std::size_t count1 = begin1.size();
+  tbb::parallel_for(std::size_t{ 0 }, count1,
+                    [&](std::size_t s)
+                    {
+                      std::uint32_t position = begin1[s];
+                      for (std::size_t b = 0; b < counts.blocks; ++b)
+                      {
+                        std::uint32_t& h = counts.histogram[b * count1 + s];
+                        const std::uint32_t n = h;
+                        h = position;
+                        position += n;
+                      }
+                    });
+  order = Array<std::uint32_t>(pointCount);
+  tbb::parallel_for(std::size_t{ 0 }, counts.blocks,
+                    [&](std::size_t b)
+                    {
+                      std::uint32_t* cursor = counts.histogram.data() + b * count1;
+                      const std::size_t first = b * counts.blockSize,
+                                        last = std::min(pointCount, first + counts.blockSize);
+                      for (std::size_t p = first; p < last; ++p)
+                        order[cursor[voxelParent[pointToVoxel[p]]]++] = static_cast<std::uint32_t>(p);
+                    });
+}
+
 } // namespace
 
 SuperpointIndex::SuperpointIndex(const Partition& partition)
@@ -48,123 +178,16 @@ SuperpointIndex::SuperpointIndex(const Partition& partition)
   const std::size_t levels = partition.levels.size();
   if (levels == 0)
     return; // only level 0 (raw points): nothing to invert
-
-  // Every parent array must cover the level below and point inside the level above.
-  std::uint32_t below = voxels.count;
-  for (std::size_t l = 0; l < levels; ++l)
-  {
-    const PartitionLevel& level = partition.levels[l];
-    if (level.parent.size() != below)
-      throw Error("partition level " + std::to_string(l + 1) + " has " +
-                  std::to_string(level.parent.size()) + " parents for " + std::to_string(below) +
-                  " elements below it");
-    if (!allBelow(level.parent, level.count))
-      throw Error("partition level " + std::to_string(l + 1) + " names a superpoint beyond its " +
-                  std::to_string(level.count));
-    below = level.count;
-  }
+  checkLevels(partition);
   pointToVoxel_ = voxels.pointToVoxel.data();
   voxelParent_ = partition.levels[0].parent.data();
   parents_.resize(levels);
   for (std::size_t l = 0; l < levels; ++l)
     parents_[l] = partition.levels[l].parent.data();
-
-  // Pass 1: raw points per level-1 superpoint, counted per block of points so that pass 2 can
-  // scatter in parallel and stay stable (ascending point index within a superpoint). The blocks'
-  // histograms together stay within the point count.
-  const std::uint32_t count1 = partition.levels[0].count;
-  const std::size_t threads = static_cast<std::size_t>(tbb::this_task_arena::max_concurrency());
-  std::size_t blocks =
-    std::min<std::size_t>(4 * threads, std::max<std::size_t>(1, pointCount_ >> 18));
-  blocks =
-    std::max<std::size_t>(1, std::min(blocks, pointCount_ / std::max<std::uint32_t>(1, count1)));
-  const std::size_t blockSize = (pointCount_ + blocks - 1) / std::max<std::size_t>(1, blocks);
-  std::vector<std::uint32_t> histogram(blocks * count1, 0);
-  std::atomic<bool> voxelsOk{ true };
-  const std::uint32_t voxelCount = voxels.count;
-  tbb::parallel_for(std::size_t{ 0 },
-                    blocks,
-                    [&](std::size_t b)
-                    {
-                      std::uint32_t* h = histogram.data() + b * count1;
-                      const std::size_t first = b * blockSize,
-                                        last = std::min(pointCount_, first + blockSize);
-                      std::uint32_t worst = 0;
-                      for (std::size_t p = first; p < last; ++p)
-                      {
-                        const std::uint32_t v = pointToVoxel_[p];
-                        worst = std::max(worst, v);
-                        if (v < voxelCount)
-                          ++h[voxelParent_[v]];
-                      }
-                      if (last > first && worst >= voxelCount)
-                        voxelsOk = false;
-                    });
-  if (!voxelsOk)
-    throw Error("partition maps a point to a voxel beyond its " + std::to_string(voxelCount));
-
-  // Sizes bottom-up, then each level's runs top-down: a superpoint's children are laid out one
-  // after the other inside its run, in id order.
-  begin_.resize(levels);
-  size_.resize(levels);
-  size_[0].assign(count1, 0);
-  for (std::size_t b = 0; b < blocks; ++b)
-    for (std::uint32_t s = 0; s < count1; ++s)
-      size_[0][s] += histogram[b * count1 + s];
-  for (std::size_t l = 1; l < levels; ++l)
-  {
-    size_[l].assign(partition.levels[l].count, 0);
-    for (std::size_t s = 0; s < size_[l - 1].size(); ++s)
-      size_[l][parents_[l][s]] += size_[l - 1][s];
-  }
-  {
-    std::vector<std::uint32_t>& top = begin_[levels - 1];
-    top.resize(size_[levels - 1].size());
-    std::uint32_t position = 0;
-    for (std::size_t s = 0; s < top.size(); ++s)
-    {
-      top[s] = position;
-      position += size_[levels - 1][s];
-    }
-  }
-  for (std::size_t l = levels - 1; l-- > 0;)
-  {
-    std::vector<std::uint32_t> cursor = begin_[l + 1];
-    begin_[l].resize(size_[l].size());
-    for (std::size_t s = 0; s < size_[l].size(); ++s)
-    {
-      std::uint32_t& c = cursor[parents_[l + 1][s]];
-      begin_[l][s] = c;
-      c += size_[l][s];
-    }
-  }
-
-  // Pass 2: each block scatters its points behind the earlier blocks' points of each superpoint.
-  tbb::parallel_for(std::size_t{ 0 },
-                    std::size_t{ count1 },
-                    [&](std::size_t s)
-                    {
-                      std::uint32_t position = begin_[0][s];
-                      for (std::size_t b = 0; b < blocks; ++b)
-                      {
-                        std::uint32_t& h = histogram[b * count1 + s];
-                        const std::uint32_t n = h;
-                        h = position;
-                        position += n;
-                      }
-                    });
-  order_ = Array<std::uint32_t>(pointCount_);
-  tbb::parallel_for(std::size_t{ 0 },
-                    blocks,
-                    [&](std::size_t b)
-                    {
-                      std::uint32_t* cursor = histogram.data() + b * count1;
-                      const std::size_t first = b * blockSize,
-                                        last = std::min(pointCount_, first + blockSize);
-                      for (std::size_t p = first; p < last; ++p)
-                        order_[cursor[voxelParent_[pointToVoxel_[p]]]++] =
-                          static_cast<std::uint32_t>(p);
-                    });
+  BlockCounts counts =
+    countPerBlock(pointToVoxel_, voxelParent_, pointCount_, voxels.count, partition.levels[0].count);
+  layOutRuns(partition, counts, parents_, size_, begin_);
+  scatterPoints(counts, begin_[0], pointToVoxel_, voxelParent_, pointCount_, order_);
 }
 
 std::uint32_t SuperpointIndex::superpointCount(int level) const
