@@ -180,8 +180,12 @@ void SuperpointTransformer::save(const std::filesystem::path& file) const
   writeFileAtomically(file, bytes);
 }
 
-SuperpointTransformer SuperpointTransformer::load(const std::filesystem::path& file,
-  const ClassSchema* requiredSchema)
+namespace
+{
+
+/// The file's bytes after the magic, version and size checks, and its JSON header.
+std::pair<std::string, json> readModelBytes(const std::filesystem::path& file,
+  std::uint64_t& headerBytes)
 {
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(file, ec);
@@ -203,7 +207,7 @@ SuperpointTransformer SuperpointTransformer::load(const std::filesystem::path& f
   if (version != kFormatVersion)
     throw FileError(file, "has model format version " + std::to_string(version) +
         "; this Trestle reads version " + std::to_string(kFormatVersion));
-  const auto headerBytes = getLittleEndian<std::uint64_t>(bytes.data() + 16);
+  headerBytes = getLittleEndian<std::uint64_t>(bytes.data() + 16);
   if (headerBytes > kMaxHeaderBytes || 24 + headerBytes > size)
     throw FileError(file, "is truncated (the header runs past the end of the file)");
   json header;
@@ -215,33 +219,87 @@ SuperpointTransformer SuperpointTransformer::load(const std::filesystem::path& f
   {
     throw FileError(file, "is corrupted (its header is not valid JSON)");
   }
+  return { std::move(bytes), std::move(header) };
+}
 
+/// The class schema the model was trained for: `requiredSchema` when given (refused when the
+/// model's fingerprint differs), else the one its header describes.
+ClassSchema schemaOfModel(const json& schemaJson, const ClassSchema* requiredSchema)
+{
+  if (requiredSchema && schemaJson.at("fingerprint").get<std::string>() != requiredSchema->fingerprint())
+  {
+    json wanted{ { "name", requiredSchema->name() }, { "classes", json::array() } };
+    for (const ClassInfo& c : requiredSchema->classes())
+      wanted["classes"].push_back({ { "id", c.id }, { "name", c.name } });
+    throw Error("it was trained for class schema " + describeSchema(schemaJson) + ", not for " +
+      describeSchema(wanted));
+  }
+  if (requiredSchema)
+    return *requiredSchema;
+  json schemaText{ { "schema", schemaJson.at("name") }, { "version", 1 },
+    { "classes", schemaJson.at("classes") } };
+  ClassSchema schema = ClassSchema::fromJson(schemaText.dump());
+  if (schema.fingerprint() != schemaJson.at("fingerprint").get<std::string>())
+    throw Error("its class schema is inconsistent");
+  return schema;
+}
+
+/// The network's weights from the payload, each tensor checked against the table's shape and
+/// extent; every parameter must be there and nothing else.
+void loadWeights(const json& header, const char* payload, std::uint64_t payloadBytes,
+  model::SptNetwork& network)
+{
+  std::map<std::string, const json*> table;
+  for (const json& t : header.at("tensors"))
+    table[t.at("name").get<std::string>()] = &t;
+  torch::NoGradGuard noGrad;
+  std::size_t used = 0;
+  for (auto& item : network->named_parameters())
+  {
+    const auto found = table.find(item.key());
+    if (found == table.end())
+      throw Error("weights of '" + item.key() + "' are missing");
+    const json& t = *found->second;
+    const std::vector<std::int64_t> shape = t.at("shape").get<std::vector<std::int64_t>>();
+    if (shape != item.value().sizes().vec())
+      throw Error("weights of '" + item.key() + "' have the wrong shape");
+    const std::uint64_t offset = t.at("offset").get<std::uint64_t>();
+    const std::uint64_t count = t.at("count").get<std::uint64_t>();
+    if (count != static_cast<std::uint64_t>(item.value().numel()) || offset > payloadBytes ||
+      count * 4 > payloadBytes - offset)
+      throw Error("the tensor table entry of '" + item.key() + "' is inconsistent");
+    torch::Tensor values = torch::empty(item.value().sizes(), torch::kFloat32);
+    float* v = values.data_ptr<float>();
+    for (std::uint64_t i = 0; i < count; ++i)
+    {
+      const auto bits = getLittleEndian<std::uint32_t>(payload + offset + 4 * i);
+      std::memcpy(&v[i], &bits, 4);
+    }
+    item.value().copy_(values);
+    ++used;
+  }
+  if (used != table.size())
+    throw Error("it holds weights this network does not have (another network version?)");
+}
+
+} // namespace
+
+SuperpointTransformer SuperpointTransformer::load(const std::filesystem::path& file,
+  const ClassSchema* requiredSchema)
+{
+  std::uint64_t headerBytes = 0;
+  const auto [bytes, header] = readModelBytes(file, headerBytes);
+  const std::uint64_t size = bytes.size();
   auto impl = std::make_unique<Impl>();
   try
   {
     if (header.value("format", std::string()) != "trestle-superpoint-transformer")
       throw Error("it is not a Superpoint Transformer model");
     const json& schemaJson = header.at("schema");
-    if (requiredSchema && schemaJson.at("fingerprint").get<std::string>() != requiredSchema->fingerprint())
-    {
-      json wanted{ { "name", requiredSchema->name() }, { "classes", json::array() } };
-      for (const ClassInfo& c : requiredSchema->classes())
-        wanted["classes"].push_back({ { "id", c.id }, { "name", c.name } });
-      throw Error("it was trained for class schema " + describeSchema(schemaJson) +
-        ", not for " + describeSchema(wanted));
-    }
+    const ClassSchema schema = schemaOfModel(schemaJson, requiredSchema);
     impl->config = configFromJson(header.at("network"));
     requireKnownInputs(header.at("input_features"), impl->config.featureVersion);
-    if (requiredSchema)
-      impl->schema = *requiredSchema;
-    else
-    {
-      json schemaText{ { "schema", schemaJson.at("name") }, { "version", 1 },
-        { "classes", schemaJson.at("classes") } };
-      impl->schema = ClassSchema::fromJson(schemaText.dump());
-      if (impl->schema.fingerprint() != schemaJson.at("fingerprint").get<std::string>())
-        throw Error("its class schema is inconsistent");
-    }
+    impl->schema = schema;
     impl->partitionParameters = header.at("partition_parameters").dump();
     impl->trainingManifest = header.at("training_manifest").dump();
     impl->validationMetrics = header.at("validation_metrics").dump();
@@ -255,40 +313,9 @@ SuperpointTransformer SuperpointTransformer::load(const std::filesystem::path& f
     const char* payload = bytes.data() + 24 + headerBytes;
     if (hex64(fnv1a(payload, payloadBytes)) != header.at("payload_fnv1a64").get<std::string>())
       throw Error("its weights are corrupted (checksum mismatch)");
-
-    std::map<std::string, const json*> table;
-    for (const json& t : header.at("tensors"))
-      table[t.at("name").get<std::string>()] = &t;
     model::useAllCores();
     impl->network = model::SptNetwork(impl->config, static_cast<int>(impl->schema.size()));
-    torch::NoGradGuard noGrad;
-    std::size_t used = 0;
-    for (auto& item : impl->network->named_parameters())
-    {
-      const auto found = table.find(item.key());
-      if (found == table.end())
-        throw Error("weights of '" + item.key() + "' are missing");
-      const json& t = *found->second;
-      const std::vector<std::int64_t> shape = t.at("shape").get<std::vector<std::int64_t>>();
-      if (shape != item.value().sizes().vec())
-        throw Error("weights of '" + item.key() + "' have the wrong shape");
-      const std::uint64_t offset = t.at("offset").get<std::uint64_t>();
-      const std::uint64_t count = t.at("count").get<std::uint64_t>();
-      if (count != static_cast<std::uint64_t>(item.value().numel()) || offset > payloadBytes ||
-        count * 4 > payloadBytes - offset)
-        throw Error("the tensor table entry of '" + item.key() + "' is inconsistent");
-      torch::Tensor values = torch::empty(item.value().sizes(), torch::kFloat32);
-      float* v = values.data_ptr<float>();
-      for (std::uint64_t i = 0; i < count; ++i)
-      {
-        const auto bits = getLittleEndian<std::uint32_t>(payload + offset + 4 * i);
-        std::memcpy(&v[i], &bits, 4);
-      }
-      item.value().copy_(values);
-      ++used;
-    }
-    if (used != table.size())
-      throw Error("it holds weights this network does not have (another network version?)");
+    loadWeights(header, payload, payloadBytes, impl->network);
   }
   catch (const FileError&)
   {
