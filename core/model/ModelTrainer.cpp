@@ -150,7 +150,90 @@ std::vector<double> balancedClassWeights(const std::vector<const Partition*>& cl
   return weight;
 }
 
+/// TRESTLE_MODEL_TRACE=1 prints the wall time of each stage of a training step to stderr.
+class StepTrace
+{
+public:
+  void lap(const char* stage)
+  {
+    if (!enabled_)
+      return;
+    const auto now = std::chrono::steady_clock::now();
+    std::fprintf(stderr, "train: %-12s %.3f s\n", stage, std::chrono::duration<double>(now - clock_).count());
+    clock_ = now;
+  }
+  bool enabled() const { return enabled_; }
+
+private:
+  bool enabled_ = std::getenv("TRESTLE_MODEL_TRACE") != nullptr;
+  std::chrono::steady_clock::time_point clock_ = std::chrono::steady_clock::now();
+};
+
+/// Eq. 4's loss of one step and what the epoch's statistics add from it.
+struct StepLoss
+{
+  bool taught = false; ///< false: the crop had no labelled point
+  double loss = 0, level1 = 0, level2 = 0, correct = 0, labelled = 0;
+};
+
+/// Eq. 4 on the network's output for `scene`: cross-entropy on each level-1 superpoint's
+/// majority label weighted by its size, plus mu times the level-2 term against the label
+/// distribution. Sizes count labelled raw points only; |C| is the crop's labelled point count.
+StepLoss backpropagate(const SceneFeatures& scene, const model::NetworkOutput& out,
+  const torch::Tensor& classWeight, int classCount, double mu, torch::optim::AdamW& optimizer,
+  const torch::Device& device)
+{
+  StepLoss result;
+  const torch::Tensor hist1 = torch::from_blob(const_cast<float*>(scene.level1.labelHistogram.data()),
+    { static_cast<std::int64_t>(scene.level1.count), classCount }, torch::kFloat32)
+                                .to(device);
+  const torch::Tensor hist2 = torch::from_blob(const_cast<float*>(scene.level2.labelHistogram.data()),
+    { static_cast<std::int64_t>(scene.level2.count), classCount }, torch::kFloat32)
+                                .to(device);
+  const torch::Tensor size1 = hist1.sum(1);
+  const torch::Tensor size2 = hist2.sum(1);
+  const double total = size1.sum().item<double>();
+  if (total <= 0)
+    return result; // a cloud without a single labelled point teaches nothing
+  const torch::Tensor majority = hist1.argmax(1);
+  const torch::Tensor logp1 = torch::log_softmax(out.level1Logits, 1);
+  const torch::Tensor ce1 = -logp1.gather(1, majority.unsqueeze(1)).squeeze(1);
+  const torch::Tensor loss1 = (size1 * classWeight.index_select(0, majority) * ce1).sum() / total;
+  const torch::Tensor distribution = hist2 / size2.clamp_min(1.0).unsqueeze(1);
+  const torch::Tensor ce2 =
+    -(distribution * classWeight.unsqueeze(0) * torch::log_softmax(out.level2Logits, 1)).sum(1);
+  const torch::Tensor loss2 = (size2 * ce2).sum() / total;
+  const torch::Tensor loss = loss1 + mu * loss2;
+
+  optimizer.zero_grad();
+  loss.backward();
+  optimizer.step();
+
+  result.taught = true;
+  result.loss = loss.item<double>();
+  result.level1 = loss1.item<double>();
+  result.level2 = loss2.item<double>();
+  torch::NoGradGuard noGrad;
+  const torch::Tensor hit = out.level1Logits.argmax(1).eq(majority).to(torch::kFloat32);
+  result.correct = (hit * hist1.gather(1, majority.unsqueeze(1)).squeeze(1)).sum().item<double>();
+  result.labelled = total;
+  return result;
+}
+
 } // namespace
+
+/// Sets the cosine schedule's learning rate for epoch `epoch` (1-based) on every group.
+double ModelTrainer::scheduleLearningRate(int epoch)
+{
+  State& st = *state_;
+  const TrainingOptions& o = st.options;
+  const double t = std::min(1.0, static_cast<double>(epoch - 1) / std::max(1, o.epochs - 1));
+  const double rate = o.finalLearningRate +
+    0.5 * (o.learningRate - o.finalLearningRate) * (1.0 + std::cos(3.141592653589793 * t));
+  for (auto& group : st.optimizer->param_groups())
+    static_cast<torch::optim::AdamWOptions&>(group.options()).lr(rate);
+  return rate;
+}
 
 EpochStats ModelTrainer::trainEpoch(const std::vector<const Partition*>& clouds,
   Progress* progress)
@@ -174,11 +257,7 @@ EpochStats ModelTrainer::trainEpoch(const std::vector<const Partition*>& clouds,
 
   EpochStats stats;
   stats.epoch = ++st.epochsDone;
-  const double t = std::min(1.0, static_cast<double>(stats.epoch - 1) / std::max(1, o.epochs - 1));
-  stats.learningRate = o.finalLearningRate +
-    0.5 * (o.learningRate - o.finalLearningRate) * (1.0 + std::cos(3.141592653589793 * t));
-  for (auto& group : st.optimizer->param_groups())
-    static_cast<torch::optim::AdamWOptions&>(group.options()).lr(stats.learningRate);
+  stats.learningRate = scheduleLearningRate(stats.epoch);
 
   // Visit clouds (each cropsPerCloud times when cropping) in a seeded random order.
   const std::size_t visits = o.cropRadius > 0 ? static_cast<std::size_t>(std::max(1, o.cropsPerCloud)) : 1;
@@ -189,47 +268,23 @@ EpochStats ModelTrainer::trainEpoch(const std::vector<const Partition*>& clouds,
     std::swap(order[i - 1], order[st.rng() % i]);
 
   network.train();
-  // TRESTLE_MODEL_TRACE=1 prints the wall time of each stage of a step to stderr.
-  static const bool trace = std::getenv("TRESTLE_MODEL_TRACE") != nullptr;
-  auto clock = std::chrono::steady_clock::now();
-  auto lap = [&](const char* stage)
-  {
-    if (!trace)
-      return;
-    const auto now = std::chrono::steady_clock::now();
-    std::fprintf(stderr, "train: %-12s %.3f s\n", stage,
-      std::chrono::duration<double>(now - clock).count());
-    clock = now;
-  };
+  StepTrace trace;
   double correct = 0, labelled = 0;
   std::vector<std::uint32_t> voxels;
   std::vector<std::int64_t> offsets;
   std::vector<float> rows;
   for (std::size_t step = 0; step < order.size(); ++step)
   {
-    const Partition& whole = *clouds[order[step]];
     Partition crop;
     Augmentation aug;
-    if (o.cropRadius > 0)
-    {
-      auto sphere = st.spheres.find(&whole);
-      if (sphere == st.spheres.end())
-        sphere = st.spheres.emplace(&whole, cloudSphereOf(whole)).first;
-      aug.cloudSphere = sphere->second;
-      const PartitionLevel& l2 = whole.levels.at(1);
-      const std::size_t q = static_cast<std::size_t>(st.rng() % std::max<std::uint32_t>(1, l2.count));
-      crop = cropPartition(whole, l2.centroid[3 * q], l2.centroid[3 * q + 1], o.cropRadius);
-    }
-    const Partition& partition = o.cropRadius > 0 ? crop : whole;
-    if (o.augment)
-      drawAugmentation(o, st.rng, aug);
+    const Partition& partition = stepCloud(*clouds[order[step]], crop, aug);
     const SceneFeatures scene =
       assembleScene(partition, impl.schema, impl.config.elevationScale, aug,
         impl.config.maxNeighbours, impl.config.featureVersion);
     if (scene.level1.labelHistogram.empty())
       throw Error("training needs labelled clouds; a partition has no label histograms");
-    lap("assembly");
-    if (trace)
+    trace.lap("assembly");
+    if (trace.enabled())
       std::fprintf(stderr, "train: %u + %u superpoints, %zu + %zu directed edges\n",
         scene.level1.count, scene.level2.count, scene.level1.edgeCount(),
         scene.level2.edgeCount());
@@ -240,48 +295,20 @@ EpochStats ModelTrainer::trainEpoch(const std::vector<const Partition*>& clouds,
       { static_cast<std::int64_t>(voxels.size()), kVoxelInputCount }, torch::kFloat32)
                                    .to(device);
     const model::SceneTensors tensors = model::toTensors(scene, device);
-    lap("voxel rows");
+    trace.lap("voxel rows");
     const torch::Tensor pooled = model::segmentMax(network.pointStage(inputs), offsets);
-    lap("point stage");
+    trace.lap("point stage");
     const model::NetworkOutput out = network.forward(pooled, tensors);
-    lap("transformer");
-
-    // Eq. 4. Sizes count labelled raw points only; |C| is the cloud's labelled point count.
-    const torch::Tensor hist1 = torch::from_blob(const_cast<float*>(scene.level1.labelHistogram.data()),
-      { static_cast<std::int64_t>(scene.level1.count), classCount }, torch::kFloat32)
-                                  .to(device);
-    const torch::Tensor hist2 = torch::from_blob(const_cast<float*>(scene.level2.labelHistogram.data()),
-      { static_cast<std::int64_t>(scene.level2.count), classCount }, torch::kFloat32)
-                                  .to(device);
-    const torch::Tensor size1 = hist1.sum(1);
-    const torch::Tensor size2 = hist2.sum(1);
-    const double total = size1.sum().item<double>();
-    if (total <= 0)
-      continue; // a cloud without a single labelled point teaches nothing
-    const torch::Tensor majority = hist1.argmax(1);
-    const torch::Tensor logp1 = torch::log_softmax(out.level1Logits, 1);
-    const torch::Tensor ce1 = -logp1.gather(1, majority.unsqueeze(1)).squeeze(1);
-    const torch::Tensor loss1 = (size1 * classWeight.index_select(0, majority) * ce1).sum() / total;
-    const torch::Tensor distribution = hist2 / size2.clamp_min(1.0).unsqueeze(1);
-    const torch::Tensor ce2 =
-      -(distribution * classWeight.unsqueeze(0) * torch::log_softmax(out.level2Logits, 1)).sum(1);
-    const torch::Tensor loss2 = (size2 * ce2).sum() / total;
-    const torch::Tensor loss = loss1 + o.mu * loss2;
-
-    st.optimizer->zero_grad();
-    loss.backward();
-    st.optimizer->step();
-    lap("backward");
-
-    stats.loss += loss.item<double>();
-    stats.level1Loss += loss1.item<double>();
-    stats.level2Loss += loss2.item<double>();
-    {
-      torch::NoGradGuard noGrad;
-      const torch::Tensor hit = out.level1Logits.argmax(1).eq(majority).to(torch::kFloat32);
-      correct += (hit * hist1.gather(1, majority.unsqueeze(1)).squeeze(1)).sum().item<double>();
-      labelled += total;
-    }
+    trace.lap("transformer");
+    const StepLoss l = backpropagate(scene, out, classWeight, classCount, o.mu, *st.optimizer, device);
+    trace.lap("backward");
+    if (!l.taught)
+      continue;
+    stats.loss += l.loss;
+    stats.level1Loss += l.level1;
+    stats.level2Loss += l.level2;
+    correct += l.correct;
+    labelled += l.labelled;
     reportProgress(progress, static_cast<double>(step + 1) / static_cast<double>(order.size()));
   }
   const double n = std::max<std::size_t>(1, order.size());
@@ -290,6 +317,27 @@ EpochStats ModelTrainer::trainEpoch(const std::vector<const Partition*>& clouds,
   stats.level2Loss /= n;
   stats.level1Accuracy = labelled > 0 ? correct / labelled : 0.0;
   return stats;
+}
+
+/// The cloud one step trains on: a crop of `whole` around a random level-2 superpoint when
+/// cropping (kept in `crop`), else the whole cloud; and the step's augmentation draw.
+const Partition& ModelTrainer::stepCloud(const Partition& whole, Partition& crop, Augmentation& aug)
+{
+  State& st = *state_;
+  const TrainingOptions& o = st.options;
+  if (o.cropRadius > 0)
+  {
+    auto sphere = st.spheres.find(&whole);
+    if (sphere == st.spheres.end())
+      sphere = st.spheres.emplace(&whole, cloudSphereOf(whole)).first;
+    aug.cloudSphere = sphere->second;
+    const PartitionLevel& l2 = whole.levels.at(1);
+    const std::size_t q = static_cast<std::size_t>(st.rng() % std::max<std::uint32_t>(1, l2.count));
+    crop = cropPartition(whole, l2.centroid[3 * q], l2.centroid[3 * q + 1], o.cropRadius);
+  }
+  if (o.augment)
+    drawAugmentation(o, st.rng, aug);
+  return o.cropRadius > 0 ? crop : whole;
 }
 
 } // namespace trestle

@@ -13,6 +13,7 @@
 namespace trestle
 {
 
+struct Augmentation;
 struct Partition;
 class Progress;
 class SuperpointTransformer;
@@ -73,6 +74,12 @@ public:
   const std::vector<double>& classWeights() const noexcept;
 
 private:
+  /// The cosine schedule's rate for `epoch` (1-based), set on the optimizer.
+  double scheduleLearningRate(int epoch);
+  /// What one step trains on (a crop of `whole`, kept in `crop`, or `whole`) and its
+  /// augmentation draw.
+  const Partition& stepCloud(const Partition& whole, Partition& crop, Augmentation& aug);
+
   struct State;
   std::unique_ptr<State> state_;
 };

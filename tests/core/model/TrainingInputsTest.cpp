@@ -137,7 +137,9 @@ TEST(SceneFeatures, NeighbourCapKeepsTheSelfEdgeAndTheNearest)
     std::set<std::int64_t> kept(c.edgeTarget.begin() + b, c.edgeTarget.begin() + e);
     for (std::int64_t i = a.edgeOffsets[s]; i < a.edgeOffsets[s + 1]; ++i)
       if (!kept.count(a.edgeTarget[i]))
+      {
         EXPECT_GE(dist(s, a.edgeTarget[i]), farthestKept - 1e-9);
+      }
   }
 }
 
@@ -163,7 +165,9 @@ TEST(ModelTrainer, BalancedWeightsFavourRareClassesAndAverageToOne)
   for (int a = 0; a < 4; ++a)
     for (int b = 0; b < 4; ++b)
       if (count[a] > 0 && count[b] > 0 && count[a] < count[b])
+      {
         EXPECT_GT(w[a], w[b]) << a << " is rarer than " << b;
+      }
 
   options.balanceClasses = false;
   SuperpointTransformer plain(ClassSchema::bridge4(), smallConfig(), 1);
