@@ -177,76 +177,98 @@ double sceneGroundHeight(const BridgeParameters& p, double x, double y)
   return std::max(naturalGround(p, shape, x, y), embankment(p, x, y));
 }
 
-void addSceneBackground(const BridgeParameters& p, LabelledMesh& mesh)
+namespace
 {
-  MeshBuilder b(mesh);
-  b.setMaxSegment(alignmentMaxSegment(p));
-  const double halfL = 0.5 * p.length, halfW = 0.5 * p.width;
-  const double zA = p.deckTopZ() - 0.03;
-  const double xc = crossingCentreX(p);
-  const double extX = halfL + 70, extY = halfW + 55;
-  const TerrainShape shape = terrainShape(p);
 
-  // ---- terrain, embankments, roads --------------------------------------------------------------
-  b.setClass(kBackground, SurfaceMaterial::Grass);
-  auto height = [&](double x, double y) {
+/// The ground around a bridge and the sizes every part of the background reads.
+struct Surroundings
+{
+  const BridgeParameters& p;
+  LabelledMesh& mesh;
+  MeshBuilder& b;
+  double halfL, halfW, zA, xc, extX, extY;
+  TerrainShape shape;
+
+  double height(double x, double y) const
+  {
     return std::max(naturalGround(p, shape, x, y), embankment(p, x, y));
-  };
+  }
+  /// Inside the bridge, its approaches and embankments, or the road or river it crosses.
+  bool blocked(double x, double y, double margin) const
+  {
+    return std::fabs(y) < halfW + 6 + margin || std::fabs(x - xc) < 0.5 * p.crossingWidth + 3 + margin;
+  }
+};
+
+/// Terrain, embankments, roads and the water surface of a river or valley.
+void addTerrain(const Surroundings& s)
+{
+  const BridgeParameters& p = s.p;
+  MeshBuilder& b = s.b;
+  b.setClass(kBackground, SurfaceMaterial::Grass);
   auto material = [&](double x, double y) {
     const double ax = std::fabs(x), ay = std::fabs(y);
-    if (p.crossing == Crossing::Road && std::fabs(x - xc) < 0.5 * p.crossingWidth)
+    if (p.crossing == Crossing::Road && std::fabs(x - s.xc) < 0.5 * p.crossingWidth)
       return SurfaceMaterial::Asphalt;
-    if (p.crossing == Crossing::Railway && std::fabs(x - xc) < 0.5 * p.crossingWidth)
+    if (p.crossing == Crossing::Railway && std::fabs(x - s.xc) < 0.5 * p.crossingWidth)
       return SurfaceMaterial::Soil; // ballast
-    if (ax > halfL + p.abutmentThickness && ay < halfW - p.parapetBaseWidth)
+    if (ax > s.halfL + p.abutmentThickness && ay < s.halfW - p.parapetBaseWidth)
       return SurfaceMaterial::Asphalt;
-    const double nat = naturalGround(p, shape, x, y);
+    const double nat = naturalGround(p, s.shape, x, y);
     if (embankment(p, x, y) > nat + 0.2 || nat < -0.3)
       return SurfaceMaterial::Soil;
     return SurfaceMaterial::Grass;
   };
-  b.heightField(-extX, -extY, extX, extY, 1.0, height, material);
+  b.heightField(-s.extX, -s.extY, s.extX, s.extY, 1.0,
+    [&](double x, double y) { return s.height(x, y); }, material);
   if (p.crossing == Crossing::River || p.crossing == Crossing::Valley)
   {
     b.setClass(kBackground, SurfaceMaterial::Water);
     const double w = 0.5 * p.crossingWidth + 1.8;
-    b.quad({ xc - w, -extY, -0.6 }, { xc + w, -extY, -0.6 }, { xc + w, extY, -0.6 }, { xc - w, extY, -0.6 });
+    b.quad({ s.xc - w, -s.extY, -0.6 }, { s.xc + w, -s.extY, -0.6 }, { s.xc + w, s.extY, -0.6 },
+      { s.xc - w, s.extY, -0.6 });
   }
+}
 
-  // ---- barriers continuing past the bridge ends: same shape as the parapet, background -------
-  b.setClass(kBackground, (p.parapetType == ParapetType::ConcreteBarrier || p.parapetType == ParapetType::SolidWall) ? SurfaceMaterial::Concrete
-                                                                        : SurfaceMaterial::Steel);
+/// Barriers continuing past the bridge ends (the parapet's shape, background) and streetlamps
+/// standing on the parapets.
+void addBarriersAndLamps(const Surroundings& s)
+{
+  const BridgeParameters& p = s.p;
+  MeshBuilder& b = s.b;
+  b.setClass(kBackground, (p.parapetType == ParapetType::ConcreteBarrier || p.parapetType == ParapetType::SolidWall)
+      ? SurfaceMaterial::Concrete
+      : SurfaceMaterial::Steel);
   const double deckEnd = p.deckEndX();
   for (double side : { -1.0, 1.0 })
   {
-    addBarrier(b, p, side, deckEnd + 0.02, deckEnd + p.barrierExtension, zA);
-    addBarrier(b, p, side, -deckEnd - p.barrierExtension, -deckEnd - 0.02, zA);
+    addBarrier(b, p, side, deckEnd + 0.02, deckEnd + p.barrierExtension, s.zA);
+    addBarrier(b, p, side, -deckEnd - p.barrierExtension, -deckEnd - 0.02, s.zA);
   }
-
-  // ---- streetlamps standing on the parapets -------------------------------------------------
-  if (p.lampSpacing > 0)
+  if (p.lampSpacing <= 0)
+    return;
+  const double topZ = p.parapetBaseZ() + p.parapetHeight;
+  const double inset = p.parapetType == ParapetType::ConcreteBarrier ? 0.09 : 0.2;
+  const int count = std::max(1, static_cast<int>(2 * deckEnd / p.lampSpacing));
+  const double first = -0.5 * (count - 1) * p.lampSpacing;
+  for (int i = 0; i < count; ++i)
   {
-    const double topZ = p.parapetBaseZ() + p.parapetHeight;
-    const double inset = p.parapetType == ParapetType::ConcreteBarrier ? 0.09 : 0.2;
-    const int count = std::max(1, static_cast<int>(2 * deckEnd / p.lampSpacing));
-    const double first = -0.5 * (count - 1) * p.lampSpacing;
-    for (int i = 0; i < count; ++i)
-    {
-      const double x = first + i * p.lampSpacing;
-      addStreetlamp(b, x, halfW - inset, topZ, -1.0);
-      if (p.lampsBothSides)
-        addStreetlamp(b, x + 0.5 * p.lampSpacing * (i + 1 < count ? 1 : 0), -halfW + inset, topZ, 1.0);
-    }
+    const double x = first + i * p.lampSpacing;
+    addStreetlamp(b, x, s.halfW - inset, topZ, -1.0);
+    if (p.lampsBothSides)
+      addStreetlamp(b, x + 0.5 * p.lampSpacing * (i + 1 < count ? 1 : 0), -s.halfW + inset, topZ, 1.0);
   }
+}
 
-  SceneRandom r(streamSeed(p.seed, 202));
-  // Which vehicles drive, and how fast, comes from a stream of its own: the draws of `r` (and
-  // so every seed's mesh) stay what they were before vehicles moved.
-  SceneRandom traffic(streamSeed(p.seed, 303));
+/// Vehicles on the deck, on the approaches, on (or parked beside) the road below. Which drive,
+/// and how fast, comes from a stream of its own (`traffic`): the draws of `r` (and so every
+/// seed's mesh) stay what they were before vehicles moved. A vehicle drives with probability
+/// `share` along x or y at 8-20 m/s over the whole road within the scene (wrapping at its end);
+/// in the mesh it stands where it is at t = 0.
+void addVehicles(const Surroundings& s, SceneRandom& r, SceneRandom& traffic)
+{
+  const BridgeParameters& p = s.p;
   std::vector<MovingVehicle> moving;
-  // A vehicle drives with probability `share` along x or y at 8-20 m/s in the heading `sign`,
-  // over the whole road within the scene (wrapping at its end). In the mesh it stands where it
-  // is at t = 0.
   auto drive = [&](std::uint32_t firstFace, double share, bool alongY, double sign, double start,
                  double laneHalfLength) {
     const bool drives = traffic.chance(share);
@@ -255,7 +277,7 @@ void addSceneBackground(const BridgeParameters& p, LabelledMesh& mesh)
       return;
     MovingVehicle v;
     v.firstFace = firstFace;
-    v.faceCount = static_cast<std::uint32_t>(mesh.faceCount()) - firstFace;
+    v.faceCount = static_cast<std::uint32_t>(s.mesh.faceCount()) - firstFace;
     v.alongY = alongY;
     v.velocity = sign * speed;
     v.start = start;
@@ -263,58 +285,56 @@ void addSceneBackground(const BridgeParameters& p, LabelledMesh& mesh)
     v.laneMax = laneHalfLength;
     moving.push_back(v);
   };
-  // ---- vehicles: on the deck, on the approaches, on (or parked beside) the road below --------
+  const double deckEnd = p.deckEndX();
   for (int v = 0; v < p.vehicles; ++v)
   {
-    const auto firstFace = static_cast<std::uint32_t>(mesh.faceCount());
+    const auto firstFace = static_cast<std::uint32_t>(s.mesh.faceCount());
     const double where = r.uniform();
     if (where < 0.4)
     {
       const double lane = (r.chance(0.5) ? 1 : -1) * r.uniform(0.2, 0.35) * p.width;
-      const double x = r.uniform(-halfL + 3, halfL - 3);
-      const double z = p.deckTopZ() + p.crossFall * (halfW - std::fabs(lane));
-      addVehicle(b, x, lane, z, lane > 0 ? 0 : kPi, r);
-      drive(firstFace, 0.6, false, lane > 0 ? 1 : -1, x, extX - 3);
+      const double x = r.uniform(-s.halfL + 3, s.halfL - 3);
+      const double z = p.deckTopZ() + p.crossFall * (s.halfW - std::fabs(lane));
+      addVehicle(s.b, x, lane, z, lane > 0 ? 0 : kPi, r);
+      drive(firstFace, 0.6, false, lane > 0 ? 1 : -1, x, s.extX - 3);
     }
     else if (where < 0.7 || p.crossing != Crossing::Road)
     {
       const double sgn = r.chance(0.5) ? 1 : -1;
       const double x = sgn * r.uniform(deckEnd + 4, deckEnd + 45);
       const double lane = (r.chance(0.5) ? 1 : -1) * r.uniform(0.15, 0.3) * p.width;
-      addVehicle(b, x, lane, height(x, lane) - 0.02, lane > 0 ? 0 : kPi, r);
-      drive(firstFace, 0.6, false, lane > 0 ? 1 : -1, x, extX - 3);
+      addVehicle(s.b, x, lane, s.height(x, lane) - 0.02, lane > 0 ? 0 : kPi, r);
+      drive(firstFace, 0.6, false, lane > 0 ? 1 : -1, x, s.extX - 3);
     }
     else
     {
       const bool parked = r.chance(0.5);
       const double off = parked ? 0.5 * p.crossingWidth - 1.2 : r.uniform(1.2, 2.5);
-      const double x = xc + (r.chance(0.5) ? off : -off);
-      const double y = r.uniform(-extY + 10, extY - 10);
-      addVehicle(b, x, y, 0.0, 0.5 * kPi, r);
+      const double x = s.xc + (r.chance(0.5) ? off : -off);
+      const double y = r.uniform(-s.extY + 10, s.extY - 10);
+      addVehicle(s.b, x, y, 0.0, 0.5 * kPi, r);
       // Right-hand traffic in the lanes; the ones beside the road stay parked.
-      drive(firstFace, parked ? 0.0 : 1.0, true, x > xc ? 1 : -1, y, extY - 3);
+      drive(firstFace, parked ? 0.0 : 1.0, true, x > s.xc ? 1 : -1, y, s.extY - 3);
     }
   }
   if (!moving.empty())
-    mesh.comments.emplace_back(kMovingVehiclesComment, encodeMovingVehicles(moving));
+    s.mesh.comments.emplace_back(kMovingVehiclesComment, encodeMovingVehicles(moving));
+}
 
-  // ---- trees ---------------------------------------------------------------------------------
-  auto blocked = [&](double x, double y, double margin) {
-    if (std::fabs(y) < halfW + 6 + margin)
-      return true; // bridge, approach roads and embankments
-    if (std::fabs(x - xc) < 0.5 * p.crossingWidth + 3 + margin)
-      return true; // road or river
-    return false;
-  };
+/// Trees and buildings where the bridge, its approaches and the crossing leave room.
+void addTreesAndBuildings(const Surroundings& s, SceneRandom& r)
+{
+  const BridgeParameters& p = s.p;
+  MeshBuilder& b = s.b;
   for (int t = 0, attempts = 0; t < p.trees && attempts < 50 * p.trees; ++attempts)
   {
-    const double x = r.uniform(-extX + 3, extX - 3), y = r.uniform(-extY + 3, extY - 3);
+    const double x = r.uniform(-s.extX + 3, s.extX - 3), y = r.uniform(-s.extY + 3, s.extY - 3);
     const double crown = r.uniform(1.5, 3.5);
-    if (blocked(x, y, crown))
+    if (s.blocked(x, y, crown))
       continue;
     ++t;
     const double trunkH = r.uniform(2.0, 4.5);
-    const double z = height(x, y) - 0.3;
+    const double z = s.height(x, y) - 0.3;
     b.setClass(kBackground, SurfaceMaterial::Bark);
     b.cylinder({ x, y, z }, r.uniform(0.15, 0.3), 0.12, trunkH + 0.3 + 0.5 * crown, 8);
     b.setClass(kBackground, SurfaceMaterial::Foliage);
@@ -322,26 +342,40 @@ void addSceneBackground(const BridgeParameters& p, LabelledMesh& mesh)
     b.blob({ x, y, z + 0.3 + trunkH + 0.8 * crown }, { crown, crown * r.uniform(0.8, 1.2), crown * r.uniform(0.8, 1.3) },
       [jitterSeed](int i) { return 2.0 * FastRandom(streamSeed(jitterSeed, std::uint64_t(i))).uniform() - 1.0; });
   }
-
-  // ---- buildings -----------------------------------------------------------------------------
   for (int k = 0, attempts = 0; k < p.buildings && attempts < 100 * p.buildings; ++attempts)
   {
-    const double x = r.uniform(-extX + 12, extX - 12), y = r.uniform(-extY + 10, extY - 10);
+    const double x = r.uniform(-s.extX + 12, s.extX - 12), y = r.uniform(-s.extY + 10, s.extY - 10);
     const double lx = r.uniform(8, 20), ly = r.uniform(8, 14), h = r.uniform(4, 14);
-    if (blocked(x, y, 0.5 * std::max(lx, ly) + 18))
+    if (s.blocked(x, y, 0.5 * std::max(lx, ly) + 18))
       continue;
     ++k;
-    double z = height(x, y);
+    double z = s.height(x, y);
     for (double sx : { -0.5, 0.5 })
       for (double sy : { -0.5, 0.5 })
-        z = std::min(z, height(x + sx * lx, y + sy * ly));
+        z = std::min(z, s.height(x + sx * lx, y + sy * ly));
     b.setClass(kBackground, r.chance(0.5) ? SurfaceMaterial::Brick : SurfaceMaterial::Concrete);
     const double yaw = r.uniform(-0.3, 0.3);
     b.box({ x - lx / 2, y - ly / 2, z - 0.5 }, { x + lx / 2, y + ly / 2, z + h }, yaw);
     b.setClass(kBackground, SurfaceMaterial::Glass);
     b.box({ x - lx / 2 - 0.05, y - ly / 2 - 0.05, z + h }, { x + lx / 2 + 0.05, y + ly / 2 + 0.05, z + h + 0.3 }, yaw);
   }
+}
 
+} // namespace
+
+void addSceneBackground(const BridgeParameters& p, LabelledMesh& mesh)
+{
+  MeshBuilder b(mesh);
+  b.setMaxSegment(alignmentMaxSegment(p));
+  const double halfL = 0.5 * p.length, halfW = 0.5 * p.width;
+  const Surroundings s{ p, mesh, b, halfL, halfW, p.deckTopZ() - 0.03, crossingCentreX(p),
+    halfL + 70, halfW + 55, terrainShape(p) };
+  addTerrain(s);
+  addBarriersAndLamps(s);
+  SceneRandom r(streamSeed(p.seed, 202));
+  SceneRandom traffic(streamSeed(p.seed, 303));
+  addVehicles(s, r, traffic);
+  addTreesAndBuildings(s, r);
   addSceneExtras(b, p);
 }
 
