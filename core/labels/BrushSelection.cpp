@@ -234,33 +234,22 @@ BrushSelection::BrushSelection(const PointCloud& cloud, const SuperpointIndex* i
 
 BrushSelection::~BrushSelection() = default;
 
-template<class Region>
-void BrushSelection::select(const ViewProjection& view,
-                            const Region& region,
-                            const BrushDepth& depth,
-                            std::vector<std::uint32_t>& out)
+/// The brush's pixels: the frame's pixels the brush's box covers, as a zw x zh window at (i0, j0).
+struct BrushSelection::PixelWindow
+{
+  int i0 = 0, j0 = 0, i1 = 0, j1 = 0, zw = 0, zh = 0;
+  std::size_t cells = 0;
+};
+
+namespace
+{
+constexpr float kFar = std::numeric_limits<float>::infinity();
+} // namespace
+
+std::size_t BrushSelection::cullBlocks(const ViewProjection& view, const double cullBox[4])
 {
   Scratch& sc = *scratch_;
-  out.clear();
-  lastProjected_ = 0;
-  WindowBox box = region.box();
-  box.x0 = std::max(box.x0, 0.0);
-  box.y0 = std::max(box.y0, 0.0);
-  box.x1 = std::min(box.x1, double(view.width()));
-  box.y1 = std::min(box.y1, double(view.height()));
-  if (!(box.x0 <= box.x1 && box.y0 <= box.y1))
-    return;
-  const ClipRegion* clip = depth.clip && depth.clip->active() ? depth.clip : nullptr;
-  const bool visibleOnly = depth.mode == DepthMode::Visible;
-  const bool ownZ = visibleOnly && depth.depthBuffer == nullptr;
-  // Whole pixels, as GL draws point sprites.
-  const int splat = std::max(1, static_cast<int>(std::lround(depth.splatSize)));
-  // Points outside the brush can hide points inside it through their splats.
-  const double margin = ownZ ? 0.5 * splat + 1.0 : 0.0;
-  // Each candidate block writes its hits at its own offset of the scratch runs, then the runs are
-  // packed in block order: deterministic output without locks.
-  const WindowBox cull{ box.x0 - margin, box.y0 - margin, box.x1 + margin, box.y1 + margin };
-
+  const WindowBox cull{ cullBox[0], cullBox[1], cullBox[2], cullBox[3] };
   const std::size_t blockCount = blocks_.blockCount();
   sc.reached.resize(blockCount);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks_.groupCount(), 16),
@@ -284,196 +273,256 @@ void BrushSelection::select(const ViewProjection& view,
       sc.candidates.push_back(static_cast<std::uint32_t>(b));
       sc.offsets.push_back(sc.offsets.back() + (blocks_.first(b + 1) - blocks_.first(b)));
     }
+  return sc.candidates.size();
+}
+
+/// Each thread splats into its own z-buffer (no atomics); the minimum of them is the frame's.
+/// The points inside the brush are kept with their pixel and depth on the way, so that after
+/// the z-buffer is complete they are only compared, not projected again.
+template<class Region>
+void BrushSelection::splatOwnDepth(const ViewProjection& view, const Region& region,
+                                   const ClipRegion* clip, int splat, const PixelWindow& w)
+{
+  Scratch& sc = *scratch_;
   const std::size_t candidateCount = sc.candidates.size();
-  lastProjected_ = sc.offsets.back();
-  if (candidateCount == 0)
-    return;
-
-  // Visibility per brush pixel (the pixels the brush's box covers).
-  const int i0 = static_cast<int>(std::floor(box.x0)), j0 = static_cast<int>(std::floor(box.y0));
-  const int i1 = std::min(view.width() - 1, static_cast<int>(std::floor(box.x1)));
-  const int j1 = std::min(view.height() - 1, static_cast<int>(std::floor(box.y1)));
-  const int zw = i1 - i0 + 1, zh = j1 - j0 + 1;
-  const std::size_t cells = std::size_t(zw) * std::size_t(zh);
-  constexpr float kFar = std::numeric_limits<float>::infinity();
-  if (ownZ)
-  {
-    // Each thread splats into its own z-buffer (no atomics); the minimum of them is the frame's.
-    // The points inside the brush are kept with their pixel and depth on the way, so that after
-    // the z-buffer is complete they are only compared, not projected again.
-    const std::uint64_t query = ++sc.query;
-    const double half = 0.5 * splat;
-    sc.selected.resize(sc.offsets.back());
-    sc.hitCell.resize(sc.offsets.back());
-    sc.hitDepth.resize(sc.offsets.back());
-    sc.counts.resize(candidateCount);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidateCount, kBlockGrain),
-                      [&](const tbb::blocked_range<std::size_t>& r)
+  const std::uint64_t query = ++sc.query;
+  const double half = 0.5 * splat;
+  sc.selected.resize(sc.offsets.back());
+  sc.hitCell.resize(sc.offsets.back());
+  sc.hitDepth.resize(sc.offsets.back());
+  sc.counts.resize(candidateCount);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidateCount, kBlockGrain),
+                    [&](const tbb::blocked_range<std::size_t>& r)
+                    {
+                      Scratch::LocalDepth& local = sc.local.local();
+                      if (local.query != query)
                       {
-                        Scratch::LocalDepth& local = sc.local.local();
-                        if (local.query != query)
+                        local.depth.assign(w.cells, kFar);
+                        local.query = query;
+                      }
+                      float* z = local.depth.data();
+                      for (std::size_t k = r.begin(); k < r.end(); ++k)
+                      {
+                        const std::size_t b = sc.candidates[k];
+                        std::uint32_t* write = sc.selected.data() + sc.offsets[k];
+                        std::uint32_t* cellOut = sc.hitCell.data() + sc.offsets[k];
+                        float* depthOut = sc.hitDepth.data() + sc.offsets[k];
+                        std::uint32_t n = 0;
+                        for (std::uint32_t i = blocks_.first(b); i < blocks_.first(b + 1); ++i)
                         {
-                          local.depth.assign(cells, kFar);
-                          local.query = query;
-                        }
-                        float* z = local.depth.data();
-                        for (std::size_t k = r.begin(); k < r.end(); ++k)
-                        {
-                          const std::size_t b = sc.candidates[k];
-                          std::uint32_t* write = sc.selected.data() + sc.offsets[k];
-                          std::uint32_t* cellOut = sc.hitCell.data() + sc.offsets[k];
-                          float* depthOut = sc.hitDepth.data() + sc.offsets[k];
-                          std::uint32_t n = 0;
-                          for (std::uint32_t i = blocks_.first(b); i < blocks_.first(b + 1); ++i)
+                          const std::uint32_t point = blocks_.pointAt(i);
+                          const float* q = xyz_ + 3 * std::size_t(point);
+                          if (clip && !clip->contains(q[0], q[1], q[2]))
+                            continue;
+                          const WindowPoint p = view.project(q[0], q[1], q[2]);
+                          if (!p.drawn)
+                            continue;
+                          // Pixels whose centres fall inside the point's square: `splat` of them
+                          // each way.
+                          const int ax = ceilToInt(p.x - half - 0.5), ay = ceilToInt(p.y - half - 0.5);
+                          const int a0 = std::max(w.i0, ax), a1 = std::min(w.i1, ax + splat - 1);
+                          const int c0 = std::max(w.j0, ay), c1 = std::min(w.j1, ay + splat - 1);
+                          const float d = static_cast<float>(p.depth);
+                          for (int row = c0; row <= c1; ++row)
                           {
-                            const std::uint32_t point = blocks_.pointAt(i);
-                            const float* q = xyz_ + 3 * std::size_t(point);
-                            if (clip && !clip->contains(q[0], q[1], q[2]))
-                              continue;
-                            const WindowPoint p = view.project(q[0], q[1], q[2]);
-                            if (!p.drawn)
-                              continue;
-                            // Pixels whose centres fall inside the point's square: `splat` of them
-                            // each way.
-                            const int ax = ceilToInt(p.x - half - 0.5),
-                                      ay = ceilToInt(p.y - half - 0.5);
-                            const int a0 = std::max(i0, ax), a1 = std::min(i1, ax + splat - 1);
-                            const int c0 = std::max(j0, ay), c1 = std::min(j1, ay + splat - 1);
-                            const float d = static_cast<float>(p.depth);
-                            for (int row = c0; row <= c1; ++row)
-                            {
-                              float* line = z + std::size_t(row - j0) * std::size_t(zw);
-                              for (int col = a0; col <= a1; ++col)
-                                line[col - i0] = std::min(line[col - i0], d);
-                            }
-                            if (!region.contains(p.x, p.y))
-                              continue;
-                            const int col = static_cast<int>(p.x) - i0,
-                                      row = static_cast<int>(p.y) - j0;
-                            if (col < 0 || col >= zw || row < 0 || row >= zh)
-                              continue;
-                            write[n] = point;
-                            cellOut[n] = static_cast<std::uint32_t>(row * zw + col);
-                            depthOut[n] = d;
-                            ++n;
+                            float* line = z + std::size_t(row - w.j0) * std::size_t(w.zw);
+                            for (int col = a0; col <= a1; ++col)
+                              line[col - w.i0] = std::min(line[col - w.i0], d);
                           }
-                          sc.counts[k] = n;
+                          if (!region.contains(p.x, p.y))
+                            continue;
+                          const int col = static_cast<int>(p.x) - w.i0, row = static_cast<int>(p.y) - w.j0;
+                          if (col < 0 || col >= w.zw || row < 0 || row >= w.zh)
+                            continue;
+                          write[n] = point;
+                          cellOut[n] = static_cast<std::uint32_t>(row * w.zw + col);
+                          depthOut[n] = d;
+                          ++n;
                         }
-                      });
-    sc.threshold.assign(cells, kFar);
-    for (Scratch::LocalDepth& local : sc.local)
-      if (local.query == query)
-        for (std::size_t c = 0; c < cells; ++c)
-          sc.threshold[c] = std::min(sc.threshold[c], local.depth[c]);
-  }
-  else if (visibleOnly)
-  {
-    // The buffer may be a window of the frame read around the brush; pixels it lacks count as
-    // empty (nothing hides a point there).
-    const bool whole = depth.depthWidth <= 0 || depth.depthHeight <= 0;
-    const int bx = whole ? 0 : depth.depthX, by = whole ? 0 : depth.depthY;
-    const int bw = whole ? view.width() : depth.depthWidth;
-    const int bh = whole ? view.height() : depth.depthHeight;
-    sc.threshold.assign(cells, kFar);
-    for (int row = std::max(j0, by); row <= std::min(j1, by + bh - 1); ++row)
-      for (int col = std::max(i0, bx); col <= std::min(i1, bx + bw - 1); ++col)
-        sc.threshold[std::size_t(row - j0) * std::size_t(zw) + std::size_t(col - i0)] =
-          depth.depthBuffer[std::size_t(row - by) * std::size_t(bw) + std::size_t(col - bx)];
-  }
-  if (visibleOnly)
-  {
-    // Surface depth -> the window depth `tolerance` further along the pixel's ray. Background
-    // (nothing drawn, depth 1 or more) hides nothing.
-    const double perW = depth.tolerancePixels * view.pixelSizeAtUnitW();
-    const auto& m = view.matrix();
-    for (int row = j0; row <= j1; ++row)
-      for (int col = i0; col <= i1; ++col)
-      {
-        float& t = sc.threshold[std::size_t(row - j0) * std::size_t(zw) + std::size_t(col - i0)];
-        if (!(t < 1.0f))
-        {
-          t = kFar;
-          continue;
-        }
-        const double x = col + 0.5, y = row + 0.5;
-        const auto s = view.unproject(x, y, t);
-        const auto e = view.unproject(x, y, 0.0);
-        double dir[3] = { s[0] - e[0], s[1] - e[1], s[2] - e[2] };
-        const double length = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
-        const double w = m[3] * s[0] + m[7] * s[1] + m[11] * s[2] + m[15];
-        const double tolerance = depth.toleranceWorld + perW * std::max(w, 0.0);
-        const double k = length > 0 ? tolerance / length : 0.0;
-        const double px = s[0] + k * dir[0], py = s[1] + k * dir[1], pz = s[2] + k * dir[2];
-        const double cz = m[2] * px + m[6] * py + m[10] * pz + m[14];
-        const double cw = m[3] * px + m[7] * py + m[11] * pz + m[15];
-        const float deeper = cw > 0 ? static_cast<float>((cz / cw + 1.0) * 0.5) : kFar;
-        t = std::max(deeper, t);
-      }
-  }
+                        sc.counts[k] = n;
+                      }
+                    });
+  sc.threshold.assign(w.cells, kFar);
+  for (Scratch::LocalDepth& local : sc.local)
+    if (local.query == query)
+      for (std::size_t c = 0; c < w.cells; ++c)
+        sc.threshold[c] = std::min(sc.threshold[c], local.depth[c]);
+}
 
-  const float* threshold = sc.threshold.data();
-  if (ownZ)
-  {
-    // Keep the kept points that are visible.
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, candidateCount, kBlockGrain),
-                      [&](const tbb::blocked_range<std::size_t>& r)
-                      {
-                        for (std::size_t k = r.begin(); k < r.end(); ++k)
-                        {
-                          std::uint32_t* points = sc.selected.data() + sc.offsets[k];
-                          const std::uint32_t* cell = sc.hitCell.data() + sc.offsets[k];
-                          const float* d = sc.hitDepth.data() + sc.offsets[k];
-                          std::uint32_t n = 0;
-                          for (std::uint32_t j = 0; j < sc.counts[k]; ++j)
-                            if (d[j] <= threshold[cell[j]])
-                              points[n++] = points[j];
-                          sc.counts[k] = n;
-                        }
-                      });
-  }
-  else
-  {
-    sc.selected.resize(sc.offsets.back());
-    sc.counts.resize(candidateCount);
-    tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, candidateCount, kBlockGrain),
-      [&](const tbb::blocked_range<std::size_t>& r)
+/// The frame's depth buffer over the brush. It may be a window of the frame read around the
+/// brush; pixels it lacks count as empty (nothing hides a point there).
+void BrushSelection::copyFrameDepth(const ViewProjection& view, const BrushDepth& depth,
+                                    const PixelWindow& w)
+{
+  Scratch& sc = *scratch_;
+  const bool whole = depth.depthWidth <= 0 || depth.depthHeight <= 0;
+  const int bx = whole ? 0 : depth.depthX, by = whole ? 0 : depth.depthY;
+  const int bw = whole ? view.width() : depth.depthWidth;
+  const int bh = whole ? view.height() : depth.depthHeight;
+  sc.threshold.assign(w.cells, kFar);
+  for (int row = std::max(w.j0, by); row <= std::min(w.j1, by + bh - 1); ++row)
+    for (int col = std::max(w.i0, bx); col <= std::min(w.i1, bx + bw - 1); ++col)
+      sc.threshold[std::size_t(row - w.j0) * std::size_t(w.zw) + std::size_t(col - w.i0)] =
+        depth.depthBuffer[std::size_t(row - by) * std::size_t(bw) + std::size_t(col - bx)];
+}
+
+/// Surface depth -> the window depth `tolerance` further along the pixel's ray. Background
+/// (nothing drawn, depth 1 or more) hides nothing.
+void BrushSelection::deepenByTolerance(const ViewProjection& view, const BrushDepth& depth,
+                                       const PixelWindow& w)
+{
+  Scratch& sc = *scratch_;
+  const double perW = depth.tolerancePixels * view.pixelSizeAtUnitW();
+  const auto& m = view.matrix();
+  for (int row = w.j0; row <= w.j1; ++row)
+    for (int col = w.i0; col <= w.i1; ++col)
+    {
+      float& t = sc.threshold[std::size_t(row - w.j0) * std::size_t(w.zw) + std::size_t(col - w.i0)];
+      if (!(t < 1.0f))
       {
-        for (std::size_t k = r.begin(); k < r.end(); ++k)
+        t = kFar;
+        continue;
+      }
+      const double x = col + 0.5, y = row + 0.5;
+      const auto s = view.unproject(x, y, t);
+      const auto e = view.unproject(x, y, 0.0);
+      double dir[3] = { s[0] - e[0], s[1] - e[1], s[2] - e[2] };
+      const double length = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+      const double wv = m[3] * s[0] + m[7] * s[1] + m[11] * s[2] + m[15];
+      const double tolerance = depth.toleranceWorld + perW * std::max(wv, 0.0);
+      const double k = length > 0 ? tolerance / length : 0.0;
+      const double px = s[0] + k * dir[0], py = s[1] + k * dir[1], pz = s[2] + k * dir[2];
+      const double cz = m[2] * px + m[6] * py + m[10] * pz + m[14];
+      const double cw = m[3] * px + m[7] * py + m[11] * pz + m[15];
+      const float deeper = cw > 0 ? static_cast<float>((cz / cw + 1.0) * 0.5) : kFar;
+      t = std::max(deeper, t);
+    }
+}
+
+/// Of the points the splat pass kept inside the brush, those that are visible.
+void BrushSelection::keepVisibleSplatted()
+{
+  Scratch& sc = *scratch_;
+  const float* threshold = sc.threshold.data();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sc.candidates.size(), kBlockGrain),
+                    [&](const tbb::blocked_range<std::size_t>& r)
+                    {
+                      for (std::size_t k = r.begin(); k < r.end(); ++k)
+                      {
+                        std::uint32_t* points = sc.selected.data() + sc.offsets[k];
+                        const std::uint32_t* cell = sc.hitCell.data() + sc.offsets[k];
+                        const float* d = sc.hitDepth.data() + sc.offsets[k];
+                        std::uint32_t n = 0;
+                        for (std::uint32_t j = 0; j < sc.counts[k]; ++j)
+                          if (d[j] <= threshold[cell[j]])
+                            points[n++] = points[j];
+                        sc.counts[k] = n;
+                      }
+                    });
+}
+
+/// The candidate blocks' points inside the brush (and, visibleOnly, not behind the frame's
+/// depth): see-through, or depth from the frame.
+template<class Region>
+void BrushSelection::selectProjected(const ViewProjection& view, const Region& region,
+                                     const ClipRegion* clip, bool visibleOnly, const PixelWindow& w)
+{
+  Scratch& sc = *scratch_;
+  const std::size_t candidateCount = sc.candidates.size();
+  const float* threshold = sc.threshold.data();
+  sc.selected.resize(sc.offsets.back());
+  sc.counts.resize(candidateCount);
+  tbb::parallel_for(
+    tbb::blocked_range<std::size_t>(0, candidateCount, kBlockGrain),
+    [&](const tbb::blocked_range<std::size_t>& r)
+    {
+      for (std::size_t k = r.begin(); k < r.end(); ++k)
+      {
+        const std::size_t b = sc.candidates[k];
+        std::uint32_t* write = sc.selected.data() + sc.offsets[k];
+        std::uint32_t n = 0;
+        for (std::uint32_t i = blocks_.first(b); i < blocks_.first(b + 1); ++i)
         {
-          const std::size_t b = sc.candidates[k];
-          std::uint32_t* write = sc.selected.data() + sc.offsets[k];
-          std::uint32_t n = 0;
-          for (std::uint32_t i = blocks_.first(b); i < blocks_.first(b + 1); ++i)
+          const std::uint32_t point = blocks_.pointAt(i);
+          const float* q = xyz_ + 3 * std::size_t(point);
+          if (clip && !clip->contains(q[0], q[1], q[2]))
+            continue;
+          const WindowPoint p = view.project(q[0], q[1], q[2]);
+          if (!p.drawn || !region.contains(p.x, p.y))
+            continue;
+          if (visibleOnly)
           {
-            const std::uint32_t point = blocks_.pointAt(i);
-            const float* q = xyz_ + 3 * std::size_t(point);
-            if (clip && !clip->contains(q[0], q[1], q[2]))
+            const int col = static_cast<int>(p.x) - w.i0, row = static_cast<int>(p.y) - w.j0;
+            if (col < 0 || col >= w.zw || row < 0 || row >= w.zh ||
+                !(static_cast<float>(p.depth) <= threshold[std::size_t(row) * w.zw + col]))
               continue;
-            const WindowPoint p = view.project(q[0], q[1], q[2]);
-            if (!p.drawn || !region.contains(p.x, p.y))
-              continue;
-            if (visibleOnly)
-            {
-              const int col = static_cast<int>(p.x) - i0, row = static_cast<int>(p.y) - j0;
-              if (col < 0 || col >= zw || row < 0 || row >= zh ||
-                  !(static_cast<float>(p.depth) <= threshold[std::size_t(row) * zw + col]))
-                continue;
-            }
-            write[n++] = point;
           }
-          sc.counts[k] = n;
+          write[n++] = point;
         }
-      });
-  }
+        sc.counts[k] = n;
+      }
+    });
+}
+
+/// The kept points of every candidate block, packed in block order: deterministic output
+/// without locks.
+void BrushSelection::gather(std::vector<std::uint32_t>& out) const
+{
+  const Scratch& sc = *scratch_;
   std::size_t total = 0;
   for (std::uint32_t n : sc.counts)
     total += n;
   out.reserve(total);
-  for (std::size_t k = 0; k < candidateCount; ++k)
-    out.insert(out.end(),
-               sc.selected.data() + sc.offsets[k],
+  for (std::size_t k = 0; k < sc.candidates.size(); ++k)
+    out.insert(out.end(), sc.selected.data() + sc.offsets[k],
                sc.selected.data() + sc.offsets[k] + sc.counts[k]);
+}
+
+template<class Region>
+void BrushSelection::select(const ViewProjection& view,
+                            const Region& region,
+                            const BrushDepth& depth,
+                            std::vector<std::uint32_t>& out)
+{
+  out.clear();
+  lastProjected_ = 0;
+  WindowBox box = region.box();
+  box.x0 = std::max(box.x0, 0.0);
+  box.y0 = std::max(box.y0, 0.0);
+  box.x1 = std::min(box.x1, double(view.width()));
+  box.y1 = std::min(box.y1, double(view.height()));
+  if (!(box.x0 <= box.x1 && box.y0 <= box.y1))
+    return;
+  const ClipRegion* clip = depth.clip && depth.clip->active() ? depth.clip : nullptr;
+  const bool visibleOnly = depth.mode == DepthMode::Visible;
+  const bool ownZ = visibleOnly && depth.depthBuffer == nullptr;
+  // Whole pixels, as GL draws point sprites.
+  const int splat = std::max(1, static_cast<int>(std::lround(depth.splatSize)));
+  // Points outside the brush can hide points inside it through their splats.
+  const double margin = ownZ ? 0.5 * splat + 1.0 : 0.0;
+  const double cull[4] = { box.x0 - margin, box.y0 - margin, box.x1 + margin, box.y1 + margin };
+  const std::size_t candidateCount = cullBlocks(view, cull);
+  lastProjected_ = scratch_->offsets.back();
+  if (candidateCount == 0)
+    return;
+
+  PixelWindow w;
+  w.i0 = static_cast<int>(std::floor(box.x0)), w.j0 = static_cast<int>(std::floor(box.y0));
+  w.i1 = std::min(view.width() - 1, static_cast<int>(std::floor(box.x1)));
+  w.j1 = std::min(view.height() - 1, static_cast<int>(std::floor(box.y1)));
+  w.zw = w.i1 - w.i0 + 1, w.zh = w.j1 - w.j0 + 1;
+  w.cells = std::size_t(w.zw) * std::size_t(w.zh);
+  if (ownZ)
+    splatOwnDepth(view, region, clip, splat, w);
+  else if (visibleOnly)
+    copyFrameDepth(view, depth, w);
+  if (visibleOnly)
+    deepenByTolerance(view, depth, w);
+  if (ownZ)
+    keepVisibleSplatted();
+  else
+    selectProjected(view, region, clip, visibleOnly, w);
+  gather(out);
 }
 
 void BrushSelection::selectCircle(const ViewProjection& view,

@@ -128,6 +128,20 @@ private:
               const Region& region,
               const BrushDepth& depth,
               std::vector<std::uint32_t>& out);
+  // The stages of select (BrushSelection.cpp): the candidate blocks, the visibility per brush
+  // pixel (a splatted z-buffer of our own, or the frame's), and the points kept.
+  struct PixelWindow;
+  std::size_t cullBlocks(const ViewProjection& view, const double cull[4]);
+  template<class Region>
+  void splatOwnDepth(const ViewProjection& view, const Region& region, const ClipRegion* clip,
+                     int splat, const PixelWindow& window);
+  void copyFrameDepth(const ViewProjection& view, const BrushDepth& depth, const PixelWindow& window);
+  void deepenByTolerance(const ViewProjection& view, const BrushDepth& depth, const PixelWindow& window);
+  void keepVisibleSplatted();
+  template<class Region>
+  void selectProjected(const ViewProjection& view, const Region& region, const ClipRegion* clip,
+                       bool visibleOnly, const PixelWindow& window);
+  void gather(std::vector<std::uint32_t>& out) const;
   void checkLevel(int level) const;
 
   const float* xyz_;
