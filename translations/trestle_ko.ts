@@ -1416,6 +1416,10 @@ FILE(PLY, LAS, LAZ, PCD, XYZ/TXT/CSV 또는 .trestle 프로젝트)을 지정하�
         <translation>%1 M</translation>
     </message>
     <message>
+        <source>%1 k</source>
+        <translation>%1 k</translation>
+    </message>
+    <message>
         <location line="+29"/>
         <source>Review</source>
         <translation>검토</translation>

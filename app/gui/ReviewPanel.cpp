@@ -34,12 +34,15 @@ QString percent(const std::optional<double>& value)
                : ReviewPanel::tr("n/a");
 }
 
-/// Counts of up to six digits in full, larger ones short (exact in the tooltip).
+/// Counts of up to five digits in full, larger ones short (exact in the tooltip): six digits do
+/// not fit the matrix's columns at the dock's default width.
 QString shortCount(std::uint64_t n)
 {
   const QLocale locale;
-  if (n < 1'000'000)
+  if (n < 100'000)
     return locale.toString(static_cast<qulonglong>(n));
+  if (n < 1'000'000)
+    return ReviewPanel::tr("%1 k").arg(locale.toString(static_cast<qulonglong>((n + 500) / 1000)));
   if (n < 100'000'000)
     return ReviewPanel::tr("%1 M").arg(locale.toString(n / 1e6, 'f', 1));
   return ReviewPanel::tr("%1 M").arg(locale.toString(n / 1e6, 'f', 0));
