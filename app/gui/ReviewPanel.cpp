@@ -39,7 +39,7 @@ QString percent(const std::optional<double>& value)
 QString shortCount(std::uint64_t n)
 {
   const QLocale locale;
-  if (n < 100'000)
+  if (n < 100000) // no digit separator here: lupdate misreads a single one
     return locale.toString(static_cast<qulonglong>(n));
   if (n < 1'000'000)
     return ReviewPanel::tr("%1 k").arg(locale.toString(static_cast<qulonglong>((n + 500) / 1000)));
