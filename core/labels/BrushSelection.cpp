@@ -244,6 +244,17 @@ struct BrushSelection::PixelWindow
 namespace
 {
 constexpr float kFar = std::numeric_limits<float>::infinity();
+
+/// The point's window position, when the clip keeps it and it is in front of the camera.
+inline bool projectKept(const float* xyz, std::uint32_t point, const ClipRegion* clip,
+                        const ViewProjection& view, WindowPoint& p)
+{
+  const float* q = xyz + 3 * std::size_t(point);
+  if (clip && !clip->contains(q[0], q[1], q[2]))
+    return false;
+  p = view.project(q[0], q[1], q[2]);
+  return p.drawn;
+}
 } // namespace
 
 std::size_t BrushSelection::cullBlocks(const ViewProjection& view, const double cullBox[4])
@@ -311,11 +322,8 @@ void BrushSelection::splatOwnDepth(const ViewProjection& view, const Region& reg
                         for (std::uint32_t i = blocks_.first(b); i < blocks_.first(b + 1); ++i)
                         {
                           const std::uint32_t point = blocks_.pointAt(i);
-                          const float* q = xyz_ + 3 * std::size_t(point);
-                          if (clip && !clip->contains(q[0], q[1], q[2]))
-                            continue;
-                          const WindowPoint p = view.project(q[0], q[1], q[2]);
-                          if (!p.drawn)
+                          WindowPoint p;
+                          if (!projectKept(xyz_, point, clip, view, p))
                             continue;
                           // Pixels whose centres fall inside the point's square: `splat` of them
                           // each way.
@@ -444,11 +452,8 @@ void BrushSelection::selectProjected(const ViewProjection& view, const Region& r
         for (std::uint32_t i = blocks_.first(b); i < blocks_.first(b + 1); ++i)
         {
           const std::uint32_t point = blocks_.pointAt(i);
-          const float* q = xyz_ + 3 * std::size_t(point);
-          if (clip && !clip->contains(q[0], q[1], q[2]))
-            continue;
-          const WindowPoint p = view.project(q[0], q[1], q[2]);
-          if (!p.drawn || !region.contains(p.x, p.y))
+          WindowPoint p;
+          if (!projectKept(xyz_, point, clip, view, p) || !region.contains(p.x, p.y))
             continue;
           if (visibleOnly)
           {
