@@ -174,8 +174,11 @@ loso() # leave one sensor out: train without the rosette (livox) bridges and the
 for i, b in enumerate(json.load(open("train/manifest.json"))["bridges"]):
     if not b["sensor"].startswith("livox"):
         print(f"part/train_{i:03d}.tpart\npart/thin_{i:03d}.tpart")' > lists/train-no-livox.txt
-  [ -f runs/no-livox.tmodel ] || "$CLI" train --train lists/train-no-livox.txt --val lists/val.txt \
-    --epochs "$EPOCHS" "${TRAIN_OPTS[@]}" --out runs/no-livox.tmodel | tee runs/no-livox.log
+  local resume=()
+  [ -f runs/no-livox.tmodel.last ] && resume=(--init runs/no-livox.tmodel.last --resume)
+  [ -f runs/no-livox.done ] || { "$CLI" train --train lists/train-no-livox.txt --val lists/val.txt \
+    --epochs "$EPOCHS" "${TRAIN_OPTS[@]}" "${resume[@]}" --out runs/no-livox.tmodel |
+    tee -a runs/no-livox.log && touch runs/no-livox.done; }
   evaluate runs/no-livox.tmodel no-livox
 }
 
