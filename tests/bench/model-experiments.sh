@@ -170,15 +170,18 @@ density() # model tag: a dense held-out bridge (VLP-16, 3.6 M points) thinned to
 loso() # leave one sensor out: train without the rosette (livox) bridges and their thinned copies, test on them
 {
   mkdir -p runs
-  python3 -c 'import json
+  python3 -c 'import json, os
 for i, b in enumerate(json.load(open("train/manifest.json"))["bridges"]):
     if not b["sensor"].startswith("livox"):
-        print(f"part/train_{i:03d}.tpart\npart/thin_{i:03d}.tpart")' > lists/train-no-livox.txt
-  local resume=()
-  [ -f runs/no-livox.tmodel.last ] && resume=(--init runs/no-livox.tmodel.last --resume)
-  [ -f runs/no-livox.done ] || { "$CLI" train --train lists/train-no-livox.txt --val lists/val.txt \
-    --epochs "$EPOCHS" "${TRAIN_OPTS[@]}" "${resume[@]}" --out runs/no-livox.tmodel |
-    tee -a runs/no-livox.log && touch runs/no-livox.done; }
+        print(os.path.abspath(f"part/train_{i:03d}.tpart"))
+        print(os.path.abspath(f"part/thin_{i:03d}.tpart"))' > lists/train-no-livox.txt
+  if [ ! -f runs/no-livox.done ]; then
+    local resume=()
+    [ -f runs/no-livox.tmodel.last ] && resume=(--init runs/no-livox.tmodel.last --resume)
+    "$CLI" train --train lists/train-no-livox.txt --val lists/val.txt --epochs "$EPOCHS" \
+      "${TRAIN_OPTS[@]}" "${resume[@]}" --out runs/no-livox.tmodel | tee -a runs/no-livox.log
+    touch runs/no-livox.done
+  fi
   evaluate runs/no-livox.tmodel no-livox
 }
 
