@@ -17,17 +17,11 @@ namespace trestle
 namespace
 {
 
+/// The tests' small network with 16-wide point and transformer features.
 ModelConfig tinyConfig()
 {
-  ModelConfig c;
-  c.pointHidden = 16;
-  c.pointDim = 16;
-  c.dim = 16;
-  c.heads = 2;
-  c.adjacencyHidden = 8;
-  c.level1Blocks = 1;
-  c.level2Blocks = 1;
-  c.decoderBlocks = 1;
+  ModelConfig c = test::smallModelConfig();
+  c.pointHidden = c.pointDim = c.dim = 16;
   return c;
 }
 
